@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(cfplan VERSION 0.1.0 LANGUAGES CXX)
+
+# cfplan: contact-motion planning between two rigid polyhedra.
+# Modules (one library target each): core <- sampling, graph <- planning <- apps.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CFPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CFPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(CFPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CFPLAN_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(CFPLAN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CFPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(CfplanDependencies)
+include(CfplanModule)
+
+add_subdirectory(core)
+add_subdirectory(sampling)
+add_subdirectory(graph)
+add_subdirectory(planning)
+add_subdirectory(apps)
+
+# Umbrella target: everything an embedding tool needs.
+add_library(cfplan_all INTERFACE)
+add_library(cfplan::cfplan ALIAS cfplan_all)
+set_target_properties(cfplan_all PROPERTIES EXPORT_NAME cfplan)
+target_link_libraries(cfplan_all INTERFACE cfplan_core cfplan_sampling cfplan_graph cfplan_planning)
+
+include(CfplanInstall)
+
+if(CFPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

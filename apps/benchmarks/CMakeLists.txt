@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE cfplan_all benchmark::benchmark ompl::ompl)
+  target_compile_definitions(${name} PRIVATE CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()

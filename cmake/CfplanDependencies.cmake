@@ -1,0 +1,26 @@
+# All third-party dependencies come from Debian packages (see .ci/run and README.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.71 REQUIRED COMPONENTS graph serialization filesystem system)
+find_package(fcl REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ompl REQUIRED)
+
+# OMPL 1.5.2's package config defines no imported target: wrap it once.
+if(NOT TARGET ompl::ompl)
+  add_library(ompl::ompl INTERFACE IMPORTED)
+  set_target_properties(ompl::ompl PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES};Boost::serialization;Boost::filesystem;Boost::system")
+endif()
+
+# assimp 5.2 exports the target assimp::assimp.
+if(NOT TARGET assimp::assimp)
+  add_library(assimp::assimp INTERFACE IMPORTED)
+  set_target_properties(assimp::assimp PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${ASSIMP_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${ASSIMP_LIBRARIES}")
+endif()

@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// Principal contacts (PCs) and contact formations (CFs) as plain values, with the canonical text
+/// form of DESIGN.md: PCs sorted, joined by `+`, each `A.<kind><index>-B.<kind><index>`, e.g.
+/// `A.v3-B.f1+A.e7-B.f1`.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cfplan {
+
+class Polyhedron;
+
+/// Kind of a topological element. The order (vertex < edge < face) is the canonical order.
+enum class ElementKind : std::uint8_t { kVertex = 0, kEdge = 1, kFace = 2 };
+
+/// One element of one polyhedron: its kind and index.
+struct ElementRef {
+  ElementKind kind = ElementKind::kVertex;
+  int index = -1;
+
+  static ElementRef Vertex(int i) { return {ElementKind::kVertex, i}; }
+  static ElementRef Edge(int i) { return {ElementKind::kEdge, i}; }
+  static ElementRef Face(int i) { return {ElementKind::kFace, i}; }
+  /// `v3`, `e7`, `f1`.
+  std::string ToString() const;
+  bool operator==(const ElementRef& o) const { return kind == o.kind && index == o.index; }
+  bool operator!=(const ElementRef& o) const { return !(*this == o); }
+  bool operator<(const ElementRef& o) const {
+    return kind != o.kind ? kind < o.kind : index < o.index;
+  }
+};
+
+/// Type of a contact between an element of A (first) and one of B (second) (paper Fig. 1).
+enum class ContactType : std::uint8_t {
+  kFaceFace,       ///< f-f, plane PC
+  kFaceEdge,       ///< f-e, line PC
+  kEdgeFace,       ///< e-f, line PC
+  kFaceVertex,     ///< f-v, point PC
+  kVertexFace,     ///< v-f, point PC
+  kEdgeEdgeCross,  ///< e-e-c, point PC
+  kEdgeEdgeTouch,  ///< e-e-t, degenerate: parallel edges overlapping along a segment
+  kEdgeVertex,     ///< e-v, degenerate
+  kVertexEdge,     ///< v-e, degenerate
+  kVertexVertex,   ///< v-v, degenerate
+};
+
+/// Region of contact of a non-degenerate PC (paper §2.1).
+enum class ContactClass : std::uint8_t { kPlane, kLine, kPoint };
+
+/// The paper's short name: "f-f", "e-f", "e-e-c", "v-v", ...
+std::string_view ContactTypeName(ContactType type);
+/// True for the six non-degenerate types.
+bool IsPrincipalType(ContactType type);
+/// Plane (f-f), line (e-f, f-e) or point (v-f, f-v, e-e-c). @pre IsPrincipalType(type).
+ContactClass ClassOf(ContactType type);
+/// The contact type for elements of kinds a (of A) and b (of B); e-e gives kEdgeEdgeCross.
+ContactType ContactTypeOf(ElementKind a, ElementKind b);
+/// Number of scalar contact constraints of a PC class: point 1, line 2, plane 3.
+int ConstraintCount(ContactClass c);
+
+/// A contact between element `a` of the moving part A and element `b` of the fixed part B.
+struct Contact {
+  ElementRef a;
+  ElementRef b;
+  ContactType type = ContactType::kVertexFace;
+  /// `A.v3-B.f1` (the type is implied by the kinds except for e-e, written the same way).
+  std::string ToString() const;
+  bool operator==(const Contact& o) const { return a == o.a && b == o.b && type == o.type; }
+  bool operator<(const Contact& o) const {
+    if (a != o.a) return a < o.a;
+    if (b != o.b) return b < o.b;
+    return type < o.type;
+  }
+};
+
+/// A non-degenerate principal contact uA-uB. For two edges it is always e-e-c.
+struct PrincipalContact {
+  ElementRef a;
+  ElementRef b;
+
+  /// f-f, f-e, e-f, f-v, v-f or e-e-c. @throws InputError for v-v, v-e and e-v pairs.
+  ContactType type() const;
+  ContactClass contact_class() const { return ClassOf(type()); }
+  /// Degrees of freedom of the PC alone (plane 3, line 4, point 5).
+  int dof() const { return 6 - ConstraintCount(contact_class()); }
+  /// `A.v3-B.f1`.
+  std::string ToString() const;
+  bool operator==(const PrincipalContact& o) const { return a == o.a && b == o.b; }
+  bool operator!=(const PrincipalContact& o) const { return !(*this == o); }
+  bool operator<(const PrincipalContact& o) const { return a != o.a ? a < o.a : b < o.b; }
+};
+
+/// A contact formation: a set of PCs, kept sorted and unique (the canonical order).
+class ContactFormation {
+ public:
+  ContactFormation() = default;
+  /// @throws InputError when a PC has a degenerate pair of kinds.
+  explicit ContactFormation(std::vector<PrincipalContact> pcs);
+
+  /// Parses the canonical text form (order and repeated PCs are normalised).
+  /// @param A, B when non-null, element indices are checked against them.
+  /// @throws InputError naming the offending PC and, for a bad index, the valid range.
+  static ContactFormation Parse(std::string_view text, const Polyhedron* A = nullptr,
+                                const Polyhedron* B = nullptr);
+
+  /// The canonical text form; "" for the empty CF (no contact).
+  std::string ToString() const;
+
+  const std::vector<PrincipalContact>& pcs() const { return pcs_; }
+  int size() const { return static_cast<int>(pcs_.size()); }
+  bool empty() const { return pcs_.empty(); }
+  const PrincipalContact& operator[](int i) const { return pcs_[i]; }
+  bool Contains(const PrincipalContact& pc) const;
+  /// This CF with `pc` added (no-op when present).
+  ContactFormation With(const PrincipalContact& pc) const;
+  /// This CF with `pc` removed (no-op when absent).
+  ContactFormation Without(const PrincipalContact& pc) const;
+
+  bool operator==(const ContactFormation& o) const { return pcs_ == o.pcs_; }
+  bool operator!=(const ContactFormation& o) const { return pcs_ != o.pcs_; }
+  bool operator<(const ContactFormation& o) const { return pcs_ < o.pcs_; }
+
+ private:
+  std::vector<PrincipalContact> pcs_;
+};
+
+}  // namespace cfplan
+
+template <>
+struct std::hash<cfplan::ContactFormation> {
+  std::size_t operator()(const cfplan::ContactFormation& cf) const noexcept;
+};

@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Mesh import: a triangulated OBJ, STL (ASCII or binary), OFF or PLY file into a Polyhedron with
+/// exact planar polygonal faces (DESIGN.md, Vocabulary).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cfplan/core/polyhedron.h"
+#include "cfplan/core/tolerances.h"
+
+namespace cfplan {
+
+/// Options for mesh import.
+struct ImportParams {
+  /// Weld and coplanarity tolerance relative to the mesh's bounding-box diagonal.
+  double relative_tolerance = kDefaultRelativeImportTolerance;
+  /// Uniform scale applied to every coordinate (unit conversion), > 0.
+  double scale = 1.0;
+};
+
+/// Loads a mesh file (format from its content/extension, via assimp) into a Polyhedron: welds
+/// vertices, groups triangles by supporting plane, merges each group into faces (non-convex,
+/// with holes; T-junctions do not matter), fits one plane per face and moves every vertex onto
+/// the intersection of its faces' planes.
+/// @throws InputError naming the file and the problem: unreadable, not closed, not manifold,
+///         self-intersecting, zero-area faces, fewer than four vertices, non-finite numbers.
+Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params = {});
+
+/// The same from a triangle soup already in memory.
+/// @param points vertex positions; @param triangles index triples into `points`.
+/// @param name names the mesh in error messages.
+Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<std::array<int, 3>>& triangles,
+                                   const std::string& name, const ImportParams& params = {});
+
+}  // namespace cfplan

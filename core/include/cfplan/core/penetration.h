@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// Local and global penetration tests (paper §3; DESIGN.md). Both classify triangle pairs with
+/// cfplan's own exact predicates (touching within tolerance, or crossing); FCL only proposes
+/// candidate pairs for the global test.
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact.h"
+#include "cfplan/core/contact_pair.h"
+
+namespace cfplan {
+
+/// True when A and B penetrate through uA or uB of some PC of `cf`, or through an element
+/// directly connected to uA or uB (the faces incident to any vertex of uA's or uB's closure).
+bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
+                         const Eigen::Isometry3d& X_BA);
+
+/// True when the interiors of A and B overlap anywhere (boundary crossing or containment).
+bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA);
+
+}  // namespace cfplan

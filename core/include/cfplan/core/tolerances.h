@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Every named tolerance of cfplan, with its unit and meaning (STYLE.md §9). Length tolerances
+/// are relative to a model size (the larger bounding-box diagonal of the two parts) and turned
+/// into absolute lengths by `Tolerances::ForScale`.
+
+namespace cfplan {
+
+/// Default contact tolerance, relative to the larger bounding-box diagonal of A and B: two
+/// elements closer than this touch; an element deeper than this penetrates.
+inline constexpr double kDefaultRelativeContactTolerance = 1e-9;
+
+/// Default import tolerance, relative to the mesh's bounding-box diagonal: vertices closer than
+/// this are welded, and a triangle joins a face when its vertices lie within this of the face's
+/// plane. Absorbs coordinates printed with few digits.
+inline constexpr double kDefaultRelativeImportTolerance = 1e-5;
+
+/// Default angular tolerance [rad]: two directions closer than this are parallel.
+inline constexpr double kDefaultAngularTolerance = 1e-9;
+
+/// Relative singular-value threshold for the rank of a contact-constraint Jacobian
+/// (singular values below this times the largest one count as zero).
+inline constexpr double kDefaultRankTolerance = 1e-9;
+
+/// Absolute tolerances used by contact predicates for one pair of parts.
+struct Tolerances {
+  /// Length tolerance [model units]: distances within ±length count as zero.
+  double length = 0.0;
+  /// Angular tolerance [rad]: directions within this angle are parallel.
+  double angle = kDefaultAngularTolerance;
+  /// Relative rank threshold for constraint Jacobians (dimensionless).
+  double rank = kDefaultRankTolerance;
+  /// Model scale [model units] the length tolerance was derived from (larger bbox diagonal).
+  double scale = 1.0;
+
+  /// Tolerances for parts of size `scale`.
+  /// @param scale larger bounding-box diagonal of the two parts [model units], > 0.
+  /// @param relative_length length tolerance relative to `scale`.
+  /// @param angle angular tolerance [rad].
+  static Tolerances ForScale(double scale, double relative_length = kDefaultRelativeContactTolerance,
+                             double angle = kDefaultAngularTolerance) {
+    Tolerances t;
+    t.scale = scale;
+    t.length = relative_length * scale;
+    t.angle = angle;
+    return t;
+  }
+};
+
+}  // namespace cfplan

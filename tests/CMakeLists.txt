@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB test_utility_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_utilities/*.cc)
+add_library(cfplan_test_utilities STATIC ${test_utility_sources})
+target_include_directories(cfplan_test_utilities PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cfplan_test_utilities PUBLIC cfplan_all GTest::gtest GTest::gmock nlohmann_json::nlohmann_json)
+target_compile_definitions(cfplan_test_utilities PUBLIC
+  CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  CFPLAN_BINARY="$<TARGET_FILE:cfplan>")
+
+# One test executable per module: tests/<module>/*_test.cc.
+foreach(module core sampling graph planning apps)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(sources)
+    add_executable(${module}_tests ${sources})
+    target_link_libraries(${module}_tests PRIVATE cfplan_test_utilities GTest::gtest_main ompl::ompl)
+    if(module STREQUAL "apps")
+      add_dependencies(${module}_tests cfplan)
+    endif()
+    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+  endif()
+endforeach()
+
