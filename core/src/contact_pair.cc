@@ -1,0 +1,55 @@
+#include "cfplan/core/contact_pair.h"
+
+#include <algorithm>
+
+#include "cfplan/core/error.h"
+#include "collision_data.h"
+
+namespace cfplan {
+
+TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
+  TriangleMesh mesh;
+  std::vector<fcl::Vector3d> points;
+  points.reserve(P.num_vertices());
+  for (const Vertex& v : P.vertices()) points.push_back(v.p_P);
+  std::vector<fcl::Triangle> triangles;
+  mesh.first_triangle.reserve(P.num_faces() + 1);
+  for (int f = 0; f < P.num_faces(); ++f) {
+    mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
+    for (const auto& t : P.face(FaceIndex(f)).triangles) {
+      mesh.triangles.push_back(t);
+      mesh.triangle_face.push_back(FaceIndex(f));
+      triangles.emplace_back(t[0].value(), t[1].value(), t[2].value());
+    }
+  }
+  mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
+  mesh.bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  mesh.bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  mesh.bvh->addSubModel(points, triangles);
+  mesh.bvh->endModel();
+  return mesh;
+}
+
+ContactPair::ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairParams& params)
+    : moving_(std::move(moving)), fixed_(std::move(fixed)) {
+  CFPLAN_THROW_UNLESS(params.relative_contact_tolerance > 0.0 &&
+                          params.relative_contact_tolerance < 1e-2,
+                      "contact tolerance ", params.relative_contact_tolerance,
+                      " must be in (0, 0.01) (relative to the bounding-box diagonal)");
+  CFPLAN_THROW_UNLESS(params.angular_tolerance > 0.0 && params.angular_tolerance < 1e-2,
+                      "angular tolerance ", params.angular_tolerance, " must be in (0, 0.01) rad");
+  CFPLAN_THROW_UNLESS(moving_.num_faces() > 0 && fixed_.num_faces() > 0,
+                      "a contact pair needs two non-empty polyhedra");
+  const double scale = std::max(moving_.diagonal(), fixed_.diagonal());
+  tolerances_ = Tolerances::ForScale(scale, params.relative_contact_tolerance,
+                                     params.angular_tolerance);
+  collision_ = std::make_unique<CollisionData>();
+  collision_->moving = BuildTriangleMesh(moving_);
+  collision_->fixed = BuildTriangleMesh(fixed_);
+}
+
+ContactPair::~ContactPair() = default;
+ContactPair::ContactPair(ContactPair&&) noexcept = default;
+ContactPair& ContactPair::operator=(ContactPair&&) noexcept = default;
+
+}  // namespace cfplan

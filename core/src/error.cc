@@ -1,0 +1,16 @@
+#include "cfplan/core/error.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace cfplan::internal {
+
+void AbortWithMessage(const char* condition, const char* file, int line,
+                      const std::string& message) {
+  std::fprintf(stderr, "cfplan: internal error: %s:%d: failed invariant '%s'%s%s\n", file, line,
+               condition, message.empty() ? "" : ": ", message.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+}  // namespace cfplan::internal
