@@ -26,3 +26,13 @@ foreach(module core sampling graph planning apps)
   endif()
 endforeach()
 
+
+# find_package(cfplan) from an installed tree, in a separate consumer project.
+if(NOT CFPLAN_SANITIZE)
+  add_test(NAME cmake_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/cmake_consumer
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/run.cmake)
+  set_tests_properties(cmake_consumer PROPERTIES LABELS install TIMEOUT 600)
+endif()
