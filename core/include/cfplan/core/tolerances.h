@@ -15,6 +15,13 @@ inline constexpr double kDefaultRelativeContactTolerance = 1e-9;
 /// plane. Absorbs coordinates printed with few digits.
 inline constexpr double kDefaultRelativeImportTolerance = 1e-5;
 
+/// Geometric tolerance of `Polyhedron::FromPolygons`, relative to the model's bounding-box
+/// diagonal: every vertex of a face must lie within this of the face's fitted plane; a loop point
+/// within this of the segment joining its neighbours (in both faces that use it) is a collinear
+/// mid-edge point and is dropped; a face whose area is below this times the squared diagonal has
+/// zero area.
+inline constexpr double kRelativePolyhedronTolerance = 1e-10;
+
 /// Default angular tolerance [rad]: two directions closer than this are parallel.
 inline constexpr double kDefaultAngularTolerance = 1e-9;
 
