@@ -29,6 +29,36 @@ TEST(LoadPolyhedron, PaperModelCounts) {
   }
 }
 
+TEST(LoadPolyhedron, ThirdPartyModelCounts) {
+  const std::string agh = "third_party/agh-scene-props/";
+  const std::string factory = "third_party/isaacgymenvs-factory/factory_rectangular_";
+  std::vector<Counts> expected;
+  std::vector<std::string> names;
+  for (int n : {4, 6, 8, 12}) {
+    names.push_back(agh + "pegs/" + std::to_string(n) + "gon_peg.stl");
+    expected.push_back({nullptr, 2 * n, 3 * n, n + 2, 0});
+    names.push_back(agh + "holes/" + std::to_string(n) + "gon_box_t5mm.stl");
+    expected.push_back({nullptr, 2 * n + 8, 3 * n + 12, n + 6, 1});
+  }
+  for (const char* peg : {"peg_8mm_loose", "peg_8mm_tight", "peg_16mm_loose"}) {
+    names.push_back(factory + peg + "_subdiv_3x.obj");
+    expected.push_back({nullptr, 16, 24, 10, 0});
+  }
+  for (const char* hole : {"hole_8mm", "hole_16mm"}) {
+    names.push_back(factory + hole + "_subdiv_3x.obj");
+    expected.push_back({nullptr, 16, 24, 10, 1});
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    SCOPED_TRACE(names[i]);
+    const Polyhedron p = LoadModel(names[i]);
+    EXPECT_EQ(p.num_vertices(), expected[i].vertices);
+    EXPECT_EQ(p.num_edges(), expected[i].edges);
+    EXPECT_EQ(p.num_faces(), expected[i].faces);
+    EXPECT_EQ(p.genus(), expected[i].genus);
+    EXPECT_EQ(p.num_hole_loops(), 2 * expected[i].genus);
+  }
+}
+
 TEST(LoadPolyhedron, PaperModelGeometry) {
   const Polyhedron cube = LoadModel("paper/cube.obj");
   EXPECT_NEAR(cube.volume(), 8000.0, 1e-9);

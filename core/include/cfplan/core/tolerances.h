@@ -12,8 +12,10 @@ inline constexpr double kDefaultRelativeContactTolerance = 1e-9;
 
 /// Default import tolerance, relative to the mesh's bounding-box diagonal: vertices closer than
 /// this are welded, and a triangle joins a face when its vertices lie within this of the face's
-/// plane. Absorbs coordinates printed with few digits.
-inline constexpr double kDefaultRelativeImportTolerance = 1e-5;
+/// plane. Absorbs coordinates printed with few digits: the Factory pegs print metres with 6
+/// decimals (1 um on a 51 mm diagonal), which puts bevel vertices up to 0.71 um = 1.4e-5 of the
+/// diagonal off their plane, so 1e-5 is too tight; 5e-5 leaves a margin of about 3.
+inline constexpr double kDefaultRelativeImportTolerance = 5e-5;
 
 /// Geometric tolerance of `Polyhedron::FromPolygons`, relative to the model's bounding-box
 /// diagonal: every vertex of a face must lie within this of the face's fitted plane; a loop point
