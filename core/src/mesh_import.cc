@@ -40,7 +40,7 @@ void CollectNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
     const int base = static_cast<int>(points->size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh.mVertices[v];
+      const aiVector3D p = transform.IsIdentity() ? mesh.mVertices[v] : transform * mesh.mVertices[v];
       points->emplace_back(p.x, p.y, p.z);
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -164,7 +164,7 @@ std::pair<double, double> ProjectOnSegment(const Vector3& a, const Vector3& b, c
 
 struct MergedFace {
   std::vector<Loop> loops;  // Welded vertex indices; loops[0] outer.
-  Vector3 normal;           // Orientation reference (the group's normal).
+  Vector3 normal;           // The group's normal, then the face's fitted normal.
 };
 
 class Importer {
@@ -200,8 +200,10 @@ class Importer {
       }
       faces.push_back(std::move(loops));
     }
+    std::vector<Vector3> normals;
+    for (const MergedFace& face : faces_) normals.push_back(face.normal);
+    internal::ThrowIfSelfIntersecting(points, faces, normals, name_, tolerance_);
     Polyhedron result = Polyhedron::FromPolygons(points, faces, name_);
-    internal::ThrowIfSelfIntersecting(result, tolerance_);
     spdlog::debug("Imported '{}': {} triangles -> {} faces, {} edges, {} vertices", name_,
                   triangles_.size(), result.num_faces(), result.num_edges(),
                   result.num_vertices());
@@ -506,6 +508,7 @@ class Importer {
       if (residual <= kSnapTargetRelativeResidual * diagonal_ || residual >= previous) break;
       previous = residual;
     }
+    for (std::size_t f = 0; f < faces_.size(); ++f) faces_[f].normal = planes[f].n;
   }
 
   // At most this many collect-and-refit rounds when growing one plane group.
@@ -575,7 +578,7 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
 Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params) {
   std::error_code error;
   CFPLAN_THROW_UNLESS(std::filesystem::is_regular_file(path, error), path,
-                      ": cannot read mesh: no such file");
+                      ": cannot read mesh: no such file (or not a regular file)");
   {
     std::ifstream probe(path, std::ios::binary);
     CFPLAN_THROW_UNLESS(probe.good(), path, ": cannot read mesh: the file cannot be opened");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "cfplan/core/error.h"
 
 namespace cfplan {
@@ -10,36 +12,45 @@ namespace internal {
 namespace {
 
 using Vector3 = Eigen::Vector3d;
+using Loops = std::vector<std::vector<int>>;
+
+struct PlanarFace {
+  const Loops* loops;
+  Vector3 n;
+  double offset = 0.0;
+  Eigen::AlignedBox3d box;
+};
 
 // True when x (on the face's plane) lies inside the face, farther than `tolerance` from its
 // boundary.
-bool StrictlyInsideFace(const Polyhedron& P, const Face& face, const Vector3& x, double tolerance) {
-  for (const auto& loop : face.loops) {
+bool StrictlyInsideFace(const std::vector<Vector3>& points, const PlanarFace& face,
+                        const Vector3& x, double tolerance) {
+  for (const auto& loop : *face.loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vector3& a = P.vertex(loop[i]).p_P;
-      const Vector3& b = P.vertex(loop[(i + 1) % loop.size()]).p_P;
+      const Vector3& a = points[loop[i]];
+      const Vector3& b = points[loop[(i + 1) % loop.size()]];
       const Vector3 ab = b - a;
       const double t = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       if ((a + t * ab - x).norm() <= tolerance) return false;
     }
   }
   // Winding number about the face normal: the boundary's subtended angles sum to 2 pi for a point
-  // inside (outer loop +2 pi, holes around it 0) and to 0 outside or inside a hole.
+  // inside (outer loop 2 pi, holes around it 0) and to 0 outside or inside a hole.
   double winding = 0.0;
-  for (const auto& loop : face.loops) {
+  for (const auto& loop : *face.loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vector3 a = P.vertex(loop[i]).p_P - x;
-      const Vector3 b = P.vertex(loop[(i + 1) % loop.size()]).p_P - x;
-      winding += std::atan2(a.cross(b).dot(face.n_P), a.dot(b));
+      const Vector3 a = points[loop[i]] - x;
+      const Vector3 b = points[loop[(i + 1) % loop.size()]] - x;
+      winding += std::atan2(a.cross(b).dot(face.n), a.dot(b));
     }
   }
   return std::abs(winding) > M_PI;
 }
 
-bool SharesVertex(const Face& f, const Face& g) {
-  for (const auto& lf : f.loops) {
-    for (VertexIndex v : lf) {
-      for (const auto& lg : g.loops) {
+bool SharesVertex(const Loops& f, const Loops& g) {
+  for (const auto& lf : f) {
+    for (int v : lf) {
+      for (const auto& lg : g) {
         if (std::find(lg.begin(), lg.end(), v) != lg.end()) return true;
       }
     }
@@ -47,20 +58,21 @@ bool SharesVertex(const Face& f, const Face& g) {
   return false;
 }
 
-// An edge of face `f` crossing face `g`'s interior, with the crossing point.
-bool EdgeOfFaceCrosses(const Polyhedron& P, const Face& f, const Face& g, double tolerance,
-                       Vector3* crossing) {
-  for (EdgeIndex e : f.edges) {
-    const Edge& edge = P.edge(e);
-    const Vector3& p0 = P.vertex(edge.v0).p_P;
-    const Vector3& p1 = P.vertex(edge.v1).p_P;
-    const double d0 = g.n_P.dot(p0) - g.offset;
-    const double d1 = g.n_P.dot(p1) - g.offset;
-    if (!((d0 > tolerance && d1 < -tolerance) || (d0 < -tolerance && d1 > tolerance))) continue;
-    const Vector3 x = p0 + d0 / (d0 - d1) * (p1 - p0);
-    if (StrictlyInsideFace(P, g, x, tolerance)) {
-      *crossing = x;
-      return true;
+// Finds a boundary edge of face f crossing face g's interior; returns the crossing point.
+bool EdgeOfFaceCrosses(const std::vector<Vector3>& points, const PlanarFace& f,
+                       const PlanarFace& g, double tolerance, Vector3* crossing) {
+  for (const auto& loop : *f.loops) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Vector3& p0 = points[loop[i]];
+      const Vector3& p1 = points[loop[(i + 1) % loop.size()]];
+      const double d0 = g.n.dot(p0) - g.offset;
+      const double d1 = g.n.dot(p1) - g.offset;
+      if (!((d0 > tolerance && d1 < -tolerance) || (d0 < -tolerance && d1 > tolerance))) continue;
+      const Vector3 x = p0 + d0 / (d0 - d1) * (p1 - p0);
+      if (StrictlyInsideFace(points, g, x, tolerance)) {
+        *crossing = x;
+        return true;
+      }
     }
   }
   return false;
@@ -68,26 +80,36 @@ bool EdgeOfFaceCrosses(const Polyhedron& P, const Face& f, const Face& g, double
 
 }  // namespace
 
-void ThrowIfSelfIntersecting(const Polyhedron& P, double tolerance) {
-  const int n = P.num_faces();
-  std::vector<Eigen::AlignedBox3d> boxes(n);
+void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<std::vector<std::vector<int>>>& faces,
+                             const std::vector<Eigen::Vector3d>& normals, const std::string& name,
+                             double tolerance) {
+  const int n = static_cast<int>(faces.size());
+  std::vector<PlanarFace> planar(n);
   for (int f = 0; f < n; ++f) {
-    for (const auto& loop : P.face(FaceIndex(f)).loops) {
-      for (VertexIndex v : loop) boxes[f].extend(P.vertex(v).p_P);
+    planar[f].loops = &faces[f];
+    planar[f].n = normals[f];
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& loop : faces[f]) {
+      for (int v : loop) {
+        planar[f].box.extend(points[v]);
+        sum += normals[f].dot(points[v]);
+        ++count;
+      }
     }
-    boxes[f].min().array() -= tolerance;
-    boxes[f].max().array() += tolerance;
+    planar[f].offset = sum / count;
+    planar[f].box.min().array() -= tolerance;
+    planar[f].box.max().array() += tolerance;
   }
   for (int f = 0; f < n; ++f) {
     for (int g = f + 1; g < n; ++g) {
-      if (!boxes[f].intersects(boxes[g])) continue;
-      const Face& face_f = P.face(FaceIndex(f));
-      const Face& face_g = P.face(FaceIndex(g));
-      if (SharesVertex(face_f, face_g)) continue;
+      if (!planar[f].box.intersects(planar[g].box)) continue;
+      if (SharesVertex(faces[f], faces[g])) continue;
       Vector3 x;
-      const bool crosses = EdgeOfFaceCrosses(P, face_f, face_g, tolerance, &x) ||
-                           EdgeOfFaceCrosses(P, face_g, face_f, tolerance, &x);
-      CFPLAN_THROW_UNLESS(!crosses, P.name(), ": self-intersecting: faces ", f, " and ", g,
+      const bool crosses = EdgeOfFaceCrosses(points, planar[f], planar[g], tolerance, &x) ||
+                           EdgeOfFaceCrosses(points, planar[g], planar[f], tolerance, &x);
+      CFPLAN_THROW_UNLESS(!crosses, name, ": self-intersecting: faces ", f, " and ", g,
                           " cross at (", x.x(), ", ", x.y(), ", ", x.z(), ")");
     }
   }

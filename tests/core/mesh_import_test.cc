@@ -1,5 +1,8 @@
 #include "cfplan/core/mesh_import.h"
 
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "test_utilities/expect.h"
@@ -74,6 +77,181 @@ TEST(LoadPolyhedron, PaperModelGeometry) {
   concave = 0;
   for (const Edge& e : l.edges()) concave += e.convex ? 0 : 1;
   EXPECT_EQ(concave, 1);
+}
+
+std::string InvalidPath(const std::string& name) {
+  return std::string(CFPLAN_DATA_DIR) + "/invalid/" + name;
+}
+
+TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"open_box.obj", "not closed"},
+      {"non_manifold_two_cubes.obj", "not manifold"},
+      {"self_intersecting.obj", "self-intersecting"},
+      {"zero_area_face.obj", "zero-area"},
+      {"three_vertices.obj", "fewer than 4 vertices"},
+      {"nan_coordinate.obj", "non-finite coordinate"},
+      {"inside_out.obj", "oriented inward"},
+      {"garbage.obj", "cannot read mesh"},
+      {"garbage.stl", "cannot read mesh"},
+      {"empty.obj", "the file is empty"},
+  };
+  for (const auto& [file, problem] : cases) {
+    SCOPED_TRACE(file);
+    const std::string path = InvalidPath(file);
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": ");
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), problem);
+  }
+}
+
+TEST(LoadPolyhedron, ScaleConvertsUnits) {
+  ImportParams params;
+  params.scale = 0.001;  // mm -> m
+  const Polyhedron cube = LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params);
+  EXPECT_NEAR(cube.volume(), 8e-6, 1e-18);
+  EXPECT_NEAR(cube.diagonal(), 0.02 * std::sqrt(3.0), 1e-15);
+  params.scale = -1.0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params),
+                               "scale");
+}
+
+TEST(LoadPolyhedron, FactoryHoleIsAPlateWithAThroughHole) {
+  const Polyhedron hole =
+      LoadModel("third_party/isaacgymenvs-factory/factory_rectangular_hole_8mm_subdiv_3x.obj");
+  int faces_with_holes = 0;
+  for (const Face& face : hole.faces()) {
+    if (face.loops.size() == 2) {
+      ++faces_with_holes;
+      EXPECT_NEAR(std::abs(face.n_P.z()), 1.0, 1e-12);  // top and bottom
+    }
+  }
+  EXPECT_EQ(faces_with_holes, 2);
+  int concave = 0;
+  for (const Edge& edge : hole.edges()) concave += edge.convex ? 0 : 1;
+  EXPECT_EQ(concave, 4);  // the hole's four vertical corners (its rims are convex)
+  // 25 x 25 x 8.992 mm plate minus the 8.144 x 7.134 mm hole (coordinates in metres).
+  const Eigen::Vector3d size = hole.bounding_box().sizes();
+  double hole_area = 0.0;
+  for (const Face& face : hole.faces()) {
+    if (face.loops.size() == 2 && face.n_P.z() > 0) hole_area = size.x() * size.y() - face.area;
+  }
+  EXPECT_NEAR(hole.volume(), (size.x() * size.y() - hole_area) * size.z(), 1e-15);
+  EXPECT_NEAR(hole_area, 8.144e-3 * 7.134e-3, 2e-9);
+}
+
+// --- PolyhedronFromTriangles on synthetic soups.
+
+using Triangles = std::vector<std::array<int, 3>>;
+
+// Triangle soup of a polyhedron's face triangulations.
+void ToSoup(const Polyhedron& P, std::vector<Eigen::Vector3d>* points, Triangles* triangles) {
+  for (const Vertex& v : P.vertices()) points->push_back(v.p_P);
+  for (const Face& f : P.faces()) {
+    for (const auto& t : f.triangles) triangles->push_back({t[0], t[1], t[2]});
+  }
+}
+
+TEST(PolyhedronFromTriangles, RoundTripsAPolyhedron) {
+  const Polyhedron u = testing::MakePrism(
+      {{0, 0}, {60, 0}, {60, 60}, {40, 60}, {40, 20}, {20, 20}, {20, 60}, {0, 60}}, 80);
+  std::vector<Eigen::Vector3d> points;
+  Triangles triangles;
+  ToSoup(u, &points, &triangles);
+  const Polyhedron back = PolyhedronFromTriangles(points, triangles, "u soup");
+  EXPECT_EQ(back.num_vertices(), 16);
+  EXPECT_EQ(back.num_edges(), 24);
+  EXPECT_EQ(back.num_faces(), 10);
+  EXPECT_NEAR(back.volume(), u.volume(), 1e-9);
+}
+
+TEST(PolyhedronFromTriangles, TJunctionsDoNotMatter) {
+  // Unit cube; the top face is split at x = 0.5, and its right half is a fan around (0.5, 0.5, 1),
+  // a T-junction on the left half's edge. The front and back faces do not use the points
+  // (0.5, 0, 1) and (0.5, 1, 1) that the top's boundary runs through.
+  const std::vector<Eigen::Vector3d> points = {
+      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
+      {0.5, 0, 1}, {0.5, 1, 1}, {0.5, 0.5, 1}};
+  const Triangles triangles = {
+      {0, 3, 2}, {0, 2, 1},                          // bottom
+      {0, 1, 5}, {0, 5, 4},                          // front y = 0
+      {2, 3, 7}, {2, 7, 6},                          // back y = 1
+      {3, 0, 4}, {3, 4, 7},                          // left x = 0
+      {1, 2, 6}, {1, 6, 5},                          // right x = 1
+      {4, 8, 9}, {4, 9, 7},                          // top, left half
+      {8, 5, 10}, {5, 6, 10}, {6, 9, 10},            // top, right half fan
+  };
+  const Polyhedron cube = PolyhedronFromTriangles(points, triangles, "t-junction cube");
+  EXPECT_EQ(cube.num_vertices(), 8);
+  EXPECT_EQ(cube.num_edges(), 12);
+  EXPECT_EQ(cube.num_faces(), 6);
+  EXPECT_NEAR(cube.volume(), 1.0, 1e-14);
+}
+
+TEST(PolyhedronFromTriangles, NoisyCoordinatesBecomeExactlyPlanar) {
+  // A 3 x 3-subdivided box with every coordinate perturbed by less than the import tolerance.
+  const Eigen::Vector3d size(3, 2, 1);
+  std::vector<Eigen::Vector3d> points;
+  Triangles triangles;
+  std::uint64_t state = 12345;
+  auto noise = [&]() {  // Deterministic LCG in [-1, 1).
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-52 - 1.0;
+  };
+  const double amplitude = 0.2 * kDefaultRelativeImportTolerance * size.norm();
+  const int n = 3;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int base = static_cast<int>(points.size());
+      for (int i = 0; i <= n; ++i) {
+        for (int j = 0; j <= n; ++j) {
+          Eigen::Vector3d p;
+          p[axis] = side * size[axis];
+          p[u] = size[u] * i / n;
+          p[v] = size[v] * j / n;
+          points.push_back(p + amplitude * Eigen::Vector3d(noise(), noise(), noise()));
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const int a = base + i * (n + 1) + j, b = a + (n + 1), c = b + 1, d = a + 1;
+          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+          if (side == 1) {
+            triangles.push_back({a, b, c});
+            triangles.push_back({a, c, d});
+          } else {
+            triangles.push_back({a, c, b});
+            triangles.push_back({a, d, c});
+          }
+        }
+      }
+    }
+  }
+  const Polyhedron box = PolyhedronFromTriangles(points, triangles, "noisy box");
+  EXPECT_EQ(box.num_vertices(), 8);
+  EXPECT_EQ(box.num_edges(), 12);
+  EXPECT_EQ(box.num_faces(), 6);
+  EXPECT_NEAR(box.volume(), 6.0, 1e-3);
+  for (const Vertex& vertex : box.vertices()) {
+    for (FaceIndex f : vertex.faces) {
+      EXPECT_NEAR(box.face(f).n_P.dot(vertex.p_P), box.face(f).offset, 1e-12 * box.diagonal());
+    }
+  }
+}
+
+TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  CFPLAN_EXPECT_THROWS_MESSAGE(PolyhedronFromTriangles(points, {{0, 1, 7}}, "soup"),
+                               "soup: triangle 0 refers to vertex 7");
+  std::vector<Eigen::Vector3d> bad = points;
+  bad[2].x() = std::numeric_limits<double>::infinity();
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PolyhedronFromTriangles(bad, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "inf soup"),
+      "inf soup: non-finite coordinate in vertex 2");
+  const Polyhedron tetra =
+      PolyhedronFromTriangles(points, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "tetra");
+  EXPECT_EQ(tetra.num_faces(), 4);
+  EXPECT_NEAR(tetra.volume(), 1.0 / 6.0, 1e-15);
 }
 
 TEST(LoadPolyhedron, UnreadableFileNamesPath) {
