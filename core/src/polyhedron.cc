@@ -298,7 +298,9 @@ Polyhedron Polyhedron::FromPolygons(const std::vector<Eigen::Vector3d>& points,
                             " and ", Describe(points, b),
                             normal_sum.norm() > 1.0 ? " and are coplanar (merge them into one face)"
                                                     : " with opposite normals (zero thickness)");
-        edge.n_P = normal_sum.normalized();
+        // Made exactly perpendicular to the edge, so that the edge frame has +X along the edge
+        // and +Z along n_P (the faces are planar only to the tolerance).
+        edge.n_P = (normal_sum - normal_sum.dot(edge.direction_P) * edge.direction_P).normalized();
         edge.convex = cross.dot(edge.direction_P) > 0.0;
         const EdgeIndex e(static_cast<int>(result.edges_.size()));
         result.edges_.push_back(edge);
@@ -404,8 +406,8 @@ Eigen::Isometry3d Polyhedron::VertexFrame(VertexIndex v) const {
 
 Eigen::Isometry3d Polyhedron::EdgeFrame(EdgeIndex e) const {
   const Edge& edge = edges_[e];
-  const Vector3 z = edge.n_P;
-  const Vector3 x = InPlaneAxis(z, edge.direction_P);
+  const Vector3& z = edge.n_P;
+  const Vector3& x = edge.direction_P;
   Eigen::Isometry3d X_PE = Eigen::Isometry3d::Identity();
   X_PE.linear().col(0) = x;
   X_PE.linear().col(1) = z.cross(x);

@@ -43,6 +43,9 @@ TEST(LoadPolyhedron, ThirdPartyModelCounts) {
     names.push_back(agh + "holes/" + std::to_string(n) + "gon_box_t5mm.stl");
     expected.push_back({nullptr, 2 * n + 8, 3 * n + 12, n + 6, 1});
   }
+  // Optional AGH model: one block with 4-, 6-, 8- and 12-gon through-holes (30 hole walls).
+  names.push_back(agh + "holes/insertion_box_t5mm.stl");
+  expected.push_back({nullptr, 8 + 2 * 30, 12 + 3 * 30, 6 + 30, 4});
   for (const char* peg : {"peg_8mm_loose", "peg_8mm_tight", "peg_16mm_loose"}) {
     names.push_back(factory + peg + "_subdiv_3x.obj");
     expected.push_back({nullptr, 16, 24, 10, 0});
@@ -60,6 +63,20 @@ TEST(LoadPolyhedron, ThirdPartyModelCounts) {
     EXPECT_EQ(p.genus(), expected[i].genus);
     EXPECT_EQ(p.num_hole_loops(), 2 * expected[i].genus);
   }
+}
+
+TEST(LoadPolyhedron, FacetedRoundPegImports) {
+  // Optional acceptance: the faceted cylinder imports (its closedness, orientation and planarity
+  // are checked by the invariant tests over every model).
+  const Polyhedron peg =
+      LoadModel("third_party/isaacgymenvs-factory/factory_round_peg_8mm_loose.obj");
+  EXPECT_EQ(peg.genus(), 0);
+  EXPECT_GT(peg.num_faces(), 100);
+  // Close to a cylinder of diameter 7.986 mm and length 50 mm (the facets cut in a little).
+  const Eigen::Vector3d size = peg.bounding_box().sizes();
+  EXPECT_NEAR(size.z(), 0.05, 1e-6);
+  const double cylinder = M_PI * 0.25 * 7.986e-3 * 7.986e-3 * 0.05;
+  EXPECT_NEAR(peg.volume(), cylinder, 0.01 * cylinder);
 }
 
 TEST(LoadPolyhedron, PaperModelGeometry) {

@@ -45,7 +45,9 @@ bool Inside(const Polyhedron& P, const Vector3d& x) {
 }
 
 int ExpectedGenus(const std::string& name) {
-  // Single-hole blocks and plates have one through-hole; everything else is a ball.
+  // The insertion box has four through-holes, single-hole blocks and plates one; everything else
+  // is a ball.
+  if (name.find("insertion_box") != std::string::npos) return 4;
   return (name.find("hole") != std::string::npos || name.find("_box_") != std::string::npos) ? 1
                                                                                                : 0;
 }
@@ -144,10 +146,14 @@ TEST_P(PolyhedronInvariants, EdgesConsistentWithFaces) {
     const Vector3d d = P.vertex(edge.v1).p_P - P.vertex(edge.v0).p_P;
     EXPECT_NEAR(edge.length, d.norm(), 1e-12 * P.diagonal());
     EXPECT_TRUE(edge.direction_P.isApprox(d.normalized(), 1e-12));
-    EXPECT_NEAR(edge.n_P.dot(edge.direction_P), 0.0, 1e-9);
+    EXPECT_NEAR(edge.n_P.dot(edge.direction_P), 0.0, 1e-14);
     const Vector3d& n_left = P.face(edge.left).n_P;
     const Vector3d& n_right = P.face(edge.right).n_P;
-    EXPECT_TRUE(edge.n_P.isApprox((n_left + n_right).normalized(), 1e-12));
+    const Vector3d sum = n_left + n_right;
+    EXPECT_TRUE(edge.n_P.isApprox(
+        (sum - sum.dot(edge.direction_P) * edge.direction_P).normalized(), 1e-12));
+    // The sum itself is perpendicular to the edge up to the faces' planarity.
+    EXPECT_NEAR(sum.normalized().dot(edge.direction_P), 0.0, 1e-9);
     EXPECT_EQ(edge.convex, n_left.cross(n_right).dot(edge.direction_P) > 0.0);
     EXPECT_EQ(P.FindEdge(edge.v0, edge.v1), EdgeIndex(e));
   }
@@ -212,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, PolyhedronInvariants,
 TEST(AllModelNames, FindsEveryDataModelSorted) {
   const std::vector<std::string> names = testing::AllModelNames();
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  EXPECT_EQ(names.size(), 4u + 8u + 5u);
+  EXPECT_EQ(names.size(), 4u + 9u + 6u);  // paper, AGH, Factory
   EXPECT_NE(std::find(names.begin(), names.end(), "paper/cube.obj"), names.end());
 }
 

@@ -25,6 +25,15 @@ struct ImportParams {
 /// vertices, groups triangles by supporting plane, merges each group into faces (non-convex,
 /// with holes; T-junctions do not matter), fits one plane per face and moves every vertex onto
 /// the intersection of its faces' planes.
+///
+/// With `tol = relative_tolerance * diagonal` (bounding box of the referenced, scaled vertices):
+/// vertices closer than `tol` are welded (greedily, in file order); a triangle lower than `tol`
+/// (height over its longest side) is a zero-area error; planes are seeded at the largest
+/// ungrouped triangle and take every triangle facing the same way whose three corners lie within
+/// `tol` of the refitted plane; boundary points within `tol` of the segment between their
+/// neighbours are dropped unless they are a corner of another face. The result's indices are
+/// deterministic for a given file (see `Polyhedron::FromPolygons`; vertices follow file order).
+/// Materials (.mtl) are not needed. Never prints; logs at debug/trace.
 /// @throws InputError naming the file and the problem: unreadable, not closed, not manifold,
 ///         self-intersecting, zero-area faces, fewer than four vertices, non-finite numbers.
 Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params = {});

@@ -35,7 +35,8 @@ struct Edge {
   FaceIndex left, right;
   /// True when the dihedral angle inside the solid is < pi.
   bool convex = true;
-  /// Unit outward normal: the normalised sum of the two faces' outward normals.
+  /// Unit outward normal: the normalised sum of the two faces' outward normals, with its tiny
+  /// component along the edge (faces are planar to a tolerance) removed, so n_P ⟂ direction_P.
   Eigen::Vector3d n_P;
   /// Unit direction from v0 to v1.
   Eigen::Vector3d direction_P;
@@ -67,13 +68,27 @@ class Polyhedron {
   Polyhedron() = default;
 
   /// Builds a polyhedron from polygonal faces.
+  ///
+  /// Element indices are deterministic: vertices are the kept points in input order (a point
+  /// used by exactly two faces, lying on the segment between the same two neighbours in both, is
+  /// a collinear mid-edge point and is dropped); faces keep the input order, each loop keeps its
+  /// input order and starting point (minus dropped points); edges are numbered in order of first
+  /// traversal, scanning faces, loops and loop positions in order, and `v0 -> v1` is the
+  /// direction of that first traversal (so `left` is the first face that uses the edge).
+  /// Each face's plane has the Newell normal of its loops and the mean offset of its vertices;
+  /// the tolerance for planarity and collinearity is `kRelativePolyhedronTolerance` times the
+  /// bounding-box diagonal.
   /// @param points vertex positions in frame P; every point must be used by some face.
   /// @param faces per face, its loops of indices into `points`: outer loop counter-clockwise seen
   ///        from outside, then holes clockwise. Collinear mid-edge points are dropped.
   /// @param name names the model in error messages (usually the file path).
   /// @throws InputError naming `name` and the element when the faces do not form a closed,
-  ///         oriented 2-manifold, a face is degenerate (zero area) or non-planar, there are fewer
-  ///         than four vertices, or a number is not finite.
+  ///         oriented 2-manifold (an edge used once or more than twice, a vertex whose faces do
+  ///         not form a single fan, a face visiting a point twice), a face is degenerate (zero
+  ///         area) or non-planar, two faces sharing an edge are coplanar (they must be one face),
+  ///         the surface has more than one connected component, the volume is not positive
+  ///         (faces oriented inward), there are fewer than four vertices, or a number is not
+  ///         finite.
   static Polyhedron FromPolygons(const std::vector<Eigen::Vector3d>& points,
                                  const std::vector<std::vector<std::vector<int>>>& faces,
                                  const std::string& name);
