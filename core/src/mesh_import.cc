@@ -461,6 +461,10 @@ class Importer {
           std::sort(on_edge.begin(), on_edge.end());
           for (const auto& [t, v] : on_edge) result.push_back(v);
         }
+        CFPLAN_THROW_UNLESS(result.size() >= 3, name_, ": zero-area face: a boundary loop of the ",
+                            "face with normal ", DescribePoint(face.normal), " near ",
+                            DescribePoint(vertices_[loop[0]]),
+                            " has fewer than 3 corners once collinear points are dropped");
         loop = std::move(result);
       }
     }

@@ -1,10 +1,12 @@
 #include "cfplan/core/mesh_import.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/random.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 
@@ -269,6 +271,90 @@ TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
       PolyhedronFromTriangles(points, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "tetra");
   EXPECT_EQ(tetra.num_faces(), 4);
   EXPECT_NEAR(tetra.volume(), 1.0 / 6.0, 1e-15);
+}
+
+TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
+  // Random triangles over a few lattice points (many degenerate, open, non-manifold or
+  // self-intersecting soups), plus damaged copies of a valid box: each call either returns a
+  // valid polyhedron or throws InputError.
+  RandomGenerator random(20260101);
+  const Polyhedron box = testing::MakeBox(Eigen::Vector3d(1, 2, 3));
+  std::vector<Eigen::Vector3d> box_points;
+  Triangles box_triangles;
+  ToSoup(box, &box_points, &box_triangles);
+  int succeeded = 0, rejected = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Eigen::Vector3d> points;
+    Triangles triangles;
+    if (trial % 2 == 0) {
+      const int n = 4 + static_cast<int>(random.UniformIndex(6));
+      for (int i = 0; i < n; ++i) {
+        points.emplace_back(static_cast<double>(random.UniformIndex(3)),
+                            static_cast<double>(random.UniformIndex(3)),
+                            static_cast<double>(random.UniformIndex(3)));
+      }
+      const int m = 1 + static_cast<int>(random.UniformIndex(12));
+      for (int t = 0; t < m; ++t) {
+        triangles.push_back({static_cast<int>(random.UniformIndex(n)),
+                             static_cast<int>(random.UniformIndex(n)),
+                             static_cast<int>(random.UniformIndex(n))});
+      }
+    } else {
+      points = box_points;
+      triangles = box_triangles;
+      switch (random.UniformIndex(4)) {
+        case 0:  // drop a triangle
+          triangles.erase(triangles.begin() + random.UniformIndex(triangles.size()));
+          break;
+        case 1:  // flip a triangle
+          std::swap(triangles[random.UniformIndex(triangles.size())][0],
+                    triangles[random.UniformIndex(triangles.size())][1]);
+          break;
+        case 2:  // move a vertex
+          points[random.UniformIndex(points.size())] +=
+              Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1));
+          break;
+        default:  // duplicate a triangle
+          triangles.push_back(triangles[random.UniformIndex(triangles.size())]);
+      }
+    }
+    try {
+      const Polyhedron p = PolyhedronFromTriangles(points, triangles, "random soup");
+      EXPECT_GT(p.volume(), 0.0);
+      ++succeeded;
+    } catch (const InputError& e) {
+      EXPECT_THAT(std::string(e.what()), ::testing::StartsWith("random soup: "));
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_EQ(succeeded + rejected, 300);
+}
+
+TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
+  const Polyhedron reference = LoadModel("paper/l_shape.obj");
+  std::vector<Eigen::Vector3d> reference_points;
+  for (const Vertex& v : reference.vertices()) reference_points.push_back(v.p_P);
+  auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(reference_points.begin(), reference_points.end(), less);
+  for (const char* name : {"formats/l_shape.off", "formats/l_shape_ascii.ply",
+                           "formats/l_shape_binary.ply", "formats/l_shape_ascii.stl",
+                           "formats/l_shape_binary.stl"}) {
+    SCOPED_TRACE(name);
+    const Polyhedron p = LoadModel(name);
+    EXPECT_EQ(p.num_vertices(), reference.num_vertices());
+    EXPECT_EQ(p.num_edges(), reference.num_edges());
+    EXPECT_EQ(p.num_faces(), reference.num_faces());
+    EXPECT_NEAR(p.volume(), reference.volume(), 1e-9 * reference.volume());
+    std::vector<Eigen::Vector3d> points;
+    for (const Vertex& v : p.vertices()) points.push_back(v.p_P);
+    std::sort(points.begin(), points.end(), less);
+    for (std::size_t i = 0; i < points.size() && i < reference_points.size(); ++i) {
+      EXPECT_TRUE(points[i].isApprox(reference_points[i], 1e-12)) << i;
+    }
+  }
 }
 
 TEST(LoadPolyhedron, UnreadableFileNamesPath) {

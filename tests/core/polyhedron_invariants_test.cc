@@ -218,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, PolyhedronInvariants,
 TEST(AllModelNames, FindsEveryDataModelSorted) {
   const std::vector<std::string> names = testing::AllModelNames();
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  EXPECT_EQ(names.size(), 4u + 9u + 6u);  // paper, AGH, Factory
+  EXPECT_EQ(names.size(), 5u + 4u + 9u + 6u);  // formats, paper, AGH, Factory
   EXPECT_NE(std::find(names.begin(), names.end(), "paper/cube.obj"), names.end());
 }
 
