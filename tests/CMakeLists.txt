@@ -2,6 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB test_utility_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_utilities/*.cc)
+if(NOT test_utility_sources)
+  set(test_utility_sources ${CMAKE_CURRENT_BINARY_DIR}/test_utilities_empty.cc)
+  file(WRITE ${test_utility_sources} "// no shared test utilities yet\n")
+endif()
 add_library(cfplan_test_utilities STATIC ${test_utility_sources})
 target_include_directories(cfplan_test_utilities PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cfplan_test_utilities PUBLIC cfplan_all GTest::gtest GTest::gmock nlohmann_json::nlohmann_json)
@@ -22,3 +26,13 @@ foreach(module core sampling graph planning apps)
   endif()
 endforeach()
 
+
+# find_package(cfplan) from an installed tree, in a separate consumer project.
+if(NOT CFPLAN_SANITIZE)
+  add_test(NAME cmake_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/cmake_consumer
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/run.cmake)
+  set_tests_properties(cmake_consumer PROPERTIES LABELS install TIMEOUT 600)
+endif()
