@@ -182,6 +182,9 @@ std::vector<Eigen::Vector2d> IntersectConvexPolygons(const std::vector<Eigen::Ve
   return output;
 }
 
+// Boost 1.74's rescale policy trips a false -Wmaybe-uninitialized once inlined here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q) {
   std::vector<Polygon2d> result;
   if (p.empty() || q.empty()) return result;
@@ -204,6 +207,7 @@ std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q)
   });
   return result;
 }
+#pragma GCC diagnostic pop
 
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {

@@ -33,5 +33,21 @@ struct ContactRegion {
 /// @returns std::nullopt when they do not touch that way.
 std::optional<ContactRegion> TouchingRegion(const ContactPair& pair, const PrincipalContact& pc,
                                             const Eigen::Isometry3d& X_BA);
+// Tolerance policy and details (see predicates.h): "touch" compares distances with
+// pair.tolerances().length; an f-f overlap counts when its area exceeds length × scale; an
+// e-f/f-e segment counts when its part strictly inside the face (not along the face's boundary)
+// is longer than the length tolerance. For an f-f overlap of several components (non-convex
+// faces), points_B lists the outer boundary of each component in turn, largest first.
+// @throws InputError when an element index is out of range, pc's kinds are degenerate, or X_BA
+//         is not a rigid transform.
+
+/// The contact between element `a` of A and element `b` of B at X_BA, of any of the ten types
+/// (principal and degenerate): e-e-t for parallel edges overlapping along a segment longer than
+/// the length tolerance, e-v / v-e for a vertex strictly inside an edge, v-v for coincident
+/// vertices; the principal types as in TouchingRegion. Domination is not checked here.
+/// @returns std::nullopt when a and b do not touch with a region of a type of their kinds.
+/// @throws InputError when an element index is out of range or X_BA is not rigid.
+std::optional<Contact> ClassifyTouch(const ContactPair& pair, ElementRef a, ElementRef b,
+                                     const Eigen::Isometry3d& X_BA);
 
 }  // namespace cfplan

@@ -1,0 +1,418 @@
+#include "cfplan/core/contact_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/pose.h"
+#include "touch_context.h"
+
+namespace cfplan {
+namespace internal {
+namespace {
+
+Eigen::Vector2d Project(const std::array<Eigen::Vector3d, 2>& basis, const Eigen::Vector3d& p) {
+  return {basis[0].dot(p), basis[1].dot(p)};
+}
+
+double DistanceToLine(const Eigen::Vector3d& x, const Eigen::Vector3d& origin,
+                      const Eigen::Vector3d& unit_direction) {
+  const Eigen::Vector3d r = x - origin;
+  return (r - unit_direction * unit_direction.dot(r)).norm();
+}
+
+// A point strictly inside a segment: at distance <= tol from it and more than tol (in length)
+// from both ends.
+bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
+                        const Eigen::Vector3d& q1, double tol) {
+  const Eigen::Vector3d d = q1 - q0;
+  const double length = d.norm();
+  if (length <= 2.0 * tol) return false;
+  const Eigen::Vector3d u = d / length;
+  const Eigen::Vector3d r = p - q0;
+  const double s = u.dot(r);
+  if (s <= tol || s >= length - tol) return false;
+  return (r - s * u).norm() <= tol;
+}
+
+// Counter-clockwise triangle in 2-D.
+std::vector<Eigen::Vector2d> CounterClockwise(Eigen::Vector2d a, Eigen::Vector2d b,
+                                              Eigen::Vector2d c) {
+  if (Orient2d(a, b, c) < 0.0) std::swap(b, c);
+  return {a, b, c};
+}
+
+Eigen::AlignedBox2d BoxOf(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& p : points) box.extend(p);
+  return box;
+}
+
+}  // namespace
+
+TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
+    : A_(pair.moving()),
+      B_(pair.fixed()),
+      X_BA_(X_BA),
+      tol_(pair.tolerances().length),
+      angle_tol_(pair.tolerances().angle),
+      area_tol_(pair.tolerances().length * pair.tolerances().scale) {
+  CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
+                      X_BA.matrix());
+  X_AB_ = X_BA_.inverse(Eigen::Isometry);
+  p_BvA_.reserve(A_.num_vertices());
+  for (const Vertex& v : A_.vertices()) p_BvA_.push_back(X_BA_ * v.p_P);
+  n_BfA_.reserve(A_.num_faces());
+  offset_BfA_.reserve(A_.num_faces());
+  for (const Face& f : A_.faces()) {
+    const Eigen::Vector3d n = X_BA_.linear() * f.n_P;
+    n_BfA_.push_back(n);
+    offset_BfA_.push_back(f.offset + n.dot(X_BA_.translation()));
+  }
+  polygons_A_.resize(A_.num_faces());
+  polygons_B_.resize(B_.num_faces());
+}
+
+void TouchContext::CheckElement(ElementRef e, bool of_moving) const {
+  const Polyhedron& P = of_moving ? A_ : B_;
+  const char* part = of_moving ? "A" : "B";
+  int count = 0;
+  switch (e.kind) {
+    case ElementKind::kVertex: count = P.num_vertices(); break;
+    case ElementKind::kEdge: count = P.num_edges(); break;
+    case ElementKind::kFace: count = P.num_faces(); break;
+  }
+  CFPLAN_THROW_UNLESS(e.index >= 0 && e.index < count, "element ", part, ".", e.ToString(),
+                      " does not exist in '", P.name(), "' (valid indices 0..", count - 1, ")");
+}
+
+const TouchContext::FacePolygon& TouchContext::PolygonOfB(int f) const {
+  std::optional<FacePolygon>& cached = polygons_B_[f];
+  if (!cached) {
+    const Face& face = B_.face(FaceIndex(f));
+    FacePolygon fp;
+    fp.basis = PlaneBasis(face.n_P);
+    for (const auto& loop : face.loops) {
+      fp.polygon.emplace_back();
+      for (VertexIndex v : loop) fp.polygon.back().push_back(Project(fp.basis, B_.vertex(v).p_P));
+    }
+    cached = std::move(fp);
+  }
+  return *cached;
+}
+
+const TouchContext::FacePolygon& TouchContext::PolygonOfA(int f) const {
+  std::optional<FacePolygon>& cached = polygons_A_[f];
+  if (!cached) {
+    const Face& face = A_.face(FaceIndex(f));
+    FacePolygon fp;
+    fp.basis = PlaneBasis(face.n_P);
+    for (const auto& loop : face.loops) {
+      fp.polygon.emplace_back();
+      for (VertexIndex v : loop) fp.polygon.back().push_back(Project(fp.basis, A_.vertex(v).p_P));
+    }
+    cached = std::move(fp);
+  }
+  return *cached;
+}
+
+bool TouchContext::VertexVertex(int vA, int vB) const {
+  return (p_BvA_[vA] - B_.vertex(VertexIndex(vB)).p_P).norm() <= tol_;
+}
+
+bool TouchContext::VertexEdge(int vA, int eB) const {
+  const Edge& e = B_.edge(EdgeIndex(eB));
+  return PointInsideSegment(p_BvA_[vA], B_.vertex(e.v0).p_P, B_.vertex(e.v1).p_P, tol_);
+}
+
+bool TouchContext::EdgeVertex(int eA, int vB) const {
+  const Edge& e = A_.edge(EdgeIndex(eA));
+  return PointInsideSegment(B_.vertex(VertexIndex(vB)).p_P, p_BvA_[e.v0], p_BvA_[e.v1], tol_);
+}
+
+bool TouchContext::VertexFace(int vA, int fB, ContactRegion* region) const {
+  const Face& face = B_.face(FaceIndex(fB));
+  const Eigen::Vector3d& p = p_BvA_[vA];
+  const double d = SignedDistanceToPlane(face.n_P, face.offset, p);
+  if (std::abs(d) > tol_) return false;
+  const FacePolygon& fp = PolygonOfB(fB);
+  if (LocatePoint(fp.polygon, Project(fp.basis, p), tol_) != PointLocation::kInside) return false;
+  if (region != nullptr) {
+    region->n_B = face.n_P;
+    region->p_B = p - d * face.n_P;
+    region->points_B = {region->p_B};
+  }
+  return true;
+}
+
+bool TouchContext::FaceVertex(int fA, int vB, ContactRegion* region) const {
+  const Eigen::Vector3d& p_B = B_.vertex(VertexIndex(vB)).p_P;
+  const double d = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], p_B);
+  if (std::abs(d) > tol_) return false;
+  const FacePolygon& fp = PolygonOfA(fA);
+  const Eigen::Vector3d p_A = X_AB_ * p_B;
+  if (LocatePoint(fp.polygon, Project(fp.basis, p_A), tol_) != PointLocation::kInside) {
+    return false;
+  }
+  if (region != nullptr) {
+    region->n_B = -n_BfA_[fA];
+    region->p_B = p_B;
+    region->points_B = {p_B};
+  }
+  return true;
+}
+
+bool TouchContext::EdgeFace(int eA, int fB, ContactRegion* region) const {
+  const Edge& edge = A_.edge(EdgeIndex(eA));
+  const Face& face = B_.face(FaceIndex(fB));
+  const Eigen::Vector3d& p0 = p_BvA_[edge.v0];
+  const Eigen::Vector3d& p1 = p_BvA_[edge.v1];
+  const double d0 = SignedDistanceToPlane(face.n_P, face.offset, p0);
+  const double d1 = SignedDistanceToPlane(face.n_P, face.offset, p1);
+  if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
+  const FacePolygon& fp = PolygonOfB(fB);
+  const auto intervals = ClipSegmentToPolygonInterior(fp.polygon, Project(fp.basis, p0),
+                                                      Project(fp.basis, p1), tol_);
+  double fraction = 0.0;
+  for (const auto& iv : intervals) fraction += iv[1] - iv[0];
+  if (fraction * (p1 - p0).norm() <= tol_) return false;
+  if (region != nullptr) {
+    auto on_plane = [&](double s) {
+      const Eigen::Vector3d x = p0 + s * (p1 - p0);
+      return Eigen::Vector3d(x - SignedDistanceToPlane(face.n_P, face.offset, x) * face.n_P);
+    };
+    region->n_B = face.n_P;
+    region->points_B = {on_plane(intervals.front()[0]), on_plane(intervals.back()[1])};
+    region->p_B = region->points_B[0];
+  }
+  return true;
+}
+
+bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
+  const Edge& edge = B_.edge(EdgeIndex(eB));
+  const Eigen::Vector3d& q0 = B_.vertex(edge.v0).p_P;
+  const Eigen::Vector3d& q1 = B_.vertex(edge.v1).p_P;
+  const double d0 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q0);
+  const double d1 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q1);
+  if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
+  const FacePolygon& fp = PolygonOfA(fA);
+  const auto intervals = ClipSegmentToPolygonInterior(
+      fp.polygon, Project(fp.basis, X_AB_ * q0), Project(fp.basis, X_AB_ * q1), tol_);
+  double fraction = 0.0;
+  for (const auto& iv : intervals) fraction += iv[1] - iv[0];
+  if (fraction * (q1 - q0).norm() <= tol_) return false;
+  if (region != nullptr) {
+    region->n_B = -n_BfA_[fA];
+    region->points_B = {q0 + intervals.front()[0] * (q1 - q0),
+                        q0 + intervals.back()[1] * (q1 - q0)};
+    region->p_B = region->points_B[0];
+  }
+  return true;
+}
+
+bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
+  const Face& faceA = A_.face(FaceIndex(fA));
+  const Face& faceB = B_.face(FaceIndex(fB));
+  const Eigen::Vector3d& n = faceB.n_P;
+  // Antiparallel planes, and A's face within tol of B's plane (all its corners).
+  if (n_BfA_[fA].dot(n) >= 0.0) return false;
+  for (const auto& loop : faceA.loops) {
+    for (VertexIndex v : loop) {
+      if (std::abs(SignedDistanceToPlane(n, faceB.offset, p_BvA_[v])) > tol_) return false;
+    }
+  }
+  // Overlap area by clipping triangle pairs (the triangulations tile each face exactly, so the
+  // sum is the overlap area; convex clipping is robust to coincident edges).
+  const FacePolygon& fpB = PolygonOfB(fB);
+  const auto& basis = fpB.basis;
+  std::vector<std::vector<Eigen::Vector2d>> trianglesA, trianglesB;
+  std::vector<Eigen::AlignedBox2d> boxesB;
+  for (const auto& t : faceA.triangles) {
+    trianglesA.push_back(CounterClockwise(Project(basis, p_BvA_[t[0]]),
+                                          Project(basis, p_BvA_[t[1]]),
+                                          Project(basis, p_BvA_[t[2]])));
+  }
+  for (const auto& t : faceB.triangles) {
+    trianglesB.push_back(CounterClockwise(Project(basis, B_.vertex(t[0]).p_P),
+                                          Project(basis, B_.vertex(t[1]).p_P),
+                                          Project(basis, B_.vertex(t[2]).p_P)));
+    boxesB.push_back(BoxOf(trianglesB.back()));
+  }
+  double area = 0.0;
+  std::vector<Eigen::Vector2d> piece_points;
+  for (const auto& ta : trianglesA) {
+    const Eigen::AlignedBox2d box_a = BoxOf(ta);
+    for (std::size_t j = 0; j < trianglesB.size(); ++j) {
+      if (!box_a.intersects(boxesB[j])) continue;
+      const auto piece = IntersectConvexPolygons(ta, trianglesB[j]);
+      if (piece.empty()) continue;
+      area += SignedArea(piece);
+      if (region != nullptr) piece_points.insert(piece_points.end(), piece.begin(), piece.end());
+    }
+  }
+  if (area <= area_tol_) return false;
+  if (region != nullptr) {
+    // A's face loops, seen in B's face basis, run clockwise: reverse them.
+    Polygon2d polygonA;
+    for (const auto& loop : faceA.loops) {
+      polygonA.emplace_back();
+      for (auto it = loop.rbegin(); it != loop.rend(); ++it) {
+        polygonA.back().push_back(Project(basis, p_BvA_[*it]));
+      }
+    }
+    std::vector<Eigen::Vector2d> outline;
+    const std::vector<Polygon2d> overlap = IntersectPolygons(fpB.polygon, polygonA);
+    for (const Polygon2d& component : overlap) {
+      outline.insert(outline.end(), component[0].begin(), component[0].end());
+    }
+    if (outline.size() < 3) outline = ConvexHull(piece_points);
+    region->n_B = n;
+    region->points_B.clear();
+    for (const Eigen::Vector2d& q : outline) {
+      region->points_B.push_back(basis[0] * q.x() + basis[1] * q.y() + n * faceB.offset);
+    }
+    region->p_B = region->points_B.front();
+  }
+  return true;
+}
+
+std::optional<ContactType> TouchContext::EdgeEdge(int eA, int eB, ContactRegion* region) const {
+  const Edge& edgeA = A_.edge(EdgeIndex(eA));
+  const Edge& edgeB = B_.edge(EdgeIndex(eB));
+  const Eigen::Vector3d& p0 = p_BvA_[edgeA.v0];
+  const Eigen::Vector3d& p1 = p_BvA_[edgeA.v1];
+  const Eigen::Vector3d& q0 = B_.vertex(edgeB.v0).p_P;
+  const Eigen::Vector3d& q1 = B_.vertex(edgeB.v1).p_P;
+  const double length_A = (p1 - p0).norm();
+  const double length_B = (q1 - q0).norm();
+  const Eigen::Vector3d u_A = (p1 - p0) / length_A;
+  const Eigen::Vector3d u_B = (q1 - q0) / length_B;
+  const bool collinear =
+      (DistanceToLine(p0, q0, u_B) <= tol_ && DistanceToLine(p1, q0, u_B) <= tol_) ||
+      (DistanceToLine(q0, p0, u_A) <= tol_ && DistanceToLine(q1, p0, u_A) <= tol_);
+  if (collinear) {
+    // e-e-t: the projections of A's edge onto B's edge overlap with positive length.
+    const double t0 = u_B.dot(p0 - q0);
+    const double t1 = u_B.dot(p1 - q0);
+    const double lo = std::max(0.0, std::min(t0, t1));
+    const double hi = std::min(length_B, std::max(t0, t1));
+    if (hi - lo > tol_) return ContactType::kEdgeEdgeTouch;
+    return std::nullopt;
+  }
+  if (AreParallel(u_A, u_B, angle_tol_)) return std::nullopt;
+  const SegmentClosestPoints cp = ClosestPointsOfSegments(p0, p1, q0, q1);
+  if (cp.distance > tol_) return std::nullopt;
+  const double s = cp.s * length_A;
+  const double t = cp.t * length_B;
+  if (s <= tol_ || s >= length_A - tol_ || t <= tol_ || t >= length_B - tol_) return std::nullopt;
+  if (region != nullptr) {
+    Eigen::Vector3d n = u_A.cross(u_B).normalized();
+    const double along_B = n.dot(edgeB.n_P);
+    if (std::abs(along_B) > std::sin(angle_tol_)) {
+      if (along_B < 0.0) n = -n;
+    } else if (n.dot(X_BA_.linear() * edgeA.n_P) > 0.0) {
+      n = -n;
+    }
+    region->n_B = n;
+    region->p_B = cp.q;
+    region->points_B = {cp.q};
+  }
+  return ContactType::kEdgeEdgeCross;
+}
+
+std::optional<ContactType> TouchContext::Classify(ElementRef a, ElementRef b,
+                                                  ContactRegion* region) const {
+  using K = ElementKind;
+  const int i = a.index;
+  const int j = b.index;
+  auto when = [](bool touching, ContactType type) -> std::optional<ContactType> {
+    if (touching) return type;
+    return std::nullopt;
+  };
+  switch (a.kind) {
+    case K::kVertex:
+      switch (b.kind) {
+        case K::kVertex: return when(VertexVertex(i, j), ContactType::kVertexVertex);
+        case K::kEdge: return when(VertexEdge(i, j), ContactType::kVertexEdge);
+        case K::kFace: return when(VertexFace(i, j, region), ContactType::kVertexFace);
+      }
+      break;
+    case K::kEdge:
+      switch (b.kind) {
+        case K::kVertex: return when(EdgeVertex(i, j), ContactType::kEdgeVertex);
+        case K::kEdge: return EdgeEdge(i, j, region);
+        case K::kFace: return when(EdgeFace(i, j, region), ContactType::kEdgeFace);
+      }
+      break;
+    case K::kFace:
+      switch (b.kind) {
+        case K::kVertex: return when(FaceVertex(i, j, region), ContactType::kFaceVertex);
+        case K::kEdge: return when(FaceEdge(i, j, region), ContactType::kFaceEdge);
+        case K::kFace: return when(FaceFace(i, j, region), ContactType::kFaceFace);
+      }
+      break;
+  }
+  CFPLAN_DEMAND(false, "unknown element kind");
+  return std::nullopt;
+}
+
+bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y) {
+  if (x == y) return true;
+  if (y.kind == ElementKind::kEdge && x.kind == ElementKind::kVertex) {
+    const Edge& e = P.edge(EdgeIndex(y.index));
+    return e.v0.value() == x.index || e.v1.value() == x.index;
+  }
+  if (y.kind == ElementKind::kFace) {
+    if (x.kind == ElementKind::kEdge) {
+      const Edge& e = P.edge(EdgeIndex(x.index));
+      return e.left.value() == y.index || e.right.value() == y.index;
+    }
+    if (x.kind == ElementKind::kVertex) {
+      const auto& faces = P.vertex(VertexIndex(x.index)).faces;
+      return std::find(faces.begin(), faces.end(), FaceIndex(y.index)) != faces.end();
+    }
+  }
+  return false;
+}
+
+std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x) {
+  std::vector<ElementRef> out = {x};
+  if (x.kind == ElementKind::kVertex) {
+    const Vertex& v = P.vertex(VertexIndex(x.index));
+    for (EdgeIndex e : v.edges) out.push_back(ElementRef::Edge(e.value()));
+    for (FaceIndex f : v.faces) out.push_back(ElementRef::Face(f.value()));
+  } else if (x.kind == ElementKind::kEdge) {
+    const Edge& e = P.edge(EdgeIndex(x.index));
+    out.push_back(ElementRef::Face(e.left.value()));
+    out.push_back(ElementRef::Face(e.right.value()));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace internal
+
+std::optional<ContactRegion> TouchingRegion(const ContactPair& pair, const PrincipalContact& pc,
+                                            const Eigen::Isometry3d& X_BA) {
+  const ContactType type = pc.type();  // throws for degenerate pairs of kinds
+  internal::TouchContext context(pair, X_BA);
+  context.CheckElement(pc.a, true);
+  context.CheckElement(pc.b, false);
+  ContactRegion region;
+  const std::optional<ContactType> found = context.Classify(pc.a, pc.b, &region);
+  if (!found || *found != type) return std::nullopt;
+  return region;
+}
+
+std::optional<Contact> ClassifyTouch(const ContactPair& pair, ElementRef a, ElementRef b,
+                                     const Eigen::Isometry3d& X_BA) {
+  internal::TouchContext context(pair, X_BA);
+  context.CheckElement(a, true);
+  context.CheckElement(b, false);
+  const std::optional<ContactType> found = context.Classify(a, b, nullptr);
+  if (!found) return std::nullopt;
+  return Contact{a, b, *found};
+}
+
+}  // namespace cfplan

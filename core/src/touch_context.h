@@ -1,0 +1,82 @@
+#pragma once
+// Private to cfplan_core: the element-pair touch classifier shared by TouchingRegion,
+// ClassifyTouch, Identify and PrincipalContactHolds. One object per (pair, pose) query; it holds
+// A's geometry transformed into B's frame and lazily built 2-D face polygons.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact.h"
+#include "cfplan/core/contact_geometry.h"
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/predicates.h"
+
+namespace cfplan::internal {
+
+/// Classifies element pairs of A (at X_BA) and B. Every geometric quantity is in B's frame unless
+/// named otherwise.
+class TouchContext {
+ public:
+  TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA);
+
+  /// The type of contact between a (of A) and b (of B) when they touch with a region of the
+  /// type their kinds imply (e-e: e-e-c or e-e-t); std::nullopt otherwise. When `region` is
+  /// non-null and the type is principal, fills it.
+  std::optional<ContactType> Classify(ElementRef a, ElementRef b, ContactRegion* region) const;
+
+  /// Throws InputError unless `e` names an element of A (`of_moving`) or B.
+  void CheckElement(ElementRef e, bool of_moving) const;
+
+  const Polyhedron& A() const { return A_; }
+  const Polyhedron& B() const { return B_; }
+  double tol() const { return tol_; }
+  /// A's vertex i, in B.
+  const Eigen::Vector3d& p_BvA(int i) const { return p_BvA_[i]; }
+  /// Outward normal of A's face g, in B.
+  const Eigen::Vector3d& n_BfA(int g) const { return n_BfA_[g]; }
+  /// Plane offset of A's face g, in B.
+  double offset_BfA(int g) const { return offset_BfA_[g]; }
+
+  // Individual predicates (indices must be valid).
+  bool VertexVertex(int vA, int vB) const;
+  bool VertexEdge(int vA, int eB) const;
+  bool EdgeVertex(int eA, int vB) const;
+  bool VertexFace(int vA, int fB, ContactRegion* region) const;
+  bool FaceVertex(int fA, int vB, ContactRegion* region) const;
+  bool EdgeFace(int eA, int fB, ContactRegion* region) const;
+  bool FaceEdge(int fA, int eB, ContactRegion* region) const;
+  bool FaceFace(int fA, int fB, ContactRegion* region) const;
+  std::optional<ContactType> EdgeEdge(int eA, int eB, ContactRegion* region) const;
+
+ private:
+  struct FacePolygon {
+    std::array<Eigen::Vector3d, 2> basis;  // (u, v) of the face plane, in the face's own part
+    Polygon2d polygon;                     // loops in (u, v) coordinates
+  };
+  const FacePolygon& PolygonOfB(int f) const;
+  const FacePolygon& PolygonOfA(int f) const;  // in A's frame
+
+  const Polyhedron& A_;
+  const Polyhedron& B_;
+  Eigen::Isometry3d X_BA_;
+  Eigen::Isometry3d X_AB_;
+  double tol_;
+  double angle_tol_;
+  double area_tol_;
+  std::vector<Eigen::Vector3d> p_BvA_;
+  std::vector<Eigen::Vector3d> n_BfA_;
+  std::vector<double> offset_BfA_;
+  mutable std::vector<std::optional<FacePolygon>> polygons_A_;
+  mutable std::vector<std::optional<FacePolygon>> polygons_B_;
+};
+
+/// True when element x lies in the closure of element y of the same polyhedron (x == y, or x is
+/// a boundary element of y).
+bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y);
+
+/// The elements whose closure contains `x` (x itself, then its incident edges and faces), sorted.
+std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x);
+
+}  // namespace cfplan::internal
