@@ -5,16 +5,32 @@
 #include <exception>
 #include <limits>
 
+// Boost 1.74 rescales coordinates to an integer grid by default, which moves output vertices by
+// ~1e-7 of the extent; contact regions need full precision. The point type below lives in an
+// anonymous namespace, so every Boost.Geometry instantiation here is private to this file.
+#define BOOST_GEOMETRY_NO_ROBUSTNESS
 #include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/register/point.hpp>
 #include <spdlog/spdlog.h>
+
+namespace cfplan {
+namespace {
+struct BoostPoint {
+  BoostPoint() = default;
+  BoostPoint(double x_in, double y_in) : x(x_in), y(y_in) {}
+  double x = 0.0;
+  double y = 0.0;
+};
+}  // namespace
+}  // namespace cfplan
+
+BOOST_GEOMETRY_REGISTER_POINT_2D(cfplan::BoostPoint, double, boost::geometry::cs::cartesian, x, y)
 
 namespace cfplan {
 namespace {
 
 namespace bg = boost::geometry;
-using BoostPoint = bg::model::d2::point_xy<double>;
 // Counter-clockwise outer rings, open (last point not repeated).
 using BoostPolygon = bg::model::polygon<BoostPoint, /*ClockWise=*/false, /*Closed=*/false>;
 using BoostMultiPolygon = bg::model::multi_polygon<BoostPolygon>;
@@ -39,7 +55,7 @@ template <typename Ring>
 std::vector<Eigen::Vector2d> FromBoostRing(const Ring& ring) {
   std::vector<Eigen::Vector2d> loop;
   loop.reserve(ring.size());
-  for (const BoostPoint& p : ring) loop.emplace_back(p.x(), p.y());
+  for (const BoostPoint& p : ring) loop.emplace_back(p.x, p.y);
   // Open rings are expected; drop a repeated closing point if any.
   if (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
   return loop;
@@ -182,9 +198,6 @@ std::vector<Eigen::Vector2d> IntersectConvexPolygons(const std::vector<Eigen::Ve
   return output;
 }
 
-// Boost 1.74's rescale policy trips a false -Wmaybe-uninitialized once inlined here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q) {
   std::vector<Polygon2d> result;
   if (p.empty() || q.empty()) return result;
@@ -207,7 +220,6 @@ std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q)
   });
   return result;
 }
-#pragma GCC diagnostic pop
 
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {
