@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test_utilities/model_fixtures.h"
+
 namespace cfplan::testing {
 
-Polyhedron MakePrism(const std::vector<std::vector<Eigen::Vector2d>>& loops, double z0, double z1,
-                     const std::string& name) {
+Polyhedron MakeExtrusion(const std::vector<std::vector<Eigen::Vector2d>>& loops, double z0,
+                         double z1, const std::string& name) {
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<int>> bottom_ids, top_ids;
   for (const auto& loop : loops) {
@@ -37,18 +39,10 @@ Polyhedron MakePrism(const std::vector<std::vector<Eigen::Vector2d>>& loops, dou
   return Polyhedron::FromPolygons(points, faces, name);
 }
 
-Polyhedron MakeUnitCube() {
-  return MakePrism({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, 0.0, 1.0, "unit_cube");
-}
-
-Polyhedron MakeLBlock() {
-  return MakePrism({{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}}, 0.0, 2.0, "l_block");
-}
-
 Polyhedron MakeHoleBlock() {
-  return MakePrism({{{0, 0}, {4, 0}, {4, 4}, {0, 4}},
-                    {{1.5, 1.5}, {1.5, 2.5}, {2.5, 2.5}, {2.5, 1.5}}},
-                   0.0, 1.0, "hole_block");
+  return MakeExtrusion({{{0, 0}, {80, 0}, {80, 80}, {0, 80}},
+                        {{30, 30}, {30, 50}, {50, 50}, {50, 30}}},
+                       0.0, 20.0, "hole_block");
 }
 
 int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
@@ -58,8 +52,8 @@ int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3
       return f;
     }
   }
-  ADD_FAILURE() << "no face of " << P.name() << " with normal " << n.transpose()
-                << " through " << point.transpose();
+  ADD_FAILURE() << "no face of " << P.name() << " with normal " << n.transpose() << " through "
+                << point.transpose();
   return -1;
 }
 
@@ -80,6 +74,16 @@ int FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3
   return e.value();
 }
 
+ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
+  return ElementRef::Face(FindFace(P, n, point));
+}
+ElementRef VertexAt(const Polyhedron& P, const Eigen::Vector3d& point) {
+  return ElementRef::Vertex(FindVertex(P, point));
+}
+ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  return ElementRef::Edge(FindEdge(P, p, q));
+}
+
 Eigen::Matrix3d RotationTaking(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                double spin) {
   const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
@@ -92,6 +96,85 @@ Eigen::Isometry3d PoseTaking(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_
   X.linear() = R;
   X.translation() = p_B - R * p_A;
   return X;
+}
+
+Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& d) {
+  Eigen::Isometry3d X = X_BA;
+  X.translation() += d;
+  return X;
+}
+
+ContactPair CubeLShapePair() {
+  return ContactPair(LoadModel("paper/cube.obj"), LoadModel("paper/l_shape.obj"));
+}
+
+std::vector<ContactCase> CubeLShapeCases(const Polyhedron& A, const Polyhedron& B) {
+  using V = Eigen::Vector3d;
+  const V x = V::UnitX(), y = V::UnitY(), z = V::UnitZ();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  // B's elements.
+  const ElementRef floor_top = FaceAt(B, z, V(50, 40, 20));
+  const ElementRef wall_face = FaceAt(B, x, V(20, 40, 50));
+  // The floor's outer convex top edge x = 80, z = 20, and its corner at y = 0.
+  const ElementRef outer_edge = EdgeAt(B, V(80, 0, 20), V(80, 80, 20));
+  const ElementRef outer_corner = VertexAt(B, V(80, 0, 20));
+  const ElementRef end_cap = FaceAt(B, -y, V(10, 0, 10));
+  const V n_edge = V(1, 0, 1).normalized();       // outward normal of outer_edge
+  const V n_corner = V(1, -1, 1).normalized();    // outward normal of outer_corner
+  // A's elements (cube [-10, 10]^3).
+  const ElementRef cube_bottom = FaceAt(A, -z, V(0, 0, -10));
+  const ElementRef cube_left = FaceAt(A, -x, V(-10, 0, 0));
+  const ElementRef edge_y = EdgeAt(A, V(-10, -10, -10), V(-10, 10, -10));  // normal (-1,0,-1)
+  const ElementRef edge_z = EdgeAt(A, V(-10, -10, -10), V(-10, -10, 10));  // normal (-1,-1,0)
+  const ElementRef corner = VertexAt(A, V(-10, -10, -10));                 // normal -(1,1,1)
+  const V n_edge_z = V(-1, -1, 0).normalized();
+  const V n_corner_A = V(-1, -1, -1).normalized();
+  auto pcs = [](std::vector<PrincipalContact> list) { return ContactFormation(std::move(list)); };
+
+  std::vector<ContactCase> cases;
+  cases.push_back({"f-f floor", PoseTaking(I, V(0, 0, -10), V(50, 40, 20)),
+                   pcs({{cube_bottom, floor_top}}), {}});
+  cases.push_back({"f-f floor + f-f wall", PoseTaking(I, V(-10, 0, -10), V(20, 40, 20)),
+                   pcs({{cube_bottom, floor_top}, {cube_left, wall_face}}), {}});
+  // Edge on the floor, the cube tilted 30 degrees about the edge.
+  cases.push_back({"e-f",
+                   PoseTaking(Eigen::AngleAxisd(-M_PI / 6, y).toRotationMatrix(),
+                              V(-10, 0, -10), V(50, 40, 20)),
+                   pcs({{edge_y, floor_top}}), {}});
+  cases.push_back({"v-f", PoseTaking(RotationTaking(n_corner_A, -z, 0.3), V(-10, -10, -10),
+                                     V(50, 40, 20)),
+                   pcs({{corner, floor_top}}), {}});
+  // Cube edge crossing the outer edge: edge normals opposite, spun in the contact plane.
+  cases.push_back({"e-e-c", PoseTaking(RotationTaking(n_edge_z, -n_edge, 0.7), V(-10, -10, 2),
+                                       V(80, 40, 20)),
+                   pcs({{edge_z, outer_edge}}), {}});
+  cases.push_back({"f-e", PoseTaking(RotationTaking(-z, -n_edge, 0.2), V(1, -2, -10),
+                                     V(80, 40, 20)),
+                   pcs({{cube_bottom, outer_edge}}), {}});
+  cases.push_back({"f-v", PoseTaking(RotationTaking(-z, -n_corner, 0.1), V(2, -3, -10),
+                                     V(80, 0, 20)),
+                   pcs({{cube_bottom, outer_corner}}), {}});
+  cases.push_back({"v-v", PoseTaking(RotationTaking(n_corner_A, -n_corner, 0.4),
+                                     V(-10, -10, -10), V(80, 0, 20)),
+                   {}, {{corner, outer_corner, ContactType::kVertexVertex}}});
+  cases.push_back({"v-e", PoseTaking(RotationTaking(n_corner_A, -n_edge, 0.4), V(-10, -10, -10),
+                                     V(80, 40, 20)),
+                   {}, {{corner, outer_edge, ContactType::kVertexEdge}}});
+  cases.push_back({"e-v", PoseTaking(RotationTaking(n_edge_z, -n_corner, 0.3), V(-10, -10, 3),
+                                     V(80, 0, 20)),
+                   {}, {{edge_z, outer_corner, ContactType::kEdgeVertex}}});
+  // Cube edge along the outer edge, cube turned 0.3 rad about it (no face coplanar).
+  cases.push_back({"e-e-t",
+                   PoseTaking(Eigen::AngleAxisd(0.3, y).toRotationMatrix(), V(-10, 0, -10),
+                              V(80, 40, 20)),
+                   {}, {{edge_y, outer_edge, ContactType::kEdgeEdgeTouch}}});
+  // Vertex on the non-convex end cap y = 0, just inside its reflex corner (20, 0, 20).
+  cases.push_back({"v-f non-convex end cap",
+                   PoseTaking(RotationTaking(-n_corner_A, -y, 0.2), V(-10, -10, -10),
+                              V(19.9, 0, 19.9)),
+                   pcs({{corner, end_cap}}), {}});
+  cases.push_back({"none", PoseTaking(I, V(0, 0, -10), V(50, 40, 25)), {}, {}});
+  return cases;
 }
 
 }  // namespace cfplan::testing

@@ -1,7 +1,9 @@
 #pragma once
-// Test fixtures for contact geometry and identification: small models with known geometry built
-// through Polyhedron::FromPolygons, element look-up by geometry (so tests do not depend on
-// element numbering), and poses that realise each contact type.
+// Test fixtures for contact geometry and identification: element look-up by geometry (so tests
+// do not depend on element numbering), pose builders, and a catalogue of poses of the paper cube
+// (data/models/paper/cube.obj, side 20 centred at the origin) against the paper L-shape
+// (data/models/paper/l_shape.obj: floor x in [0,80] z in [0,20], wall x in [0,20] z in [0,80],
+// y in [0,80]) that realise every contact type, each with the CF it was built for.
 
 #include <string>
 #include <vector>
@@ -14,31 +16,27 @@
 
 namespace cfplan::testing {
 
-/// A prism: the 2-D polygon `loops` (outer counter-clockwise, holes clockwise, in the xy-plane)
-/// extruded from z = z0 to z = z1 > z0.
-Polyhedron MakePrism(const std::vector<std::vector<Eigen::Vector2d>>& loops, double z0, double z1,
-                     const std::string& name);
+/// An extrusion: the 2-D polygon `loops` (outer counter-clockwise, holes clockwise, in the
+/// xy-plane) extruded from z = z0 to z = z1 > z0, built with Polyhedron::FromPolygons.
+Polyhedron MakeExtrusion(const std::vector<std::vector<Eigen::Vector2d>>& loops, double z0,
+                         double z1, const std::string& name);
 
-/// The unit cube [0, 1]^3.
-Polyhedron MakeUnitCube();
-
-/// The L-shaped block of the contact tests: profile (0,0) (3,0) (3,1) (1,1) (1,3) (0,3) in the
-/// xy-plane extruded over z in [0, 2]. "Up" is +y: the floor's top face is y = 1 (x in [1, 3]),
-/// the wall's face is x = 1 (y in [1, 3]), the reflex (concave) edge is x = 1, y = 1. The end
-/// caps z = 0 and z = 2 are non-convex L-shaped faces.
-Polyhedron MakeLBlock();
-
-/// A block [0,4] x [0,4] x [0,1] with a square through-hole [1.5, 2.5]^2 along z (genus 1):
-/// its top face z = 1 has a hole.
+/// A block [0,80] x [0,80] x [0,20] with a square through-hole [30,50]^2 along z (genus 1):
+/// its top face z = 20 and bottom face z = 0 have a hole.
 Polyhedron MakeHoleBlock();
 
-/// The face of P with outward normal n (within 1e-9) whose plane contains `point`.
-/// Fails the test (returns -1) when there is none.
+/// The face of P with outward normal n (within 1e-9) whose plane contains `point`, or -1 (and
+/// a test failure) when there is none.
 int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point);
-/// The vertex of P at `point` (within 1e-9), or -1.
+/// The vertex of P at `point` (within 1e-9), or -1 (and a test failure).
 int FindVertex(const Polyhedron& P, const Eigen::Vector3d& point);
-/// The edge of P joining the vertices at p and q, or -1.
+/// The edge of P joining the vertices at p and q, or -1 (and a test failure).
 int FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+
+/// Element refs found by geometry.
+ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point);
+ElementRef VertexAt(const Polyhedron& P, const Eigen::Vector3d& point);
+ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
 
 /// A rotation taking unit direction `from` to unit direction `to`, then spinning by `spin`
 /// [rad] about `to`.
@@ -49,7 +47,24 @@ Eigen::Matrix3d RotationTaking(const Eigen::Vector3d& from, const Eigen::Vector3
 Eigen::Isometry3d PoseTaking(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_A,
                              const Eigen::Vector3d& p_B);
 
-/// A principal contact from raw indices: e.g. Pc(ElementRef::Face(2), ElementRef::Face(5)).
-inline PrincipalContact Pc(ElementRef a, ElementRef b) { return PrincipalContact{a, b}; }
+/// X_BA moved by `d` along B's axis direction (pre-multiplied translation).
+Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& d);
+
+/// A pose with the CF (and degenerate contacts) it was built to realise.
+struct ContactCase {
+  std::string name;
+  Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+  ContactFormation cf;
+  std::vector<Contact> degenerate;
+};
+
+/// The paper cube (A) and L-shape (B) as a contact pair.
+ContactPair CubeLShapePair();
+
+/// One case per contact type for the cube (A) against the L-shape (B), plus two-PC cases:
+/// "f-f floor", "f-f floor + f-f wall", "e-f", "v-f", "e-e-c", "f-e", "f-v", "v-v", "v-e",
+/// "e-v", "e-e-t", "v-f non-convex end cap", "none".
+/// @param A the cube, @param B the L-shape (element indices are looked up by geometry).
+std::vector<ContactCase> CubeLShapeCases(const Polyhedron& A, const Polyhedron& B);
 
 }  // namespace cfplan::testing

@@ -1,0 +1,190 @@
+#include "cfplan/core/identification.h"
+
+#include <chrono>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/contact_geometry.h"
+#include "test_utilities/contact_fixtures.h"
+#include "test_utilities/expect.h"
+#include "test_utilities/model_fixtures.h"
+
+namespace cfplan {
+namespace {
+
+using testing::ContactCase;
+
+std::string DegenerateText(const std::vector<Contact>& contacts) {
+  std::string out;
+  for (const Contact& c : contacts) {
+    out += std::string(out.empty() ? "" : " ") + c.ToString() + "(" +
+           std::string(ContactTypeName(c.type)) + ")";
+  }
+  return out;
+}
+
+class CubeLShape : public ::testing::Test {
+ protected:
+  CubeLShape() : pair_(testing::CubeLShapePair()) {
+    cases_ = testing::CubeLShapeCases(pair_.moving(), pair_.fixed());
+  }
+  const ContactCase& Case(const std::string& name) const {
+    for (const ContactCase& c : cases_) {
+      if (c.name == name) return c;
+    }
+    ADD_FAILURE() << "no case " << name;
+    return cases_.front();
+  }
+  double tol() const { return pair_.tolerances().length; }
+
+  ContactPair pair_;
+  std::vector<ContactCase> cases_;
+};
+
+TEST_F(CubeLShape, IdentifiesTheContactFormationEachPoseWasBuiltFor) {
+  ASSERT_EQ(cases_.size(), 13u);
+  for (const ContactCase& c : cases_) {
+    SCOPED_TRACE(c.name);
+    const Identification id = Identify(pair_, c.X_BA);
+    EXPECT_EQ(id.cf.ToString(), c.cf.ToString());
+    EXPECT_EQ(DegenerateText(id.degenerate), DegenerateText(c.degenerate));
+  }
+}
+
+TEST_F(CubeLShape, EveryIdentifiedContactHoldsAndIsPrincipal) {
+  for (const ContactCase& c : cases_) {
+    SCOPED_TRACE(c.name);
+    const Identification id = Identify(pair_, c.X_BA);
+    EXPECT_EQ(id.cf.size(), c.cf.size());
+    for (const PrincipalContact& pc : id.cf.pcs()) {
+      EXPECT_TRUE(TouchingRegion(pair_, pc, c.X_BA).has_value()) << pc.ToString();
+      EXPECT_TRUE(PrincipalContactHolds(pair_, pc, c.X_BA)) << pc.ToString();
+    }
+  }
+}
+
+TEST_F(CubeLShape, BoundaryElementsOfAPlaneContactTouchButAreNotPrincipal) {
+  const ContactCase& c = Case("f-f floor");
+  const PrincipalContact ff = c.cf[0];
+  const Polyhedron& A = pair_.moving();
+  // The bottom face's edges and vertices touch the floor face but are dominated by f-f.
+  const Face& bottom = A.face(FaceIndex(ff.a.index));
+  for (EdgeIndex e : bottom.edges) {
+    const PrincipalContact ef{ElementRef::Edge(e.value()), ff.b};
+    EXPECT_TRUE(TouchingRegion(pair_, ef, c.X_BA).has_value()) << ef.ToString();
+    EXPECT_FALSE(PrincipalContactHolds(pair_, ef, c.X_BA)) << ef.ToString();
+  }
+  for (VertexIndex v : bottom.loops[0]) {
+    const PrincipalContact vf{ElementRef::Vertex(v.value()), ff.b};
+    EXPECT_TRUE(TouchingRegion(pair_, vf, c.X_BA).has_value()) << vf.ToString();
+    EXPECT_FALSE(PrincipalContactHolds(pair_, vf, c.X_BA)) << vf.ToString();
+  }
+  EXPECT_TRUE(PrincipalContactHolds(pair_, ff, c.X_BA));
+}
+
+TEST_F(CubeLShape, ToleranceBoundary) {
+  for (const std::string name : {"f-f floor", "v-f", "e-f"}) {
+    SCOPED_TRACE(name);
+    const ContactCase& c = Case(name);
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    EXPECT_EQ(Identify(pair_, testing::Shifted(c.X_BA, 0.5 * tol() * up)).cf, c.cf);
+    EXPECT_EQ(Identify(pair_, testing::Shifted(c.X_BA, -0.5 * tol() * up)).cf, c.cf);
+    EXPECT_TRUE(Identify(pair_, testing::Shifted(c.X_BA, 2.0 * tol() * up)).cf.empty());
+    // Lifted by 10 tol: no contact; pushed in by 10 tol: the pair is not touching either.
+    const Identification lifted = Identify(pair_, testing::Shifted(c.X_BA, 10.0 * tol() * up));
+    EXPECT_TRUE(lifted.cf.empty());
+    EXPECT_TRUE(lifted.degenerate.empty());
+    const Eigen::Isometry3d pushed = testing::Shifted(c.X_BA, -10.0 * tol() * up);
+    EXPECT_FALSE(Identify(pair_, pushed).cf.Contains(c.cf[0]));
+    EXPECT_FALSE(TouchingRegion(pair_, c.cf[0], pushed).has_value());
+  }
+}
+
+TEST_F(CubeLShape, NonConvexFaceExcludesItsNotch) {
+  const ContactCase& c = Case("v-f non-convex end cap");
+  // Move the vertex from (19.9, 0, 19.9) to (20.1, 0, 20.1): outside the L-shaped end cap.
+  const Eigen::Isometry3d X = testing::Shifted(c.X_BA, Eigen::Vector3d(0.2, 0, 0.2));
+  const Identification id = Identify(pair_, X);
+  EXPECT_TRUE(id.cf.empty()) << id.cf.ToString();
+  EXPECT_TRUE(id.degenerate.empty());
+  EXPECT_FALSE(TouchingRegion(pair_, c.cf[0], X).has_value());
+}
+
+TEST_F(CubeLShape, PrincipalContactHoldsRejectsDegeneratePairsOfKinds) {
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PrincipalContactHolds(pair_, {ElementRef::Vertex(0), ElementRef::Vertex(0)},
+                            Eigen::Isometry3d::Identity()),
+      "");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PrincipalContactHolds(pair_, {ElementRef::Vertex(0), ElementRef::Face(99)},
+                            Eigen::Isometry3d::Identity()),
+      "f99");
+}
+
+TEST_F(CubeLShape, RejectsNonRigidPose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() *= 2.0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(Identify(pair_, X), "rigid");
+}
+
+TEST_F(CubeLShape, IdentificationIsFast) {
+  // Not a benchmark (the cli helper owns those); a guard against gross regressions.
+  const auto start = std::chrono::steady_clock::now();
+  int count = 0;
+  for (int repeat = 0; repeat < 200; ++repeat) {
+    for (const ContactCase& c : cases_) count += Identify(pair_, c.X_BA).cf.size();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double per_pose_us = 1e6 * seconds / (200.0 * cases_.size());
+  RecordProperty("identify_us_per_pose", std::to_string(per_pose_us));
+  EXPECT_GT(count, 0);
+  EXPECT_LT(per_pose_us, 200.0);
+}
+
+TEST(Identify, CubeInUChannelGapTouchesThreeFaces) {
+  const ContactPair pair(testing::LoadModel("paper/cube.obj"),
+                         testing::LoadModel("paper/u_channel.obj"));
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  using V = Eigen::Vector3d;
+  // The gap x in [20, 40] is exactly the cube's side: both walls and the base touch.
+  const Eigen::Isometry3d X = testing::PoseTaking(Eigen::Matrix3d::Identity(), V::Zero(),
+                                                  V(30, 40, 30));
+  const ContactFormation expected({
+      {testing::FaceAt(A, -V::UnitZ(), V(0, 0, -10)), testing::FaceAt(B, V::UnitZ(), V(30, 40, 20))},
+      {testing::FaceAt(A, -V::UnitX(), V(-10, 0, 0)), testing::FaceAt(B, V::UnitX(), V(20, 40, 40))},
+      {testing::FaceAt(A, V::UnitX(), V(10, 0, 0)), testing::FaceAt(B, -V::UnitX(), V(40, 40, 40))},
+  });
+  const Identification id = Identify(pair, X);
+  EXPECT_EQ(id.cf.ToString(), expected.ToString());
+  EXPECT_TRUE(id.degenerate.empty());
+}
+
+TEST(Identify, HoleBlockFaceExcludesItsHole) {
+  const ContactPair pair(testing::LoadModel("paper/cube.obj"), testing::MakeHoleBlock());
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  using V = Eigen::Vector3d;
+  const Eigen::Matrix3d R =
+      testing::RotationTaking(V(-1, -1, -1).normalized(), -V::UnitZ(), 0.3);
+  const V corner(-10, -10, -10);
+  const ElementRef vertex = testing::VertexAt(A, corner);
+  const ElementRef top = testing::FaceAt(B, V::UnitZ(), V(10, 10, 20));
+  // On the top face, away from the hole: v-f.
+  Identification id = Identify(pair, testing::PoseTaking(R, corner, V(20, 20, 20)));
+  EXPECT_EQ(id.cf, ContactFormation({{vertex, top}}));
+  // Over the hole: no contact at all (the cube hangs into the hole without touching).
+  id = Identify(pair, testing::PoseTaking(R, corner, V(40, 40, 20)));
+  EXPECT_TRUE(id.cf.empty()) << id.cf.ToString();
+  EXPECT_TRUE(id.degenerate.empty());
+  // On the hole's rim edge x = 30: degenerate v-e.
+  id = Identify(pair, testing::PoseTaking(R, corner, V(30, 40, 20)));
+  EXPECT_TRUE(id.cf.empty()) << id.cf.ToString();
+  ASSERT_EQ(id.degenerate.size(), 1u);
+  EXPECT_EQ(id.degenerate[0].type, ContactType::kVertexEdge);
+  EXPECT_EQ(id.degenerate[0].b, testing::EdgeAt(B, V(30, 30, 20), V(30, 50, 20)));
+}
+
+}  // namespace
+}  // namespace cfplan
