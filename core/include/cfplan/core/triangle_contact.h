@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// Exact classification of a pair of closed, oriented triangles in 3-D as separate, touching or
+/// crossing, with one length tolerance (STYLE.md §10). These are the predicates behind the local
+/// and global penetration tests (penetration.h).
+///
+/// Tolerance policy: a signed distance within ±tol counts as zero; "strictly on a side" means
+/// farther than tol. Triangles are closed; each has an outward normal given by its vertex order
+/// (counter-clockwise seen from outside, as in Face::triangles).
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace cfplan {
+
+/// How two closed triangles meet.
+enum class TriangleContact : std::uint8_t {
+  /// Farther apart than the tolerance.
+  kSeparate,
+  /// Within the tolerance of each other, but the surfaces do not pass through each other: a vertex
+  /// or edge on the other triangle, coplanar with opposite normals, edges crossing, or the
+  /// "crossing" overlap is no longer than the tolerance.
+  kTouching,
+  /// The surfaces pass into each other's solid (interiors of the parts overlap near the pair).
+  /// Any of:
+  /// 1. transversal: each triangle has points strictly on both sides of the other's plane and the
+  ///    two intersection segments (on the line where the planes meet) overlap by more than tol;
+  /// 2. coplanar (one triangle within tol of the other's plane) with the same normal orientation,
+  ///    and the two triangles, each shrunk by tol, overlap with positive area;
+  /// 3. dipping: one triangle lies on the inner side (against the outward normal) of the other's
+  ///    plane with points strictly inside, and touches the other triangle at a point farther than
+  ///    tol inside the other's face boundary edges (see OrientedTriangle::on_face_boundary).
+  ///    This is the paper's Fig. 5b: an edge of A on a face of B with an adjacent face of A
+  ///    dipping below it. It is a crossing of the two solids' surfaces although the two
+  ///    triangles only touch.
+  kCrossing,
+};
+
+/// "separate", "touching" or "crossing".
+const char* TriangleContactName(TriangleContact contact);
+
+/// A triangle of a polyhedron face, in a frame F shared by both triangles of a query.
+struct OrientedTriangle {
+  /// Vertices in F, counter-clockwise about the face's outward normal.
+  std::array<Eigen::Vector3d, 3> p_F;
+  /// on_face_boundary[i]: the edge from p_F[i] to p_F[(i + 1) % 3] lies on the boundary of its
+  /// face (an edge of the polyhedron), rather than being a diagonal of the face's triangulation.
+  /// A triangle touching only along or near a diagonal still touches the face's interior.
+  std::array<bool, 3> on_face_boundary{{true, true, true}};
+};
+
+/// Classifies two closed triangles (see TriangleContact for the exact rules).
+/// @param a, b triangles in the same frame; a zero-area triangle never crosses.
+/// @param tolerance length tolerance [model units], >= 0.
+TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
+                                     double tolerance);
+
+/// Euclidean distance between two closed triangles in the same frame (0 when they intersect).
+double TriangleDistance(const std::array<Eigen::Vector3d, 3>& a,
+                        const std::array<Eigen::Vector3d, 3>& b);
+
+/// Euclidean distance from point p to the closed triangle t (both in the same frame).
+double PointTriangleDistance(const Eigen::Vector3d& p, const std::array<Eigen::Vector3d, 3>& t);
+
+/// Euclidean distance between the closed segments [p0, p1] and [q0, q1].
+double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
+}  // namespace cfplan
