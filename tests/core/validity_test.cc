@@ -1,0 +1,92 @@
+#include "cfplan/core/validity.h"
+
+#include <gtest/gtest.h>
+
+#include "test_utilities/contact_fixtures.h"
+#include "test_utilities/model_fixtures.h"
+
+namespace cfplan {
+namespace {
+
+using V = Eigen::Vector3d;
+
+class CheckConfigurationTest : public ::testing::Test {
+ protected:
+  CheckConfigurationTest() : pair_(testing::CubeLShapePair()) {
+    cases_ = testing::CubeLShapeCases(pair_.moving(), pair_.fixed());
+  }
+  const testing::ContactCase& Case(const std::string& name) const {
+    for (const auto& c : cases_) {
+      if (c.name == name) return c;
+    }
+    ADD_FAILURE() << "no case " << name;
+    return cases_.front();
+  }
+  ContactPair pair_;
+  std::vector<testing::ContactCase> cases_;
+};
+
+// Every catalogue pose touches without penetrating (see contact_fixtures.cc for the geometry):
+// e.g. "f-f floor + f-f wall" is the cube x in [20,40], z in [20,40] resting in the L's concave
+// corner, and "e-e-t" touches the L only along its outer edge x = 80, z = 20 (the cube lies in
+// x >= 80). Penetration tests that report a crossing here are wrong, not the pose.
+TEST_F(CheckConfigurationTest, EveryBuiltPoseIsValidForItsCf) {
+  for (const auto& c : cases_) {
+    SCOPED_TRACE(c.name);
+    const ValidityReport local = CheckConfiguration(pair_, c.cf, c.X_BA);
+    EXPECT_TRUE(local.cf_matches);
+    EXPECT_TRUE(local.locally_valid);
+    EXPECT_TRUE(local.valid);
+    EXPECT_FALSE(local.globally_valid);  // not asked
+    EXPECT_EQ(local.identified.cf, c.cf);
+    const ValidityReport global = CheckConfiguration(pair_, c.cf, c.X_BA, true);
+    EXPECT_TRUE(global.globally_valid);
+    EXPECT_TRUE(global.valid);
+  }
+}
+
+TEST_F(CheckConfigurationTest, WrongCfDoesNotMatch) {
+  const auto& two = Case("f-f floor + f-f wall");
+  const auto& one = Case("f-f floor");
+  // Only one of the two plane contacts requested: another PC holds, so not valid.
+  const ValidityReport r = CheckConfiguration(pair_, one.cf, two.X_BA);
+  EXPECT_FALSE(r.cf_matches);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(r.locally_valid);
+  EXPECT_EQ(r.identified.cf, two.cf);
+  // The two-PC CF at the one-PC pose: the wall contact does not hold.
+  const ValidityReport s = CheckConfiguration(pair_, two.cf, one.X_BA);
+  EXPECT_FALSE(s.cf_matches);
+  EXPECT_FALSE(s.valid);
+}
+
+TEST_F(CheckConfigurationTest, PenetrationByTenTolerancesIsFlagged) {
+  const double tol = pair_.tolerances().length;
+  for (const std::string name : {"f-f floor", "e-f", "v-f"}) {
+    SCOPED_TRACE(name);
+    const auto& c = Case(name);
+    const Eigen::Isometry3d pushed = testing::Shifted(c.X_BA, V(0, 0, -10 * tol));
+    const ValidityReport r = CheckConfiguration(pair_, c.cf, pushed, true);
+    EXPECT_FALSE(r.identified.cf.Contains(c.cf[0]));
+    EXPECT_FALSE(r.cf_matches);
+    EXPECT_FALSE(r.locally_valid);
+    EXPECT_FALSE(r.globally_valid);
+    EXPECT_FALSE(r.valid);
+    // Half a tolerance in is still a valid contact.
+    const Eigen::Isometry3d grazing = testing::Shifted(c.X_BA, V(0, 0, -0.5 * tol));
+    EXPECT_TRUE(CheckConfiguration(pair_, c.cf, grazing, true).valid);
+  }
+}
+
+TEST_F(CheckConfigurationTest, CubeSunkIntoTheWallIsNotValid) {
+  // Bottom face on the floor, but the cube overlaps the wall by 5.
+  const auto& c = Case("f-f floor");
+  const Eigen::Isometry3d X = testing::PoseTaking(Eigen::Matrix3d::Identity(), V(0, 0, -10),
+                                                  V(25, 40, 20));
+  const ValidityReport r = CheckConfiguration(pair_, c.cf, X, true);
+  EXPECT_FALSE(r.globally_valid);
+  EXPECT_FALSE(r.valid);
+}
+
+}  // namespace
+}  // namespace cfplan
