@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cfplan/core/contact_geometry.h"
+#include "cfplan/core/random.h"
 #include "test_utilities/contact_fixtures.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
@@ -140,6 +141,87 @@ TEST_F(CubeLShape, IdentificationIsFast) {
   RecordProperty("identify_us_per_pose", std::to_string(per_pose_us));
   EXPECT_GT(count, 0);
   EXPECT_LT(per_pose_us, 200.0);
+}
+
+Eigen::Matrix3d RandomRotation(RandomGenerator& rng) {
+  Eigen::Quaterniond q(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal());
+  return q.normalized().toRotationMatrix();
+}
+
+TEST_F(CubeLShape, RandomVertexDownPosesAreVertexFace) {
+  // A random orientation has one strictly lowest vertex; put it on the floor.
+  RandomGenerator rng(7);
+  const Polyhedron& A = pair_.moving();
+  const ElementRef floor_top = testing::FaceAt(pair_.fixed(), Eigen::Vector3d::UnitZ(),
+                                               Eigen::Vector3d(50, 40, 20));
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix3d R = RandomRotation(rng);
+    int lowest = 0;
+    for (int v = 1; v < A.num_vertices(); ++v) {
+      if ((R * A.vertex(VertexIndex(v)).p_P).z() < (R * A.vertex(VertexIndex(lowest)).p_P).z()) {
+        lowest = v;
+      }
+    }
+    const Eigen::Vector3d target(rng.Uniform(50, 75), rng.Uniform(20, 60), 20);
+    const Eigen::Isometry3d X =
+        testing::PoseTaking(R, A.vertex(VertexIndex(lowest)).p_P, target);
+    const ContactFormation expected({{ElementRef::Vertex(lowest), floor_top}});
+    const Identification id = Identify(pair_, X);
+    EXPECT_EQ(id.cf, expected) << "trial " << trial << ": " << id.cf.ToString();
+    EXPECT_TRUE(id.degenerate.empty());
+    EXPECT_TRUE(PrincipalContactHolds(pair_, expected[0], X));
+  }
+}
+
+TEST_F(CubeLShape, RandomEdgeDownAndFaceDownPoses) {
+  RandomGenerator rng(11);
+  using V = Eigen::Vector3d;
+  const Polyhedron& A = pair_.moving();
+  const ElementRef floor_top = testing::FaceAt(pair_.fixed(), V::UnitZ(), V(50, 40, 20));
+  const ElementRef edge_y = testing::EdgeAt(A, V(-10, -10, -10), V(-10, 10, -10));
+  const ElementRef bottom = testing::FaceAt(A, -V::UnitZ(), V(0, 0, -10));
+  for (int trial = 0; trial < 50; ++trial) {
+    const double yaw = rng.Uniform(-M_PI, M_PI);
+    const double tilt = rng.Uniform(0.05, M_PI / 2 - 0.05);
+    const V target(rng.Uniform(50, 60), rng.Uniform(25, 55), 20);
+    // Edge down: tilt about the edge (y axis), then yaw about the floor normal.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, V::UnitZ()).toRotationMatrix() *
+                              Eigen::AngleAxisd(-tilt, V::UnitY()).toRotationMatrix();
+    const Eigen::Isometry3d X_edge = testing::PoseTaking(R, V(-10, 0, -10), target);
+    EXPECT_EQ(Identify(pair_, X_edge).cf, ContactFormation({{edge_y, floor_top}}))
+        << "trial " << trial;
+    // Face down, yawed.
+    const Eigen::Isometry3d X_face = testing::PoseTaking(
+        Eigen::AngleAxisd(yaw, V::UnitZ()).toRotationMatrix(), V(0, 0, -10), target);
+    EXPECT_EQ(Identify(pair_, X_face).cf, ContactFormation({{bottom, floor_top}}))
+        << "trial " << trial;
+  }
+}
+
+TEST_F(CubeLShape, RandomEdgeCrossings) {
+  // Cube edge crossing the L's outer edge at random spins and crossing points.
+  RandomGenerator rng(13);
+  using V = Eigen::Vector3d;
+  const Polyhedron& A = pair_.moving();
+  const ElementRef edge_z = testing::EdgeAt(A, V(-10, -10, -10), V(-10, -10, 10));
+  const ElementRef outer = testing::EdgeAt(pair_.fixed(), V(80, 0, 20), V(80, 80, 20));
+  const PrincipalContact expected{edge_z, outer};
+  int checked = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const double spin = rng.Uniform(-M_PI, M_PI);
+    const Eigen::Matrix3d R = testing::RotationTaking(V(-1, -1, 0).normalized(),
+                                                      -V(1, 0, 1).normalized(), spin);
+    // Skip spins that make the edges nearly parallel (then the cube meets the L elsewhere).
+    if (std::abs((R * V::UnitZ()).dot(V::UnitY())) > 0.9) continue;
+    const Eigen::Isometry3d X = testing::PoseTaking(R, V(-10, -10, rng.Uniform(-9, 9)),
+                                                    V(80, rng.Uniform(25, 55), 20));
+    const Identification id = Identify(pair_, X);
+    EXPECT_EQ(id.cf, ContactFormation({expected})) << "trial " << trial << ": "
+                                                    << id.cf.ToString();
+    EXPECT_TRUE(PrincipalContactHolds(pair_, expected, X));
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
 }
 
 TEST(Identify, CubeInUChannelGapTouchesThreeFaces) {
