@@ -81,6 +81,24 @@ TEST_F(TouchingRegionTest, FaceFaceOverhangingTheFloorEdge) {
   EXPECT_FALSE(TouchingRegion(pair_, c.cf[0], sliver).has_value());
 }
 
+TEST_F(TouchingRegionTest, FaceFaceNonConvexOverlapAtTheReflexCorner) {
+  // The cube's +y face against the L-shaped end cap y = 0, over its reflex corner (20, 0, 20):
+  // the overlap [15,35]^2 minus the notch is an L of area 20 * 5 + 5 * 15 = 175 with 6 corners.
+  const Polyhedron& A = pair_.moving();
+  const Polyhedron& B = pair_.fixed();
+  const PrincipalContact pc{testing::FaceAt(A, V::UnitY(), V(0, 10, 0)),
+                            testing::FaceAt(B, -V::UnitY(), V(10, 0, 10))};
+  const Eigen::Isometry3d X =
+      testing::PoseTaking(Eigen::Matrix3d::Identity(), V(0, 10, 0), V(25, 0, 25));
+  const auto r = TouchingRegion(pair_, pc, X);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_TRUE(MatricesNear(r->n_B, -V::UnitY(), 1e-12));
+  EXPECT_EQ(r->points_B.size(), 6u);
+  EXPECT_NEAR(AreaAbout(r->points_B, r->n_B), 175.0, 1e-9);
+  // In the notch entirely: no contact.
+  EXPECT_FALSE(TouchingRegion(pair_, pc, testing::Shifted(X, V(20, 0, 20))).has_value());
+}
+
 TEST_F(TouchingRegionTest, FaceFaceNeedsAntiparallelCoincidentPlanes) {
   const auto& c = Case("f-f floor");
   // Tilted by 1e-3 rad about the x axis through the face centre: one side leaves the plane.

@@ -129,7 +129,11 @@ TEST_F(CubeLShape, RejectsNonRigidPose) {
 }
 
 TEST_F(CubeLShape, IdentificationIsFast) {
-  // Not a benchmark (the cli helper owns those); a guard against gross regressions.
+  // Not a benchmark (the cli helper owns those); a guard against gross regressions, only
+  // meaningful in optimised builds without sanitizers.
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "timing is only checked in optimised builds without sanitizers";
+#endif
   const auto start = std::chrono::steady_clock::now();
   int count = 0;
   for (int repeat = 0; repeat < 200; ++repeat) {
