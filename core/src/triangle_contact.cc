@@ -77,8 +77,9 @@ std::pair<double, double> SectionInterval(const Points& t, const std::array<doub
 
 // Rule 3 of TriangleContact::kCrossing: triangle a lies on the inner side of b's plane, with
 // points strictly inside, and its vertices on b's plane (a vertex or an edge) touch b farther
-// than tol inside b's face boundary edges (diagonals of the face's triangulation do not count
-// as boundary: there the margin is -tol, so touching along a diagonal reaches both triangles).
+// than tol inside b's face boundary edges. Diagonals of the face's triangulation are not face
+// boundary: there the margin is 0 (a slack beyond them would reach, near a diagonal's end, the
+// tol-band of the neighbouring triangle's boundary edge).
 bool Dips(const OrientedTriangle& a, const std::array<double, 3>& d_a, const OrientedTriangle& b,
           const Vec3& n_b, double tol) {
   const double max_d = std::max({d_a[0], d_a[1], d_a[2]});
@@ -96,7 +97,7 @@ bool Dips(const OrientedTriangle& a, const std::array<double, 3>& d_a, const Ori
     const Vec3& b0 = b.p_F[k];
     const Vec3 edge = b.p_F[(k + 1) % 3] - b0;
     const Vec3 inward = n_b.cross(edge).normalized();
-    const double margin = b.on_face_boundary[k] ? tol : -tol;
+    const double margin = b.on_face_boundary[k] ? tol : 0.0;
     // s(t) = s0 + t (s1 - s0) >= margin on the segment x0 + t (x1 - x0).
     const double s0 = inward.dot(x0 - b0) - margin;
     const double s1 = inward.dot(x1 - b0) - margin;

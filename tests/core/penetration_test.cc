@@ -1,0 +1,167 @@
+#include "cfplan/core/penetration.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/identification.h"
+#include "test_utilities/expect.h"
+#include "test_utilities/model_fixtures.h"
+#include "test_utilities/penetration_fixtures.h"
+
+namespace cfplan {
+namespace {
+
+using Eigen::Vector3d;
+using testing::EdgeBetween;
+using testing::FaceAt;
+using testing::MakePose;
+using testing::RotatedAbout;
+using testing::Rotation;
+using testing::VertexAt;
+
+// Cube of side 20 centred at its origin (A) against the L-shaped block (B): floor slab top at
+// z = 20 for x in [20, 80], wall inner face at x = 20 for z in [20, 80], y in [0, 80].
+class CubeOnL : public ::testing::Test {
+ protected:
+  CubeOnL()
+      : pair_(testing::LoadModel("paper/cube.obj"), testing::LoadModel("paper/l_shape.obj")) {}
+
+  const Polyhedron& A() const { return pair_.moving(); }
+  const Polyhedron& B() const { return pair_.fixed(); }
+  double tol() const { return pair_.tolerances().length; }
+  ElementRef CubeBottom() const { return FaceAt(A(), -Vector3d::UnitZ(), Vector3d(0, 0, -10)); }
+  ElementRef FloorTop() const { return FaceAt(B(), Vector3d::UnitZ(), Vector3d(50, 40, 20)); }
+  ContactFormation FaceOnFloor() const {
+    return ContactFormation({PrincipalContact{CubeBottom(), FloorTop()}});
+  }
+  // The cube resting on the floor's top, centred at (50, 40).
+  static Eigen::Isometry3d Resting(double dz = 0.0) {
+    return MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 30 + dz));
+  }
+
+  ContactPair pair_;
+};
+
+TEST_F(CubeOnL, RestingCubeHasNoPenetration) {
+  const ContactFormation cf = FaceOnFloor();
+  ASSERT_EQ(Identify(pair_, Resting()).cf, cf);
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, Resting()));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, Resting()));
+  // Half a tolerance deep is still resting.
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, Resting(-0.5 * tol())));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, Resting(-0.5 * tol())));
+}
+
+TEST_F(CubeOnL, CubePushedIntoFloorPenetratesLocallyAndGlobally) {
+  const Eigen::Isometry3d X = Resting(-10 * tol());
+  EXPECT_TRUE(HasLocalPenetration(pair_, FaceOnFloor(), X));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, X));
+}
+
+TEST_F(CubeOnL, AdjacentFaceDippingBelowFloorIsLocalPenetration) {
+  // Paper Fig. 5b: the cube stands on its bottom edge x = 40 (in B) on the floor. Turned about
+  // that edge one way it rests on the edge (valid e-f); the other way its bottom face dips below
+  // the floor while the edge stays on it.
+  const ElementRef edge = EdgeBetween(A(), Vector3d(-10, -10, -10), Vector3d(-10, 10, -10));
+  const ContactFormation cf({PrincipalContact{edge, FloorTop()}});
+  const Vector3d pivot(40, 40, 20);
+  const Eigen::Isometry3d on_edge = RotatedAbout(Resting(), -10 * M_PI / 180, pivot,
+                                                 Vector3d::UnitY());
+  ASSERT_EQ(Identify(pair_, on_edge).cf, cf);
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, on_edge));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, on_edge));
+
+  const Eigen::Isometry3d dipping = RotatedAbout(Resting(), 10 * M_PI / 180, pivot,
+                                                 Vector3d::UnitY());
+  EXPECT_TRUE(HasLocalPenetration(pair_, cf, dipping));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, dipping));
+}
+
+TEST_F(CubeOnL, CubeInCornerHasNoPenetration) {
+  const Eigen::Isometry3d X = MakePose(Eigen::Matrix3d::Identity(), Vector3d(30, 40, 30));
+  const ContactFormation cf = Identify(pair_, X).cf;
+  ASSERT_EQ(cf.size(), 2) << cf.ToString();
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, X));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, X));
+  // Pushed 10 tol into the wall.
+  const Eigen::Isometry3d into_wall =
+      MakePose(Eigen::Matrix3d::Identity(), Vector3d(30 - 10 * tol(), 40, 30));
+  EXPECT_TRUE(HasLocalPenetration(pair_, cf, into_wall));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, into_wall));
+}
+
+TEST_F(CubeOnL, VertexOnFloorFromAboveIsValidAndFromBelowPenetrates) {
+  // The cube's vertex (-10, -10, -10) pointing straight down onto the floor at (50, 40, 20).
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Vector3d(-1, -1, -1), Vector3d(0, 0, -1))
+          .toRotationMatrix();
+  const Vector3d contact(50, 40, 20);
+  const Eigen::Isometry3d X = MakePose(R, contact - R * Vector3d(-10, -10, -10));
+  const ContactFormation cf(
+      {PrincipalContact{VertexAt(A(), Vector3d(-10, -10, -10)), FloorTop()}});
+  ASSERT_EQ(Identify(pair_, X).cf, cf);
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, X));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, X));
+  // Turned upside down about the contact point the cube hangs inside the slab from the same
+  // vertex: no face of A crosses the floor transversally, yet A's faces enter B.
+  const Eigen::Isometry3d inside = RotatedAbout(X, M_PI, contact, Vector3d::UnitX());
+  EXPECT_TRUE(HasLocalPenetration(pair_, cf, inside));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, inside));
+}
+
+TEST_F(CubeOnL, OverlapAwayFromTheStarsIsOnlyGlobal) {
+  // The cube sits across the wall's outer top edge (x = 0, z = 80), far from the floor. The CF
+  // names the cube's bottom and the floor top: no face in their stars meets.
+  const Eigen::Isometry3d X = MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 40, 80));
+  EXPECT_FALSE(HasLocalPenetration(pair_, FaceOnFloor(), X));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, X));
+}
+
+TEST_F(CubeOnL, FarAwayIsFree) {
+  const Eigen::Isometry3d X = MakePose(Rotation(0.3, Vector3d(1, 2, 3)), Vector3d(200, 0, 0));
+  EXPECT_FALSE(HasGlobalOverlap(pair_, X));
+  EXPECT_FALSE(HasLocalPenetration(pair_, FaceOnFloor(), X));
+}
+
+TEST_F(CubeOnL, RejectsElementsOutOfRange) {
+  const ContactFormation cf({PrincipalContact{ElementRef::Face(99), FloorTop()}});
+  CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, cf, Resting()), "A.f99");
+}
+
+TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
+  // A small box fully inside the L's floor slab (x in [0, 80], z in [0, 20]).
+  const ContactPair pair(testing::MakeBox(Vector3d(2, 2, 2)),
+                         testing::LoadModel("paper/l_shape.obj"));
+  const Eigen::Isometry3d inside = MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 10));
+  EXPECT_TRUE(HasGlobalOverlap(pair, inside));
+  EXPECT_FALSE(HasLocalPenetration(pair, ContactFormation(), inside));
+  // Inside, resting on the slab's bottom face from within (coplanar, same orientation).
+  const Eigen::Isometry3d on_bottom = MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 1));
+  EXPECT_TRUE(HasGlobalOverlap(pair, on_bottom));
+  // Below the slab, resting against its bottom face from outside.
+  const Eigen::Isometry3d under = MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, -1));
+  EXPECT_FALSE(HasGlobalOverlap(pair, under));
+}
+
+TEST(HasGlobalOverlap, DetectsFixedPartInsideMovingPart) {
+  const ContactPair pair(testing::MakeBox(Vector3d(300, 300, 300)),
+                         testing::LoadModel("paper/l_shape.obj"));
+  EXPECT_TRUE(
+      HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 40))));
+  EXPECT_FALSE(
+      HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 500))));
+}
+
+TEST(HasGlobalOverlap, IdenticalPartsOverlap) {
+  const ContactPair pair(testing::LoadModel("paper/l_shape.obj"),
+                         testing::LoadModel("paper/l_shape.obj"));
+  EXPECT_TRUE(HasGlobalOverlap(pair, Eigen::Isometry3d::Identity()));
+  // Side by side along y, sharing the profile face: touching only.
+  EXPECT_FALSE(
+      HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 80, 0))));
+}
+
+}  // namespace
+}  // namespace cfplan
