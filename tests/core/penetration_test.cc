@@ -14,12 +14,12 @@ namespace cfplan {
 namespace {
 
 using Eigen::Vector3d;
-using testing::EdgeBetween;
-using testing::FaceAt;
-using testing::MakePose;
-using testing::RotatedAbout;
-using testing::Rotation;
-using testing::VertexAt;
+using testing::penetration::EdgeBetween;
+using testing::penetration::FaceAt;
+using testing::penetration::MakePose;
+using testing::penetration::RotatedAbout;
+using testing::penetration::Rotation;
+using testing::penetration::VertexAt;
 
 // Cube of side 20 centred at its origin (A) against the L-shaped block (B): floor slab top at
 // z = 20 for x in [20, 80], wall inner face at x = 20 for z in [20, 80], y in [0, 80].

@@ -3,6 +3,7 @@
 /// Test helpers of the penetration/dof area: find polyhedron elements by geometry (so that tests
 /// never hard-code element indices) and build poses.
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -11,21 +12,26 @@
 
 #include "cfplan/core/contact.h"
 #include "cfplan/core/polyhedron.h"
+#include "cfplan/core/triangle_contact.h"
 
 namespace cfplan {
 namespace testing {
+/// Helpers of the penetration/dof tests (nested to stay apart from other areas' fixtures).
+namespace penetration {
 
 /// Geometric comparison tolerance of these helpers [model units].
 inline constexpr double kFixtureTolerance = 1e-6;
 
-/// The face of P with outward normal n_P (unit) through the point p_P; fails the test if none.
+/// The face of P with outward normal n_P that contains the point p_P; fails the test if none.
 inline ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P,
                          const Eigen::Vector3d& p_P) {
   for (int f = 0; f < P.num_faces(); ++f) {
     const Face& face = P.face(FaceIndex(f));
-    if ((face.n_P - n_P.normalized()).norm() < kFixtureTolerance &&
-        std::abs(face.n_P.dot(p_P) - face.offset) < kFixtureTolerance) {
-      return ElementRef::Face(f);
+    if ((face.n_P - n_P.normalized()).norm() >= kFixtureTolerance) continue;
+    for (const auto& t : face.triangles) {
+      const std::array<Eigen::Vector3d, 3> p = {P.vertex(t[0]).p_P, P.vertex(t[1]).p_P,
+                                                P.vertex(t[2]).p_P};
+      if (PointTriangleDistance(p_P, p) < kFixtureTolerance) return ElementRef::Face(f);
     }
   }
   ADD_FAILURE() << "no face of " << P.name() << " with normal " << n_P.transpose() << " through "
@@ -80,5 +86,6 @@ inline Eigen::Isometry3d RotatedAbout(const Eigen::Isometry3d& X, double angle,
   return turn * X;
 }
 
+}  // namespace penetration
 }  // namespace testing
 }  // namespace cfplan
