@@ -111,6 +111,25 @@ TEST_F(CubeOnL, VertexOnFloorFromAboveIsValidAndFromBelowPenetrates) {
   EXPECT_TRUE(HasGlobalOverlap(pair_, inside));
 }
 
+TEST_F(CubeOnL, EdgeCrossingEdgePushedThroughPenetrates) {
+  // The cube's edge x = z = 10 crosses the slab's outer top edge (x = 80, z = 20) at one point;
+  // pushed 10 tol along the slab edge's inward normal, it cuts into the slab.
+  const ElementRef edge = EdgeBetween(A(), Vector3d(10, -10, 10), Vector3d(10, 10, 10));
+  const ElementRef slab_edge = EdgeBetween(B(), Vector3d(80, 0, 20), Vector3d(80, 80, 20));
+  Eigen::Matrix3d from, to;
+  from << Vector3d(0, 1, 0), Vector3d(1, 0, 1).normalized(), Vector3d(1, 0, -1).normalized();
+  to << Vector3d(1, 0, -1).normalized(), Vector3d(-1, 0, -1).normalized(), Vector3d(0, 1, 0);
+  const Eigen::Matrix3d R = to * from.transpose();
+  const Eigen::Isometry3d X = MakePose(R, Vector3d(80, 40, 20) - R * Vector3d(10, 0, 10));
+  const ContactFormation cf({PrincipalContact{edge, slab_edge}});
+  ASSERT_EQ(Identify(pair_, X).cf, cf);
+  EXPECT_FALSE(HasLocalPenetration(pair_, cf, X));
+  const Eigen::Isometry3d pushed =
+      MakePose(R, X.translation() - 10 * tol() * Vector3d(1, 0, 1).normalized());
+  EXPECT_TRUE(HasLocalPenetration(pair_, cf, pushed));
+  EXPECT_TRUE(HasGlobalOverlap(pair_, pushed));
+}
+
 TEST_F(CubeOnL, OverlapAwayFromTheStarsIsOnlyGlobal) {
   // The cube sits across the wall's outer top edge (x = 0, z = 80), far from the floor. The CF
   // names the cube's bottom and the floor top: no face in their stars meets.

@@ -104,6 +104,20 @@ TEST(ClassifyTrianglePair, DippingAtFaceBoundaryEdgeOnlyTouches) {
   EXPECT_EQ(Classify(b, barely), TriangleContact::kTouching);
 }
 
+TEST(ClassifyTrianglePair, DippingAtTheEndOfADiagonalOnlyTouches) {
+  // b is the triangle of a square face (0..2)^2 that does not own the face edge x = 0; its
+  // diagonal ends at the corner (0, 2). A triangle dipping below the face from the line x = 0
+  // (the face's boundary, owned by the other triangle) touches b only at that corner: touching.
+  OrientedTriangle b = Tri(Vec3(2, 0, 0), Vec3(2, 2, 0), Vec3(0, 2, 0));
+  b.on_face_boundary = {true, true, false};
+  const OrientedTriangle a = Tri(Vec3(0, -1, 0), Vec3(0, 1, -2), Vec3(0, 3, 0));
+  EXPECT_EQ(Classify(b, a), TriangleContact::kTouching);
+  // The other triangle of the square owns x = 0 as a face edge: touching too.
+  OrientedTriangle c = Tri(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0));
+  c.on_face_boundary = {true, false, true};
+  EXPECT_EQ(Classify(c, a), TriangleContact::kTouching);
+}
+
 TEST(ClassifyTrianglePair, TransversalCrossing) {
   const OrientedTriangle vertical = Tri(Vec3(-1, 0, -1), Vec3(1, 0, -1), Vec3(0, 0, 1));
   EXPECT_EQ(Classify(Floor(), vertical), TriangleContact::kCrossing);
