@@ -1,0 +1,242 @@
+#include "cfplan/core/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/logging.h"
+#include "cfplan/core/mesh_import.h"
+#include "cfplan/core/pose.h"
+
+namespace cfplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Where a node is: "file:line:column" (1-based), or "file" when the node has no mark.
+std::string Where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return file;
+  return internal::StrCat(file, ":", mark.line + 1, ":", mark.column + 1);
+}
+
+// Reads one scenario, keeping the file name for messages.
+class ScenarioReader {
+ public:
+  explicit ScenarioReader(std::string file) : file_(std::move(file)) {
+    directory_ = fs::absolute(fs::path(file_)).parent_path();
+  }
+
+  Scenario Read(const YAML::Node& root) {
+    CFPLAN_THROW_UNLESS(root.IsMap(), Where(file_, root),
+                        ": a scenario must be a mapping with keys 'moving' and 'fixed'");
+    CheckKeys(root, "", {"name", "description", "units", "moving", "fixed", "start", "goal",
+                         "tolerance"});
+    Scenario scenario;
+    scenario.path = fs::absolute(fs::path(file_)).lexically_normal().string();
+    scenario.name = root["name"] ? String(root["name"], "name") : fs::path(file_).stem().string();
+    if (root["description"]) scenario.description = String(root["description"], "description");
+    if (root["units"]) {
+      scenario.units = String(root["units"], "units");
+      const bool known = scenario.units == "m" || scenario.units == "cm" ||
+                         scenario.units == "mm" || scenario.units == "in";
+      CFPLAN_THROW_UNLESS(known, Where(file_, root["units"]), ": units: '", scenario.units,
+                          "' is not one of m, cm, mm, in");
+    }
+    scenario.moving = Part(Required(root, "moving", ""), "moving");
+    scenario.fixed = Part(Required(root, "fixed", ""), "fixed");
+    if (root["start"]) scenario.start = State(root["start"], "start");
+    if (root["goal"]) scenario.goal = State(root["goal"], "goal");
+    if (const YAML::Node tolerance = root["tolerance"]) {
+      CFPLAN_THROW_UNLESS(tolerance.IsMap(), Where(file_, tolerance),
+                          ": tolerance: expected a mapping with keys contact, import, angle");
+      CheckKeys(tolerance, "tolerance", {"contact", "import", "angle"});
+      if (tolerance["contact"]) {
+        scenario.relative_contact_tolerance = Positive(tolerance["contact"], "tolerance.contact");
+      }
+      if (tolerance["import"]) {
+        scenario.relative_import_tolerance = Positive(tolerance["import"], "tolerance.import");
+      }
+      if (tolerance["angle"]) {
+        scenario.angular_tolerance = Positive(tolerance["angle"], "tolerance.angle");
+      }
+    }
+    return scenario;
+  }
+
+ private:
+  void CheckKeys(const YAML::Node& map, const std::string& prefix,
+                 std::initializer_list<const char*> allowed) const {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "<non-scalar key>";
+      bool known = false;
+      std::string list;
+      for (const char* name : allowed) {
+        known = known || key == name;
+        list += list.empty() ? name : std::string(", ") + name;
+      }
+      CFPLAN_THROW_UNLESS(known, Where(file_, entry.first), ": unknown key '",
+                          prefix.empty() ? key : prefix + "." + key, "' (expected one of ", list,
+                          ")");
+    }
+  }
+
+  YAML::Node Required(const YAML::Node& map, const char* key, const std::string& prefix) const {
+    const YAML::Node node = map[key];
+    CFPLAN_THROW_UNLESS(node, Where(file_, map), ": missing key '",
+                        prefix.empty() ? std::string(key) : prefix + "." + key, "'");
+    return node;
+  }
+
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    CFPLAN_THROW_UNLESS(node.IsScalar(), Where(file_, node), ": ", key, ": expected a string");
+    return node.Scalar();
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    CFPLAN_THROW_UNLESS(node.IsScalar(), Where(file_, node), ": ", key, ": expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      CFPLAN_THROW_UNLESS(false, Where(file_, node), ": ", key, ": '", node.Scalar(),
+                          "' is not a number");
+    }
+    CFPLAN_THROW_UNLESS(std::isfinite(value), Where(file_, node), ": ", key, ": '",
+                        node.Scalar(), "' is not a finite number");
+    return value;
+  }
+
+  double Positive(const YAML::Node& node, const std::string& key) const {
+    const double value = Number(node, key);
+    CFPLAN_THROW_UNLESS(value > 0.0, Where(file_, node), ": ", key, ": ", node.Scalar(),
+                        " must be positive");
+    return value;
+  }
+
+  Eigen::Isometry3d Pose(const YAML::Node& node, const std::string& key) const {
+    CFPLAN_THROW_UNLESS(node.IsSequence() && node.size() == 7, Where(file_, node), ": ", key,
+                        ": expected a list of 7 numbers [x, y, z, qw, qx, qy, qz]",
+                        node.IsSequence() ? internal::StrCat(", got ", node.size()) : "");
+    PoseArray values;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      values[i] = Number(node[i], internal::StrCat(key, "[", i, "]"));
+    }
+    return PoseFromArray(values, Where(file_, node) + ": " + key);
+  }
+
+  ScenarioPart Part(const YAML::Node& node, const std::string& key) const {
+    CFPLAN_THROW_UNLESS(node.IsMap(), Where(file_, node), ": ", key,
+                        ": expected a mapping with key 'mesh'");
+    CheckKeys(node, key, {"mesh", "pose", "scale"});
+    ScenarioPart part;
+    const YAML::Node mesh = Required(node, "mesh", key);
+    const std::string relative = String(mesh, key + ".mesh");
+    CFPLAN_THROW_UNLESS(!relative.empty(), Where(file_, mesh), ": ", key, ".mesh: empty path");
+    part.mesh = (directory_ / fs::path(relative)).lexically_normal().string();
+    std::error_code error;
+    CFPLAN_THROW_UNLESS(fs::is_regular_file(part.mesh, error), Where(file_, mesh), ": ", key,
+                        ".mesh: no such file '", part.mesh, "'");
+    if (node["pose"]) part.X_PM = Pose(node["pose"], key + ".pose");
+    if (node["scale"]) part.scale = Positive(node["scale"], key + ".scale");
+    return part;
+  }
+
+  ScenarioState State(const YAML::Node& node, const std::string& key) const {
+    CFPLAN_THROW_UNLESS(node.IsMap(), Where(file_, node), ": ", key,
+                        ": expected a mapping with keys 'pose' and/or 'cf'");
+    CheckKeys(node, key, {"pose", "cf"});
+    ScenarioState state;
+    if (node["pose"]) state.X_BA = Pose(node["pose"], key + ".pose");
+    if (const YAML::Node cf = node["cf"]) {
+      const std::string text = String(cf, key + ".cf");
+      try {
+        state.cf = ContactFormation::Parse(text);
+      } catch (const InputError& e) {
+        throw InputError(internal::StrCat(Where(file_, cf), ": ", key, ".cf: ", e.what()));
+      }
+    }
+    return state;
+  }
+
+  std::string file_;
+  fs::path directory_;
+};
+
+// The polyhedron with every vertex moved by X; element indices are kept.
+Polyhedron Transformed(const Polyhedron& P, const Eigen::Isometry3d& X) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(P.vertices().size());
+  for (const Vertex& v : P.vertices()) points.push_back(X * v.p_P);
+  std::vector<std::vector<std::vector<int>>> faces;
+  faces.reserve(P.faces().size());
+  for (const Face& f : P.faces()) {
+    std::vector<std::vector<int>> loops;
+    for (const auto& loop : f.loops) loops.emplace_back(loop.begin(), loop.end());
+    faces.push_back(std::move(loops));
+  }
+  return Polyhedron::FromPolygons(points, faces, P.name());
+}
+
+Polyhedron LoadPart(const ScenarioPart& part, double relative_import_tolerance) {
+  ImportParams params;
+  params.relative_tolerance = relative_import_tolerance;
+  params.scale = part.scale;
+  Polyhedron P = LoadPolyhedron(part.mesh, params);
+  if (!part.X_PM.isApprox(Eigen::Isometry3d::Identity(), 0.0)) P = Transformed(P, part.X_PM);
+  return P;
+}
+
+void CheckCfIndices(const Scenario& scenario, const ScenarioState& state, const char* key,
+                    const Polyhedron& A, const Polyhedron& B) {
+  if (!state.cf) return;
+  try {
+    ContactFormation::Parse(state.cf->ToString(), &A, &B);
+  } catch (const InputError& e) {
+    throw InputError(internal::StrCat(scenario.path, ": ", key, ".cf: ", e.what()));
+  }
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(internal::StrCat(path, ":", e.mark.line + 1, ":", e.mark.column + 1,
+                                      ": YAML syntax error: ", e.msg));
+  }
+  Scenario scenario = ScenarioReader(path).Read(root);
+  Logger().debug("scenario {}: moving {}, fixed {}", scenario.path, scenario.moving.mesh,
+                 scenario.fixed.mesh);
+  return scenario;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  CFPLAN_THROW_UNLESS(in && !fs::is_directory(path), "cannot read scenario file '", path, "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+ContactPair ScenarioContactPair(const Scenario& scenario) {
+  Polyhedron A = LoadPart(scenario.moving, scenario.relative_import_tolerance);
+  Polyhedron B = LoadPart(scenario.fixed, scenario.relative_import_tolerance);
+  CheckCfIndices(scenario, scenario.start, "start", A, B);
+  CheckCfIndices(scenario, scenario.goal, "goal", A, B);
+  ContactPairParams params;
+  params.relative_contact_tolerance = scenario.relative_contact_tolerance;
+  params.angular_tolerance = scenario.angular_tolerance;
+  return ContactPair(std::move(A), std::move(B), params);
+}
+
+}  // namespace cfplan
