@@ -1,7 +1,10 @@
 # The command-line tool: parses arguments, calls the library, prints, sets exit codes.
+# Commands register themselves (apps/command_registry.h): one file per command, globbed here.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(cfplan ${app_sources})
 target_link_libraries(cfplan PRIVATE cfplan_all CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Default of `cfplan bench --data` (the source tree's data folder).
+target_compile_definitions(cfplan PRIVATE CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 if(CFPLAN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

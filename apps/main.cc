@@ -1,6 +1,103 @@
-// Placeholder entry point until the CLI lands (cli branch replaces this file).
-#include <cstdio>
-int main() {
-  std::fprintf(stderr, "cfplan: no commands yet\n");
-  return 1;
+// The `cfplan` command-line tool: builds the command tree from the registered commands, parses
+// the arguments, runs the chosen command and maps failures to exit codes.
+
+#include <exception>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cfplan/core/error.h"
+#include "cli_common.h"
+#include "command_registry.h"
+
+namespace {
+
+constexpr const char* kExitCodeHelp =
+    "Exit codes:\n"
+    "  0  success\n"
+    "  1  internal error (a bug or an unexpected system failure)\n"
+    "  2  bad input (unreadable or invalid file, bad value or option)\n"
+    "  3  no solution (e.g. no sample or no plan within the budget)\n";
+
+struct CommandSlot {
+  CLI::App* app = nullptr;
+  std::unique_ptr<cfplan::app::Command> command;  // null for a group
+  std::string path;
+};
+
+int Main(int argc, char** argv) {
+  using cfplan::app::kExitBadInput;
+  using cfplan::app::kExitInternalError;
+  CLI::App app{"cfplan: contact-motion planning between two rigid polyhedra (Ji & Xiao 2000).",
+               "cfplan"};
+  app.set_version_flag("--version", "cfplan 0.1.0");
+  app.footer(kExitCodeHelp);
+  app.require_subcommand(1);
+
+  cfplan::app::CommonOptions common;
+  std::vector<CommandSlot> slots;
+  std::map<std::string, CLI::App*> apps_by_path;
+  for (cfplan::app::CommandInfo& info : cfplan::app::RegisteredCommands()) {
+    const std::size_t space = info.path.find_last_of(' ');
+    CLI::App* parent = &app;
+    std::string name = info.path;
+    if (space != std::string::npos) {
+      const auto found = apps_by_path.find(info.path.substr(0, space));
+      CFPLAN_DEMAND(found != apps_by_path.end(), "command '", info.path, "' has no parent group");
+      parent = found->second;
+      name = info.path.substr(space + 1);
+    }
+    CommandSlot slot;
+    slot.app = parent->add_subcommand(name, info.description);
+    slot.path = info.path;
+    if (info.make) {
+      slot.command = info.make();
+      slot.command->Configure(*slot.app);
+      cfplan::app::AddCommonOptions(*slot.app, &common);
+      slot.app->footer(kExitCodeHelp);
+    } else {
+      slot.app->require_subcommand(1);
+    }
+    apps_by_path[info.path] = slot.app;
+    slots.push_back(std::move(slot));
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "cfplan: error: " << e.what() << "\nRun 'cfplan --help' for usage.\n";
+    return kExitBadInput;
+  }
+
+  for (CommandSlot& slot : slots) {
+    if (!slot.command || !slot.app->parsed()) continue;
+    try {
+      cfplan::app::ApplyCommonOptions(common, slot.path);
+      return slot.command->Run(common);
+    } catch (const cfplan::InputError& e) {
+      std::cerr << "cfplan: error: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "cfplan: internal error: " << e.what() << "\n";
+      return kExitInternalError;
+    }
+  }
+  std::cerr << "cfplan: error: no command given\nRun 'cfplan --help' for usage.\n";
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "cfplan: internal error: " << e.what() << "\n";
+    return cfplan::app::kExitInternalError;
+  }
 }

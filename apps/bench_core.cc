@@ -1,0 +1,165 @@
+// `cfplan bench core`: import time per data model and identification time per pose, each with a
+// ratio against a baseline measured in the same process (transforming A's vertices).
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <sstream>
+
+#include "bench_support.h"
+#include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/logging.h"
+#include "cfplan/core/mesh_import.h"
+#include "cfplan/core/scenario.h"
+#include "cli_common.h"
+#include "command_registry.h"
+#include "progress_bar.h"
+
+#ifndef CFPLAN_DATA_DIR
+#define CFPLAN_DATA_DIR "data"
+#endif
+
+namespace cfplan::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs `work` repeatedly for at least `min_seconds` (and at least once); returns seconds per run.
+double SecondsPerRun(const std::function<void()>& work, double min_seconds) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  long runs = 0;
+  double elapsed = 0.0;
+  do {
+    work();
+    ++runs;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return elapsed / static_cast<double>(runs);
+}
+
+std::string Fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+class BenchCoreCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.add_option("--data", data_dir_, "Data folder holding models/ and scenarios/")
+        ->capture_default_str();
+    app.add_option("--scenario", scenarios_,
+                   "Scenario files for identification (default: the bundled cube_on_l, agh_4gon, "
+                   "factory_8mm)");
+    app.add_option("--min-time", min_seconds_, "Minimum measuring time per row [s]")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    AddOutputOptions(app, &output_);
+  }
+
+  int Run(const CommonOptions& common) override {
+    if (scenarios_.empty()) {
+      for (const char* name : {"cube_on_l.yaml", "agh_4gon.yaml", "factory_8mm.yaml"}) {
+        scenarios_.push_back((fs::path(data_dir_) / "scenarios" / name).string());
+      }
+    }
+    const std::vector<std::string> models = ModelFiles(data_dir_);
+    CFPLAN_THROW_UNLESS(!models.empty(), "--data: no mesh files under '", data_dir_, "/models'");
+
+    nlohmann::json document;
+    std::ostringstream text;
+    nlohmann::json import_rows = nlohmann::json::array();
+    text << "import (ms per file; ratio = import time / time to transform its vertices)\n";
+    {
+      ProgressBar progress("bench core: import", static_cast<int>(models.size()), common.quiet);
+      for (const std::string& model : models) {
+        const std::string name = fs::relative(model, data_dir_).string();
+        nlohmann::json row = {{"model", name}};
+        try {
+          Polyhedron P;
+          const double seconds =
+              SecondsPerRun([&] { P = LoadPolyhedron(model); }, min_seconds_);
+          volatile double sink = 0.0;
+          const double baseline = SecondsPerRun(
+              [&] { sink = sink + TransformVerticesBaseline(P, Eigen::Isometry3d::Identity()); },
+              min_seconds_ / 10);
+          row["import_ms"] = seconds * 1e3;
+          row["ratio_to_vertex_transform"] = seconds / baseline;
+          row["faces"] = P.num_faces();
+          text << "  " << name << "  " << Fixed(seconds * 1e3, 3) << " ms  (" << P.num_faces()
+               << " faces, ratio " << Fixed(seconds / baseline, 0) << ")\n";
+        } catch (const InputError& e) {
+          row["error"] = e.what();
+          text << "  " << name << "  not importable: " << e.what() << "\n";
+        }
+        import_rows.push_back(row);
+        progress.Advance();
+      }
+    }
+    document["import"] = import_rows;
+
+    nlohmann::json identify_rows = nlohmann::json::array();
+    text << "identify (us per pose; ratio = identify time / time to transform A's vertices)\n";
+    {
+      ProgressBar progress("bench core: identify", static_cast<int>(scenarios_.size()),
+                           common.quiet);
+      for (const std::string& path : scenarios_) {
+        const Scenario scenario = LoadScenario(path);
+        const ContactPair pair = ScenarioContactPair(scenario);
+        const std::vector<LabelledPose> poses = IdentifyPoseSet(pair, scenario);
+        nlohmann::json row = {{"scenario", scenario.name}};
+        nlohmann::json pose_rows = nlohmann::json::array();
+        double total_seconds = 0.0;
+        double total_baseline = 0.0;
+        text << "  " << scenario.name << ":\n";
+        for (const LabelledPose& pose : poses) {
+          const ContactFormation cf = Identify(pair, pose.X_BA).cf;
+          const double seconds =
+              SecondsPerRun([&] { Identify(pair, pose.X_BA); }, min_seconds_ / poses.size());
+          volatile double sink = 0.0;
+          const double baseline = SecondsPerRun(
+              [&] { sink = sink + TransformVerticesBaseline(pair.moving(), pose.X_BA); },
+              min_seconds_ / (10 * poses.size()));
+          total_seconds += seconds;
+          total_baseline += baseline;
+          pose_rows.push_back({{"label", pose.label},
+                               {"pose", PoseJson(pose.X_BA)},
+                               {"cf", cf.ToString()},
+                               {"identify_us", seconds * 1e6},
+                               {"ratio_to_vertex_transform", seconds / baseline}});
+          text << "    " << pose.label << "  " << Fixed(seconds * 1e6, 2) << " us  (cf "
+               << (cf.empty() ? "none" : cf.ToString()) << ", ratio "
+               << Fixed(seconds / baseline, 0) << ")\n";
+        }
+        if (!poses.empty()) {
+          row["identify_us_per_pose"] = total_seconds / poses.size() * 1e6;
+          row["ratio_to_vertex_transform"] = total_seconds / total_baseline;
+          text << "    mean " << Fixed(total_seconds / poses.size() * 1e6, 2) << " us/pose over "
+               << poses.size() << " poses (ratio " << Fixed(total_seconds / total_baseline, 0)
+               << ")\n";
+        }
+        row["poses"] = pose_rows;
+        identify_rows.push_back(row);
+        progress.Advance();
+      }
+    }
+    document["identify"] = identify_rows;
+    Emit(output_, document, text.str());
+    return kExitSuccess;
+  }
+
+ private:
+  std::string data_dir_ = CFPLAN_DATA_DIR;
+  std::vector<std::string> scenarios_;
+  double min_seconds_ = 0.2;
+  OutputOptions output_;
+};
+
+}  // namespace
+}  // namespace cfplan::app
+
+CFPLAN_REGISTER_COMMAND(cfplan::app::BenchCoreCommand, "bench core",
+                        "Import time per data model and identification time per pose")

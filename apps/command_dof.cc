@@ -1,0 +1,84 @@
+// `cfplan dof SCENARIO [--cf CF] [--pose P]`: the degrees of freedom of a CF at a pose.
+
+#include <sstream>
+
+#include "cfplan/core/dof.h"
+#include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/scenario.h"
+#include "cfplan/core/validity.h"
+#include "cli_common.h"
+#include "command_registry.h"
+
+namespace cfplan::app {
+namespace {
+
+class DofCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
+    app.add_option("--cf", cf_text_,
+                   "CF such as A.f0-B.f1+A.e3-B.f2 (default: the scenario's start.cf, else the CF "
+                   "identified at the pose)");
+    app.add_option("--pose", pose_text_,
+                   "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
+    AddOutputOptions(app, &output_);
+  }
+
+  int Run(const CommonOptions&) override {
+    const Scenario scenario = LoadScenario(scenario_path_);
+    const Eigen::Isometry3d X_BA = PoseOrStart(pose_text_, scenario);
+    const ContactPair pair = ScenarioContactPair(scenario);
+    ContactFormation cf;
+    std::string cf_source;
+    if (!cf_text_.empty()) {
+      try {
+        cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
+      } catch (const InputError& e) {
+        throw InputError(std::string("--cf: ") + e.what());
+      }
+      cf_source = "--cf";
+    } else if (scenario.start.cf) {
+      cf = *scenario.start.cf;
+      cf_source = "start.cf";
+    } else {
+      cf = Identify(pair, X_BA).cf;
+      cf_source = "identified";
+    }
+    const DegreesOfFreedom dof = DofOf(pair, cf, X_BA);
+    const ValidityReport report = CheckConfiguration(pair, cf, X_BA, false);
+
+    nlohmann::json document;
+    document["scenario"] = scenario.path;
+    document["pose"] = PoseJson(X_BA);
+    document["cf"] = cf.ToString();
+    document["cf_source"] = cf_source;
+    document["dof"] = DofJson(dof);
+    document["identified_cf"] = report.identified.cf.ToString();
+    document["cf_matches"] = report.cf_matches;
+    document["locally_valid"] = report.locally_valid;
+
+    std::ostringstream text;
+    text << "pose: " << PoseText(X_BA) << "\n"
+         << "cf: " << (cf.empty() ? "(none)" : cf.ToString()) << " (" << cf_source << ")\n"
+         << "dof: " << DofText(dof) << "\n";
+    if (!report.cf_matches) {
+      text << "note: the CF identified at this pose is "
+           << (report.identified.cf.empty() ? "(none)" : report.identified.cf.ToString()) << "\n";
+    }
+    Emit(output_, document, text.str());
+    return kExitSuccess;
+  }
+
+ private:
+  std::string scenario_path_;
+  std::string cf_text_;
+  std::string pose_text_;
+  OutputOptions output_;
+};
+
+}  // namespace
+}  // namespace cfplan::app
+
+CFPLAN_REGISTER_COMMAND(cfplan::app::DofCommand, "dof",
+                        "Degrees of freedom (total, translational, rotational) of a CF at a pose")

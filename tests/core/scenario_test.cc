@@ -1,0 +1,214 @@
+#include "cfplan/core/scenario.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/pose.h"
+#include "test_utilities/cli_runner.h"
+#include "test_utilities/expect.h"
+
+namespace cfplan {
+namespace {
+
+namespace fs = std::filesystem;
+using cfplan::testing::TemporaryDirectory;
+using cfplan::testing::WriteTextFile;
+
+// A directory with two (never imported) mesh files and a scenario written from text.
+class ScenarioFiles {
+ public:
+  ScenarioFiles() {
+    fs::create_directory(dir_.File("models"));
+    WriteTextFile(dir_.File("models/a.obj"), "# A\n");
+    WriteTextFile(dir_.File("models/b.stl"), "solid B\n");
+  }
+  // Writes `yaml` as scenario.yaml and returns its path.
+  std::string Write(const std::string& yaml) const {
+    WriteTextFile(dir_.File("scenario.yaml"), yaml);
+    return dir_.File("scenario.yaml");
+  }
+  std::string Model(const std::string& name) const { return dir_.File("models/" + name); }
+
+ private:
+  TemporaryDirectory dir_;
+};
+
+constexpr const char* kParts = "moving: {mesh: models/a.obj}\nfixed: {mesh: models/b.stl}\n";
+
+TEST(LoadScenario, LoadsEveryField) {
+  ScenarioFiles files;
+  const std::string path = files.Write(
+      "name: test scenario\n"
+      "description: a cube on a floor\n"
+      "units: mm\n"
+      "moving:\n"
+      "  mesh: models/a.obj\n"
+      "  pose: [1, 2, 3, 0, 1, 0, 0]\n"
+      "  scale: 0.001\n"
+      "fixed: {mesh: ./models/../models/b.stl}\n"
+      "start: {pose: [0, 0, 0.5, 1, 0, 0, 0], cf: \"A.f1-B.f0\"}\n"
+      "goal:\n"
+      "  cf: A.f2-B.f3+A.f0-B.f1\n"
+      "tolerance: {contact: 1e-8, import: 2e-5, angle: 1e-7}\n");
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.path, fs::path(path).lexically_normal().string());
+  EXPECT_EQ(s.name, "test scenario");
+  EXPECT_EQ(s.description, "a cube on a floor");
+  EXPECT_EQ(s.units, "mm");
+  EXPECT_EQ(s.moving.mesh, files.Model("a.obj"));
+  EXPECT_EQ(s.fixed.mesh, files.Model("b.stl"));
+  EXPECT_TRUE(fs::path(s.moving.mesh).is_absolute());
+  EXPECT_DOUBLE_EQ(s.moving.scale, 0.001);
+  EXPECT_DOUBLE_EQ(s.fixed.scale, 1.0);
+  EXPECT_TRUE(s.moving.X_PM.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
+  // Quaternion (0, 1, 0, 0): half turn about x.
+  EXPECT_TRUE(s.moving.X_PM.linear().isApprox(Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()));
+  EXPECT_TRUE(s.fixed.X_PM.isApprox(Eigen::Isometry3d::Identity()));
+  ASSERT_TRUE(s.start.X_BA.has_value());
+  EXPECT_DOUBLE_EQ(s.start.X_BA->translation().z(), 0.5);
+  ASSERT_TRUE(s.start.cf.has_value());
+  EXPECT_EQ(s.start.cf->ToString(), "A.f1-B.f0");
+  EXPECT_FALSE(s.goal.X_BA.has_value());
+  ASSERT_TRUE(s.goal.cf.has_value());
+  EXPECT_EQ(s.goal.cf->size(), 2);
+  EXPECT_DOUBLE_EQ(s.relative_contact_tolerance, 1e-8);
+  EXPECT_DOUBLE_EQ(s.relative_import_tolerance, 2e-5);
+  EXPECT_DOUBLE_EQ(s.angular_tolerance, 1e-7);
+}
+
+TEST(LoadScenario, MinimalFileGetsDefaults) {
+  ScenarioFiles files;
+  const Scenario s = LoadScenario(files.Write(kParts));
+  EXPECT_EQ(s.name, "scenario");  // the file's stem
+  EXPECT_EQ(s.units, "");
+  EXPECT_FALSE(s.start.X_BA || s.start.cf || s.goal.X_BA || s.goal.cf);
+  EXPECT_DOUBLE_EQ(s.relative_contact_tolerance, kDefaultRelativeContactTolerance);
+  EXPECT_DOUBLE_EQ(s.relative_import_tolerance, kDefaultRelativeImportTolerance);
+  EXPECT_DOUBLE_EQ(s.angular_tolerance, kDefaultAngularTolerance);
+}
+
+TEST(LoadScenario, UnknownKeyNamesTheKeyAndLine) {
+  ScenarioFiles files;
+  const std::string path = files.Write(std::string(kParts) + "colour: red\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), path + ":3:1: unknown key 'colour'");
+}
+
+TEST(LoadScenario, UnknownNestedKeyNamesTheKeyPath) {
+  ScenarioFiles files;
+  const std::string path = files.Write(
+      "moving: {mesh: models/a.obj}\nfixed:\n  mesh: models/b.stl\n  posture: [0]\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":4:3: unknown key 'fixed.posture'");
+  const std::string tolerance =
+      files.Write(std::string(kParts) + "tolerance: {contact: 1e-9, lenght: 2}\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(tolerance), "unknown key 'tolerance.lenght'");
+}
+
+TEST(LoadScenario, MissingMeshKeyOrSectionIsNamed) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write("moving: {mesh: models/a.obj}\nfixed: {pose: [0,0,0,1,0,0,0]}\n")),
+      "missing key 'fixed.mesh'");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write("fixed: {mesh: models/b.stl}\n")),
+                               "missing key 'moving'");
+}
+
+TEST(LoadScenario, MissingMeshFileIsNamedWithItsResolvedPath) {
+  ScenarioFiles files;
+  const std::string path =
+      files.Write("moving: {mesh: models/a.obj}\nfixed: {mesh: models/nope.stl}\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":2:15: fixed.mesh: no such file '" +
+                                                       files.Model("nope.stl") + "'");
+}
+
+TEST(LoadScenario, BadPoseLengthIsNamed) {
+  ScenarioFiles files;
+  const std::string path = files.Write(std::string(kParts) + "goal: {pose: [0, 0, 0, 1, 0, 0]}\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":3:14: goal.pose: expected a list of 7");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), "got 6");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "start: {pose: 3}\n")), "start.pose");
+}
+
+TEST(LoadScenario, NonUnitQuaternionIsNamed) {
+  ScenarioFiles files;
+  const std::string path =
+      files.Write(std::string(kParts) + "goal:\n  pose: [0, 0, 0, 1, 0.5, 0, 0]\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":4:9: goal.pose: quaternion");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), "is not unit");
+}
+
+TEST(LoadScenario, NonNumericValueNamesTheElementAndLine) {
+  ScenarioFiles files;
+  const std::string path = files.Write(std::string(kParts) +
+                                       "goal:\n"
+                                       "  pose:\n"
+                                       "    - 0\n    - 0\n    - 0\n    - abc\n"
+                                       "    - 0\n    - 0\n    - 0\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":8:7: goal.pose[3]: 'abc' is not a number");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "start: {pose: [0, .nan, 0, 1, 0, 0, 0]}\n")),
+      "start.pose[1]: '.nan' is not a finite number");
+}
+
+TEST(LoadScenario, NonPositiveToleranceOrScaleIsNamed) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance: {contact: -1e-9}\n")),
+      ":3:22: tolerance.contact: -1e-9 must be positive");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance:\n  import: 0\n")),
+      "tolerance.import: 0 must be positive");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write("moving: {mesh: models/a.obj, scale: -2}\n"
+                               "fixed: {mesh: models/b.stl}\n")),
+      "moving.scale: -2 must be positive");
+}
+
+TEST(LoadScenario, BadUnitsCfOrTypeIsNamed) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) + "units: furlong\n")),
+                               "units: 'furlong' is not one of m, cm, mm, in");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "start: {cf: \"A.x1-B.f0\"}\n")),
+      ":3:13: start.cf: ");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) + "goal: [1, 2]\n")),
+                               "goal: expected a mapping");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write("moving: models/a.obj\n")),
+                               "moving: expected a mapping");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write("- 1\n- 2\n")), "must be a mapping");
+}
+
+TEST(LoadScenario, YamlSyntaxErrorNamesTheLine) {
+  ScenarioFiles files;
+  const std::string path = files.Write(std::string(kParts) + "goal: {pose: [0, 0\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), path + ":");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), "YAML syntax error");
+}
+
+TEST(LoadScenario, MissingFileThrowsNamingIt) {
+  TemporaryDirectory dir;
+  const std::string path = dir.File("absent.yaml");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), "cannot read scenario file '" + path + "'");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(dir.path()), "cannot read scenario file");
+}
+
+TEST(LoadScenario, BundledScenariosLoadAndPointIntoDataModels) {
+  const fs::path scenarios = fs::path(CFPLAN_DATA_DIR) / "scenarios";
+  const std::string models = (fs::path(CFPLAN_DATA_DIR) / "models").lexically_normal().string();
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(scenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = LoadScenario(entry.path().string());
+    EXPECT_EQ(s.moving.mesh.rfind(models, 0), 0u) << s.moving.mesh;
+    EXPECT_EQ(s.fixed.mesh.rfind(models, 0), 0u) << s.fixed.mesh;
+    EXPECT_TRUE(s.start.X_BA.has_value());
+    EXPECT_TRUE(s.goal.X_BA.has_value() || s.goal.cf.has_value());
+    ++count;
+  }
+  EXPECT_GE(count, 3);
+}
+
+}  // namespace
+}  // namespace cfplan
