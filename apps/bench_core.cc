@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "bench_support.h"
@@ -107,21 +108,30 @@ class BenchCoreCommand final : public Command {
       ProgressBar progress("bench core: identify", static_cast<int>(scenarios_.size()),
                            common.quiet);
       for (const std::string& path : scenarios_) {
-        const Scenario scenario = LoadScenario(path);
-        const ContactPair pair = ScenarioContactPair(scenario);
-        const std::vector<LabelledPose> poses = IdentifyPoseSet(pair, scenario);
-        nlohmann::json row = {{"scenario", scenario.name}};
+        std::optional<Scenario> scenario;
+        std::optional<ContactPair> pair;
+        try {
+          scenario = LoadScenario(path);
+          pair.emplace(ScenarioContactPair(*scenario));
+        } catch (const InputError& e) {
+          identify_rows.push_back({{"scenario", path}, {"error", e.what()}});
+          text << "  " << path << ": not usable: " << e.what() << "\n";
+          progress.Advance();
+          continue;
+        }
+        const std::vector<LabelledPose> poses = IdentifyPoseSet(*pair, *scenario);
+        nlohmann::json row = {{"scenario", scenario->name}};
         nlohmann::json pose_rows = nlohmann::json::array();
         double total_seconds = 0.0;
         double total_baseline = 0.0;
-        text << "  " << scenario.name << ":\n";
+        text << "  " << scenario->name << ":\n";
         for (const LabelledPose& pose : poses) {
-          const ContactFormation cf = Identify(pair, pose.X_BA).cf;
+          const ContactFormation cf = Identify(*pair, pose.X_BA).cf;
           const double seconds =
-              SecondsPerRun([&] { Identify(pair, pose.X_BA); }, min_seconds_ / poses.size());
+              SecondsPerRun([&] { Identify(*pair, pose.X_BA); }, min_seconds_ / poses.size());
           volatile double sink = 0.0;
           const double baseline = SecondsPerRun(
-              [&] { sink = sink + TransformVerticesBaseline(pair.moving(), pose.X_BA); },
+              [&] { sink = sink + TransformVerticesBaseline(pair->moving(), pose.X_BA); },
               min_seconds_ / (10 * poses.size()));
           total_seconds += seconds;
           total_baseline += baseline;
