@@ -193,6 +193,37 @@ TEST(LoadScenario, MissingFileThrowsNamingIt) {
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(dir.path()), "cannot read scenario file");
 }
 
+std::string PaperModel(const std::string& name) {
+  return (fs::path(CFPLAN_DATA_DIR) / "models" / "paper" / name).string();
+}
+
+TEST(ScenarioContactPair, AppliesPartPoseScaleAndTolerances) {
+  TemporaryDirectory dir;
+  const std::string path = dir.File("scenario.yaml");
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") +
+                          ", pose: [1, 2, 3, 1, 0, 0, 0], scale: 0.5}\n"
+                          "fixed: {mesh: " + PaperModel("l_shape.obj") + "}\n"
+                          "tolerance: {contact: 1e-7}\n");
+  const ContactPair pair = ScenarioContactPair(LoadScenario(path));
+  // Scaled cube: [-5, 5]^3, then moved by (1, 2, 3).
+  EXPECT_TRUE(pair.moving().bounding_box().min().isApprox(Eigen::Vector3d(-4, -3, -2)));
+  EXPECT_TRUE(pair.moving().bounding_box().max().isApprox(Eigen::Vector3d(6, 7, 8)));
+  EXPECT_EQ(pair.moving().num_faces(), 6);
+  EXPECT_EQ(pair.fixed().num_faces(), 8);
+  // Length tolerance: relative 1e-7 of the larger diagonal (the L-shape's).
+  EXPECT_NEAR(pair.tolerances().length, 1e-7 * pair.fixed().diagonal(), 1e-18);
+}
+
+TEST(ScenarioContactPair, CfIndexOutOfRangeIsNamed) {
+  TemporaryDirectory dir;
+  const std::string path = dir.File("scenario.yaml");
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\nfixed: {mesh: " +
+                          PaperModel("l_shape.obj") + "}\ngoal: {cf: \"A.f0-B.f42\"}\n");
+  const Scenario scenario = LoadScenario(path);
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(scenario), path + ": goal.cf: ");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(scenario), "f42");
+}
+
 TEST(LoadScenario, BundledScenariosLoadAndPointIntoDataModels) {
   const fs::path scenarios = fs::path(CFPLAN_DATA_DIR) / "scenarios";
   const std::string models = (fs::path(CFPLAN_DATA_DIR) / "models").lexically_normal().string();
