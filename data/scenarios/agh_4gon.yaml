@@ -8,6 +8,10 @@ description: >-
 units: mm
 moving: {mesh: ../models/third_party/agh-scene-props/pegs/4gon_peg.stl}
 fixed: {mesh: ../models/third_party/agh-scene-props/holes/4gon_box_t5mm.stl}
+# STL stores float32 coordinates: 14.1421 and 14.4957 import as 14.14210033 and 14.49569988, so
+# the printed clearance 0.3536 is off by 4.5e-7 mm. A contact tolerance of 1e-8 x the diagonal
+# (1.1e-6 mm) covers float32 quantization (~1e-7 relative to the coordinates).
+tolerance: {contact: 1e-8}
 start:
   pose: [0.3536, 0, 40, 1, 0, 0, 0]   # peg face x = 14.4957 on the hole wall, z in [-10, 90]
 goal:

@@ -6,8 +6,12 @@ description: >-
   Loose 8 mm peg partly inserted and resting against the +x wall of the hole (one f-f contact);
   goal: the assembled identity pose (peg bottom flush with the plate bottom).
 units: m
-moving: {mesh: ../models/third_party/isaacgymenvs-factory/mesh/factory_rectangular_peg_8mm_loose_subdiv_3x.obj}
-fixed: {mesh: ../models/third_party/isaacgymenvs-factory/mesh/factory_rectangular_hole_8mm_subdiv_3x.obj}
+moving: {mesh: ../models/third_party/isaacgymenvs-factory/factory_rectangular_peg_8mm_loose_subdiv_3x.obj}
+fixed: {mesh: ../models/third_party/isaacgymenvs-factory/factory_rectangular_hole_8mm_subdiv_3x.obj}
+# The importer (assimp) reads coordinates as float32: 0.003982 and 0.004072 import as
+# 0.00398200005 and 0.00407199981, so the printed clearance 0.00009 is off by 2.5e-10 m. A contact
+# tolerance of 1e-8 x the diagonal (5e-10 m) covers float32 quantization.
+tolerance: {contact: 1e-8}
 start:
   pose: [0.00009, 0, 0.004, 1, 0, 0, 0]   # peg face x = 0.004072 on the hole wall
 goal:

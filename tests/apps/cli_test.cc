@@ -124,6 +124,25 @@ TEST(CfplanInspect, InvalidMeshesExitWithBadInputNamingTheFile) {
   EXPECT_THAT(missing.err, HasSubstr("absent.obj"));
 }
 
+TEST(CfplanInspect, BrokenMeshesExitWithBadInputNamingTheFile) {
+  TemporaryDirectory dir;
+  const std::string cube_vertices =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+  const std::vector<std::pair<std::string, std::string>> meshes = {
+      // A cube with its top face missing: not closed.
+      {"open_cube.obj", cube_vertices + "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"},
+      {"garbage.obj", "this is not a mesh\n"},
+      {"empty.stl", ""},
+  };
+  for (const auto& [name, contents] : meshes) {
+    WriteTextFile(dir.File(name), contents);
+    const CommandResult result = RunCfplan({"inspect", dir.File(name)});
+    EXPECT_EQ(result.exit_code, 2) << name << "\n" << result.out << result.err;
+    EXPECT_THAT(result.err, HasSubstr("cfplan: error: ")) << name;
+    EXPECT_THAT(result.err, HasSubstr(name));
+  }
+}
+
 TEST(CfplanIdentify, CubeRestingOnTheFloorIsOneFaceFaceContact) {
   const json result = RunJson({"identify", kCubeOnL, "--json"});  // the scenario's start pose
   EXPECT_EQ(result["pose"], json({50.0, 40.0, 30.0, 1.0, 0.0, 0.0, 0.0}));
@@ -250,18 +269,39 @@ TEST(CfplanIdentify, BadScenariosAndPosesExitWithBadInputNamingTheProblem) {
 }
 
 TEST(CfplanIdentify, ScenarioWithAnInvalidMeshExitsWithBadInput) {
-  const fs::path invalid = Data("invalid");
-  ASSERT_TRUE(fs::is_directory(invalid));
   TemporaryDirectory dir;
-  for (const auto& entry : fs::directory_iterator(invalid)) {
-    if (!entry.is_regular_file() || entry.path().extension() == ".md") continue;
-    const std::string path = dir.File("scenario.yaml");
-    WriteTextFile(path, "moving: {mesh: " + entry.path().string() + "}\nfixed: {mesh: " +
-                            Data("models/paper/l_shape.obj") +
-                            "}\nstart: {pose: [0, 0, 100, 1, 0, 0, 0]}\n");
-    const CommandResult result = RunCfplan({"identify", path});
-    EXPECT_EQ(result.exit_code, 2) << entry.path();
-    EXPECT_THAT(result.err, HasSubstr(entry.path().filename().string()));
+  // A cube with its top face missing: not closed.
+  WriteTextFile(dir.File("open_cube.obj"),
+                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const std::string path = dir.File("scenario.yaml");
+  WriteTextFile(path, "moving: {mesh: open_cube.obj}\nfixed: {mesh: " +
+                          Data("models/paper/l_shape.obj") +
+                          "}\nstart: {pose: [0, 0, 100, 1, 0, 0, 0]}\n");
+  const CommandResult result = RunCfplan({"identify", path});
+  EXPECT_EQ(result.exit_code, 2) << result.out;
+  EXPECT_THAT(result.err, HasSubstr("open_cube.obj"));
+}
+
+TEST(CfplanIdentify, BundledScenariosStartInOneFaceFaceContactAndEndValid) {
+  for (const char* name : {"cube_on_l", "agh_4gon", "factory_8mm"}) {
+    SCOPED_TRACE(name);
+    const std::string scenario = Data(std::string("scenarios/") + name + ".yaml");
+    const json start = RunJson({"identify", scenario, "--json"});
+    ASSERT_EQ(start["pcs"].size(), 1u) << start.dump(2);
+    EXPECT_EQ(start["pcs"][0]["type"], "f-f");
+    EXPECT_EQ(start["dof"], DofOf(3, 2, 1));
+    EXPECT_TRUE(start["degenerate"].empty());
+    EXPECT_TRUE(start["locally_valid"]);
+    EXPECT_TRUE(start["globally_valid"]);
+  }
+  // The peg-in-hole goals are the assembled poses: no contact, clear of the hole's walls.
+  for (const char* name : {"agh_4gon", "factory_8mm"}) {
+    SCOPED_TRACE(name);
+    const json goal = RunJson({"identify", Data(std::string("scenarios/") + name + ".yaml"),
+                               "--pose", "0,0,0,1,0,0,0", "--json"});
+    EXPECT_EQ(goal["cf"], "");
+    EXPECT_TRUE(goal["globally_valid"]);
   }
 }
 
