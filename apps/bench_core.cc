@@ -1,7 +1,8 @@
 // `cfplan bench core`: import time per data model and identification time per pose, each with a
 // ratio against a baseline measured in the same process (transforming A's vertices).
 
-#include <chrono>
+#include <time.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -27,16 +28,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs `work` repeatedly for at least `min_seconds` (and at least once); returns seconds per run.
+// CPU time of the calling thread [s]: unaffected by other processes sharing the machine.
+double ThreadSeconds() {
+  timespec now;
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Runs `work` repeatedly for at least `min_seconds` of thread CPU time (and at least once);
+// returns CPU seconds per run.
 double SecondsPerRun(const std::function<void()>& work, double min_seconds) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  // Batches double in size so that reading the clock costs nothing next to tiny work.
+  const double start = ThreadSeconds();
   long runs = 0;
+  long batch = 1;
   double elapsed = 0.0;
   do {
-    work();
-    ++runs;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    for (long i = 0; i < batch; ++i) work();
+    runs += batch;
+    batch *= 2;
+    elapsed = ThreadSeconds() - start;
   } while (elapsed < min_seconds);
   return elapsed / static_cast<double>(runs);
 }
@@ -73,7 +84,7 @@ class BenchCoreCommand final : public Command {
     nlohmann::json document;
     std::ostringstream text;
     nlohmann::json import_rows = nlohmann::json::array();
-    text << "import (ms per file; ratio = import time / time to transform its vertices)\n";
+    text << "import (CPU ms per file; ratio = import time / time to transform its vertices)\n";
     {
       ProgressBar progress("bench core: import", static_cast<int>(models.size()), common.quiet);
       for (const std::string& model : models) {
@@ -103,7 +114,7 @@ class BenchCoreCommand final : public Command {
     document["import"] = import_rows;
 
     nlohmann::json identify_rows = nlohmann::json::array();
-    text << "identify (us per pose; ratio = identify time / time to transform A's vertices)\n";
+    text << "identify (CPU us per pose; ratio = identify time / time to transform A's vertices)\n";
     {
       ProgressBar progress("bench core: identify", static_cast<int>(scenarios_.size()),
                            common.quiet);
