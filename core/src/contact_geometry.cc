@@ -35,19 +35,6 @@ bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
   return (r - s * u).norm() <= tol;
 }
 
-// Counter-clockwise triangle in 2-D.
-std::vector<Eigen::Vector2d> CounterClockwise(Eigen::Vector2d a, Eigen::Vector2d b,
-                                              Eigen::Vector2d c) {
-  if (Orient2d(a, b, c) < 0.0) std::swap(b, c);
-  return {a, b, c};
-}
-
-Eigen::AlignedBox2d BoxOf(const std::vector<Eigen::Vector2d>& points) {
-  Eigen::AlignedBox2d box;
-  for (const Eigen::Vector2d& p : points) box.extend(p);
-  return box;
-}
-
 }  // namespace
 
 TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
@@ -225,29 +212,29 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   // sum is the overlap area; convex clipping is robust to coincident edges).
   const FacePolygon& fpB = PolygonOfB(fB);
   const auto& basis = fpB.basis;
-  std::vector<std::vector<Eigen::Vector2d>> trianglesA, trianglesB;
-  std::vector<Eigen::AlignedBox2d> boxesB;
-  for (const auto& t : faceA.triangles) {
-    trianglesA.push_back(CounterClockwise(Project(basis, p_BvA_[t[0]]),
-                                          Project(basis, p_BvA_[t[1]]),
-                                          Project(basis, p_BvA_[t[2]])));
-  }
-  for (const auto& t : faceB.triangles) {
-    trianglesB.push_back(CounterClockwise(Project(basis, B_.vertex(t[0]).p_P),
-                                          Project(basis, B_.vertex(t[1]).p_P),
-                                          Project(basis, B_.vertex(t[2]).p_P)));
-    boxesB.push_back(BoxOf(trianglesB.back()));
-  }
+  auto triangle = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                      const Eigen::Vector3d& p2) {
+    std::array<Eigen::Vector2d, 3> t = {Project(basis, p0), Project(basis, p1),
+                                        Project(basis, p2)};
+    if (Orient2d(t[0], t[1], t[2]) < 0.0) std::swap(t[1], t[2]);
+    return t;
+  };
+  auto box_of = [](const std::array<Eigen::Vector2d, 3>& t) {
+    Eigen::AlignedBox2d box(t[0]);
+    box.extend(t[1]);
+    box.extend(t[2]);
+    return box;
+  };
   double area = 0.0;
   std::vector<Eigen::Vector2d> piece_points;
-  for (const auto& ta : trianglesA) {
-    const Eigen::AlignedBox2d box_a = BoxOf(ta);
-    for (std::size_t j = 0; j < trianglesB.size(); ++j) {
-      if (!box_a.intersects(boxesB[j])) continue;
-      const auto piece = IntersectConvexPolygons(ta, trianglesB[j]);
-      if (piece.empty()) continue;
-      area += SignedArea(piece);
-      if (region != nullptr) piece_points.insert(piece_points.end(), piece.begin(), piece.end());
+  std::vector<Eigen::Vector2d>* pieces = region != nullptr ? &piece_points : nullptr;
+  for (const auto& tb : faceB.triangles) {
+    const auto b = triangle(B_.vertex(tb[0]).p_P, B_.vertex(tb[1]).p_P, B_.vertex(tb[2]).p_P);
+    const Eigen::AlignedBox2d box_b = box_of(b);
+    for (const auto& ta : faceA.triangles) {
+      const auto a = triangle(p_BvA_[ta[0]], p_BvA_[ta[1]], p_BvA_[ta[2]]);
+      if (!box_of(a).intersects(box_b)) continue;
+      area += TriangleOverlapArea(a, b, pieces);
     }
   }
   if (area <= area_tol_) return false;

@@ -20,7 +20,10 @@ Eigen::AlignedBox3d SegmentBox(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   return box;
 }
 
-// Every touching element pair, of any type, before domination is applied.
+// Every touching element pair of any type that is not dominated by another touching pair.
+// Pairs are visited in decreasing dimension (f-f; e-f, f-e; v-f, f-v, e-e; v-e, e-v; v-v): a
+// pair can only be dominated by a pair of higher total dimension, so a candidate already
+// dominated by a pair found earlier is skipped without being classified.
 std::vector<Contact> TouchingPairs(const TouchContext& context) {
   const Polyhedron& A = context.A();
   const Polyhedron& B = context.B();
@@ -54,71 +57,50 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     edge_boxes_B.push_back(SegmentBox(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P, tol));
   }
 
+  // on_plane_of_B[fb * nA + i]: A's vertex i lies within tol of the plane of B's face fb; and
+  // the same for B's vertices and A's faces.
+  const int nA = A.num_vertices();
+  const int nB = B.num_vertices();
+  std::vector<char> on_plane_of_B(static_cast<std::size_t>(B.num_faces()) * nA);
+  std::vector<char> plane_of_B_hit(B.num_faces(), 0);
+  for (int fb = 0; fb < B.num_faces(); ++fb) {
+    const Face& face = B.face(FaceIndex(fb));
+    for (int i = 0; i < nA; ++i) {
+      const bool on = std::abs(face.n_P.dot(context.p_BvA(i)) - face.offset) <= tol;
+      on_plane_of_B[fb * nA + i] = on;
+      plane_of_B_hit[fb] |= on;
+    }
+  }
+  std::vector<char> on_plane_of_A(static_cast<std::size_t>(A.num_faces()) * nB);
+  std::vector<char> plane_of_A_hit(A.num_faces(), 0);
+  for (int fa = 0; fa < A.num_faces(); ++fa) {
+    for (int j = 0; j < nB; ++j) {
+      const bool on = std::abs(context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) -
+                               context.offset_BfA(fa)) <= tol;
+      on_plane_of_A[fa * nB + j] = on;
+      plane_of_A_hit[fa] |= on;
+    }
+  }
+
+  auto dominated = [&](ElementRef a, ElementRef b) {
+    for (const Contact& c : touching) {
+      if (internal::InClosure(A, a, c.a) && internal::InClosure(B, b, c.b)) return true;
+    }
+    return false;
+  };
   auto add = [&](ElementRef a, ElementRef b, ContactType type) {
     touching.push_back(Contact{a, b, type});
   };
 
-  // v-v, v-e, e-v.
-  for (int i : near_A) {
-    for (int j : near_B) {
-      if (context.VertexVertex(i, j)) {
-        add(ElementRef::Vertex(i), ElementRef::Vertex(j), ContactType::kVertexVertex);
-      }
-    }
-    for (int e = 0; e < B.num_edges(); ++e) {
-      if (edge_boxes_B[e].contains(context.p_BvA(i)) && context.VertexEdge(i, e)) {
-        add(ElementRef::Vertex(i), ElementRef::Edge(e), ContactType::kVertexEdge);
-      }
-    }
-  }
-  for (int j : near_B) {
-    const Eigen::Vector3d& p = B.vertex(VertexIndex(j)).p_P;
-    for (int e = 0; e < A.num_edges(); ++e) {
-      if (edge_boxes_A[e].contains(p) && context.EdgeVertex(e, j)) {
-        add(ElementRef::Edge(e), ElementRef::Vertex(j), ContactType::kEdgeVertex);
-      }
-    }
-  }
-
-  // e-e (e-e-c or e-e-t).
-  for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (!edge_boxes_A[ea].intersects(box_B)) continue;
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (!edge_boxes_A[ea].intersects(edge_boxes_B[eb])) continue;
-      if (const auto type = context.EdgeEdge(ea, eb, nullptr)) {
-        add(ElementRef::Edge(ea), ElementRef::Edge(eb), *type);
-      }
-    }
-  }
-
-  // Against each face of B: v-f, e-f, f-f, from A's vertex distances to the face's plane.
-  std::vector<double> distance(A.num_vertices());
-  std::vector<char> on_plane(A.num_vertices());
+  // f-f.
   for (int fb = 0; fb < B.num_faces(); ++fb) {
+    if (!plane_of_B_hit[fb]) continue;
     const Face& face = B.face(FaceIndex(fb));
-    bool any = false;
-    for (int i = 0; i < A.num_vertices(); ++i) {
-      distance[i] = face.n_P.dot(context.p_BvA(i)) - face.offset;
-      on_plane[i] = std::abs(distance[i]) <= tol;
-      any = any || on_plane[i];
-    }
-    if (!any) continue;
-    for (int i : near_A) {
-      if (on_plane[i] && context.VertexFace(i, fb, nullptr)) {
-        add(ElementRef::Vertex(i), ElementRef::Face(fb), ContactType::kVertexFace);
-      }
-    }
-    for (int ea = 0; ea < A.num_edges(); ++ea) {
-      const Edge& e = A.edge(EdgeIndex(ea));
-      if (on_plane[e.v0] && on_plane[e.v1] && context.EdgeFace(ea, fb, nullptr)) {
-        add(ElementRef::Edge(ea), ElementRef::Face(fb), ContactType::kEdgeFace);
-      }
-    }
     for (int fa = 0; fa < A.num_faces(); ++fa) {
       if (context.n_BfA(fa).dot(face.n_P) >= 0.0) continue;
       bool all = true;
       for (const auto& loop : A.face(FaceIndex(fa)).loops) {
-        for (VertexIndex v : loop) all = all && on_plane[v];
+        for (VertexIndex v : loop) all = all && on_plane_of_B[fb * nA + v];
       }
       if (all && context.FaceFace(fa, fb, nullptr)) {
         add(ElementRef::Face(fa), ElementRef::Face(fb), ContactType::kFaceFace);
@@ -126,27 +108,83 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     }
   }
 
-  // Against each face of A: f-v, f-e, from B's vertex distances to the face's plane.
-  distance.assign(B.num_vertices(), 0.0);
-  on_plane.assign(B.num_vertices(), 0);
-  for (int fa = 0; fa < A.num_faces(); ++fa) {
-    bool any = false;
-    for (int j = 0; j < B.num_vertices(); ++j) {
-      distance[j] = context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) - context.offset_BfA(fa);
-      on_plane[j] = std::abs(distance[j]) <= tol;
-      any = any || on_plane[j];
-    }
-    if (!any) continue;
-    for (int j : near_B) {
-      if (on_plane[j] && context.FaceVertex(fa, j, nullptr)) {
-        add(ElementRef::Face(fa), ElementRef::Vertex(j), ContactType::kFaceVertex);
+  // e-f, f-e.
+  for (int fb = 0; fb < B.num_faces(); ++fb) {
+    if (!plane_of_B_hit[fb]) continue;
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      const Edge& e = A.edge(EdgeIndex(ea));
+      if (!on_plane_of_B[fb * nA + e.v0] || !on_plane_of_B[fb * nA + e.v1]) continue;
+      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Face(fb);
+      if (!dominated(a, b) && context.EdgeFace(ea, fb, nullptr)) {
+        add(a, b, ContactType::kEdgeFace);
       }
     }
+  }
+  for (int fa = 0; fa < A.num_faces(); ++fa) {
+    if (!plane_of_A_hit[fa]) continue;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
       const Edge& e = B.edge(EdgeIndex(eb));
-      if (on_plane[e.v0] && on_plane[e.v1] && context.FaceEdge(fa, eb, nullptr)) {
-        add(ElementRef::Face(fa), ElementRef::Edge(eb), ContactType::kFaceEdge);
+      if (!on_plane_of_A[fa * nB + e.v0] || !on_plane_of_A[fa * nB + e.v1]) continue;
+      const ElementRef a = ElementRef::Face(fa), b = ElementRef::Edge(eb);
+      if (!dominated(a, b) && context.FaceEdge(fa, eb, nullptr)) {
+        add(a, b, ContactType::kFaceEdge);
       }
+    }
+  }
+
+  // v-f, f-v, e-e.
+  for (int fb = 0; fb < B.num_faces(); ++fb) {
+    if (!plane_of_B_hit[fb]) continue;
+    for (int i : near_A) {
+      if (!on_plane_of_B[fb * nA + i]) continue;
+      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Face(fb);
+      if (!dominated(a, b) && context.VertexFace(i, fb, nullptr)) {
+        add(a, b, ContactType::kVertexFace);
+      }
+    }
+  }
+  for (int fa = 0; fa < A.num_faces(); ++fa) {
+    if (!plane_of_A_hit[fa]) continue;
+    for (int j : near_B) {
+      if (!on_plane_of_A[fa * nB + j]) continue;
+      const ElementRef a = ElementRef::Face(fa), b = ElementRef::Vertex(j);
+      if (!dominated(a, b) && context.FaceVertex(fa, j, nullptr)) {
+        add(a, b, ContactType::kFaceVertex);
+      }
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    if (!edge_boxes_A[ea].intersects(box_B)) continue;
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      if (!edge_boxes_A[ea].intersects(edge_boxes_B[eb])) continue;
+      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Edge(eb);
+      if (dominated(a, b)) continue;
+      if (const auto type = context.EdgeEdge(ea, eb, nullptr)) add(a, b, *type);
+    }
+  }
+
+  // v-e, e-v.
+  for (int i : near_A) {
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      if (!edge_boxes_B[eb].contains(context.p_BvA(i))) continue;
+      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Edge(eb);
+      if (!dominated(a, b) && context.VertexEdge(i, eb)) add(a, b, ContactType::kVertexEdge);
+    }
+  }
+  for (int j : near_B) {
+    const Eigen::Vector3d& p = B.vertex(VertexIndex(j)).p_P;
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      if (!edge_boxes_A[ea].contains(p)) continue;
+      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Vertex(j);
+      if (!dominated(a, b) && context.EdgeVertex(ea, j)) add(a, b, ContactType::kEdgeVertex);
+    }
+  }
+
+  // v-v.
+  for (int i : near_A) {
+    for (int j : near_B) {
+      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Vertex(j);
+      if (!dominated(a, b) && context.VertexVertex(i, j)) add(a, b, ContactType::kVertexVertex);
     }
   }
   return touching;
@@ -160,16 +198,6 @@ Identification Identify(const ContactPair& pair, const Eigen::Isometry3d& X_BA) 
   std::vector<PrincipalContact> principal;
   Identification result;
   for (const Contact& c : touching) {
-    bool dominated = false;
-    for (const Contact& other : touching) {
-      if (other.a == c.a && other.b == c.b) continue;
-      if (internal::InClosure(context.A(), c.a, other.a) &&
-          internal::InClosure(context.B(), c.b, other.b)) {
-        dominated = true;
-        break;
-      }
-    }
-    if (dominated) continue;
     if (IsPrincipalType(c.type)) {
       principal.push_back(PrincipalContact{c.a, c.b});
     } else {

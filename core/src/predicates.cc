@@ -198,6 +198,43 @@ std::vector<Eigen::Vector2d> IntersectConvexPolygons(const std::vector<Eigen::Ve
   return output;
 }
 
+double TriangleOverlapArea(const std::array<Eigen::Vector2d, 3>& a,
+                           const std::array<Eigen::Vector2d, 3>& b,
+                           std::vector<Eigen::Vector2d>* corners) {
+  // Sutherland-Hodgman of a against b's three edges; a convex polygon clipped by one half-plane
+  // gains at most one vertex, so 3 + 3 vertices suffice.
+  constexpr int kCapacity = 8;
+  std::array<Eigen::Vector2d, kCapacity> buffer[2];
+  int count = 3;
+  for (int k = 0; k < 3; ++k) buffer[0][k] = a[k];
+  int current = 0;
+  for (int j = 0; j < 3 && count > 0; ++j) {
+    const Eigen::Vector2d& c0 = b[j];
+    const Eigen::Vector2d& c1 = b[(j + 1) % 3];
+    const auto& in = buffer[current];
+    auto& out = buffer[1 - current];
+    int n = 0;
+    for (int i = 0; i < count; ++i) {
+      const Eigen::Vector2d& p = in[i];
+      const Eigen::Vector2d& q = in[(i + 1) % count];
+      const double dp = Orient2d(c0, c1, p);
+      const double dq = Orient2d(c0, c1, q);
+      if (dp >= 0.0 && n < kCapacity) out[n++] = p;
+      if ((dp >= 0.0) != (dq >= 0.0) && dp != dq && n < kCapacity) {
+        out[n++] = p + (dp / (dp - dq)) * (q - p);
+      }
+    }
+    count = n;
+    current = 1 - current;
+  }
+  if (count < 3) return 0.0;
+  const auto& poly = buffer[current];
+  double twice = 0.0;
+  for (int i = 0; i < count; ++i) twice += Cross(poly[i], poly[(i + 1) % count]);
+  if (corners != nullptr) corners->insert(corners->end(), poly.begin(), poly.begin() + count);
+  return 0.5 * twice;
+}
+
 std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q) {
   std::vector<Polygon2d> result;
   if (p.empty() || q.empty()) return result;

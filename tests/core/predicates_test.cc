@@ -104,6 +104,29 @@ TEST(IntersectConvexPolygons, OverlapOfSquaresAndDisjoint) {
   EXPECT_NEAR(SignedArea(IntersectConvexPolygons(a, d)), 0.0, 1e-15);
 }
 
+TEST(TriangleOverlapArea, AgreesWithPolygonClipping) {
+  const std::array<Eigen::Vector2d, 3> a = {{{0, 0}, {4, 0}, {0, 4}}};
+  const std::array<Eigen::Vector2d, 3> b = {{{1, -1}, {3, 3}, {-1, 3}}};
+  std::vector<Eigen::Vector2d> corners;
+  const double area = TriangleOverlapArea(a, b, &corners);
+  const double expected =
+      SignedArea(IntersectConvexPolygons({a.begin(), a.end()}, {b.begin(), b.end()}));
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(area, expected, 1e-12);
+  EXPECT_NEAR(SignedArea(corners), expected, 1e-12);
+  // Star of David: the overlap is a hexagon of 2/3 of each triangle's area.
+  const std::array<Eigen::Vector2d, 3> up = {{{-1, -1}, {1, -1}, {0, 1}}};
+  const std::array<Eigen::Vector2d, 3> down = {{{1, 1.0 / 3}, {-1, 1.0 / 3}, {0, -5.0 / 3}}};
+  corners.clear();
+  EXPECT_NEAR(TriangleOverlapArea(up, down, &corners), 2.0 * 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(corners.size(), 6u);
+  // Disjoint and edge-sharing triangles.
+  const std::array<Eigen::Vector2d, 3> far = {{{10, 10}, {11, 10}, {10, 11}}};
+  EXPECT_EQ(TriangleOverlapArea(a, far), 0.0);
+  const std::array<Eigen::Vector2d, 3> neighbour = {{{4, 0}, {4, 4}, {0, 4}}};
+  EXPECT_NEAR(TriangleOverlapArea(a, neighbour), 0.0, 1e-12);
+}
+
 TEST(IntersectPolygons, NonConvexAndHoles) {
   // L with the square [0.5, 2] x [0.5, 2]: the overlap is an L of area 2.25 - 1 = 1.25.
   const Polygon2d square = {{{0.5, 0.5}, {2, 0.5}, {2, 2}, {0.5, 2}}};

@@ -77,6 +77,12 @@ std::vector<std::array<double, 2>> ClipSegmentToPolygonInterior(const Polygon2d&
 std::vector<Eigen::Vector2d> IntersectConvexPolygons(const std::vector<Eigen::Vector2d>& subject,
                                                      const std::vector<Eigen::Vector2d>& clip);
 
+/// Area of the intersection of two triangles (each counter-clockwise), without allocating;
+/// when `corners` is non-null the intersection's vertices are appended to it.
+double TriangleOverlapArea(const std::array<Eigen::Vector2d, 3>& a,
+                           const std::array<Eigen::Vector2d, 3>& b,
+                           std::vector<Eigen::Vector2d>* corners = nullptr);
+
 /// Intersection of two general polygons with holes (Boost.Geometry), as a list of polygons in
 /// the orientation documented for Polygon2d, largest area first. Used for contact regions, not
 /// for decisions (decisions use triangle clipping, which is robust for coincident edges).
