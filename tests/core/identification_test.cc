@@ -101,6 +101,29 @@ TEST_F(CubeLShape, ToleranceBoundary) {
   }
 }
 
+TEST_F(CubeLShape, ToleranceBoundaryAlongEachContactNormal) {
+  for (const ContactCase& c : cases_) {
+    if (c.cf.size() != 1) continue;
+    SCOPED_TRACE(c.name);
+    const PrincipalContact pc = c.cf[0];
+    const auto region = TouchingRegion(pair_, pc, c.X_BA);
+    ASSERT_TRUE(region.has_value());
+    const Eigen::Vector3d n = region->n_B;
+    for (const double k : {0.5, -0.5}) {
+      const Eigen::Isometry3d X = testing::Shifted(c.X_BA, k * tol() * n);
+      EXPECT_EQ(Identify(pair_, X).cf, c.cf) << "shift " << k << " tol";
+      EXPECT_TRUE(PrincipalContactHolds(pair_, pc, X)) << "shift " << k << " tol";
+    }
+    for (const double k : {2.0, -10.0}) {
+      const Eigen::Isometry3d X = testing::Shifted(c.X_BA, k * tol() * n);
+      EXPECT_FALSE(TouchingRegion(pair_, pc, X).has_value()) << "shift " << k << " tol";
+      EXPECT_FALSE(PrincipalContactHolds(pair_, pc, X)) << "shift " << k << " tol";
+      EXPECT_FALSE(Identify(pair_, X).cf.Contains(pc)) << "shift " << k << " tol";
+    }
+    EXPECT_TRUE(Identify(pair_, testing::Shifted(c.X_BA, 2.0 * tol() * n)).cf.empty());
+  }
+}
+
 TEST_F(CubeLShape, NonConvexFaceExcludesItsNotch) {
   const ContactCase& c = Case("v-f non-convex end cap");
   // Move the vertex from (19.9, 0, 19.9) to (20.1, 0, 20.1): outside the L-shaped end cap.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/contact_geometry.h"
 #include "test_utilities/contact_fixtures.h"
 #include "test_utilities/model_fixtures.h"
 
@@ -75,6 +76,25 @@ TEST_F(CheckConfigurationTest, PenetrationByTenTolerancesIsFlagged) {
     // Half a tolerance in is still a valid contact.
     const Eigen::Isometry3d grazing = testing::Shifted(c.X_BA, V(0, 0, -0.5 * tol));
     EXPECT_TRUE(CheckConfiguration(pair_, c.cf, grazing, true).valid);
+  }
+}
+
+TEST_F(CheckConfigurationTest, PushedInAlongTheContactNormalIsLocalPenetration) {
+  const double tol = pair_.tolerances().length;
+  for (const auto& c : cases_) {
+    if (c.cf.size() != 1) continue;
+    SCOPED_TRACE(c.name);
+    const auto region = TouchingRegion(pair_, c.cf[0], c.X_BA);
+    ASSERT_TRUE(region.has_value());
+    const ValidityReport in =
+        CheckConfiguration(pair_, c.cf, testing::Shifted(c.X_BA, -10 * tol * region->n_B));
+    EXPECT_FALSE(in.locally_valid);
+    EXPECT_FALSE(in.valid);
+    const ValidityReport out =
+        CheckConfiguration(pair_, c.cf, testing::Shifted(c.X_BA, 10 * tol * region->n_B));
+    EXPECT_TRUE(out.locally_valid);
+    EXPECT_FALSE(out.cf_matches);
+    EXPECT_FALSE(out.valid);
   }
 }
 
