@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -17,7 +18,13 @@ using Eigen::Vector3d;
 
 class PolyhedronInvariants : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override { model_ = testing::LoadModel(GetParam()); }
+  // Each model is imported once for all the invariant tests (keeps the sanitizer run fast).
+  void SetUp() override {
+    static std::map<std::string, Polyhedron> cache;
+    auto it = cache.find(GetParam());
+    if (it == cache.end()) it = cache.emplace(GetParam(), testing::LoadModel(GetParam())).first;
+    model_ = it->second;
+  }
   Polyhedron model_;
 };
 
