@@ -206,8 +206,10 @@ Identification Identify(const ContactPair& pair, const Eigen::Isometry3d& X_BA) 
   }
   result.cf = ContactFormation(std::move(principal));
   std::sort(result.degenerate.begin(), result.degenerate.end());
-  spdlog::trace("Identify: {} touching pairs, CF '{}', {} degenerate", touching.size(),
-                result.cf.ToString(), result.degenerate.size());
+  if (spdlog::should_log(spdlog::level::trace)) {
+    spdlog::trace("Identify: {} touching pairs, CF '{}', {} degenerate", touching.size(),
+                  result.cf.ToString(), result.degenerate.size());
+  }
   return result;
 }
 

@@ -17,8 +17,10 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
     report.globally_valid = !HasGlobalOverlap(pair, X_BA);
     report.valid = report.valid && report.globally_valid;
   }
-  spdlog::trace("CheckConfiguration '{}': identified '{}', local {}, global {}", cf.ToString(),
-                report.identified.cf.ToString(), report.locally_valid, report.globally_valid);
+  if (spdlog::should_log(spdlog::level::trace)) {
+    spdlog::trace("CheckConfiguration '{}': identified '{}', local {}, global {}", cf.ToString(),
+                  report.identified.cf.ToString(), report.locally_valid, report.globally_valid);
+  }
   return report;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cfplan/core/contact_geometry.h"
+#include "cfplan/core/predicates.h"
 #include "cfplan/core/random.h"
 #include "test_utilities/contact_fixtures.h"
 #include "test_utilities/expect.h"
@@ -249,6 +250,75 @@ TEST_F(CubeLShape, RandomEdgeCrossings) {
     ++checked;
   }
   EXPECT_GT(checked, 30);
+}
+
+// A point well inside face f of P: the centroid of the face triangle farthest from the face's
+// boundary, and that distance.
+std::pair<Eigen::Vector3d, double> InteriorPoint(const Polyhedron& P, int f) {
+  const Face& face = P.face(FaceIndex(f));
+  const auto basis = PlaneBasis(face.n_P);
+  Polygon2d polygon;
+  for (const auto& loop : face.loops) {
+    polygon.emplace_back();
+    for (VertexIndex v : loop) {
+      const Eigen::Vector3d& p = P.vertex(v).p_P;
+      polygon.back().emplace_back(basis[0].dot(p), basis[1].dot(p));
+    }
+  }
+  Eigen::Vector3d best = Eigen::Vector3d::Zero();
+  double best_distance = -1.0;
+  for (const auto& t : face.triangles) {
+    const Eigen::Vector3d c = (P.vertex(t[0]).p_P + P.vertex(t[1]).p_P + P.vertex(t[2]).p_P) / 3;
+    const double d = DistanceToBoundary(polygon, {basis[0].dot(c), basis[1].dot(c)});
+    if (d > best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return {best, best_distance};
+}
+
+TEST(Identify, TinyCubeOnEveryFaceOfEveryDataModel) {
+  // A small cube put vertex-down, edge-down and face-down on a point well inside every face of
+  // every data model (non-convex faces, faces with holes, imported meshes) touches that face
+  // only: v-f, e-f and f-f.
+  RandomGenerator rng(17);
+  using V = Eigen::Vector3d;
+  int checked = 0;
+  for (const std::string& name : testing::AllModelNames()) {
+    SCOPED_TRACE(name);
+    Polyhedron B = testing::LoadModel(name);
+    double margin = 0.01 * B.diagonal();
+    std::vector<std::pair<V, double>> points;
+    for (int f = 0; f < B.num_faces(); ++f) {
+      points.push_back(InteriorPoint(B, f));
+      margin = std::min(margin, 0.2 * points.back().second);
+    }
+    ASSERT_GT(margin, 1e-6 * B.diagonal());
+    const double h = 0.5 * margin;  // half side of the cube
+    const ContactPair pair(testing::MakeBox(V::Constant(2 * h)), std::move(B));
+    const Polyhedron& A = pair.moving();
+    const ElementRef corner = testing::VertexAt(A, V(-h, -h, -h));
+    const ElementRef edge = testing::EdgeAt(A, V(-h, -h, -h), V(h, -h, -h));
+    const ElementRef bottom = testing::FaceAt(A, -V::UnitZ(), V(0, 0, -h));
+    for (int f = 0; f < pair.fixed().num_faces(); ++f) {
+      const V n = pair.fixed().face(FaceIndex(f)).n_P;
+      const V c = points[f].first;
+      const ElementRef face = ElementRef::Face(f);
+      const double spin = rng.Uniform(-M_PI, M_PI);
+      const Eigen::Isometry3d X_vertex = testing::PoseTaking(
+          testing::RotationTaking(V(-1, -1, -1).normalized(), -n, spin), V(-h, -h, -h), c);
+      const Eigen::Isometry3d X_edge = testing::PoseTaking(
+          testing::RotationTaking(V(0, -1, -1).normalized(), -n, spin), V(0, -h, -h), c);
+      const Eigen::Isometry3d X_face = testing::PoseTaking(
+          testing::RotationTaking(-V::UnitZ(), -n, spin), V(0, 0, -h), c);
+      EXPECT_EQ(Identify(pair, X_vertex).cf, ContactFormation({{corner, face}})) << "face " << f;
+      EXPECT_EQ(Identify(pair, X_edge).cf, ContactFormation({{edge, face}})) << "face " << f;
+      EXPECT_EQ(Identify(pair, X_face).cf, ContactFormation({{bottom, face}})) << "face " << f;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(Identify, CubeInUChannelGapTouchesThreeFaces) {
