@@ -37,7 +37,8 @@ std::optional<ContactRegion> TouchingRegion(const ContactPair& pair, const Princ
 // pair.tolerances().length; an f-f overlap counts when its area exceeds length × scale; an
 // e-f/f-e segment counts when its part strictly inside the face (not along the face's boundary)
 // is longer than the length tolerance. For an f-f overlap of several components (non-convex
-// faces), points_B lists the outer boundary of each component in turn, largest first.
+// faces), points_B lists the outer boundary of each component in turn, largest first. For an
+// e-f/f-e segment interrupted by a notch or a hole of the face, points_B holds its outermost ends.
 // @throws InputError when an element index is out of range, pc's kinds are degenerate, or X_BA
 //         is not a rigid transform.
 
