@@ -181,6 +181,7 @@ class Importer {
     ComputeTriangleGeometry();
     GroupByPlane();
     for (std::size_t g = 0; g < groups_.size(); ++g) MergeGroup(g);
+    OrderFacesAsInFile();
     SimplifyLoops();
     SnapToPlanes();
     std::vector<Vector3> points;
@@ -420,6 +421,31 @@ class Importer {
       face_plane_group_.push_back(static_cast<int>(g));
       faces_.push_back(std::move(face));
     }
+  }
+
+  // Numbers faces in file order: by the first triangle of their plane group, then (several
+  // coplanar faces) by their smallest vertex, which is also in file order.
+  void OrderFacesAsInFile() {
+    std::vector<int> first_triangle(groups_.size());
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      first_triangle[g] = *std::min_element(groups_[g].begin(), groups_[g].end());
+    }
+    std::vector<std::pair<std::pair<int, int>, int>> keys;
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      const Loop& outer = faces_[f].loops[0];
+      keys.push_back({{first_triangle[face_plane_group_[f]],
+                       *std::min_element(outer.begin(), outer.end())},
+                      static_cast<int>(f)});
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<MergedFace> ordered;
+    std::vector<int> ordered_groups;
+    for (const auto& key : keys) {
+      ordered.push_back(std::move(faces_[key.second]));
+      ordered_groups.push_back(face_plane_group_[key.second]);
+    }
+    faces_ = std::move(ordered);
+    face_plane_group_ = std::move(ordered_groups);
   }
 
   // Drops loop points that are straight (collinear mid-edge points) in every loop that uses them,

@@ -81,6 +81,31 @@ TEST(LoadPolyhedron, FacetedRoundPegImports) {
   EXPECT_NEAR(peg.volume(), cylinder, 0.01 * cylinder);
 }
 
+TEST(LoadPolyhedron, FacesAndVerticesFollowFileOrder) {
+  // cube.obj lists its faces -z, +z, -y, +y, -x, +x; its first face "f 1 4 3 2" uses the corners
+  // (-,-,-), (-,+,-), (+,+,-), (+,-,-) first.
+  const Polyhedron cube = LoadModel("paper/cube.obj");
+  const Eigen::Vector3d normals[6] = {-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(),
+                                      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(),
+                                      -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_TRUE(cube.face(FaceIndex(f)).n_P.isApprox(normals[f])) << f;
+  }
+  const Eigen::Vector3d first_vertices[4] = {{-10, -10, -10}, {-10, 10, -10}, {10, 10, -10},
+                                             {10, -10, -10}};
+  for (int v = 0; v < 4; ++v) {
+    EXPECT_TRUE(cube.vertex(VertexIndex(v)).p_P.isApprox(first_vertices[v])) << v;
+  }
+  // The U-channel's two coplanar wall tops (z = 60) are two faces, the first polygon's first.
+  const Polyhedron u = LoadModel("paper/u_channel.obj");
+  int tops = 0;
+  for (const Face& face : u.faces()) {
+    if (face.n_P.isApprox(Eigen::Vector3d::UnitZ()) && std::abs(face.offset - 60) < 1e-9) ++tops;
+  }
+  EXPECT_EQ(tops, 2);
+  EXPECT_TRUE(u.face(FaceIndex(0)).n_P.isApprox(-Eigen::Vector3d::UnitY()));  // front profile
+}
+
 TEST(LoadPolyhedron, PaperModelGeometry) {
   const Polyhedron cube = LoadModel("paper/cube.obj");
   EXPECT_NEAR(cube.volume(), 8000.0, 1e-9);

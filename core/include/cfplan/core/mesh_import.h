@@ -32,7 +32,10 @@ struct ImportParams {
 /// ungrouped triangle and take every triangle facing the same way whose three corners lie within
 /// `tol` of the refitted plane; boundary points within `tol` of the segment between their
 /// neighbours are dropped unless they are a corner of another face. The result's indices are
-/// deterministic for a given file (see `Polyhedron::FromPolygons`; vertices follow file order).
+/// deterministic for a given file and follow it: vertices in order of first use, faces in order
+/// of their first triangle (coplanar faces of one plane by smallest vertex), each loop starting at
+/// its smallest vertex; edges as in `Polyhedron::FromPolygons`. For a file with one polygon per
+/// face (like `data/models/paper/`), face i is the file's i-th polygon.
 /// Materials (.mtl) are not needed. Never prints; logs at debug/trace.
 /// @throws InputError naming the file and the problem: unreadable, not closed, not manifold,
 ///         self-intersecting, zero-area faces, fewer than four vertices, non-finite numbers.
