@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -165,6 +166,7 @@ std::pair<double, double> ProjectOnSegment(const Vector3& a, const Vector3& b, c
 struct MergedFace {
   std::vector<Loop> loops;  // Welded vertex indices; loops[0] outer.
   Vector3 normal;           // The group's normal, then the face's fitted normal.
+  int first_triangle = -1;  // Smallest index of the triangles it was merged from.
 };
 
 class Importer {
@@ -417,35 +419,38 @@ class Importer {
                           " lies in no face (inconsistent triangle orientation)");
       group_faces[best].loops.push_back(hole);
     }
-    for (MergedFace& face : group_faces) {
-      face_plane_group_.push_back(static_cast<int>(g));
-      faces_.push_back(std::move(face));
+    // Each triangle belongs to the smallest outer loop containing its centroid.
+    for (int t : members) {
+      int best = outers.size() == 1 ? 0 : -1;
+      double best_area = 0.0;
+      const Vector2 centroid = (pts[triangles_[t][0]] + pts[triangles_[t][1]] +
+                                pts[triangles_[t][2]]) / 3.0;
+      for (std::size_t o = 0; o < outers.size() && outers.size() > 1; ++o) {
+        const double area = SignedArea2(pts, outers[o]);
+        if (InsideLoop(pts, outers[o], centroid) && (best < 0 || area < best_area)) {
+          best = static_cast<int>(o);
+          best_area = area;
+        }
+      }
+      if (best >= 0 && (group_faces[best].first_triangle < 0 ||
+                        t < group_faces[best].first_triangle)) {
+        group_faces[best].first_triangle = t;
+      }
     }
+    for (MergedFace& face : group_faces) faces_.push_back(std::move(face));
   }
 
-  // Numbers faces in file order: by the first triangle of their plane group, then (several
-  // coplanar faces) by their smallest vertex, which is also in file order.
+  // Numbers faces in file order: by their first triangle (then by smallest vertex, which is
+  // also in file order, for a face no triangle centroid fell in).
   void OrderFacesAsInFile() {
-    std::vector<int> first_triangle(groups_.size());
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-      first_triangle[g] = *std::min_element(groups_[g].begin(), groups_[g].end());
-    }
-    std::vector<std::pair<std::pair<int, int>, int>> keys;
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
-      const Loop& outer = faces_[f].loops[0];
-      keys.push_back({{first_triangle[face_plane_group_[f]],
-                       *std::min_element(outer.begin(), outer.end())},
-                      static_cast<int>(f)});
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<MergedFace> ordered;
-    std::vector<int> ordered_groups;
-    for (const auto& key : keys) {
-      ordered.push_back(std::move(faces_[key.second]));
-      ordered_groups.push_back(face_plane_group_[key.second]);
-    }
-    faces_ = std::move(ordered);
-    face_plane_group_ = std::move(ordered_groups);
+    auto key = [](const MergedFace& face) {
+      const Loop& outer = face.loops[0];
+      return std::make_pair(face.first_triangle < 0 ? std::numeric_limits<int>::max()
+                                                    : face.first_triangle,
+                            *std::min_element(outer.begin(), outer.end()));
+    };
+    std::stable_sort(faces_.begin(), faces_.end(),
+                     [&](const MergedFace& a, const MergedFace& b) { return key(a) < key(b); });
   }
 
   // Drops loop points that are straight (collinear mid-edge points) in every loop that uses them,
@@ -559,7 +564,6 @@ class Importer {
   std::vector<std::vector<int>> groups_;
   std::vector<Plane> planes_;
   std::vector<MergedFace> faces_;
-  std::vector<int> face_plane_group_;
   std::vector<bool> kept_;
 };
 

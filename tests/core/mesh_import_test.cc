@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -96,14 +98,44 @@ TEST(LoadPolyhedron, FacesAndVerticesFollowFileOrder) {
   for (int v = 0; v < 4; ++v) {
     EXPECT_TRUE(cube.vertex(VertexIndex(v)).p_P.isApprox(first_vertices[v])) << v;
   }
-  // The U-channel's two coplanar wall tops (z = 60) are two faces, the first polygon's first.
-  const Polyhedron u = LoadModel("paper/u_channel.obj");
-  int tops = 0;
-  for (const Face& face : u.faces()) {
-    if (face.n_P.isApprox(Eigen::Vector3d::UnitZ()) && std::abs(face.offset - 60) < 1e-9) ++tops;
+  // For every paper model (one polygon per face), face i has exactly the corners of the file's
+  // i-th polygon, in the same cyclic order. This includes the U-channel's two coplanar wall tops.
+  for (const char* name : {"paper/cube.obj", "paper/bar.obj", "paper/l_shape.obj",
+                           "paper/u_channel.obj"}) {
+    SCOPED_TRACE(name);
+    std::ifstream file(testing::ModelPath(name));
+    std::vector<Eigen::Vector3d> v;
+    std::vector<std::vector<int>> polygons;
+    for (std::string line; std::getline(file, line);) {
+      std::istringstream in(line);
+      std::string tag;
+      in >> tag;
+      if (tag == "v") {
+        Eigen::Vector3d p;
+        in >> p.x() >> p.y() >> p.z();
+        v.push_back(p);
+      } else if (tag == "f") {
+        polygons.emplace_back();
+        for (int i; in >> i;) polygons.back().push_back(i - 1);
+      }
+    }
+    const Polyhedron P = LoadModel(name);
+    ASSERT_EQ(P.num_faces(), static_cast<int>(polygons.size()));
+    for (int f = 0; f < P.num_faces(); ++f) {
+      const auto& loop = P.face(FaceIndex(f)).loops[0];
+      ASSERT_EQ(loop.size(), polygons[f].size()) << "face " << f;
+      const auto start = std::find_if(polygons[f].begin(), polygons[f].end(), [&](int i) {
+        return v[i].isApprox(P.vertex(loop[0]).p_P);
+      });
+      ASSERT_NE(start, polygons[f].end()) << "face " << f;
+      const std::size_t offset = start - polygons[f].begin();
+      for (std::size_t k = 0; k < loop.size(); ++k) {
+        EXPECT_TRUE(P.vertex(loop[k]).p_P.isApprox(
+            v[polygons[f][(offset + k) % loop.size()]]))
+            << "face " << f << " corner " << k;
+      }
+    }
   }
-  EXPECT_EQ(tops, 2);
-  EXPECT_TRUE(u.face(FaceIndex(0)).n_P.isApprox(-Eigen::Vector3d::UnitY()));  // front profile
 }
 
 TEST(LoadPolyhedron, PaperModelGeometry) {
