@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/random.h"
 #include "test_utilities/expect.h"
 
 namespace cfplan {
@@ -128,6 +129,32 @@ TEST(TriangulatePolygon, HolesWithAlignedCorners) {
                     {{1, 1}, {1, 2}, {2, 2}, {2, 1}},
                     {{4, 1}, {4, 2}, {5, 2}, {5, 1}},
                     {{7, 1}, {7, 2}, {8, 2}, {8, 1}}});
+}
+
+TEST(TriangulatePolygon, RandomStarPolygonsWithHoles) {
+  // Star-shaped polygons (radii in [4, 10]) with up to three small square holes inside the
+  // radius-4 disk, which every ray from the centre reaches before the boundary.
+  RandomGenerator random(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE(trial);
+    const int n = 5 + static_cast<int>(random.UniformIndex(20));
+    Loop outer;
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2.0 * M_PI * (k + random.Uniform(0.1, 0.9)) / n;
+      const double radius = random.Uniform(4.0, 10.0);
+      outer.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+    }
+    std::vector<Loop> loops = {outer};
+    const int holes = static_cast<int>(random.UniformIndex(4));
+    const Eigen::Vector2d centres[3] = {{-1.5, -1.0}, {1.5, -1.0}, {0.0, 1.6}};
+    for (int h = 0; h < holes; ++h) {
+      const double r = random.Uniform(0.2, 0.9);
+      const Eigen::Vector2d c = centres[h];
+      loops.push_back({c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(-r, r),
+                       c + Eigen::Vector2d(r, r), c + Eigen::Vector2d(r, -r)});
+    }
+    ExpectExactCover(loops);
+  }
 }
 
 TEST(TriangulatePolygon, RejectsWrongOrientation) {
