@@ -71,13 +71,16 @@ struct CellHash {
 
 // Greedy welding in input order: a point joins the first representative within `tolerance`,
 // else becomes one. Representatives are pairwise farther apart than `tolerance`.
+// Cells are counted from `origin` (the bounding box's minimum corner), so their indices stay
+// below diagonal / tolerance whatever the coordinates' magnitude.
 std::vector<int> Weld(const std::vector<Vector3>& points, const std::vector<bool>& used,
-                      double tolerance, std::vector<Vector3>* welded) {
+                      const Vector3& origin, double tolerance, std::vector<Vector3>* welded) {
   std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
   auto cell = [&](const Vector3& p) {
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / tolerance)),
-                                       static_cast<std::int64_t>(std::floor(p.y() / tolerance)),
-                                       static_cast<std::int64_t>(std::floor(p.z() / tolerance))};
+    const Vector3 q = (p - origin) / tolerance;
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(q.x())),
+                                       static_cast<std::int64_t>(std::floor(q.y())),
+                                       static_cast<std::int64_t>(std::floor(q.z()))};
   };
   std::vector<int> map(points.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -596,10 +599,12 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
     box.extend(scaled[i]);
   }
   const double diagonal = box.diagonal().norm();
+  CFPLAN_THROW_UNLESS(std::isfinite(diagonal), name,
+                      ": non-finite bounding box (coordinates too large)");
   CFPLAN_THROW_UNLESS(diagonal > 0.0, name, ": fewer than 4 vertices: all vertices coincide");
   const double tolerance = params.relative_tolerance * diagonal;
   std::vector<Vector3> welded;
-  const std::vector<int> map = Weld(scaled, used, tolerance, &welded);
+  const std::vector<int> map = Weld(scaled, used, box.min(), tolerance, &welded);
   CFPLAN_THROW_UNLESS(welded.size() >= 4, name, ": fewer than 4 vertices (", welded.size(),
                       " distinct after welding)");
   std::vector<std::array<int, 3>> welded_triangles;
