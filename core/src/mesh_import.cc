@@ -175,12 +175,13 @@ struct MergedFace {
 class Importer {
  public:
   Importer(std::vector<Vector3> vertices, std::vector<std::array<int, 3>> triangles,
-           std::string name, double tolerance, double diagonal)
+           std::string name, double tolerance, double diagonal, bool drop_degenerate)
       : vertices_(std::move(vertices)),
         triangles_(std::move(triangles)),
         name_(std::move(name)),
         tolerance_(tolerance),
-        diagonal_(diagonal) {}
+        diagonal_(diagonal),
+        drop_degenerate_(drop_degenerate) {}
 
   Polyhedron Run() {
     ComputeTriangleGeometry();
@@ -218,6 +219,7 @@ class Importer {
 
  private:
   void ComputeTriangleGeometry() {
+    if (drop_degenerate_) DropDegenerateTriangles();
     const int n = static_cast<int>(triangles_.size());
     normals_.resize(n);
     areas_.resize(n);
@@ -239,6 +241,26 @@ class Importer {
       areas_[t] = 0.5 * cross.norm();
       normals_[t] = cross.normalized();
     }
+  }
+
+  // Height of a triangle over its longest side (0 when two corners coincide).
+  double Height(const std::array<int, 3>& tri) const {
+    const Vector3& a = vertices_[tri[0]];
+    const Vector3& b = vertices_[tri[1]];
+    const Vector3& c = vertices_[tri[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    return longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+  }
+
+  void DropDegenerateTriangles() {
+    std::vector<std::array<int, 3>> kept;
+    for (const auto& tri : triangles_) {
+      if (Height(tri) > tolerance_) kept.push_back(tri);
+    }
+    spdlog::debug("Import '{}': dropped {} degenerate triangles", name_,
+                  triangles_.size() - kept.size());
+    CFPLAN_THROW_UNLESS(!kept.empty(), name_, ": every triangle has zero area");
+    triangles_ = std::move(kept);
   }
 
   bool OnPlane(const Plane& plane, int t) const {
@@ -561,6 +583,7 @@ class Importer {
   std::string name_;
   double tolerance_;
   double diagonal_;
+  bool drop_degenerate_;
   std::vector<Vector3> normals_;
   std::vector<double> areas_;
   std::vector<int> group_of_;
@@ -610,7 +633,8 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
   std::vector<std::array<int, 3>> welded_triangles;
   welded_triangles.reserve(triangles.size());
   for (const auto& t : triangles) welded_triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
-  Importer importer(std::move(welded), std::move(welded_triangles), name, tolerance, diagonal);
+  Importer importer(std::move(welded), std::move(welded_triangles), name, tolerance, diagonal,
+                    params.drop_degenerate_triangles);
   return importer.Run();
 }
 

@@ -180,6 +180,24 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
   }
 }
 
+TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
+  const std::string path = InvalidPath("third_party/factory_round_hole_8mm_subdiv_3x.obj");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
+  ImportParams params;
+  params.drop_degenerate_triangles = true;
+  const Polyhedron hole = LoadPolyhedron(path, params);
+  // A plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8 vertices.
+  const int n = 144;
+  EXPECT_EQ(hole.num_faces(), n + 6);
+  EXPECT_EQ(hole.num_edges(), 3 * n + 12);
+  EXPECT_EQ(hole.num_vertices(), 2 * n + 8);
+  EXPECT_EQ(hole.genus(), 1);
+  // The unit cube with an extra collinear triangle loads as the cube once the sliver is dropped.
+  const Polyhedron cube = LoadPolyhedron(InvalidPath("zero_area_face.obj"), params);
+  EXPECT_EQ(cube.num_faces(), 6);
+  EXPECT_NEAR(cube.volume(), 1.0, 1e-12);
+}
+
 TEST(LoadPolyhedron, ScaleConvertsUnits) {
   ImportParams params;
   params.scale = 0.001;  // mm -> m

@@ -19,6 +19,10 @@ struct ImportParams {
   double relative_tolerance = kDefaultRelativeImportTolerance;
   /// Uniform scale applied to every coordinate (unit conversion), > 0.
   double scale = 1.0;
+  /// When false (default), a triangle lower than the tolerance is a zero-area error; when true,
+  /// such slivers (left by T-junction repair in some exporters) are dropped before merging; the
+  /// mesh must still close up without them.
+  bool drop_degenerate_triangles = false;
 };
 
 /// Loads a mesh file (format from its content/extension, via assimp) into a Polyhedron: welds
