@@ -225,8 +225,19 @@ INSTANTIATE_TEST_SUITE_P(AllModels, PolyhedronInvariants,
 TEST(AllModelNames, FindsEveryDataModelSorted) {
   const std::vector<std::string> names = testing::AllModelNames();
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  EXPECT_EQ(names.size(), 5u + 4u + 9u + 6u);  // formats, paper, AGH, Factory
-  EXPECT_NE(std::find(names.begin(), names.end(), "paper/cube.obj"), names.end());
+  EXPECT_TRUE(std::adjacent_find(names.begin(), names.end()) == names.end());
+  for (const char* expected :
+       {"formats/l_shape.off", "formats/l_shape_binary.stl", "paper/cube.obj", "paper/u_channel.obj",
+        "third_party/agh-scene-props/holes/4gon_box_t5mm.stl",
+        "third_party/agh-scene-props/pegs/12gon_peg.stl",
+        "third_party/isaacgymenvs-factory/factory_rectangular_hole_16mm_subdiv_3x.obj"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  for (const std::string& name : names) {
+    EXPECT_EQ(name.find("README"), std::string::npos);
+    EXPECT_EQ(name.find(".txt"), std::string::npos);
+  }
+  EXPECT_GE(names.size(), 5u + 4u + 9u + 6u);  // formats, paper, AGH, Factory (others may add)
 }
 
 }  // namespace
