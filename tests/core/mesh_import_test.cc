@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,61 @@ TEST(LoadPolyhedron, FacetedRoundPegImports) {
   EXPECT_NEAR(peg.volume(), cylinder, 0.01 * cylinder);
 }
 
+TEST(LoadPolyhedron, FacesAndVerticesFollowFileOrder) {
+  // cube.obj lists its faces -z, +z, -y, +y, -x, +x; its first face "f 1 4 3 2" uses the corners
+  // (-,-,-), (-,+,-), (+,+,-), (+,-,-) first.
+  const Polyhedron cube = LoadModel("paper/cube.obj");
+  const Eigen::Vector3d normals[6] = {-Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(),
+                                      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(),
+                                      -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_TRUE(cube.face(FaceIndex(f)).n_P.isApprox(normals[f])) << f;
+  }
+  const Eigen::Vector3d first_vertices[4] = {{-10, -10, -10}, {-10, 10, -10}, {10, 10, -10},
+                                             {10, -10, -10}};
+  for (int v = 0; v < 4; ++v) {
+    EXPECT_TRUE(cube.vertex(VertexIndex(v)).p_P.isApprox(first_vertices[v])) << v;
+  }
+  // For every paper model (one polygon per face), face i has exactly the corners of the file's
+  // i-th polygon, in the same cyclic order. This includes the U-channel's two coplanar wall tops.
+  for (const char* name : {"paper/cube.obj", "paper/bar.obj", "paper/l_shape.obj",
+                           "paper/u_channel.obj"}) {
+    SCOPED_TRACE(name);
+    std::ifstream file(testing::ModelPath(name));
+    std::vector<Eigen::Vector3d> v;
+    std::vector<std::vector<int>> polygons;
+    for (std::string line; std::getline(file, line);) {
+      std::istringstream in(line);
+      std::string tag;
+      in >> tag;
+      if (tag == "v") {
+        Eigen::Vector3d p;
+        in >> p.x() >> p.y() >> p.z();
+        v.push_back(p);
+      } else if (tag == "f") {
+        polygons.emplace_back();
+        for (int i; in >> i;) polygons.back().push_back(i - 1);
+      }
+    }
+    const Polyhedron P = LoadModel(name);
+    ASSERT_EQ(P.num_faces(), static_cast<int>(polygons.size()));
+    for (int f = 0; f < P.num_faces(); ++f) {
+      const auto& loop = P.face(FaceIndex(f)).loops[0];
+      ASSERT_EQ(loop.size(), polygons[f].size()) << "face " << f;
+      const auto start = std::find_if(polygons[f].begin(), polygons[f].end(), [&](int i) {
+        return v[i].isApprox(P.vertex(loop[0]).p_P);
+      });
+      ASSERT_NE(start, polygons[f].end()) << "face " << f;
+      const std::size_t offset = start - polygons[f].begin();
+      for (std::size_t k = 0; k < loop.size(); ++k) {
+        EXPECT_TRUE(P.vertex(loop[k]).p_P.isApprox(
+            v[polygons[f][(offset + k) % loop.size()]]))
+            << "face " << f << " corner " << k;
+      }
+    }
+  }
+}
+
 TEST(LoadPolyhedron, PaperModelGeometry) {
   const Polyhedron cube = LoadModel("paper/cube.obj");
   EXPECT_NEAR(cube.volume(), 8000.0, 1e-9);
@@ -121,6 +178,24 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
     CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": ");
     CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), problem);
   }
+}
+
+TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
+  const std::string path = InvalidPath("third_party/factory_round_hole_8mm_subdiv_3x.obj");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
+  ImportParams params;
+  params.drop_degenerate_triangles = true;
+  const Polyhedron hole = LoadPolyhedron(path, params);
+  // A plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8 vertices.
+  const int n = 144;
+  EXPECT_EQ(hole.num_faces(), n + 6);
+  EXPECT_EQ(hole.num_edges(), 3 * n + 12);
+  EXPECT_EQ(hole.num_vertices(), 2 * n + 8);
+  EXPECT_EQ(hole.genus(), 1);
+  // The unit cube with an extra collinear triangle loads as the cube once the sliver is dropped.
+  const Polyhedron cube = LoadPolyhedron(InvalidPath("zero_area_face.obj"), params);
+  EXPECT_EQ(cube.num_faces(), 6);
+  EXPECT_NEAR(cube.volume(), 1.0, 1e-12);
 }
 
 TEST(LoadPolyhedron, ScaleConvertsUnits) {
