@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/identification.h"
 #include "cfplan/core/predicates.h"
 #include "test_utilities/contact_fixtures.h"
 #include "test_utilities/expect.h"
@@ -127,6 +128,29 @@ TEST_F(TouchingRegionTest, EdgeFaceClippedByTheFaceBoundary) {
   EXPECT_NEAR((r->points_B[0] - r->points_B[1]).norm(), 15.0, 1e-9);
   // Entirely off the floor: no contact.
   EXPECT_FALSE(TouchingRegion(pair_, c.cf[0], testing::Shifted(c.X_BA, V(0, -60, 0))));
+}
+
+TEST(TouchingRegion, EdgeFaceAcrossAHole) {
+  // The bar's lower edge lies across the hole block's top face (hole x in [30, 50]), sticking
+  // out on both sides: the part inside the face is two pieces, the region spans them.
+  const ContactPair pair(testing::LoadModel("paper/bar.obj"), testing::MakeHoleBlock());
+  const ElementRef edge = testing::EdgeAt(pair.moving(), V(-50, -10, -10), V(50, -10, -10));
+  const ElementRef top = testing::FaceAt(pair.fixed(), V::UnitZ(), V(10, 10, 20));
+  const Eigen::Isometry3d X = testing::PoseTaking(
+      Eigen::AngleAxisd(0.4, V::UnitX()).toRotationMatrix(), V(0, -10, -10), V(45, 40, 20));
+  const auto r = TouchingRegion(pair, {edge, top}, X);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->points_B.size(), 2u);
+  const V lo = r->points_B[0].x() < r->points_B[1].x() ? r->points_B[0] : r->points_B[1];
+  const V hi = r->points_B[0].x() < r->points_B[1].x() ? r->points_B[1] : r->points_B[0];
+  EXPECT_TRUE(MatricesNear(lo, V(0, 40, 20), 1e-9));
+  EXPECT_TRUE(MatricesNear(hi, V(80, 40, 20), 1e-9));
+  const Identification id = Identify(pair, X);
+  EXPECT_EQ(id.cf, ContactFormation({{edge, top}}));
+  EXPECT_TRUE(id.degenerate.empty());
+  // Lifted by 2 tol: no contact.
+  EXPECT_FALSE(TouchingRegion(pair, {edge, top},
+                              testing::Shifted(X, V(0, 0, 2 * pair.tolerances().length))));
 }
 
 TEST_F(TouchingRegionTest, VertexFacePoint) {
