@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <utility>
 #include <vector>
@@ -116,21 +115,24 @@ double SolidAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 2.0 * std::atan2(numerator, denominator);
 }
 
-// True when q (in B's frame) lies inside the closed polyhedron P placed by X, farther than tol
-// from its surface: winding number (sum of solid angles / 4 pi) of P's triangles about q.
-bool StrictlyInside(const Vec3& q, const Polyhedron& P, const Eigen::Isometry3d& X,
-                    const Eigen::AlignedBox3d& box_B, double tol) {
-  if (box_B.exteriorDistance(q) > 0.0) return false;
+// Where q (in B's frame) lies relative to the closed polyhedron P placed by X: on its surface
+// (within tol), or inside or outside by the winding number (sum of solid angles / 4 pi).
+enum class PointLocation { kOnSurface, kInside, kOutside };
+
+PointLocation Locate(const Vec3& q, const Polyhedron& P, const Eigen::Isometry3d& X,
+                     const Eigen::AlignedBox3d& box, double tol) {
+  if (box.exteriorDistance(q) > tol) return PointLocation::kOutside;
   double solid_angle = 0.0;
   for (const Face& face : P.faces()) {
     for (const auto& t : face.triangles) {
       const std::array<Vec3, 3> p = {X * P.vertex(t[0]).p_P, X * P.vertex(t[1]).p_P,
                                      X * P.vertex(t[2]).p_P};
-      if (PointTriangleDistance(q, p) <= tol) return false;
+      if (PointTriangleDistance(q, p) <= tol) return PointLocation::kOnSurface;
       solid_angle += SolidAngle(p[0] - q, p[1] - q, p[2] - q);
     }
   }
-  return solid_angle > 2.0 * M_PI;  // winding number > 1/2
+  // The winding number of a closed oriented surface is an integer: 1 inside, 0 outside.
+  return solid_angle > 2.0 * M_PI ? PointLocation::kInside : PointLocation::kOutside;
 }
 
 // Sample points of P placed by X: its vertices and the centroids of its face triangles.
@@ -145,15 +147,51 @@ std::vector<Vec3> SamplePoints(const Polyhedron& P, const Eigen::Isometry3d& X) 
   return points;
 }
 
-// True when a sample point of `inner` (placed by X_inner) lies strictly inside `outer` (placed
-// by X_outer).
-bool AnyPointStrictlyInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
-                            const Polyhedron& outer, const Eigen::Isometry3d& X_outer,
-                            double tol) {
+// True when the first sample point of `inner` (placed by X_inner) that is off the surface of
+// `outer` (placed by X_outer) lies inside `outer`. Without boundary crossings, the boundary of
+// `inner` is inside, outside or on that of `outer`, so one such point decides.
+bool ClearPointInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
+                      const Polyhedron& outer, const Eigen::Isometry3d& X_outer, double tol) {
   Eigen::AlignedBox3d box;
   for (const Vertex& v : outer.vertices()) box.extend(X_outer * v.p_P);
   for (const Vec3& q : SamplePoints(inner, X_inner)) {
-    if (StrictlyInside(q, outer, X_outer, box, tol)) return true;
+    const PointLocation location = Locate(q, outer, X_outer, box, tol);
+    if (location != PointLocation::kOnSurface) return location == PointLocation::kInside;
+  }
+  return false;
+}
+
+// Calls visit(triangle of A, triangle of B) for every pair of BVH leaves whose bounding volumes
+// (the RSS part of FCL's OBBRSS) come within tol, by a simultaneous descent of both trees.
+// Stops and returns true as soon as visit does.
+template <typename Visit>
+bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
+                            const Eigen::Isometry3d& X_BA,
+                            const fcl::BVHModel<fcl::OBBRSSd>& bvh_B, double tol, Visit visit) {
+  if (bvh_A.getNumBVs() == 0 || bvh_B.getNumBVs() == 0) return false;
+  // fcl::distance(R, T, b1, b2) takes (R, T) as the pose of b2's frame in b1's, as FCL's own
+  // traversal nodes compute it (relativeTransform): here B's frame in A's.
+  const Eigen::Isometry3d X_AB = X_BA.inverse();
+  const Eigen::Matrix3d R = X_AB.linear();
+  const Vec3 T = X_AB.translation();
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    const fcl::BVNode<fcl::OBBRSSd>& node_A = bvh_A.getBV(i);
+    const fcl::BVNode<fcl::OBBRSSd>& node_B = bvh_B.getBV(j);
+    if (fcl::distance(R, T, node_A.bv, node_B.bv) > tol) continue;
+    if (node_A.isLeaf() && node_B.isLeaf()) {
+      if (visit(node_A.primitiveId(), node_B.primitiveId())) return true;
+      continue;
+    }
+    if (!node_A.isLeaf() && (node_B.isLeaf() || node_A.bv.size() >= node_B.bv.size())) {
+      stack.emplace_back(node_A.leftChild(), j);
+      stack.emplace_back(node_A.rightChild(), j);
+    } else {
+      stack.emplace_back(i, node_B.leftChild());
+      stack.emplace_back(i, node_B.rightChild());
+    }
   }
   return false;
 }
@@ -196,32 +234,29 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
   const double tol = pair.tolerances().length;
   const ContactPair::CollisionData& data = pair.collision_data();
 
-  // FCL proposes the triangle pairs that intersect. Every transversal crossing intersects along
-  // a segment longer than tol, so FCL cannot miss it.
-  fcl::CollisionRequestd request(std::numeric_limits<std::size_t>::max(), false);
-  fcl::CollisionResultd result;
-  fcl::collide(data.moving.bvh.get(), fcl::Transform3d(X_BA.matrix()), data.fixed.bvh.get(),
-               fcl::Transform3d::Identity(), request, result);
-  std::vector<fcl::Contactd> contacts;
-  result.getContacts(contacts);
-  for (const fcl::Contactd& contact : contacts) {
-    const int ta = contact.b1;
-    const int tb = contact.b2;
-    const FaceIndex fa = data.moving.triangle_face[ta];
-    const FaceIndex fb = data.fixed.triangle_face[tb];
-    const PlacedTriangle a = Place(A, A.face(fa), data.moving.triangles[ta], X_BA);
-    const PlacedTriangle b = Place(B, B.face(fb), data.fixed.triangles[tb],
-                                   Eigen::Isometry3d::Identity());
-    if (ClassifyTrianglePair(a.triangle, b.triangle, tol) == TriangleContact::kCrossing) {
-      spdlog::trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());
-      return true;
-    }
-  }
+  // FCL's BVHs propose the candidate triangle pairs: every pair whose bounding volumes come
+  // within tol. fcl::collide would report only pairs that intersect exactly, and miss the
+  // touching-type crossings (coplanar with the same normal within tol, dipping); a transversal
+  // crossing intersects along more than tol and is proposed either way. Each candidate is
+  // classified exactly.
+  const bool crossing = VisitNearTrianglePairs(
+      *data.moving.bvh, X_BA, *data.fixed.bvh, tol, [&](int ta, int tb) {
+        const FaceIndex fa = data.moving.triangle_face[ta];
+        const FaceIndex fb = data.fixed.triangle_face[tb];
+        const PlacedTriangle a = Place(A, A.face(fa), data.moving.triangles[ta], X_BA);
+        const PlacedTriangle b =
+            Place(B, B.face(fb), data.fixed.triangles[tb], Eigen::Isometry3d::Identity());
+        if (ClassifyTrianglePair(a.triangle, b.triangle, tol) != TriangleContact::kCrossing) {
+          return false;
+        }
+        spdlog::trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());
+        return true;
+      });
+  if (crossing) return true;
 
-  // No boundary crossing among the proposed pairs: one part may still lie inside the other
-  // (or touch the other's surface only from inside, where FCL need not report the pair).
+  // No boundary crossing: one part may still contain the other.
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
-  if (AnyPointStrictlyInside(A, X_BA, B, I, tol) || AnyPointStrictlyInside(B, I, A, X_BA, tol)) {
+  if (ClearPointInside(A, X_BA, B, I, tol) || ClearPointInside(B, I, A, X_BA, tol)) {
     spdlog::trace("global overlap: containment");
     return true;
   }

@@ -6,6 +6,8 @@
 
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/random.h"
+#include "cfplan/core/triangle_contact.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/penetration_fixtures.h"
@@ -147,6 +149,53 @@ TEST_F(CubeOnL, FarAwayIsFree) {
 TEST_F(CubeOnL, RejectsElementsOutOfRange) {
   const ContactFormation cf({PrincipalContact{ElementRef::Face(99), FloorTop()}});
   CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, cf, Resting()), "A.f99");
+}
+
+TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
+  // Against a brute-force classification of every triangle pair, over random poses around the
+  // L's corner and resting poses nudged by a few tolerances.
+  RandomGenerator rng(11);
+  std::vector<OrientedTriangle> triangles_B;
+  for (const Face& face : B().faces()) {
+    for (const auto& t : face.triangles) {
+      OrientedTriangle tri;
+      for (int i = 0; i < 3; ++i) tri.p_F[i] = B().vertex(t[i]).p_P;
+      for (int i = 0; i < 3; ++i) {
+        tri.on_face_boundary[i] = B().FindEdge(t[i], t[(i + 1) % 3]).is_valid();
+      }
+      triangles_B.push_back(tri);
+    }
+  }
+  int crossing = 0, free = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vector3d axis(rng.Normal(), rng.Normal(), rng.Normal());
+    const Eigen::Isometry3d X =
+        k % 2 == 0 ? MakePose(Rotation(rng.Uniform(0, M_PI), axis),
+                              Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90),
+                                       rng.Uniform(0, 100)))
+                   : Resting(rng.Uniform(-3, 3) * tol());
+    bool brute = false;
+    for (const Face& face : A().faces()) {
+      for (const auto& t : face.triangles) {
+        OrientedTriangle a;
+        for (int i = 0; i < 3; ++i) a.p_F[i] = X * A().vertex(t[i]).p_P;
+        for (int i = 0; i < 3; ++i) {
+          a.on_face_boundary[i] = A().FindEdge(t[i], t[(i + 1) % 3]).is_valid();
+        }
+        for (const OrientedTriangle& b : triangles_B) {
+          brute = brute || ClassifyTrianglePair(a, b, tol()) == TriangleContact::kCrossing;
+        }
+      }
+    }
+    // The cube is as thick as the L's slab and wall, so it cannot lie inside B: the global test
+    // must agree with the pairwise classification exactly.
+    const bool global = HasGlobalOverlap(pair_, X);
+    EXPECT_EQ(global, brute) << "pose " << k;
+    crossing += brute;
+    free += !global;
+  }
+  EXPECT_GT(crossing, 20);
+  EXPECT_GT(free, 20);
 }
 
 TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
