@@ -1,7 +1,12 @@
 #include "cfplan/core/mesh_import.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
+#include "cfplan/core/random.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 
@@ -29,6 +34,53 @@ TEST(LoadPolyhedron, PaperModelCounts) {
   }
 }
 
+TEST(LoadPolyhedron, ThirdPartyModelCounts) {
+  const std::string agh = "third_party/agh-scene-props/";
+  const std::string factory = "third_party/isaacgymenvs-factory/factory_rectangular_";
+  std::vector<Counts> expected;
+  std::vector<std::string> names;
+  for (int n : {4, 6, 8, 12}) {
+    names.push_back(agh + "pegs/" + std::to_string(n) + "gon_peg.stl");
+    expected.push_back({nullptr, 2 * n, 3 * n, n + 2, 0});
+    names.push_back(agh + "holes/" + std::to_string(n) + "gon_box_t5mm.stl");
+    expected.push_back({nullptr, 2 * n + 8, 3 * n + 12, n + 6, 1});
+  }
+  // Optional AGH model: one block with 4-, 6-, 8- and 12-gon through-holes (30 hole walls).
+  names.push_back(agh + "holes/insertion_box_t5mm.stl");
+  expected.push_back({nullptr, 8 + 2 * 30, 12 + 3 * 30, 6 + 30, 4});
+  for (const char* peg : {"peg_8mm_loose", "peg_8mm_tight", "peg_16mm_loose"}) {
+    names.push_back(factory + peg + "_subdiv_3x.obj");
+    expected.push_back({nullptr, 16, 24, 10, 0});
+  }
+  for (const char* hole : {"hole_8mm", "hole_16mm"}) {
+    names.push_back(factory + hole + "_subdiv_3x.obj");
+    expected.push_back({nullptr, 16, 24, 10, 1});
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    SCOPED_TRACE(names[i]);
+    const Polyhedron p = LoadModel(names[i]);
+    EXPECT_EQ(p.num_vertices(), expected[i].vertices);
+    EXPECT_EQ(p.num_edges(), expected[i].edges);
+    EXPECT_EQ(p.num_faces(), expected[i].faces);
+    EXPECT_EQ(p.genus(), expected[i].genus);
+    EXPECT_EQ(p.num_hole_loops(), 2 * expected[i].genus);
+  }
+}
+
+TEST(LoadPolyhedron, FacetedRoundPegImports) {
+  // Optional acceptance: the faceted cylinder imports (its closedness, orientation and planarity
+  // are checked by the invariant tests over every model).
+  const Polyhedron peg =
+      LoadModel("third_party/isaacgymenvs-factory/factory_round_peg_8mm_loose.obj");
+  EXPECT_EQ(peg.genus(), 0);
+  EXPECT_GT(peg.num_faces(), 100);
+  // Close to a cylinder of diameter 7.986 mm and length 50 mm (the facets cut in a little).
+  const Eigen::Vector3d size = peg.bounding_box().sizes();
+  EXPECT_NEAR(size.z(), 0.05, 1e-6);
+  const double cylinder = M_PI * 0.25 * 7.986e-3 * 7.986e-3 * 0.05;
+  EXPECT_NEAR(peg.volume(), cylinder, 0.01 * cylinder);
+}
+
 TEST(LoadPolyhedron, PaperModelGeometry) {
   const Polyhedron cube = LoadModel("paper/cube.obj");
   EXPECT_NEAR(cube.volume(), 8000.0, 1e-9);
@@ -44,6 +96,265 @@ TEST(LoadPolyhedron, PaperModelGeometry) {
   concave = 0;
   for (const Edge& e : l.edges()) concave += e.convex ? 0 : 1;
   EXPECT_EQ(concave, 1);
+}
+
+std::string InvalidPath(const std::string& name) {
+  return std::string(CFPLAN_DATA_DIR) + "/invalid/" + name;
+}
+
+TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"open_box.obj", "not closed"},
+      {"non_manifold_two_cubes.obj", "not manifold"},
+      {"self_intersecting.obj", "self-intersecting"},
+      {"zero_area_face.obj", "zero-area"},
+      {"three_vertices.obj", "fewer than 4 vertices"},
+      {"nan_coordinate.obj", "non-finite coordinate"},
+      {"inside_out.obj", "oriented inward"},
+      {"garbage.obj", "cannot read mesh"},
+      {"garbage.stl", "cannot read mesh"},
+      {"empty.obj", "the file is empty"},
+  };
+  for (const auto& [file, problem] : cases) {
+    SCOPED_TRACE(file);
+    const std::string path = InvalidPath(file);
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": ");
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), problem);
+  }
+}
+
+TEST(LoadPolyhedron, ScaleConvertsUnits) {
+  ImportParams params;
+  params.scale = 0.001;  // mm -> m
+  const Polyhedron cube = LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params);
+  EXPECT_NEAR(cube.volume(), 8e-6, 1e-18);
+  EXPECT_NEAR(cube.diagonal(), 0.02 * std::sqrt(3.0), 1e-15);
+  params.scale = -1.0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params),
+                               "scale");
+}
+
+TEST(LoadPolyhedron, FactoryHoleIsAPlateWithAThroughHole) {
+  const Polyhedron hole =
+      LoadModel("third_party/isaacgymenvs-factory/factory_rectangular_hole_8mm_subdiv_3x.obj");
+  int faces_with_holes = 0;
+  for (const Face& face : hole.faces()) {
+    if (face.loops.size() == 2) {
+      ++faces_with_holes;
+      EXPECT_NEAR(std::abs(face.n_P.z()), 1.0, 1e-12);  // top and bottom
+    }
+  }
+  EXPECT_EQ(faces_with_holes, 2);
+  int concave = 0;
+  for (const Edge& edge : hole.edges()) concave += edge.convex ? 0 : 1;
+  EXPECT_EQ(concave, 4);  // the hole's four vertical corners (its rims are convex)
+  // 25 x 25 x 8.992 mm plate minus the 8.144 x 7.134 mm hole (coordinates in metres).
+  const Eigen::Vector3d size = hole.bounding_box().sizes();
+  double hole_area = 0.0;
+  for (const Face& face : hole.faces()) {
+    if (face.loops.size() == 2 && face.n_P.z() > 0) hole_area = size.x() * size.y() - face.area;
+  }
+  EXPECT_NEAR(hole.volume(), (size.x() * size.y() - hole_area) * size.z(), 1e-15);
+  EXPECT_NEAR(hole_area, 8.144e-3 * 7.134e-3, 2e-9);
+}
+
+// --- PolyhedronFromTriangles on synthetic soups.
+
+using Triangles = std::vector<std::array<int, 3>>;
+
+// Triangle soup of a polyhedron's face triangulations.
+void ToSoup(const Polyhedron& P, std::vector<Eigen::Vector3d>* points, Triangles* triangles) {
+  for (const Vertex& v : P.vertices()) points->push_back(v.p_P);
+  for (const Face& f : P.faces()) {
+    for (const auto& t : f.triangles) triangles->push_back({t[0], t[1], t[2]});
+  }
+}
+
+TEST(PolyhedronFromTriangles, RoundTripsAPolyhedron) {
+  const Polyhedron u = testing::MakePrism(
+      {{0, 0}, {60, 0}, {60, 60}, {40, 60}, {40, 20}, {20, 20}, {20, 60}, {0, 60}}, 80);
+  std::vector<Eigen::Vector3d> points;
+  Triangles triangles;
+  ToSoup(u, &points, &triangles);
+  const Polyhedron back = PolyhedronFromTriangles(points, triangles, "u soup");
+  EXPECT_EQ(back.num_vertices(), 16);
+  EXPECT_EQ(back.num_edges(), 24);
+  EXPECT_EQ(back.num_faces(), 10);
+  EXPECT_NEAR(back.volume(), u.volume(), 1e-9);
+}
+
+TEST(PolyhedronFromTriangles, TJunctionsDoNotMatter) {
+  // Unit cube; the top face is split at x = 0.5, and its right half is a fan around (0.5, 0.5, 1),
+  // a T-junction on the left half's edge. The front and back faces do not use the points
+  // (0.5, 0, 1) and (0.5, 1, 1) that the top's boundary runs through.
+  const std::vector<Eigen::Vector3d> points = {
+      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
+      {0.5, 0, 1}, {0.5, 1, 1}, {0.5, 0.5, 1}};
+  const Triangles triangles = {
+      {0, 3, 2}, {0, 2, 1},                          // bottom
+      {0, 1, 5}, {0, 5, 4},                          // front y = 0
+      {2, 3, 7}, {2, 7, 6},                          // back y = 1
+      {3, 0, 4}, {3, 4, 7},                          // left x = 0
+      {1, 2, 6}, {1, 6, 5},                          // right x = 1
+      {4, 8, 9}, {4, 9, 7},                          // top, left half
+      {8, 5, 10}, {5, 6, 10}, {6, 9, 10},            // top, right half fan
+  };
+  const Polyhedron cube = PolyhedronFromTriangles(points, triangles, "t-junction cube");
+  EXPECT_EQ(cube.num_vertices(), 8);
+  EXPECT_EQ(cube.num_edges(), 12);
+  EXPECT_EQ(cube.num_faces(), 6);
+  EXPECT_NEAR(cube.volume(), 1.0, 1e-14);
+}
+
+TEST(PolyhedronFromTriangles, NoisyCoordinatesBecomeExactlyPlanar) {
+  // A 3 x 3-subdivided box with every coordinate perturbed by less than the import tolerance.
+  const Eigen::Vector3d size(3, 2, 1);
+  std::vector<Eigen::Vector3d> points;
+  Triangles triangles;
+  std::uint64_t state = 12345;
+  auto noise = [&]() {  // Deterministic LCG in [-1, 1).
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1.0p-52 - 1.0;
+  };
+  const double amplitude = 0.2 * kDefaultRelativeImportTolerance * size.norm();
+  const int n = 3;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int base = static_cast<int>(points.size());
+      for (int i = 0; i <= n; ++i) {
+        for (int j = 0; j <= n; ++j) {
+          Eigen::Vector3d p;
+          p[axis] = side * size[axis];
+          p[u] = size[u] * i / n;
+          p[v] = size[v] * j / n;
+          points.push_back(p + amplitude * Eigen::Vector3d(noise(), noise(), noise()));
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const int a = base + i * (n + 1) + j, b = a + (n + 1), c = b + 1, d = a + 1;
+          // (u, v, axis) is right-handed: counter-clockwise in (u, v) faces +axis.
+          if (side == 1) {
+            triangles.push_back({a, b, c});
+            triangles.push_back({a, c, d});
+          } else {
+            triangles.push_back({a, c, b});
+            triangles.push_back({a, d, c});
+          }
+        }
+      }
+    }
+  }
+  const Polyhedron box = PolyhedronFromTriangles(points, triangles, "noisy box");
+  EXPECT_EQ(box.num_vertices(), 8);
+  EXPECT_EQ(box.num_edges(), 12);
+  EXPECT_EQ(box.num_faces(), 6);
+  EXPECT_NEAR(box.volume(), 6.0, 1e-3);
+  for (const Vertex& vertex : box.vertices()) {
+    for (FaceIndex f : vertex.faces) {
+      EXPECT_NEAR(box.face(f).n_P.dot(vertex.p_P), box.face(f).offset, 1e-12 * box.diagonal());
+    }
+  }
+}
+
+TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  CFPLAN_EXPECT_THROWS_MESSAGE(PolyhedronFromTriangles(points, {{0, 1, 7}}, "soup"),
+                               "soup: triangle 0 refers to vertex 7");
+  std::vector<Eigen::Vector3d> bad = points;
+  bad[2].x() = std::numeric_limits<double>::infinity();
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PolyhedronFromTriangles(bad, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "inf soup"),
+      "inf soup: non-finite coordinate in vertex 2");
+  const Polyhedron tetra =
+      PolyhedronFromTriangles(points, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "tetra");
+  EXPECT_EQ(tetra.num_faces(), 4);
+  EXPECT_NEAR(tetra.volume(), 1.0 / 6.0, 1e-15);
+}
+
+TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
+  // Random triangles over a few lattice points (many degenerate, open, non-manifold or
+  // self-intersecting soups), plus damaged copies of a valid box: each call either returns a
+  // valid polyhedron or throws InputError.
+  RandomGenerator random(20260101);
+  const Polyhedron box = testing::MakeBox(Eigen::Vector3d(1, 2, 3));
+  std::vector<Eigen::Vector3d> box_points;
+  Triangles box_triangles;
+  ToSoup(box, &box_points, &box_triangles);
+  int succeeded = 0, rejected = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Eigen::Vector3d> points;
+    Triangles triangles;
+    if (trial % 2 == 0) {
+      const int n = 4 + static_cast<int>(random.UniformIndex(6));
+      for (int i = 0; i < n; ++i) {
+        points.emplace_back(static_cast<double>(random.UniformIndex(3)),
+                            static_cast<double>(random.UniformIndex(3)),
+                            static_cast<double>(random.UniformIndex(3)));
+      }
+      const int m = 1 + static_cast<int>(random.UniformIndex(12));
+      for (int t = 0; t < m; ++t) {
+        triangles.push_back({static_cast<int>(random.UniformIndex(n)),
+                             static_cast<int>(random.UniformIndex(n)),
+                             static_cast<int>(random.UniformIndex(n))});
+      }
+    } else {
+      points = box_points;
+      triangles = box_triangles;
+      switch (random.UniformIndex(4)) {
+        case 0:  // drop a triangle
+          triangles.erase(triangles.begin() + random.UniformIndex(triangles.size()));
+          break;
+        case 1:  // flip a triangle
+          std::swap(triangles[random.UniformIndex(triangles.size())][0],
+                    triangles[random.UniformIndex(triangles.size())][1]);
+          break;
+        case 2:  // move a vertex
+          points[random.UniformIndex(points.size())] +=
+              Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1));
+          break;
+        default:  // duplicate a triangle
+          triangles.push_back(triangles[random.UniformIndex(triangles.size())]);
+      }
+    }
+    try {
+      const Polyhedron p = PolyhedronFromTriangles(points, triangles, "random soup");
+      EXPECT_GT(p.volume(), 0.0);
+      ++succeeded;
+    } catch (const InputError& e) {
+      EXPECT_THAT(std::string(e.what()), ::testing::StartsWith("random soup: "));
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_EQ(succeeded + rejected, 300);
+}
+
+TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
+  const Polyhedron reference = LoadModel("paper/l_shape.obj");
+  std::vector<Eigen::Vector3d> reference_points;
+  for (const Vertex& v : reference.vertices()) reference_points.push_back(v.p_P);
+  auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  };
+  std::sort(reference_points.begin(), reference_points.end(), less);
+  for (const char* name : {"formats/l_shape.off", "formats/l_shape_ascii.ply",
+                           "formats/l_shape_binary.ply", "formats/l_shape_ascii.stl",
+                           "formats/l_shape_binary.stl"}) {
+    SCOPED_TRACE(name);
+    const Polyhedron p = LoadModel(name);
+    EXPECT_EQ(p.num_vertices(), reference.num_vertices());
+    EXPECT_EQ(p.num_edges(), reference.num_edges());
+    EXPECT_EQ(p.num_faces(), reference.num_faces());
+    EXPECT_NEAR(p.volume(), reference.volume(), 1e-9 * reference.volume());
+    std::vector<Eigen::Vector3d> points;
+    for (const Vertex& v : p.vertices()) points.push_back(v.p_P);
+    std::sort(points.begin(), points.end(), less);
+    for (std::size_t i = 0; i < points.size() && i < reference_points.size(); ++i) {
+      EXPECT_TRUE(points[i].isApprox(reference_points[i], 1e-12)) << i;
+    }
+  }
 }
 
 TEST(LoadPolyhedron, UnreadableFileNamesPath) {
