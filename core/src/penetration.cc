@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/pose.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
 
@@ -200,10 +202,20 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
 
 bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
                          const Eigen::Isometry3d& X_BA) {
+  CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
+                      X_BA.matrix());
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   const double tol = pair.tolerances().length;
-  // Each pair of star faces is classified once, even when PCs share elements.
+  // Faces are placed once per call and each pair of star faces is classified once, even when
+  // PCs share elements.
+  std::map<int, std::vector<PlacedTriangle>> placed_A, placed_B;
+  auto placed = [](std::map<int, std::vector<PlacedTriangle>>& cache, const Polyhedron& P,
+                   FaceIndex f, const Eigen::Isometry3d& X) -> const std::vector<PlacedTriangle>& {
+    auto [it, inserted] = cache.try_emplace(f.value());
+    if (inserted) AppendFace(P, f, X, it->second);
+    return it->second;
+  };
   std::set<std::pair<FaceIndex, FaceIndex>> done;
   for (const PrincipalContact& pc : cf.pcs()) {
     CheckElement(A, pc.a, "A");
@@ -211,13 +223,10 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
     const std::vector<FaceIndex> star_A = StarFaces(A, pc.a);
     const std::vector<FaceIndex> star_B = StarFaces(B, pc.b);
     for (FaceIndex fa : star_A) {
-      std::vector<PlacedTriangle> triangles_A;
-      AppendFace(A, fa, X_BA, triangles_A);
       for (FaceIndex fb : star_B) {
         if (!done.insert({fa, fb}).second) continue;
-        std::vector<PlacedTriangle> triangles_B;
-        AppendFace(B, fb, Eigen::Isometry3d::Identity(), triangles_B);
-        if (AnyCrossing(triangles_A, triangles_B, tol)) {
+        if (AnyCrossing(placed(placed_A, A, fa, X_BA),
+                        placed(placed_B, B, fb, Eigen::Isometry3d::Identity()), tol)) {
           spdlog::trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
                         cf.ToString(), pc.ToString(), fa.value(), fb.value());
           return true;
@@ -229,6 +238,8 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
 }
 
 bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
+  CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
+                      X_BA.matrix());
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   const double tol = pair.tolerances().length;

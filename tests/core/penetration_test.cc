@@ -146,9 +146,13 @@ TEST_F(CubeOnL, FarAwayIsFree) {
   EXPECT_FALSE(HasLocalPenetration(pair_, FaceOnFloor(), X));
 }
 
-TEST_F(CubeOnL, RejectsElementsOutOfRange) {
+TEST_F(CubeOnL, RejectsElementsOutOfRangeAndNonRigidPoses) {
   const ContactFormation cf({PrincipalContact{ElementRef::Face(99), FloorTop()}});
   CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, cf, Resting()), "A.f99");
+  Eigen::Isometry3d sheared = Resting();
+  sheared.linear()(0, 1) = 0.5;
+  CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, FaceOnFloor(), sheared), "rigid");
+  CFPLAN_EXPECT_THROWS_MESSAGE(HasGlobalOverlap(pair_, sheared), "rigid");
 }
 
 TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
