@@ -8,6 +8,7 @@
 #include "cfplan/core/identification.h"
 #include "cfplan/core/random.h"
 #include "cfplan/core/triangle_contact.h"
+#include "test_utilities/contact_fixtures.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/penetration_fixtures.h"
@@ -200,6 +201,18 @@ TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
   }
   EXPECT_GT(crossing, 20);
   EXPECT_GT(free, 20);
+}
+
+TEST(HasLocalPenetration, NoneInTheContactCatalogue) {
+  // Every pose of the contact area's cube/L-shape catalogue touches without penetrating.
+  const ContactPair pair = testing::CubeLShapePair();
+  const std::vector<testing::ContactCase> cases =
+      testing::CubeLShapeCases(pair.moving(), pair.fixed());
+  ASSERT_GE(cases.size(), 10u);
+  for (const testing::ContactCase& c : cases) {
+    EXPECT_FALSE(HasLocalPenetration(pair, c.cf, c.X_BA)) << c.name;
+    EXPECT_FALSE(HasGlobalOverlap(pair, c.X_BA)) << c.name;
+  }
 }
 
 TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
