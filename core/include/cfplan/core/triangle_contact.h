@@ -52,6 +52,11 @@ struct OrientedTriangle {
 };
 
 /// Classifies two closed triangles (see TriangleContact for the exact rules).
+///
+/// Rule 1 asks for an overlap longer than tol so that edges meeting end to end (an e-e-c
+/// contact, with rounding noise) stay touching. A consequence: the tip of a sharp cone of faces
+/// (half-angle phi) pushed a depth d into a face crosses only once its sections, of length about
+/// 2 d tan(phi), exceed tol; blunt tips (a cube's vertex: d > ~0.2 tol) are unaffected.
 /// @param a, b triangles in the same frame; a zero-area triangle never crosses.
 /// @param tolerance length tolerance [model units], >= 0.
 TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
