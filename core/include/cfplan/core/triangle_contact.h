@@ -56,7 +56,7 @@ struct OrientedTriangle {
 /// Rule 1 asks for an overlap longer than tol so that edges meeting end to end (an e-e-c
 /// contact, with rounding noise) stay touching. A consequence: the tip of a sharp cone of faces
 /// (half-angle phi) pushed a depth d into a face crosses only once its sections, of length about
-/// 2 d tan(phi), exceed tol; blunt tips (a cube's vertex: d > ~0.2 tol) are unaffected.
+/// 2 d tan(phi), exceed tol; for a cube's corner pointing down that is d > ~0.4 tol.
 /// @param a, b triangles in the same frame; a zero-area triangle never crosses.
 /// @param tolerance length tolerance [model units], >= 0.
 TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
