@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -106,7 +107,34 @@ bool Dips(const OrientedTriangle& a, const std::array<double, 3>& d_a, const Ori
     if (s1 < 0.0) t_hi = std::min(t_hi, s0 / (s0 - s1));
     if (t_lo > t_hi) return false;
   }
-  return true;
+  // b's vertices are corners of its face's boundary: the contact must also pass farther than
+  // tol from them (where two diagonals meet at a vertex, the margins above are 0).
+  std::vector<std::pair<double, double>> near_vertex;
+  const Vec3 d = x1 - x0;
+  const double dd = d.squaredNorm();
+  for (const Vec3& c : b.p_F) {
+    if (dd == 0.0) {
+      if ((x0 - c).norm() <= tol) return false;
+      continue;
+    }
+    // |x0 + t d - c|^2 <= tol^2.
+    const double t_mid = d.dot(c - x0) / dd;
+    const double squared_gap = (x0 + t_mid * d - c).squaredNorm();
+    if (squared_gap > tol * tol) continue;
+    const double half = std::sqrt((tol * tol - squared_gap) / dd);
+    near_vertex.emplace_back(t_mid - half, t_mid + half);
+  }
+  std::sort(near_vertex.begin(), near_vertex.end());
+  double reached = t_lo;  // [t_lo, reached] is covered by near_vertex when `covered`
+  bool covered = false;
+  for (const auto& [start, end] : near_vertex) {
+    if (end < reached) continue;
+    if (start > reached && (!covered || reached < t_hi)) return true;
+    reached = std::max(reached, end);
+    covered = true;
+    if (reached >= t_hi) return false;
+  }
+  return !covered || reached < t_hi;
 }
 
 // Keeps the part of the convex polygon where m . y >= c.

@@ -250,3 +250,59 @@ TEST(HasGlobalOverlap, IdenticalPartsOverlap) {
 
 }  // namespace
 }  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+using Eigen::Vector3d;
+using testing::penetration::FaceAt;
+using testing::penetration::MakePose;
+
+// A block [0,80]^2 x [0,20] with the square through-hole [30,50]^2 (genus 1; its top and bottom
+// faces have a hole) against box pegs.
+TEST(Penetration, PegsInAndOnAHoleBlock) {
+  const Polyhedron block = testing::MakeHoleBlock();
+  const ElementRef hole_wall = FaceAt(block, -Vector3d::UnitX(), Vector3d(50, 40, 10));
+  const ElementRef top = FaceAt(block, Vector3d::UnitZ(), Vector3d(10, 10, 20));
+  {
+    // A 20 x 20 peg fills the hole exactly, touching its four walls.
+    const ContactPair pair(testing::MakeBox(Vector3d(20, 20, 40)), block);
+    const ElementRef side = FaceAt(pair.moving(), Vector3d::UnitX(), Vector3d(10, 0, 0));
+    const ContactFormation cf({PrincipalContact{side, hole_wall}});
+    const Eigen::Isometry3d in = MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 20));
+    EXPECT_FALSE(HasGlobalOverlap(pair, in));
+    EXPECT_FALSE(HasLocalPenetration(pair, cf, in));
+    const double tol = pair.tolerances().length;
+    const Eigen::Isometry3d pushed =
+        MakePose(Eigen::Matrix3d::Identity(), Vector3d(40 + 10 * tol, 40, 20));
+    EXPECT_TRUE(HasGlobalOverlap(pair, pushed));
+    EXPECT_TRUE(HasLocalPenetration(pair, cf, pushed));
+  }
+  {
+    // A thin peg floating in the hole: its points are in the hole, outside B's material.
+    const ContactPair pair(testing::MakeBox(Vector3d(10, 10, 40)), block);
+    EXPECT_FALSE(
+        HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 10))));
+    // Moved into the material beside the hole: contained, no boundary crossing.
+    const ContactPair small(testing::MakeBox(Vector3d(4, 4, 4)), block);
+    EXPECT_TRUE(
+        HasGlobalOverlap(small, MakePose(Eigen::Matrix3d::Identity(), Vector3d(15, 15, 10))));
+  }
+  {
+    // A plate lying on the top face across the hole (f-f with a face that has a hole).
+    const ContactPair pair(testing::MakeBox(Vector3d(30, 30, 10)), block);
+    const ElementRef bottom = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -5));
+    const ContactFormation cf({PrincipalContact{bottom, top}});
+    const Eigen::Isometry3d on = MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 25));
+    EXPECT_FALSE(HasGlobalOverlap(pair, on));
+    EXPECT_FALSE(HasLocalPenetration(pair, cf, on));
+    const double tol = pair.tolerances().length;
+    const Eigen::Isometry3d sunk =
+        MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 25 - 10 * tol));
+    EXPECT_TRUE(HasGlobalOverlap(pair, sunk));
+    EXPECT_TRUE(HasLocalPenetration(pair, cf, sunk));
+  }
+}
+
+}  // namespace
+}  // namespace cfplan

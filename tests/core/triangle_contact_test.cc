@@ -118,6 +118,20 @@ TEST(ClassifyTrianglePair, DippingAtTheEndOfADiagonalOnlyTouches) {
   EXPECT_EQ(Classify(c, a), TriangleContact::kTouching);
 }
 
+TEST(ClassifyTrianglePair, DippingAtAVertexBetweenDiagonalsOnlyTouches) {
+  // b's vertex (0, 0) is a corner of its face (e.g. of a hole) where two diagonals of the
+  // face's triangulation meet; a triangle dipping below from a line through that corner alone
+  // touches the face's boundary, not its interior.
+  OrientedTriangle b = Tri(Vec3(0, 0, 0), Vec3(4, 4, 0), Vec3(-4, 4, 0));
+  b.on_face_boundary = {false, true, false};
+  const OrientedTriangle a = Tri(Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, -1, -1));
+  EXPECT_EQ(Classify(b, a), TriangleContact::kTouching);
+  // Moved 2 tol into b (away from the corner), the same triangle enters B.
+  OrientedTriangle inside = a;
+  for (Vec3& p : inside.p_F) p.y() += 2 * kTol;
+  EXPECT_EQ(Classify(b, inside), TriangleContact::kCrossing);
+}
+
 TEST(ClassifyTrianglePair, TransversalCrossing) {
   const OrientedTriangle vertical = Tri(Vec3(-1, 0, -1), Vec3(1, 0, -1), Vec3(0, 0, 1));
   EXPECT_EQ(Classify(Floor(), vertical), TriangleContact::kCrossing);
