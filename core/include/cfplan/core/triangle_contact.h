@@ -31,7 +31,8 @@ enum class TriangleContact : std::uint8_t {
   ///    and the two triangles, each shrunk by tol, overlap with positive area;
   /// 3. dipping: one triangle lies on the inner side (against the outward normal) of the other's
   ///    plane with points strictly inside, and touches the other triangle at a point farther than
-  ///    tol inside the other's face boundary edges (see OrientedTriangle::on_face_boundary).
+  ///    tol inside the other's face boundary edges (see OrientedTriangle::on_face_boundary;
+  ///    diagonals count with margin 0) and farther than tol from its vertices (face corners).
   ///    This is the paper's Fig. 5b: an edge of A on a face of B with an adjacent face of A
   ///    dipping below it. It is a crossing of the two solids' surfaces although the two
   ///    triangles only touch.
