@@ -6,6 +6,9 @@
 
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/random.h"
+#include "cfplan/core/triangle_contact.h"
+#include "test_utilities/contact_fixtures.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/penetration_fixtures.h"
@@ -144,9 +147,72 @@ TEST_F(CubeOnL, FarAwayIsFree) {
   EXPECT_FALSE(HasLocalPenetration(pair_, FaceOnFloor(), X));
 }
 
-TEST_F(CubeOnL, RejectsElementsOutOfRange) {
+TEST_F(CubeOnL, RejectsElementsOutOfRangeAndNonRigidPoses) {
   const ContactFormation cf({PrincipalContact{ElementRef::Face(99), FloorTop()}});
   CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, cf, Resting()), "A.f99");
+  Eigen::Isometry3d sheared = Resting();
+  sheared.linear()(0, 1) = 0.5;
+  CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, FaceOnFloor(), sheared), "rigid");
+  CFPLAN_EXPECT_THROWS_MESSAGE(HasGlobalOverlap(pair_, sheared), "rigid");
+}
+
+TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
+  // Against a brute-force classification of every triangle pair, over random poses around the
+  // L's corner and resting poses nudged by a few tolerances.
+  RandomGenerator rng(11);
+  std::vector<OrientedTriangle> triangles_B;
+  for (const Face& face : B().faces()) {
+    for (const auto& t : face.triangles) {
+      OrientedTriangle tri;
+      for (int i = 0; i < 3; ++i) tri.p_F[i] = B().vertex(t[i]).p_P;
+      for (int i = 0; i < 3; ++i) {
+        tri.on_face_boundary[i] = B().FindEdge(t[i], t[(i + 1) % 3]).is_valid();
+      }
+      triangles_B.push_back(tri);
+    }
+  }
+  int crossing = 0, free = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vector3d axis(rng.Normal(), rng.Normal(), rng.Normal());
+    const Eigen::Isometry3d X =
+        k % 2 == 0 ? MakePose(Rotation(rng.Uniform(0, M_PI), axis),
+                              Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90),
+                                       rng.Uniform(0, 100)))
+                   : Resting(rng.Uniform(-3, 3) * tol());
+    bool brute = false;
+    for (const Face& face : A().faces()) {
+      for (const auto& t : face.triangles) {
+        OrientedTriangle a;
+        for (int i = 0; i < 3; ++i) a.p_F[i] = X * A().vertex(t[i]).p_P;
+        for (int i = 0; i < 3; ++i) {
+          a.on_face_boundary[i] = A().FindEdge(t[i], t[(i + 1) % 3]).is_valid();
+        }
+        for (const OrientedTriangle& b : triangles_B) {
+          brute = brute || ClassifyTrianglePair(a, b, tol()) == TriangleContact::kCrossing;
+        }
+      }
+    }
+    // The cube is as thick as the L's slab and wall, so it cannot lie inside B: the global test
+    // must agree with the pairwise classification exactly.
+    const bool global = HasGlobalOverlap(pair_, X);
+    EXPECT_EQ(global, brute) << "pose " << k;
+    crossing += brute;
+    free += !global;
+  }
+  EXPECT_GT(crossing, 20);
+  EXPECT_GT(free, 20);
+}
+
+TEST(HasLocalPenetration, NoneInTheContactCatalogue) {
+  // Every pose of the contact area's cube/L-shape catalogue touches without penetrating.
+  const ContactPair pair = testing::CubeLShapePair();
+  const std::vector<testing::ContactCase> cases =
+      testing::CubeLShapeCases(pair.moving(), pair.fixed());
+  ASSERT_GE(cases.size(), 10u);
+  for (const testing::ContactCase& c : cases) {
+    EXPECT_FALSE(HasLocalPenetration(pair, c.cf, c.X_BA)) << c.name;
+    EXPECT_FALSE(HasGlobalOverlap(pair, c.X_BA)) << c.name;
+  }
 }
 
 TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
@@ -180,6 +246,62 @@ TEST(HasGlobalOverlap, IdenticalPartsOverlap) {
   // Side by side along y, sharing the profile face: touching only.
   EXPECT_FALSE(
       HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 80, 0))));
+}
+
+}  // namespace
+}  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+using Eigen::Vector3d;
+using testing::penetration::FaceAt;
+using testing::penetration::MakePose;
+
+// A block [0,80]^2 x [0,20] with the square through-hole [30,50]^2 (genus 1; its top and bottom
+// faces have a hole) against box pegs.
+TEST(Penetration, PegsInAndOnAHoleBlock) {
+  const Polyhedron block = testing::MakeHoleBlock();
+  const ElementRef hole_wall = FaceAt(block, -Vector3d::UnitX(), Vector3d(50, 40, 10));
+  const ElementRef top = FaceAt(block, Vector3d::UnitZ(), Vector3d(10, 10, 20));
+  {
+    // A 20 x 20 peg fills the hole exactly, touching its four walls.
+    const ContactPair pair(testing::MakeBox(Vector3d(20, 20, 40)), block);
+    const ElementRef side = FaceAt(pair.moving(), Vector3d::UnitX(), Vector3d(10, 0, 0));
+    const ContactFormation cf({PrincipalContact{side, hole_wall}});
+    const Eigen::Isometry3d in = MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 20));
+    EXPECT_FALSE(HasGlobalOverlap(pair, in));
+    EXPECT_FALSE(HasLocalPenetration(pair, cf, in));
+    const double tol = pair.tolerances().length;
+    const Eigen::Isometry3d pushed =
+        MakePose(Eigen::Matrix3d::Identity(), Vector3d(40 + 10 * tol, 40, 20));
+    EXPECT_TRUE(HasGlobalOverlap(pair, pushed));
+    EXPECT_TRUE(HasLocalPenetration(pair, cf, pushed));
+  }
+  {
+    // A thin peg floating in the hole: its points are in the hole, outside B's material.
+    const ContactPair pair(testing::MakeBox(Vector3d(10, 10, 40)), block);
+    EXPECT_FALSE(
+        HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 10))));
+    // Moved into the material beside the hole: contained, no boundary crossing.
+    const ContactPair small(testing::MakeBox(Vector3d(4, 4, 4)), block);
+    EXPECT_TRUE(
+        HasGlobalOverlap(small, MakePose(Eigen::Matrix3d::Identity(), Vector3d(15, 15, 10))));
+  }
+  {
+    // A plate lying on the top face across the hole (f-f with a face that has a hole).
+    const ContactPair pair(testing::MakeBox(Vector3d(30, 30, 10)), block);
+    const ElementRef bottom = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -5));
+    const ContactFormation cf({PrincipalContact{bottom, top}});
+    const Eigen::Isometry3d on = MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 25));
+    EXPECT_FALSE(HasGlobalOverlap(pair, on));
+    EXPECT_FALSE(HasLocalPenetration(pair, cf, on));
+    const double tol = pair.tolerances().length;
+    const Eigen::Isometry3d sunk =
+        MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 25 - 10 * tol));
+    EXPECT_TRUE(HasGlobalOverlap(pair, sunk));
+    EXPECT_TRUE(HasLocalPenetration(pair, cf, sunk));
+  }
 }
 
 }  // namespace

@@ -31,7 +31,8 @@ enum class TriangleContact : std::uint8_t {
   ///    and the two triangles, each shrunk by tol, overlap with positive area;
   /// 3. dipping: one triangle lies on the inner side (against the outward normal) of the other's
   ///    plane with points strictly inside, and touches the other triangle at a point farther than
-  ///    tol inside the other's face boundary edges (see OrientedTriangle::on_face_boundary).
+  ///    tol inside the other's face boundary edges (see OrientedTriangle::on_face_boundary;
+  ///    diagonals count with margin 0) and farther than tol from its vertices (face corners).
   ///    This is the paper's Fig. 5b: an edge of A on a face of B with an adjacent face of A
   ///    dipping below it. It is a crossing of the two solids' surfaces although the two
   ///    triangles only touch.
@@ -52,6 +53,11 @@ struct OrientedTriangle {
 };
 
 /// Classifies two closed triangles (see TriangleContact for the exact rules).
+///
+/// Rule 1 asks for an overlap longer than tol so that edges meeting end to end (an e-e-c
+/// contact, with rounding noise) stay touching. A consequence: the tip of a sharp cone of faces
+/// (half-angle phi) pushed a depth d into a face crosses only once its sections, of length about
+/// 2 d tan(phi), exceed tol; for a cube's corner pointing down that is d > ~0.4 tol.
 /// @param a, b triangles in the same frame; a zero-area triangle never crosses.
 /// @param tolerance length tolerance [model units], >= 0.
 TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
