@@ -214,6 +214,30 @@ TEST(ScenarioContactPair, AppliesPartPoseScaleAndTolerances) {
   EXPECT_NEAR(pair.tolerances().length, 1e-7 * pair.fixed().diagonal(), 1e-18);
 }
 
+TEST(ScenarioContactPair, PartPoseKeepsElementIndices) {
+  TemporaryDirectory dir;
+  const std::string plain = dir.File("plain.yaml");
+  const std::string turned = dir.File("turned.yaml");
+  const std::string fixed = "fixed: {mesh: " + PaperModel("l_shape.obj") + "}\n";
+  WriteTextFile(plain, "moving: {mesh: " + PaperModel("cube.obj") + "}\n" + fixed);
+  // A quarter turn about z, then a shift.
+  WriteTextFile(turned, "moving: {mesh: " + PaperModel("cube.obj") +
+                            ", pose: [5, 0, 0, 0.7071067811865476, 0, 0, 0.7071067811865476]}\n" +
+                            fixed);
+  const ContactPair a = ScenarioContactPair(LoadScenario(plain));
+  const ContactPair b = ScenarioContactPair(LoadScenario(turned));
+  const Eigen::Isometry3d X = LoadScenario(turned).moving.X_PM;
+  ASSERT_EQ(a.moving().num_faces(), b.moving().num_faces());
+  for (int f = 0; f < a.moving().num_faces(); ++f) {
+    const FaceIndex i(f);
+    EXPECT_TRUE((X.linear() * a.moving().face(i).n_P).isApprox(b.moving().face(i).n_P)) << f;
+  }
+  for (int v = 0; v < a.moving().num_vertices(); ++v) {
+    const VertexIndex i(v);
+    EXPECT_TRUE((X * a.moving().vertex(i).p_P).isApprox(b.moving().vertex(i).p_P)) << v;
+  }
+}
+
 TEST(ScenarioContactPair, CfIndexOutOfRangeIsNamed) {
   TemporaryDirectory dir;
   const std::string path = dir.File("scenario.yaml");
