@@ -1,4 +1,5 @@
 #include "cfplan/core/dof.h"
+#include "cfplan/core/logging.h"
 
 #include <vector>
 
@@ -86,7 +87,7 @@ DegreesOfFreedom ComputeDof(const ContactPair& pair, const ContactFormation& cf,
   dof.total = 6 - rank;
   dof.translational = 3 - normal_rank;
   dof.rotational = dof.total - dof.translational;
-  spdlog::trace("ComputeDof '{}': {} rows, rank {}, normal rank {}", cf.ToString(), J.rows(), rank,
+  Logger().trace("ComputeDof '{}': {} rows, rank {}, normal rank {}", cf.ToString(), J.rows(), rank,
                 normal_rank);
   return dof;
 }

@@ -1,4 +1,5 @@
 #include "cfplan/core/identification.h"
+#include "cfplan/core/logging.h"
 
 #include <algorithm>
 #include <cmath>
@@ -206,8 +207,8 @@ Identification Identify(const ContactPair& pair, const Eigen::Isometry3d& X_BA) 
   }
   result.cf = ContactFormation(std::move(principal));
   std::sort(result.degenerate.begin(), result.degenerate.end());
-  if (spdlog::should_log(spdlog::level::trace)) {
-    spdlog::trace("Identify: {} touching pairs, CF '{}', {} degenerate", touching.size(),
+  if (Logger().should_log(spdlog::level::trace)) {
+    Logger().trace("Identify: {} touching pairs, CF '{}', {} degenerate", touching.size(),
                   result.cf.ToString(), result.degenerate.size());
   }
   return result;

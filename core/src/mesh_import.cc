@@ -1,4 +1,5 @@
 #include "cfplan/core/mesh_import.h"
+#include "cfplan/core/logging.h"
 
 #include <algorithm>
 #include <cmath>
@@ -211,7 +212,7 @@ class Importer {
     for (const MergedFace& face : faces_) normals.push_back(face.normal);
     internal::ThrowIfSelfIntersecting(points, faces, normals, name_, tolerance_);
     Polyhedron result = Polyhedron::FromPolygons(points, faces, name_);
-    spdlog::debug("Imported '{}': {} triangles -> {} faces, {} edges, {} vertices", name_,
+    Logger().debug("Imported '{}': {} triangles -> {} faces, {} edges, {} vertices", name_,
                   triangles_.size(), result.num_faces(), result.num_edges(),
                   result.num_vertices());
     return result;
@@ -257,7 +258,7 @@ class Importer {
     for (const auto& tri : triangles_) {
       if (Height(tri) > tolerance_) kept.push_back(tri);
     }
-    spdlog::debug("Import '{}': dropped {} degenerate triangles", name_,
+    Logger().debug("Import '{}': dropped {} degenerate triangles", name_,
                   triangles_.size() - kept.size());
     CFPLAN_THROW_UNLESS(!kept.empty(), name_, ": every triangle has zero area");
     triangles_ = std::move(kept);
@@ -304,7 +305,7 @@ class Importer {
         if (members.size() == previous_size) break;
       }
       const int g = static_cast<int>(groups_.size());
-      spdlog::trace("Import '{}': plane group {}: {} triangles, normal ({}, {}, {}), offset {}",
+      Logger().trace("Import '{}': plane group {}: {} triangles, normal ({}, {}, {}), offset {}",
                     name_, g, members.size(), plane.n.x(), plane.n.y(), plane.n.z(), plane.d);
       for (int t : members) group_of_[t] = g;
       groups_.push_back(members);
@@ -563,7 +564,7 @@ class Importer {
           residual = std::max(residual, std::abs(planes[f].Distance(vertices_[v])));
         }
       }
-      spdlog::trace("Import '{}': plane snap iteration {}, residual {}", name_, iteration,
+      Logger().trace("Import '{}': plane snap iteration {}, residual {}", name_, iteration,
                     residual);
       if (residual <= kSnapTargetRelativeResidual * diagonal_ || residual >= previous) break;
       previous = residual;

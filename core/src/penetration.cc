@@ -1,4 +1,5 @@
 #include "cfplan/core/penetration.h"
+#include "cfplan/core/logging.h"
 
 #include <algorithm>
 #include <cmath>
@@ -227,7 +228,7 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
         if (!done.insert({fa, fb}).second) continue;
         if (AnyCrossing(placed(placed_A, A, fa, X_BA),
                         placed(placed_B, B, fb, Eigen::Isometry3d::Identity()), tol)) {
-          spdlog::trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
+          Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
                         cf.ToString(), pc.ToString(), fa.value(), fb.value());
           return true;
         }
@@ -260,7 +261,7 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
         if (ClassifyTrianglePair(a.triangle, b.triangle, tol) != TriangleContact::kCrossing) {
           return false;
         }
-        spdlog::trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());
+        Logger().trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());
         return true;
       });
   if (crossing) return true;
@@ -268,7 +269,7 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
   // No boundary crossing: one part may still contain the other.
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   if (ClearPointInside(A, X_BA, B, I, tol) || ClearPointInside(B, I, A, X_BA, tol)) {
-    spdlog::trace("global overlap: containment");
+    Logger().trace("global overlap: containment");
     return true;
   }
   return false;

@@ -1,4 +1,5 @@
 #include "cfplan/core/polyhedron.h"
+#include "cfplan/core/logging.h"
 
 #include <algorithm>
 #include <cmath>
@@ -381,7 +382,7 @@ Polyhedron Polyhedron::FromPolygons(const std::vector<Eigen::Vector3d>& points,
   CFPLAN_THROW_UNLESS(result.volume_ > 0.0, model, ": the enclosed volume is ", result.volume_,
                       " <= 0: the faces are oriented inward (loops must be counter-clockwise "
                       "seen from outside)");
-  spdlog::debug("Polyhedron '{}': {} vertices, {} edges, {} faces, genus {}", model, num_vertices,
+  Logger().debug("Polyhedron '{}': {} vertices, {} edges, {} faces, genus {}", model, num_vertices,
                 result.num_edges(), num_faces, result.genus());
   return result;
 }

@@ -1,4 +1,5 @@
 #include "cfplan/core/predicates.h"
+#include "cfplan/core/logging.h"
 
 #include <algorithm>
 #include <cmath>
@@ -242,7 +243,7 @@ std::vector<Polygon2d> IntersectPolygons(const Polygon2d& p, const Polygon2d& q)
   try {
     bg::intersection(ToBoost(p), ToBoost(q), overlap);
   } catch (const std::exception& e) {
-    spdlog::debug("IntersectPolygons: Boost.Geometry failed ({})", e.what());
+    Logger().debug("IntersectPolygons: Boost.Geometry failed ({})", e.what());
     return result;
   }
   for (const BoostPolygon& poly : overlap) {

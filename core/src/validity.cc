@@ -1,4 +1,5 @@
 #include "cfplan/core/validity.h"
+#include "cfplan/core/logging.h"
 
 #include <spdlog/spdlog.h>
 
@@ -12,13 +13,13 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
   report.identified = Identify(pair, X_BA);
   report.cf_matches = report.identified.cf == cf;
   report.locally_valid = !HasLocalPenetration(pair, cf, X_BA);
-  report.valid = report.cf_matches && report.locally_valid;
+  report.valid = report.cf_matches && report.identified.degenerate.empty() && report.locally_valid;
   if (check_global) {
     report.globally_valid = !HasGlobalOverlap(pair, X_BA);
     report.valid = report.valid && report.globally_valid;
   }
-  if (spdlog::should_log(spdlog::level::trace)) {
-    spdlog::trace("CheckConfiguration '{}': identified '{}', local {}, global {}", cf.ToString(),
+  if (Logger().should_log(spdlog::level::trace)) {
+    Logger().trace("CheckConfiguration '{}': identified '{}', local {}, global {}", cf.ToString(),
                   report.identified.cf.ToString(), report.locally_valid, report.globally_valid);
   }
   return report;

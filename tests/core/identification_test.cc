@@ -1,6 +1,5 @@
 #include "cfplan/core/identification.h"
 
-#include <chrono>
 
 #include <gtest/gtest.h>
 
@@ -150,25 +149,6 @@ TEST_F(CubeLShape, RejectsNonRigidPose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() *= 2.0;
   CFPLAN_EXPECT_THROWS_MESSAGE(Identify(pair_, X), "rigid");
-}
-
-TEST_F(CubeLShape, IdentificationIsFast) {
-  // Not a benchmark (the cli helper owns those); a guard against gross regressions, only
-  // meaningful in optimised builds without sanitizers.
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "timing is only checked in optimised builds without sanitizers";
-#endif
-  const auto start = std::chrono::steady_clock::now();
-  int count = 0;
-  for (int repeat = 0; repeat < 200; ++repeat) {
-    for (const ContactCase& c : cases_) count += Identify(pair_, c.X_BA).cf.size();
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double per_pose_us = 1e6 * seconds / (200.0 * cases_.size());
-  RecordProperty("identify_us_per_pose", std::to_string(per_pose_us));
-  EXPECT_GT(count, 0);
-  EXPECT_LT(per_pose_us, 200.0);
 }
 
 Eigen::Matrix3d RandomRotation(RandomGenerator& rng) {

@@ -37,12 +37,15 @@ TEST_F(CheckConfigurationTest, EveryBuiltPoseIsValidForItsCf) {
     const ValidityReport local = CheckConfiguration(pair_, c.cf, c.X_BA);
     EXPECT_TRUE(local.cf_matches);
     EXPECT_TRUE(local.locally_valid);
-    EXPECT_TRUE(local.valid);
+    // A degenerate contact is another contact holding: such a pose is no valid configuration
+    // of its (principal) CF.
+    EXPECT_EQ(local.valid, c.degenerate.empty());
+    EXPECT_EQ(local.identified.degenerate, c.degenerate);
     EXPECT_FALSE(local.globally_valid);  // not asked
     EXPECT_EQ(local.identified.cf, c.cf);
     const ValidityReport global = CheckConfiguration(pair_, c.cf, c.X_BA, true);
     EXPECT_TRUE(global.globally_valid);
-    EXPECT_TRUE(global.valid);
+    EXPECT_EQ(global.valid, c.degenerate.empty());
   }
 }
 

@@ -21,7 +21,8 @@ struct ValidityReport {
   bool locally_valid = false;
   /// No overlap anywhere (only computed when asked; false otherwise).
   bool globally_valid = false;
-  /// cf_matches && locally_valid (&& globally_valid when asked).
+  /// cf_matches && no degenerate contact (e-e-t, e-v, v-e, v-v: "no other contact holds")
+  /// && locally_valid (&& globally_valid when asked).
   bool valid = false;
 };
 
