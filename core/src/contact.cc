@@ -27,15 +27,6 @@ const char* KindWord(ElementKind kind) {
   return "?";
 }
 
-int ElementCount(const Polyhedron& P, ElementKind kind) {
-  switch (kind) {
-    case ElementKind::kVertex: return P.num_vertices();
-    case ElementKind::kEdge: return P.num_edges();
-    case ElementKind::kFace: return P.num_faces();
-  }
-  return 0;
-}
-
 std::string Trim(std::string_view s) {
   std::size_t b = 0, e = s.size();
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
@@ -76,6 +67,22 @@ ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P
 }
 
 }  // namespace
+
+int ElementCount(const Polyhedron& P, ElementKind kind) {
+  switch (kind) {
+    case ElementKind::kVertex: return P.num_vertices();
+    case ElementKind::kEdge: return P.num_edges();
+    case ElementKind::kFace: return P.num_faces();
+  }
+  return 0;
+}
+
+void CheckElementExists(const Polyhedron& P, const ElementRef& element, const char* part) {
+  const int count = ElementCount(P, element.kind);
+  CFPLAN_THROW_UNLESS(element.index >= 0 && element.index < count, "element ", part, ".",
+                      element.ToString(), " does not exist in '", P.name(), "' (", count, " ",
+                      KindWord(element.kind), ", valid indices 0..", count - 1, ")");
+}
 
 std::string ElementRef::ToString() const { return internal::StrCat(KindLetter(kind), index); }
 

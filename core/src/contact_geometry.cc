@@ -61,16 +61,7 @@ TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_B
 }
 
 void TouchContext::CheckElement(ElementRef e, bool of_moving) const {
-  const Polyhedron& P = of_moving ? A_ : B_;
-  const char* part = of_moving ? "A" : "B";
-  int count = 0;
-  switch (e.kind) {
-    case ElementKind::kVertex: count = P.num_vertices(); break;
-    case ElementKind::kEdge: count = P.num_edges(); break;
-    case ElementKind::kFace: count = P.num_faces(); break;
-  }
-  CFPLAN_THROW_UNLESS(e.index >= 0 && e.index < count, "element ", part, ".", e.ToString(),
-                      " does not exist in '", P.name(), "' (valid indices 0..", count - 1, ")");
+  CheckElementExists(of_moving ? A_ : B_, e, of_moving ? "A" : "B");
 }
 
 const TouchContext::FacePolygon& TouchContext::PolygonOfB(int f) const {

@@ -57,16 +57,6 @@ void AppendFace(const Polyhedron& P, FaceIndex f, const Eigen::Isometry3d& X,
   for (const auto& t : face.triangles) out.push_back(Place(P, face, t, X));
 }
 
-void CheckElement(const Polyhedron& P, const ElementRef& u, const char* part) {
-  int count = 0;
-  switch (u.kind) {
-    case ElementKind::kVertex: count = P.num_vertices(); break;
-    case ElementKind::kEdge: count = P.num_edges(); break;
-    case ElementKind::kFace: count = P.num_faces(); break;
-  }
-  CFPLAN_THROW_UNLESS(u.index >= 0 && u.index < count, "element ", part, ".", u.ToString(),
-                      " is out of range for '", P.name(), "' (", count, " elements of that kind)");
-}
 
 // The faces directly connected to element u: those incident to any vertex of u's closure
 // (paper §3), sorted.
@@ -219,8 +209,8 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
   };
   std::set<std::pair<FaceIndex, FaceIndex>> done;
   for (const PrincipalContact& pc : cf.pcs()) {
-    CheckElement(A, pc.a, "A");
-    CheckElement(B, pc.b, "B");
+    CheckElementExists(A, pc.a, "A");
+    CheckElementExists(B, pc.b, "B");
     const std::vector<FaceIndex> star_A = StarFaces(A, pc.a);
     const std::vector<FaceIndex> star_B = StarFaces(B, pc.b);
     for (FaceIndex fa : star_A) {

@@ -62,6 +62,14 @@ ContactType ContactTypeOf(ElementKind a, ElementKind b);
 /// Number of scalar contact constraints of a PC class: point 1, line 2, plane 3.
 int ConstraintCount(ContactClass c);
 
+/// Number of elements of `kind` in P.
+int ElementCount(const Polyhedron& P, ElementKind kind);
+
+/// Checks that `element` exists in P.
+/// @param part "A" or "B", for the message.
+/// @throws InputError naming the element, the model and the valid index range.
+void CheckElementExists(const Polyhedron& P, const ElementRef& element, const char* part);
+
 /// A contact between element `a` of the moving part A and element `b` of the fixed part B.
 struct Contact {
   ElementRef a;
