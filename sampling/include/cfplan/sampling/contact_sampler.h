@@ -1,0 +1,128 @@
+#pragma once
+/// @file
+/// The contact sampler of Ji & Xiao (2000), Section 3: random configurations of A that satisfy a
+/// contact formation (CF) exactly and cause no local penetration, drawn from a seed configuration.
+///
+/// Methods (chosen automatically from the CF):
+/// - one PC: Direct Calculation (`RandomSample1PC`: `Trans1PC` then `Rotate1PC`), paper §3.1;
+/// - two PCs: `RandomSample2PC` (`Trans2PC` along CL or a random direction of CP1, then
+///   `Rotate1Dof` about the axes X, Y, Z of the paper's Table 1), paper §3.2, with the Hybrid
+///   Method (resampling or convergent iteration) where the paper uses it;
+/// - three or more PCs, or a two-PC CF whose geometry the paper's table does not cover:
+///   projection onto the CF's constraint manifold (Gauss-Newton) from a random perturbation of the
+///   previous sample (beyond the paper).
+/// Every candidate is finally checked with contact identification (`CheckConfiguration`); only
+/// valid configurations are returned. Each draw starts from the previous valid sample (paper §3,
+/// last paragraph), so disconnected regions of a CF are reached evenly.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact.h"
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/random.h"
+
+namespace cfplan {
+
+/// How the variables that the paper samples with the Hybrid Method are handled.
+enum class SampleStrategy {
+  /// Direct Calculation wherever cfplan can compute the valid range — every variable of the
+  /// paper's Direct rows, and also the X rotation (whose range cfplan computes from all contact
+  /// events, not only PC2's); the combined rotation–translation about Y, whose range cannot be
+  /// computed directly, uses resampling. The default.
+  kDirect,
+  /// Hybrid Method with resampling: a value satisfying one PC is drawn again until the
+  /// configuration is valid (paper §3, Step 2).
+  kResample,
+  /// Hybrid Method with convergent iteration: an invalid value θ is replaced by kθ until the
+  /// configuration is valid (paper §3, Step 2).
+  kConverge,
+};
+
+/// Which sampling method to use.
+enum class SampleMethod {
+  /// The paper's method for one- and two-PC CFs, projection otherwise. The default.
+  kAuto,
+  /// Projection onto the constraint manifold for every CF (beyond the paper).
+  kProjection,
+};
+
+/// "direct", "resample", "converge".
+std::string SampleStrategyName(SampleStrategy strategy);
+/// Parses "direct", "resample" or "converge". @throws InputError naming the text.
+SampleStrategy ParseSampleStrategy(const std::string& text);
+
+/// What to sample.
+struct SampleRequest {
+  /// The CF to sample; at least one PC.
+  ContactFormation cf;
+  /// Seed configuration: pose of A in B; must be a valid configuration of `cf`.
+  Eigen::Isometry3d seed_X_BA = Eigen::Isometry3d::Identity();
+  /// Number of samples wanted, >= 0.
+  int count = 1;
+  /// Handling of the Hybrid-Method variables.
+  SampleStrategy strategy = SampleStrategy::kDirect;
+  /// Method (paper or projection).
+  SampleMethod method = SampleMethod::kAuto;
+  /// Convergent-iteration factor, 0 < k < 1 (paper: θ ← kθ).
+  double k = 0.5;
+  /// Candidates tried per sample before giving up (status kBudgetExhausted), >= 1.
+  int max_tries_per_sample = 1000;
+  /// Maximum resamplings / convergent iterations inside one hybrid step, >= 1.
+  int max_hybrid_iterations = 200;
+  /// Also require global validity: A and B overlap nowhere (for non-convex parts).
+  bool globally_valid = false;
+};
+
+/// Outcome of a sampling request.
+enum class SampleStatus {
+  kOk,               ///< `count` valid samples were drawn.
+  kSeedInvalid,      ///< the seed pose is not a valid configuration of the CF.
+  kBudgetExhausted,  ///< some sample found no valid candidate within the try budget.
+  kUnsupported,      ///< no method applies to this CF.
+};
+
+/// "ok", "seed-invalid", "budget-exhausted", "unsupported".
+std::string SampleStatusName(SampleStatus status);
+
+/// Counters over one request.
+struct SampleStats {
+  /// Candidate configurations generated (each is checked by identification).
+  std::int64_t tries = 0;
+  /// Candidates rejected by the final validity check.
+  std::int64_t rejections = 0;
+  /// Convergent iterations (θ ← kθ) in total, and the most needed by one hybrid step.
+  std::int64_t convergent_iterations_total = 0;
+  int convergent_iterations_max = 0;
+  /// Resamplings in total, and the most needed by one hybrid step.
+  std::int64_t resamplings_total = 0;
+  int resamplings_max = 0;
+  /// Samples drawn with the paper's method and with projection.
+  std::int64_t paper_samples = 0;
+  std::int64_t projection_samples = 0;
+};
+
+/// The samples and how they were obtained.
+struct SampleResult {
+  /// The valid samples, poses of A in B, in draw order.
+  std::vector<Eigen::Isometry3d> samples;
+  SampleStatus status = SampleStatus::kOk;
+  /// Human-readable explanation when status != kOk (names the CF and the reason).
+  std::string message;
+  SampleStats stats;
+};
+
+/// Draws `request.count` valid configurations of `request.cf` from `request.seed_X_BA`.
+/// @param pair the parts A (moving) and B (fixed).
+/// @param request what to sample; see SampleRequest.
+/// @param rng the only source of randomness; the same seed gives the same samples.
+/// @throws InputError when the request is malformed (empty CF, element index out of range,
+///         count < 0, k outside (0, 1), budget < 1, seed pose not rigid).
+/// @returns the samples; "seed invalid" and "budget exhausted" are statuses, not exceptions.
+SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& request,
+                            RandomGenerator& rng);
+
+}  // namespace cfplan

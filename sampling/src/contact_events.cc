@@ -1,0 +1,275 @@
+#include "contact_events.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfplan/core/polyhedron.h"
+
+namespace cfplan::sampling_internal {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// f(t) = a cos t + b sin t + c.
+struct Trig {
+  double a = 0.0, b = 0.0, c = 0.0;
+  // Adds n . R(t) x + k, R(t) the rotation by t about unit r (Rodrigues).
+  void Add(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& r,
+           double k) {
+    const double rx = r.dot(x), rn = r.dot(n);
+    a += n.dot(x) - rx * rn;
+    b += n.dot(r.cross(x));
+    c += rx * rn + k;
+  }
+  double At(double t) const { return a * std::cos(t) + b * std::sin(t) + c; }
+};
+
+// Collects the event-free interval: the nearest event on each side of 0.
+class RotationAccumulator {
+ public:
+  explicit RotationAccumulator(double zero_tol) : zero_tol_(zero_tol) {}
+  // Roots of f in (-pi, pi]; `on_element` tells whether the event point at t is on the element.
+  template <typename OnElement>
+  void AddRoots(const Trig& f, OnElement&& on_element) {
+    const double R = std::hypot(f.a, f.b);
+    if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
+    if (R <= 0.0 || std::abs(f.c) > R + zero_tol_) return;      // never zero
+    const double phi = std::atan2(f.b, f.a);
+    const double delta = std::acos(std::clamp(-f.c / R, -1.0, 1.0));
+    const bool touching_now = std::abs(f.a + f.c) <= zero_tol_;
+    for (double t : {phi + delta, phi - delta}) {
+      t = std::remainder(t, 2.0 * kPi);
+      // An existing contact at t = 0 (part of the current contact state) is not an event.
+      if (touching_now && std::abs(t) < kNearZeroAngle) continue;
+      const double up = t > 0.0 ? t : t + 2.0 * kPi;
+      const double down = t < 0.0 ? -t : 2.0 * kPi - t;
+      if (up >= hi_ && down >= -lo_) continue;  // cannot tighten: skip the element test
+      if (!on_element(t)) continue;
+      hi_ = std::min(hi_, up);
+      lo_ = std::max(lo_, -down);
+    }
+  }
+  Interval Result() const {
+    Interval iv;
+    if (hi_ >= 2.0 * kPi && lo_ <= -2.0 * kPi) {
+      iv.lo = -kPi;  // no event: the whole circle
+      iv.hi = kPi;
+    } else {
+      iv.lo = lo_;  // hi - lo <= 2 pi; may extend past +-pi
+      iv.hi = hi_;
+    }
+    return iv;
+  }
+
+ private:
+  static constexpr double kNearZeroAngle = 1e-7;
+  double zero_tol_;
+  double lo_ = -2.0 * kPi;
+  double hi_ = 2.0 * kPi;
+};
+
+bool Excluded(const std::vector<Closure>& closures, ElementKind kind, int index) {
+  for (const Closure& c : closures) {
+    if (kind == ElementKind::kVertex && c.HasVertex(index)) return true;
+    if (kind == ElementKind::kEdge && c.HasEdge(index)) return true;
+    if (kind == ElementKind::kFace && c.HasFace(index)) return true;
+  }
+  return false;
+}
+
+// Distance from point s to the circle (centre m, unit axis r, radius rho).
+double DistanceToCircle(const Eigen::Vector3d& s, const Eigen::Vector3d& m,
+                        const Eigen::Vector3d& r, double rho) {
+  const Eigen::Vector3d d = s - m;
+  const double h = r.dot(d);
+  const double radial = (d - h * r).norm();
+  return std::hypot(h, radial - rho);
+}
+
+}  // namespace
+
+double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0.0, t = 0.0;
+  if (a <= 0.0 && e <= 0.0) return r.norm();
+  if (a <= 0.0) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 0.0) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;
+      s = denom > 1e-300 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+}
+
+Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                              const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B) {
+  const Polyhedron& A = ctx.pair->moving();
+  const Polyhedron& B = ctx.pair->fixed();
+  const double tol = ctx.pair->tolerances().length;
+  const double etol = ctx.on_element_tol;
+  RotationAccumulator acc(tol);
+  const Eigen::Vector3d r = r_B.normalized();
+
+  std::vector<Eigen::Vector3d> qA(A.num_vertices());
+  for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
+
+  auto pose_at = [&](double t) { return RotateAbout(X_BA, r, c_B, t); };
+
+  // Vertices of A against faces of B.
+  for (int v = 0; v < A.num_vertices(); ++v) {
+    if (Excluded(ctx.exclude_A, ElementKind::kVertex, v)) continue;
+    const Eigen::Vector3d x = qA[v] - c_B;
+    const Eigen::Vector3d m = c_B + r * r.dot(x);
+    const double rho = (x - r * r.dot(x)).norm();
+    for (int f = 0; f < B.num_faces(); ++f) {
+      if (Excluded(ctx.exclude_B, ElementKind::kFace, f)) continue;
+      const FacePolygon& poly = ctx.tables_B->faces[f];
+      if (DistanceToCircle(poly.center_P, m, r, rho) > poly.radius + etol) continue;
+      const Face& face = B.face(FaceIndex(f));
+      Trig g;
+      g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
+      acc.AddRoots(g, [&](double t) {
+        const Eigen::Vector3d q = c_B + Eigen::AngleAxisd(t, r) * x;
+        return PointInFace(*ctx.tables_B, f, q, etol, true);
+      });
+    }
+  }
+  // Vertices of B against faces of A.
+  for (int f = 0; f < A.num_faces(); ++f) {
+    if (Excluded(ctx.exclude_A, ElementKind::kFace, f)) continue;
+    const Face& face = A.face(FaceIndex(f));
+    const FacePolygon& poly = ctx.tables_A->faces[f];
+    const Eigen::Vector3d nA = X_BA.linear() * face.n_P;
+    const Eigen::Vector3d g0 = X_BA * poly.p_PF;
+    const Eigen::Vector3d s = X_BA * poly.center_P - c_B;
+    const Eigen::Vector3d m = c_B + r * r.dot(s);
+    const double rho = (s - r * r.dot(s)).norm();
+    for (int v = 0; v < B.num_vertices(); ++v) {
+      if (Excluded(ctx.exclude_B, ElementKind::kVertex, v)) continue;
+      const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
+      if (DistanceToCircle(p, m, r, rho) > poly.radius + etol) continue;
+      Trig g;
+      g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
+      acc.AddRoots(g, [&](double t) {
+        return PointInFace(*ctx.tables_A, f, pose_at(t).inverse() * p, etol, true);
+      });
+    }
+  }
+  // Edges of A against edges of B.
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    if (Excluded(ctx.exclude_A, ElementKind::kEdge, ea)) continue;
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    const Eigen::Vector3d q0 = qA[edge_a.v0.value()];
+    const Eigen::Vector3d q1 = qA[edge_a.v1.value()];
+    const Eigen::Vector3d u = (q1 - q0).normalized();
+    const Eigen::Vector3d mid = 0.5 * (q0 + q1) - c_B;
+    const Eigen::Vector3d m = c_B + r * r.dot(mid);
+    const double rho = (mid - r * r.dot(mid)).norm();
+    const double half_a = 0.5 * edge_a.length;
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      if (Excluded(ctx.exclude_B, ElementKind::kEdge, eb)) continue;
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+      const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+      if (DistanceToCircle(0.5 * (p0 + p1), m, r, rho) > half_a + 0.5 * edge_b.length + etol)
+        continue;
+      const Eigen::Vector3d& w = edge_b.direction_P;
+      Trig g;
+      g.Add(w.cross(c_B - p0), u, r, 0.0);
+      g.Add(w, (q0 - c_B).cross(u), r, 0.0);
+      acc.AddRoots(g, [&](double t) {
+        const Eigen::AngleAxisd R(t, r);
+        const Eigen::Vector3d a0 = c_B + R * (q0 - c_B);
+        const Eigen::Vector3d a1 = c_B + R * (q1 - c_B);
+        return SegmentSegmentDistance(a0, a1, p0, p1) <= etol;
+      });
+    }
+  }
+  return acc.Result();
+}
+
+Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                                 const Eigen::Vector3d& v_B, double limit) {
+  const Polyhedron& A = ctx.pair->moving();
+  const Polyhedron& B = ctx.pair->fixed();
+  const double tol = ctx.pair->tolerances().length;
+  const double etol = ctx.on_element_tol;
+  const Eigen::Vector3d v = v_B.normalized();
+  double lo = -limit, hi = limit;
+  // Adds the root d of k0 + k1 d = 0 (k0 the value at d = 0, in length units).
+  auto add = [&](double k0, double k1, auto&& on_element) {
+    if (std::abs(k1) <= 1e-12) return;  // parallel motion: identically zero or never zero
+    const double d = -k0 / k1;
+    if (std::abs(k0) <= tol && std::abs(d) <= 10.0 * tol) return;  // existing contact
+    if (d >= hi || d <= lo) return;
+    if (!on_element(d)) return;
+    if (d > 0.0) hi = d; else lo = d;
+  };
+  std::vector<Eigen::Vector3d> qA(A.num_vertices());
+  for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
+  for (int vi = 0; vi < A.num_vertices(); ++vi) {
+    if (Excluded(ctx.exclude_A, ElementKind::kVertex, vi)) continue;
+    for (int f = 0; f < B.num_faces(); ++f) {
+      if (Excluded(ctx.exclude_B, ElementKind::kFace, f)) continue;
+      const Face& face = B.face(FaceIndex(f));
+      add(face.n_P.dot(qA[vi]) - face.offset, face.n_P.dot(v), [&](double d) {
+        return PointInFace(*ctx.tables_B, f, qA[vi] + d * v, etol, true);
+      });
+    }
+  }
+  const Eigen::Isometry3d X_AB = X_BA.inverse();
+  const Eigen::Vector3d v_A = X_AB.linear() * v;
+  for (int f = 0; f < A.num_faces(); ++f) {
+    if (Excluded(ctx.exclude_A, ElementKind::kFace, f)) continue;
+    const Face& face = A.face(FaceIndex(f));
+    for (int vi = 0; vi < B.num_vertices(); ++vi) {
+      if (Excluded(ctx.exclude_B, ElementKind::kVertex, vi)) continue;
+      const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(vi)).p_P;
+      // Moving A by d v moves B's vertex by -d v relative to A.
+      add(face.n_P.dot(p_A) - face.offset, -face.n_P.dot(v_A), [&](double d) {
+        return PointInFace(*ctx.tables_A, f, p_A - d * v_A, etol, true);
+      });
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    if (Excluded(ctx.exclude_A, ElementKind::kEdge, ea)) continue;
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    const Eigen::Vector3d& q0 = qA[edge_a.v0.value()];
+    const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
+    const Eigen::Vector3d u = (q1 - q0) / edge_a.length;
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      if (Excluded(ctx.exclude_B, ElementKind::kEdge, eb)) continue;
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+      const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+      const Eigen::Vector3d uw = u.cross(edge_b.direction_P);
+      if (uw.norm() < ctx.pair->tolerances().angle) continue;  // parallel edges
+      const Eigen::Vector3d nuw = uw.normalized();
+      add((q0 - p0).dot(nuw), v.dot(nuw), [&](double d) {
+        return SegmentSegmentDistance(q0 + d * v, q1 + d * v, p0, p1) <= etol;
+      });
+    }
+  }
+  Interval iv;
+  iv.lo = lo;
+  iv.hi = hi;
+  return iv;
+}
+
+}  // namespace cfplan::sampling_internal

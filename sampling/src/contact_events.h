@@ -1,0 +1,51 @@
+#pragma once
+// Contact events along a one-parameter motion of A (paper §3.1, find_angle_range, and §3.2,
+// find_trans_range): the parameter values at which a vertex of A reaches a face of B, a vertex of
+// B reaches a face of A, or an edge of A reaches an edge of B. For a rotation by t about a fixed
+// axis each such condition is a·cos t + b·sin t + c = 0; for a translation by d it is linear.
+// The interval around 0 that no event bounds is free of new contacts and of penetration.
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact_pair.h"
+#include "sampling_geometry.h"
+
+namespace cfplan::sampling_internal {
+
+// Everything the event search needs about the pair.
+struct EventContext {
+  const ContactPair* pair = nullptr;
+  const PolyhedronTables* tables_A = nullptr;
+  const PolyhedronTables* tables_B = nullptr;
+  // Tolerance for "the event point lies on the element" (inclusive), in model units.
+  double on_element_tol = 0.0;
+  // Pairs that touch the closure of one of these PCs are ignored (Hybrid Method: the range for
+  // one PC only). Empty for the full range.
+  std::vector<Closure> exclude_A;
+  std::vector<Closure> exclude_B;
+};
+
+// An interval [lo, hi] around 0 of the motion parameter, lo <= 0 <= hi.
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  double length() const { return hi - lo; }
+};
+
+// The angles about the axis (unit r_B through c_B) that cause no new contact, as the event-free
+// interval containing 0; (-pi, pi) when no event occurs.
+Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                              const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B);
+
+// The translations d along unit v_B that cause no new contact, as the event-free interval
+// containing 0, clamped to [-limit, limit].
+Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                                 const Eigen::Vector3d& v_B, double limit);
+
+// Distance between segments [p0, p1] and [q0, q1].
+double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+
+}  // namespace cfplan::sampling_internal

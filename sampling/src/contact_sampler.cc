@@ -1,0 +1,126 @@
+#include "cfplan/sampling/contact_sampler.h"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/pose.h"
+#include "cfplan/core/validity.h"
+#include "paper_sampler.h"
+
+namespace cfplan {
+
+std::string SampleStrategyName(SampleStrategy strategy) {
+  switch (strategy) {
+    case SampleStrategy::kDirect: return "direct";
+    case SampleStrategy::kResample: return "resample";
+    case SampleStrategy::kConverge: return "converge";
+  }
+  return "?";
+}
+
+SampleStrategy ParseSampleStrategy(const std::string& text) {
+  if (text == "direct") return SampleStrategy::kDirect;
+  if (text == "resample") return SampleStrategy::kResample;
+  if (text == "converge") return SampleStrategy::kConverge;
+  throw InputError(internal::StrCat("unknown sampling strategy '", text,
+                                    "' (use direct, resample or converge)"));
+}
+
+std::string SampleStatusName(SampleStatus status) {
+  switch (status) {
+    case SampleStatus::kOk: return "ok";
+    case SampleStatus::kSeedInvalid: return "seed-invalid";
+    case SampleStatus::kBudgetExhausted: return "budget-exhausted";
+    case SampleStatus::kUnsupported: return "unsupported";
+  }
+  return "?";
+}
+
+namespace {
+
+void ValidateRequest(const ContactPair& pair, const SampleRequest& request) {
+  CFPLAN_THROW_UNLESS(!request.cf.empty(), "sampling needs a non-empty CF");
+  // Re-parse checks every element index against the two parts.
+  (void)ContactFormation::Parse(request.cf.ToString(), &pair.moving(), &pair.fixed());
+  CFPLAN_THROW_UNLESS(request.count >= 0, "sample count ", request.count, " must be >= 0");
+  CFPLAN_THROW_UNLESS(request.k > 0.0 && request.k < 1.0, "convergent-iteration factor k = ",
+                      request.k, " must be in (0, 1)");
+  CFPLAN_THROW_UNLESS(request.max_tries_per_sample >= 1, "try budget ",
+                      request.max_tries_per_sample, " must be >= 1");
+  CFPLAN_THROW_UNLESS(request.max_hybrid_iterations >= 1, "hybrid iteration budget ",
+                      request.max_hybrid_iterations, " must be >= 1");
+  CFPLAN_THROW_UNLESS(IsRigidTransform(request.seed_X_BA),
+                      "seed pose is not a rigid transform");
+}
+
+}  // namespace
+
+SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& request,
+                            RandomGenerator& rng) {
+  ValidateRequest(pair, request);
+  SampleResult result;
+  const ContactFormation& cf = request.cf;
+  const ValidityReport seed_report =
+      CheckConfiguration(pair, cf, request.seed_X_BA, request.globally_valid);
+  if (!seed_report.valid) {
+    result.status = SampleStatus::kSeedInvalid;
+    result.message = internal::StrCat(
+        "seed pose does not satisfy CF '", cf.ToString(), "': identified CF '",
+        seed_report.identified.cf.ToString(), "'",
+        seed_report.locally_valid ? "" : ", local penetration",
+        request.globally_valid && !seed_report.globally_valid ? ", global overlap" : "");
+    return result;
+  }
+  sampling_internal::SamplerState state(pair, request, rng, result.stats);
+  // PC1 is the PC with fewer dofs (paper §3.2); ties keep the canonical order.
+  PrincipalContact pc1, pc2;
+  if (cf.size() == 2) {
+    pc1 = cf[0];
+    pc2 = cf[1];
+    if (pc2.dof() < pc1.dof()) std::swap(pc1, pc2);
+  }
+  const bool use_projection = request.method == SampleMethod::kProjection || cf.size() > 2;
+  spdlog::debug("sampling {} samples of CF {} ({}, strategy {})", request.count, cf.ToString(),
+                use_projection ? "projection" : "paper", SampleStrategyName(request.strategy));
+
+  Eigen::Isometry3d previous = request.seed_X_BA;
+  result.samples.reserve(request.count);
+  for (int i = 0; i < request.count; ++i) {
+    bool found = false;
+    for (int attempt = 0; attempt < request.max_tries_per_sample && !found; ++attempt) {
+      ++result.stats.tries;
+      std::optional<sampling_internal::Candidate> candidate;
+      if (use_projection) {
+        candidate = sampling_internal::ProjectionSample(state, previous, cf);
+      } else if (cf.size() == 1) {
+        candidate = sampling_internal::RandomSample1PC(state, previous, cf[0]);
+      } else {
+        candidate = sampling_internal::RandomSample2PC(state, previous, pc1, pc2);
+      }
+      if (!candidate || (!candidate->validated && !state.IsValid(candidate->X_BA))) {
+        ++result.stats.rejections;
+        continue;
+      }
+      previous = candidate->X_BA;
+      result.samples.push_back(previous);
+      if (use_projection) {
+        ++result.stats.projection_samples;
+      } else {
+        ++result.stats.paper_samples;
+      }
+      found = true;
+    }
+    if (!found) {
+      result.status = SampleStatus::kBudgetExhausted;
+      result.message = internal::StrCat("no valid sample of CF '", cf.ToString(), "' within ",
+                                        request.max_tries_per_sample, " tries (sample ", i + 1,
+                                        " of ", request.count, ")");
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace cfplan

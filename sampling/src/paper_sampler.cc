@@ -1,0 +1,567 @@
+#include "paper_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/polyhedron.h"
+#include "cfplan/core/validity.h"
+#include "cfplan/sampling/sampling_tolerances.h"
+
+namespace cfplan::sampling_internal {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A unit vector orthogonal to unit n.
+Eigen::Vector3d AnyOrthogonal(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d t =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return n.cross(t).normalized();
+}
+
+// A random unit vector orthogonal to unit n (uniform angle in the plane).
+Eigen::Vector3d RandomOrthogonal(const Eigen::Vector3d& n, RandomGenerator& rng) {
+  const Eigen::Vector3d e1 = AnyOrthogonal(n);
+  const Eigen::Vector3d e2 = n.cross(e1);
+  const double phi = rng.Uniform(-kPi, kPi);
+  return std::cos(phi) * e1 + std::sin(phi) * e2;
+}
+
+double UniformIn(const Interval& iv, RandomGenerator& rng) {
+  return iv.length() > 0.0 ? rng.Uniform(iv.lo, iv.hi) : 0.0;
+}
+
+Eigen::Isometry3d Translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d) {
+  Eigen::Isometry3d Y = X;
+  Y.translation() += d;
+  return Y;
+}
+
+// Unit normal of the contact plane of `pc` at X_BA, pointing out of B.
+Eigen::Vector3d ContactNormal(const ContactPair& pair, const PrincipalContact& pc,
+                              const Eigen::Isometry3d& X_BA) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  switch (pc.type()) {
+    case ContactType::kVertexFace:
+    case ContactType::kEdgeFace:
+    case ContactType::kFaceFace:
+      return B.face(FaceIndex(pc.b.index)).n_P;
+    case ContactType::kFaceVertex:
+    case ContactType::kFaceEdge:
+      return -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
+    case ContactType::kEdgeEdgeCross: {
+      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+      Eigen::Vector3d n =
+          (X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P).cross(eb.direction_P);
+      if (n.norm() <= 0.0) return eb.n_P;
+      n.normalize();
+      return n.dot(eb.n_P) < 0.0 ? -n : n;
+    }
+    default:
+      CFPLAN_DEMAND(false, "degenerate PC in sampler");
+  }
+  return Eigen::Vector3d::UnitZ();
+}
+
+int RotationalDofs(const PrincipalContact& pc) {
+  switch (pc.contact_class()) {
+    case ContactClass::kPlane: return 1;
+    case ContactClass::kLine: return 2;
+    case ContactClass::kPoint: return 3;
+  }
+  return 0;
+}
+
+// The constraint of `pc` as f(t) = a cos t + b sin t + c under rotation by t about (r, c_B)
+// from X_BA: a signed distance that vanishes when the PC's contact is restored (point and line
+// PCs; for a line PC one point of the line, valid when the line is parallel to the axis).
+std::optional<double> SmallestRestoringAngle(const ContactPair& pair, const PrincipalContact& pc,
+                                             const Eigen::Isometry3d& X_BA,
+                                             const Eigen::Vector3d& r,
+                                             const Eigen::Vector3d& c_B) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  double a = 0.0, b = 0.0, c = 0.0;
+  auto add = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& x, double k) {
+    const double rx = r.dot(x), rn = r.dot(n);
+    a += n.dot(x) - rx * rn;
+    b += n.dot(r.cross(x));
+    c += rx * rn + k;
+  };
+  auto point_on_plane = [&](const Eigen::Vector3d& q_B, const Face& face) {
+    add(face.n_P, q_B - c_B, face.n_P.dot(c_B) - face.offset);
+  };
+  auto b_point_on_a_face = [&](const Eigen::Vector3d& p_B, int f) {
+    const Face& face = A.face(FaceIndex(f));
+    const Eigen::Vector3d nA = X_BA.linear() * face.n_P;
+    const Eigen::Vector3d g0 = X_BA * A.vertex(face.loops[0][0]).p_P;
+    add(p_B - c_B, nA, -nA.dot(g0 - c_B));
+  };
+  switch (pc.type()) {
+    case ContactType::kVertexFace:
+      point_on_plane(X_BA * A.vertex(VertexIndex(pc.a.index)).p_P, B.face(FaceIndex(pc.b.index)));
+      break;
+    case ContactType::kEdgeFace: {
+      const Edge& e = A.edge(EdgeIndex(pc.a.index));
+      const Eigen::Vector3d mid = 0.5 * (A.vertex(e.v0).p_P + A.vertex(e.v1).p_P);
+      point_on_plane(X_BA * mid, B.face(FaceIndex(pc.b.index)));
+      break;
+    }
+    case ContactType::kFaceVertex:
+      b_point_on_a_face(B.vertex(VertexIndex(pc.b.index)).p_P, pc.a.index);
+      break;
+    case ContactType::kFaceEdge: {
+      const Edge& e = B.edge(EdgeIndex(pc.b.index));
+      b_point_on_a_face(0.5 * (B.vertex(e.v0).p_P + B.vertex(e.v1).p_P), pc.a.index);
+      break;
+    }
+    case ContactType::kEdgeEdgeCross: {
+      const Edge& ea = A.edge(EdgeIndex(pc.a.index));
+      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+      const Eigen::Vector3d q0 = X_BA * A.vertex(ea.v0).p_P;
+      const Eigen::Vector3d u = X_BA.linear() * ea.direction_P;
+      const Eigen::Vector3d& p0 = B.vertex(eb.v0).p_P;
+      const Eigen::Vector3d& w = eb.direction_P;
+      add(w.cross(c_B - p0), u, 0.0);
+      add(w, (q0 - c_B).cross(u), 0.0);
+      break;
+    }
+    default:
+      return std::nullopt;  // plane PCs are never restored by a guarded rotation
+  }
+  const double R = std::hypot(a, b);
+  if (R <= 0.0 || std::abs(c) > R) return std::nullopt;
+  const double phi = std::atan2(b, a);
+  const double delta = std::acos(std::clamp(-c / R, -1.0, 1.0));
+  const double t1 = std::remainder(phi + delta, 2.0 * kPi);
+  const double t2 = std::remainder(phi - delta, 2.0 * kPi);
+  return std::abs(t1) <= std::abs(t2) ? t1 : t2;
+}
+
+void RecordHybrid(SampleStats& stats, SampleStrategy strategy, int iterations) {
+  if (strategy == SampleStrategy::kConverge) {
+    stats.convergent_iterations_total += iterations;
+    stats.convergent_iterations_max = std::max(stats.convergent_iterations_max, iterations);
+  } else {
+    stats.resamplings_total += iterations;
+    stats.resamplings_max = std::max(stats.resamplings_max, iterations);
+  }
+}
+
+}  // namespace
+
+SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in,
+                           RandomGenerator& rng_in, SampleStats& stats_in)
+    : pair(pair_in), request(request_in), rng(rng_in), stats(stats_in) {
+  tables_A = BuildTables(pair.moving());
+  tables_B = BuildTables(pair.fixed());
+  events.pair = &pair;
+  events.tables_A = &tables_A;
+  events.tables_B = &tables_B;
+  events.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
+  limit = pair.moving().diagonal() + pair.fixed().diagonal();
+  projection_translation = kProjectionInitialTranslation * pair.moving().diagonal();
+  projection_rotation = kProjectionInitialRotation;
+}
+
+bool SamplerState::IsValid(const Eigen::Isometry3d& X_BA) const {
+  return CheckConfiguration(pair, request.cf, X_BA, request.globally_valid).valid;
+}
+
+EventContext SamplerState::ExcludingPc(const PrincipalContact& pc) const {
+  EventContext ctx = events;
+  ctx.exclude_A.push_back(ClosureOf(pair.moving(), pc.a));
+  ctx.exclude_B.push_back(ClosureOf(pair.fixed(), pc.b));
+  return ctx;
+}
+
+PcGeometry SamplerState::Geometry(const PrincipalContact& pc, const Eigen::Isometry3d& X_BA) {
+  return ComputePcGeometry(pair, tables_A, tables_B, pc, X_BA, rng);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Single PC (§3.1)
+
+Eigen::Isometry3d Trans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                           const PrincipalContact& pc, Eigen::Vector3d* p_meet_B) {
+  const Eigen::Vector3d p1_A = RandomPointOnElement(s.pair.moving(), s.tables_A, pc.a, s.rng);
+  const Eigen::Vector3d p2_B = RandomPointOnElement(s.pair.fixed(), s.tables_B, pc.b, s.rng);
+  *p_meet_B = p2_B;
+  return Translated(X_BA, p2_B - X_BA * p1_A);
+}
+
+Eigen::Vector3d GetAxis(SamplerState& s, const Eigen::Isometry3d& X_BA, int l,
+                        const PrincipalContact& pc, const Eigen::Vector3d& previous_axis_B) {
+  const Eigen::Vector3d n = ContactNormal(s.pair, pc, X_BA);
+  if (l == 1) return n;
+  if (l == 2) {
+    switch (pc.type()) {
+      case ContactType::kEdgeFace:
+        return X_BA.linear() * s.pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
+      case ContactType::kFaceEdge:
+        return s.pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
+      default:
+        return RandomOrthogonal(n, s.rng);
+    }
+  }
+  return n.cross(previous_axis_B).normalized();
+}
+
+Interval FindAngleRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
+                        const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B) {
+  return FreeRotationInterval(events, X_BA, r_B, c_B);
+}
+
+Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                            const PrincipalContact& pc, const Eigen::Vector3d& p_contact_B) {
+  Eigen::Isometry3d C = X_BA;
+  Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();
+  const int d = RotationalDofs(pc);
+  for (int l = 1; l <= d; ++l) {
+    const Eigen::Vector3d r = GetAxis(s, C, l, pc, axis2);
+    if (l == 2) axis2 = r;
+    const Interval iv = FindAngleRange(s.events, C, r, p_contact_B);
+    C = RotateAbout(C, r, p_contact_B, UniformIn(iv, s.rng));
+  }
+  return Orthonormalized(C);
+}
+
+std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
+                                         const PrincipalContact& pc) {
+  Eigen::Vector3d p;
+  const Eigen::Isometry3d C = Trans1PC(s, X_seed, pc, &p);
+  return Candidate{Rotate1PC(s, C, pc, p), false};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Two PCs (§3.2)
+
+const char* TwoPcKindName(TwoPcKind kind) {
+  switch (kind) {
+    case TwoPcKind::kParallelTwoPoints: return "parallel CPs, two point PCs";
+    case TwoPcKind::kParallelCollinear: return "parallel CPs, collinear contact points/lines";
+    case TwoPcKind::kParallelOther: return "parallel CPs, other";
+    case TwoPcKind::kTwoPlanes: return "two plane PCs";
+    case TwoPcKind::kLinePlane: return "line PC and plane PC";
+    case TwoPcKind::kTwoNonParallelLines: return "two non-parallel line PCs";
+    case TwoPcKind::kPointPlane: return "point PC and plane PC";
+    case TwoPcKind::kTwoParallelLines: return "two parallel line PCs";
+    case TwoPcKind::kPointLine: return "point PC and line PC";
+    case TwoPcKind::kTwoPoints: return "two point PCs";
+  }
+  return "?";
+}
+
+TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                        const PrincipalContact& pc1, const PrincipalContact& pc2) {
+  const ContactClass c1 = pc1.contact_class(), c2 = pc2.contact_class();
+  const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X_BA);
+  const Eigen::Vector3d n2 = ContactNormal(s.pair, pc2, X_BA);
+  const bool parallel = n1.cross(n2).norm() < kParallelContactPlaneSine;
+  auto count = [&](ContactClass c) { return (c1 == c ? 1 : 0) + (c2 == c ? 1 : 0); };
+  const int points = count(ContactClass::kPoint);
+  const int lines = count(ContactClass::kLine);
+  const int planes = count(ContactClass::kPlane);
+  const double tol = s.events.on_element_tol;
+  if (parallel) {
+    if (points == 2) return TwoPcKind::kParallelTwoPoints;
+    if (planes == 0) {
+      const PcGeometry g1 = s.Geometry(pc1, X_BA);
+      const PcGeometry g2 = s.Geometry(pc2, X_BA);
+      auto dist_to_line = [](const Eigen::Vector3d& p, const PcGeometry& g) {
+        const Eigen::Vector3d d = p - g.p_B;
+        return (d - g.line_B * g.line_B.dot(d)).norm();
+      };
+      if (lines == 1) {
+        const PcGeometry& line = g1.has_line ? g1 : g2;
+        const PcGeometry& point = g1.has_line ? g2 : g1;
+        if (dist_to_line(point.p_B, line) < tol) return TwoPcKind::kParallelCollinear;
+      } else if (lines == 2 && g1.line_B.cross(g2.line_B).norm() < kParallelContactPlaneSine &&
+                 dist_to_line(g2.p_B, g1) < tol) {
+        return TwoPcKind::kParallelCollinear;
+      }
+    }
+    return TwoPcKind::kParallelOther;
+  }
+  if (planes == 2) return TwoPcKind::kTwoPlanes;
+  if (planes == 1 && lines == 1) return TwoPcKind::kLinePlane;
+  if (planes == 1) return TwoPcKind::kPointPlane;
+  if (lines == 2) {
+    const PcGeometry g1 = s.Geometry(pc1, X_BA);
+    const PcGeometry g2 = s.Geometry(pc2, X_BA);
+    return g1.line_B.cross(g2.line_B).norm() < kParallelContactPlaneSine
+               ? TwoPcKind::kTwoParallelLines
+               : TwoPcKind::kTwoNonParallelLines;
+  }
+  if (lines == 1) return TwoPcKind::kPointLine;
+  return TwoPcKind::kTwoPoints;
+}
+
+namespace {
+
+bool IsParallelKind(TwoPcKind kind) {
+  return kind == TwoPcKind::kParallelTwoPoints || kind == TwoPcKind::kParallelCollinear ||
+         kind == TwoPcKind::kParallelOther;
+}
+
+// The rotation axes (l = 1, 2, 3) of the paper's Table 1 for a kind.
+std::vector<int> AxesOf(TwoPcKind kind) {
+  switch (kind) {
+    case TwoPcKind::kParallelTwoPoints:
+    case TwoPcKind::kParallelCollinear: return {1, 3};
+    case TwoPcKind::kParallelOther: return {1};
+    case TwoPcKind::kPointPlane: return {1};
+    case TwoPcKind::kTwoParallelLines: return {2};
+    case TwoPcKind::kPointLine: return {1, 2};
+    case TwoPcKind::kTwoPoints: return {1, 2, 3};
+    default: return {};
+  }
+}
+
+}  // namespace
+
+Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
+                        const Eigen::Vector3d& v_B, double limit) {
+  return FreeTranslationInterval(events, X_BA, v_B, limit);
+}
+
+Eigen::Isometry3d Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                           const Eigen::Vector3d& v_B) {
+  const Interval iv = FindTransRange(s.events, X_BA, v_B, s.limit);
+  return Translated(X_BA, UniformIn(iv, s.rng) * v_B);
+}
+
+std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
+                                    const PrincipalContact& pc1, const PrincipalContact& pc2,
+                                    TwoPcKind kind) {
+  const Eigen::Isometry3d& X = C.X_BA;
+  const SampleStrategy strategy = s.request.strategy;
+  const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X);
+  if (l == 1) {
+    // X: along the normal of CP1 through a point of PC2.
+    const PcGeometry g2 = s.Geometry(pc2, X);
+    if (strategy == SampleStrategy::kDirect) {
+      const Interval iv = FindAngleRange(s.events, X, n1, g2.p_B);
+      return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false};
+    }
+    // Hybrid: the range keeps PC2 only; PC1 is checked afterwards.
+    const Interval iv = FindAngleRange(s.ExcludingPc(pc1), X, n1, g2.p_B);
+    double theta = UniformIn(iv, s.rng);
+    for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
+      const Eigen::Isometry3d Y = Orthonormalized(RotateAbout(X, n1, g2.p_B, theta));
+      if (s.IsValid(Y)) {
+        RecordHybrid(s.stats, strategy, it);
+        return Candidate{Y, true};
+      }
+      if (strategy == SampleStrategy::kResample) {
+        theta = UniformIn(iv, s.rng);
+      } else {
+        theta *= s.request.k;
+      }
+    }
+    RecordHybrid(s.stats, strategy, s.request.max_hybrid_iterations);
+    return std::nullopt;
+  }
+  if (l == 2) {
+    // Y: combined translation d along v (on CP1, perpendicular to CL) and a guarded rotation
+    // about the contact line of PC1 (or the line through PC1's point parallel to CL).
+    const Eigen::Vector3d n2 = ContactNormal(s.pair, pc2, X);
+    const Eigen::Vector3d cl = n1.cross(n2).normalized();
+    const PcGeometry g1 = s.Geometry(pc1, X);
+    const Eigen::Vector3d r = g1.has_line ? g1.line_B.normalized() : cl;
+    const Eigen::Vector3d v = n1.cross(cl).normalized();
+    const Interval iv = FindTransRange(s.ExcludingPc(pc2), X, v, s.limit);
+    const SampleStrategy hybrid =
+        strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge : SampleStrategy::kResample;
+    double d = UniformIn(iv, s.rng);
+    for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
+      const Eigen::Isometry3d Xt = Translated(X, d * v);
+      const Eigen::Vector3d c = g1.p_B + d * v;
+      const std::optional<double> theta = SmallestRestoringAngle(s.pair, pc2, Xt, r, c);
+      if (theta) {
+        const Eigen::Isometry3d Y = Orthonormalized(RotateAbout(Xt, r, c, *theta));
+        if (s.IsValid(Y)) {
+          RecordHybrid(s.stats, hybrid, it);
+          return Candidate{Y, true};
+        }
+      }
+      if (hybrid == SampleStrategy::kResample) {
+        d = UniformIn(iv, s.rng);
+      } else {
+        d *= s.request.k;
+      }
+    }
+    RecordHybrid(s.stats, hybrid, s.request.max_hybrid_iterations);
+    return std::nullopt;
+  }
+  // Z: through the two contact points, or along the common contact line (Direct Calculation).
+  const PcGeometry g1 = s.Geometry(pc1, X);
+  const PcGeometry g2 = s.Geometry(pc2, X);
+  Eigen::Vector3d r, c;
+  if (g1.has_line || g2.has_line) {
+    const PcGeometry& line = g1.has_line ? g1 : g2;
+    r = line.line_B.normalized();
+    c = line.p_B;
+  } else {
+    r = g2.p_B - g1.p_B;
+    if (r.norm() <= s.pair.tolerances().length) return std::nullopt;
+    r.normalize();
+    c = g1.p_B;
+  }
+  (void)kind;
+  const Interval iv = FindAngleRange(s.events, X, r, c);
+  return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false};
+}
+
+std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
+                                         const PrincipalContact& pc1,
+                                         const PrincipalContact& pc2) {
+  const TwoPcKind kind = ClassifyTwoPc(s, X_seed, pc1, pc2);
+  const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X_seed);
+  Eigen::Vector3d v;
+  if (IsParallelKind(kind)) {
+    v = RandomOrthogonal(n1, s.rng);  // 2 translational dofs: a random direction on CP1
+  } else {
+    v = n1.cross(ContactNormal(s.pair, pc2, X_seed)).normalized();  // along CL
+  }
+  Candidate C{Trans2PC(s, X_seed, v), false};
+  for (int l : AxesOf(kind)) {
+    std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2, kind);
+    if (!next) return std::nullopt;
+    C = *next;
+  }
+  return C;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Projection (beyond the paper)
+
+Eigen::VectorXd ConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
+                                    const Eigen::Isometry3d& X_BA) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  const Eigen::Isometry3d X_AB = X_BA.inverse();
+  std::vector<double> r;
+  auto a_point_on_b_face = [&](const Eigen::Vector3d& p_A, int f) {
+    const Face& face = B.face(FaceIndex(f));
+    r.push_back(face.n_P.dot(X_BA * p_A) - face.offset);
+  };
+  auto b_point_on_a_face = [&](const Eigen::Vector3d& p_B, int f) {
+    const Face& face = A.face(FaceIndex(f));
+    r.push_back(face.n_P.dot(X_AB * p_B) - face.offset);
+  };
+  for (const PrincipalContact& pc : cf.pcs()) {
+    switch (pc.type()) {
+      case ContactType::kVertexFace:
+        a_point_on_b_face(A.vertex(VertexIndex(pc.a.index)).p_P, pc.b.index);
+        break;
+      case ContactType::kFaceVertex:
+        b_point_on_a_face(B.vertex(VertexIndex(pc.b.index)).p_P, pc.a.index);
+        break;
+      case ContactType::kEdgeFace: {
+        const Edge& e = A.edge(EdgeIndex(pc.a.index));
+        a_point_on_b_face(A.vertex(e.v0).p_P, pc.b.index);
+        a_point_on_b_face(A.vertex(e.v1).p_P, pc.b.index);
+        break;
+      }
+      case ContactType::kFaceEdge: {
+        const Edge& e = B.edge(EdgeIndex(pc.b.index));
+        b_point_on_a_face(B.vertex(e.v0).p_P, pc.a.index);
+        b_point_on_a_face(B.vertex(e.v1).p_P, pc.a.index);
+        break;
+      }
+      case ContactType::kFaceFace: {
+        // Three vertices of A's face spanning it, on B's plane.
+        const Face& fa = A.face(FaceIndex(pc.a.index));
+        const auto& tri = fa.triangles.front();
+        for (VertexIndex v : tri) a_point_on_b_face(A.vertex(v).p_P, pc.b.index);
+        break;
+      }
+      case ContactType::kEdgeEdgeCross: {
+        const Edge& ea = A.edge(EdgeIndex(pc.a.index));
+        const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+        const Eigen::Vector3d q0 = X_BA * A.vertex(ea.v0).p_P;
+        const Eigen::Vector3d u = X_BA.linear() * ea.direction_P;
+        Eigen::Vector3d n = u.cross(eb.direction_P);
+        const double nn = n.norm();
+        r.push_back(nn > 0.0 ? (q0 - B.vertex(eb.v0).p_P).dot(n / nn) : 0.0);
+        break;
+      }
+      default:
+        CFPLAN_DEMAND(false, "degenerate PC in projection");
+    }
+  }
+  return Eigen::Map<Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+}
+
+namespace {
+
+// X perturbed by the twist (dt, dw·) about the point o: rotation by |w|/scale about w.
+Eigen::Isometry3d Perturbed(const Eigen::Isometry3d& X, const Eigen::Matrix<double, 6, 1>& xi,
+                            const Eigen::Vector3d& o, double scale) {
+  const Eigen::Vector3d w = xi.tail<3>() / scale;
+  const double angle = w.norm();
+  const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                        : Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
+  Y.linear() = R * X.linear();
+  Y.translation() = o + xi.head<3>() + R * (X.translation() - o);
+  return Y;
+}
+
+}  // namespace
+
+std::optional<Eigen::Isometry3d> ProjectOntoCf(const ContactPair& pair, const ContactFormation& cf,
+                                               const Eigen::Isometry3d& X_BA) {
+  constexpr int kMaxIterations = 30;
+  const double scale = pair.moving().diagonal();
+  const double stop = kProjectionResidualFactor * pair.tolerances().length;
+  const double h = 1e-7 * scale;
+  Eigen::Isometry3d X = X_BA;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    const Eigen::VectorXd r = ConstraintResiduals(pair, cf, X);
+    if (r.lpNorm<Eigen::Infinity>() <= stop) return Orthonormalized(X);
+    const Eigen::Vector3d o = X * pair.moving().bounding_box().center();
+    Eigen::MatrixXd J(r.size(), 6);
+    for (int j = 0; j < 6; ++j) {
+      Eigen::Matrix<double, 6, 1> xi = Eigen::Matrix<double, 6, 1>::Zero();
+      xi[j] = h;
+      const Eigen::VectorXd rp = ConstraintResiduals(pair, cf, Perturbed(X, xi, o, scale));
+      xi[j] = -h;
+      const Eigen::VectorXd rm = ConstraintResiduals(pair, cf, Perturbed(X, xi, o, scale));
+      J.col(j) = (rp - rm) / (2.0 * h);
+    }
+    const Eigen::Matrix<double, 6, 1> step =
+        J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-r);
+    X = Orthonormalized(Perturbed(X, step, o, scale));
+  }
+  if (ConstraintResiduals(pair, cf, X).lpNorm<Eigen::Infinity>() <= stop) return X;
+  return std::nullopt;
+}
+
+std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry3d& X_prev,
+                                          const ContactFormation& cf) {
+  const double scale = s.pair.moving().diagonal();
+  Eigen::Matrix<double, 6, 1> xi;
+  for (int i = 0; i < 3; ++i) xi[i] = s.projection_translation * s.rng.Normal();
+  for (int i = 3; i < 6; ++i) xi[i] = s.projection_rotation * scale * s.rng.Normal();
+  const Eigen::Vector3d o = X_prev * s.pair.moving().bounding_box().center();
+  const std::optional<Eigen::Isometry3d> X = ProjectOntoCf(s.pair, cf, Perturbed(X_prev, xi, o, scale));
+  // Adapt the step: shrink after a failure, grow back after a success.
+  const double max_t = 4.0 * kProjectionInitialTranslation * scale;
+  const double max_r = 4.0 * kProjectionInitialRotation;
+  if (X && s.IsValid(*X)) {
+    s.projection_translation = std::min(max_t, 1.1 * s.projection_translation);
+    s.projection_rotation = std::min(max_r, 1.1 * s.projection_rotation);
+    return Candidate{*X, true};
+  }
+  s.projection_translation *= 0.8;
+  s.projection_rotation *= 0.8;
+  return std::nullopt;
+}
+
+}  // namespace cfplan::sampling_internal

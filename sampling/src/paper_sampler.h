@@ -1,0 +1,109 @@
+#pragma once
+// The functions of Ji & Xiao (2000) §3 under the paper's names (STYLE: UpperCamel), and the
+// projection sampler used beyond the paper. Internal to cfplan_sampling; the public entry point is
+// SampleContacts (contact_sampler.h).
+
+#include <optional>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact.h"
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/random.h"
+#include "cfplan/sampling/contact_sampler.h"
+#include "contact_events.h"
+#include "sampling_geometry.h"
+
+namespace cfplan::sampling_internal {
+
+// State shared by the paper's functions during one request.
+struct SamplerState {
+  SamplerState(const ContactPair& pair, const SampleRequest& request, RandomGenerator& rng,
+               SampleStats& stats);
+  const ContactPair& pair;
+  const SampleRequest& request;
+  RandomGenerator& rng;
+  SampleStats& stats;
+  PolyhedronTables tables_A, tables_B;
+  EventContext events;  // no exclusions
+  double limit = 0.0;   // longest translation worth considering [model units]
+  // Projection sampler's adaptive perturbation sizes.
+  double projection_translation = 0.0;
+  double projection_rotation = 0.0;
+
+  // Independent validity verdict (contact identification and penetration tests).
+  bool IsValid(const Eigen::Isometry3d& X_BA) const;
+  // An event context that ignores every pair touching the closure of `pc`.
+  EventContext ExcludingPc(const PrincipalContact& pc) const;
+  PcGeometry Geometry(const PrincipalContact& pc, const Eigen::Isometry3d& X_BA);
+};
+
+// A candidate and whether it was already checked valid (by a hybrid step).
+struct Candidate {
+  Eigen::Isometry3d X_BA;
+  bool validated = false;
+};
+
+// §3.1: a random configuration of the single-PC CF {pc} from a valid configuration.
+std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
+                                         const PrincipalContact& pc);
+// §3.1: translates A so that a random point of uA meets a random point of uB; returns the pose
+// and the meeting point (in B).
+Eigen::Isometry3d Trans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                           const PrincipalContact& pc, Eigen::Vector3d* p_meet_B);
+// §3.1: rotation about the contact point through each rotational dof of the PC.
+Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                            const PrincipalContact& pc, const Eigen::Vector3d& p_contact_B);
+// §3.1: the l-th rotation axis (l = 1, 2, 3) of a single PC at X_BA, through the contact point.
+Eigen::Vector3d GetAxis(SamplerState& s, const Eigen::Isometry3d& X_BA, int l,
+                        const PrincipalContact& pc, const Eigen::Vector3d& previous_axis_B);
+// §3.1: the rotation interval about the axis that creates no new contact and no penetration.
+Interval FindAngleRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
+                        const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B);
+
+// Kinds of two-PC CFs (paper §2.2 and Table 1).
+enum class TwoPcKind {
+  kParallelTwoPoints,      // CP1 || CP2, two point PCs: rotations X, Z
+  kParallelCollinear,      // CP1 || CP2, collinear contact points/lines: X, Z
+  kParallelOther,          // CP1 || CP2, otherwise: X
+  kTwoPlanes,              // non-parallel CPs: no rotation
+  kLinePlane,              // no rotation
+  kTwoNonParallelLines,    // no rotation
+  kPointPlane,             // X
+  kTwoParallelLines,       // Y
+  kPointLine,              // X, Y
+  kTwoPoints,              // X, Y, Z
+};
+const char* TwoPcKindName(TwoPcKind kind);
+
+// Classifies {pc1, pc2} at X_BA (pc1 the PC with fewer dofs).
+TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                        const PrincipalContact& pc1, const PrincipalContact& pc2);
+
+// §3.2: a random configuration of {pc1, pc2} from a valid configuration.
+std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
+                                         const PrincipalContact& pc1,
+                                         const PrincipalContact& pc2);
+// §3.2: random translation along unit v_B within FindTransRange.
+Eigen::Isometry3d Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                           const Eigen::Vector3d& v_B);
+// §3.2: translations along v_B keeping both PCs and creating no new contact.
+Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
+                        const Eigen::Vector3d& v_B, double limit);
+// §3.2: one rotational variable about X (l = 1), Y (l = 2, combined with a translation) or
+// Z (l = 3). Returns nullopt when the hybrid step found no valid value within its budget.
+std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
+                                    const PrincipalContact& pc1, const PrincipalContact& pc2,
+                                    TwoPcKind kind);
+
+// Beyond the paper: random perturbation of X_prev projected onto the CF's constraint manifold.
+std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry3d& X_prev,
+                                          const ContactFormation& cf);
+// Gauss-Newton projection of X onto the constraints of `cf`; nullopt when it does not converge.
+std::optional<Eigen::Isometry3d> ProjectOntoCf(const ContactPair& pair, const ContactFormation& cf,
+                                               const Eigen::Isometry3d& X_BA);
+// Stacked constraint residuals of `cf` at X_BA [model units].
+Eigen::VectorXd ConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
+                                    const Eigen::Isometry3d& X_BA);
+
+}  // namespace cfplan::sampling_internal

@@ -1,0 +1,257 @@
+#include "sampling_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/polyhedron.h"
+
+namespace cfplan::sampling_internal {
+namespace {
+
+double SegmentDistance2d(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double s = len2 > 0.0 ? (q - a).dot(ab) / len2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return (a + s * ab - q).norm();
+}
+
+}  // namespace
+
+PolyhedronTables BuildTables(const Polyhedron& P) {
+  PolyhedronTables tables;
+  tables.faces.resize(P.num_faces());
+  for (int f = 0; f < P.num_faces(); ++f) {
+    const Face& face = P.face(FaceIndex(f));
+    FacePolygon& poly = tables.faces[f];
+    const Eigen::Isometry3d X_PF = P.FaceFrame(FaceIndex(f));
+    poly.R_PF = X_PF.linear();
+    poly.p_PF = X_PF.translation();
+    Eigen::AlignedBox3d box;
+    for (const auto& loop : face.loops) {
+      std::vector<Eigen::Vector2d> loop2d;
+      loop2d.reserve(loop.size());
+      for (VertexIndex v : loop) {
+        const Eigen::Vector3d& p = P.vertex(v).p_P;
+        box.extend(p);
+        loop2d.push_back((poly.R_PF.transpose() * (p - poly.p_PF)).head<2>());
+      }
+      poly.loops.push_back(std::move(loop2d));
+    }
+    poly.center_P = box.center();
+    poly.radius = 0.5 * box.diagonal().norm();
+    double total = 0.0;
+    for (const auto& t : face.triangles) {
+      const Eigen::Vector3d& a = P.vertex(t[0]).p_P;
+      const Eigen::Vector3d& b = P.vertex(t[1]).p_P;
+      const Eigen::Vector3d& c = P.vertex(t[2]).p_P;
+      total += 0.5 * (b - a).cross(c - a).norm();
+      poly.cumulative_area.push_back(total);
+    }
+  }
+  return tables;
+}
+
+bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p_P, double tol,
+                 bool inclusive) {
+  const FacePolygon& poly = tables.faces[f];
+  const Eigen::Vector2d q = (poly.R_PF.transpose() * (p_P - poly.p_PF)).head<2>();
+  bool inside = false;
+  for (const auto& loop : poly.loops) {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+      const Eigen::Vector2d& a = loop[j];
+      const Eigen::Vector2d& b = loop[i];
+      if (SegmentDistance2d(q, a, b) <= tol) return inclusive;
+      if ((a.y() > q.y()) != (b.y() > q.y())) {
+        const double x = a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+        if (x > q.x()) inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables& tables,
+                                     const ElementRef& e, RandomGenerator& rng) {
+  switch (e.kind) {
+    case ElementKind::kVertex:
+      return P.vertex(VertexIndex(e.index)).p_P;
+    case ElementKind::kEdge: {
+      const Edge& edge = P.edge(EdgeIndex(e.index));
+      const double s = rng.Uniform01();
+      return (1.0 - s) * P.vertex(edge.v0).p_P + s * P.vertex(edge.v1).p_P;
+    }
+    case ElementKind::kFace: {
+      const Face& face = P.face(FaceIndex(e.index));
+      const std::vector<double>& cum = tables.faces[e.index].cumulative_area;
+      CFPLAN_DEMAND(!cum.empty(), "face without triangles");
+      const double u = rng.Uniform01() * cum.back();
+      const auto it = std::upper_bound(cum.begin(), cum.end(), u);
+      const int t = std::min<int>(static_cast<int>(it - cum.begin()),
+                                  static_cast<int>(cum.size()) - 1);
+      const auto& tri = face.triangles[t];
+      const double r1 = std::sqrt(rng.Uniform01());
+      const double r2 = rng.Uniform01();
+      return (1.0 - r1) * P.vertex(tri[0]).p_P + r1 * (1.0 - r2) * P.vertex(tri[1]).p_P +
+             r1 * r2 * P.vertex(tri[2]).p_P;
+    }
+  }
+  CFPLAN_DEMAND(false, "unknown element kind");
+  return Eigen::Vector3d::Zero();
+}
+
+bool Closure::HasVertex(int v) const {
+  return std::find(vertices.begin(), vertices.end(), v) != vertices.end();
+}
+bool Closure::HasEdge(int e) const {
+  return std::find(edges.begin(), edges.end(), e) != edges.end();
+}
+bool Closure::HasFace(int f) const {
+  return std::find(faces.begin(), faces.end(), f) != faces.end();
+}
+
+Closure ClosureOf(const Polyhedron& P, const ElementRef& e) {
+  Closure c;
+  switch (e.kind) {
+    case ElementKind::kVertex:
+      c.vertices.push_back(e.index);
+      break;
+    case ElementKind::kEdge: {
+      const Edge& edge = P.edge(EdgeIndex(e.index));
+      c.edges.push_back(e.index);
+      c.vertices = {edge.v0.value(), edge.v1.value()};
+      break;
+    }
+    case ElementKind::kFace: {
+      const Face& face = P.face(FaceIndex(e.index));
+      c.faces.push_back(e.index);
+      for (EdgeIndex ei : face.edges) c.edges.push_back(ei.value());
+      for (const auto& loop : face.loops)
+        for (VertexIndex v : loop) c.vertices.push_back(v.value());
+      break;
+    }
+  }
+  return c;
+}
+
+namespace {
+
+Eigen::Vector3d EdgePoint(const Polyhedron& P, int e, double s) {
+  const Edge& edge = P.edge(EdgeIndex(e));
+  return (1.0 - s) * P.vertex(edge.v0).p_P + s * P.vertex(edge.v1).p_P;
+}
+
+// Tries random points of `sample_elem` (on `S`, mapped to B by X_BS) until one lies strictly in
+// face `face` of `F` (mapped to B by X_BF). Returns the point in B.
+std::optional<Eigen::Vector3d> RandomWitness(const Polyhedron& S, const PolyhedronTables& tables_S,
+                                             const ElementRef& sample_elem,
+                                             const Eigen::Isometry3d& X_BS,
+                                             const PolyhedronTables& tables_F, int face,
+                                             const Eigen::Isometry3d& X_BF, double tol,
+                                             RandomGenerator& rng) {
+  constexpr int kWitnessTries = 64;
+  const Eigen::Isometry3d X_FB = X_BF.inverse();
+  for (int i = 0; i < kWitnessTries; ++i) {
+    const Eigen::Vector3d p_B = X_BS * RandomPointOnElement(S, tables_S, sample_elem, rng);
+    if (PointInFace(tables_F, face, X_FB * p_B, tol, false)) return p_B;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& tables_A,
+                             const PolyhedronTables& tables_B, const PrincipalContact& pc,
+                             const Eigen::Isometry3d& X_BA, RandomGenerator& rng) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  const double tol = pair.tolerances().length;
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  PcGeometry g;
+  g.witness_found = true;
+  switch (pc.type()) {
+    case ContactType::kVertexFace:
+      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
+      g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P;
+      break;
+    case ContactType::kFaceVertex:
+      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
+      g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P;
+      break;
+    case ContactType::kFaceFace: {
+      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
+      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
+      g.witness_found = w.has_value();
+      g.p_B = w.value_or(X_BA * A.vertex(A.face(FaceIndex(pc.a.index)).loops[0][0]).p_P);
+      break;
+    }
+    case ContactType::kEdgeFace: {
+      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
+      g.has_line = true;
+      g.line_B = X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P;
+      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
+      g.witness_found = w.has_value();
+      g.p_B = w.value_or(X_BA * EdgePoint(A, pc.a.index, 0.5));
+      break;
+    }
+    case ContactType::kFaceEdge: {
+      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
+      g.has_line = true;
+      g.line_B = B.edge(EdgeIndex(pc.b.index)).direction_P;
+      auto w = RandomWitness(B, tables_B, pc.b, I, tables_A, pc.a.index, X_BA, tol, rng);
+      g.witness_found = w.has_value();
+      g.p_B = w.value_or(EdgePoint(B, pc.b.index, 0.5));
+      break;
+    }
+    case ContactType::kEdgeEdgeCross: {
+      const Edge& ea = A.edge(EdgeIndex(pc.a.index));
+      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+      const Eigen::Vector3d a0 = X_BA * A.vertex(ea.v0).p_P;
+      const Eigen::Vector3d da = X_BA.linear() * ea.direction_P;
+      const Eigen::Vector3d b0 = B.vertex(eb.v0).p_P;
+      const Eigen::Vector3d db = eb.direction_P;
+      Eigen::Vector3d n = da.cross(db);
+      const double nn = n.norm();
+      if (nn < pair.tolerances().angle) {
+        g.witness_found = false;
+        g.n_B = eb.n_P;
+        g.p_B = b0;
+        break;
+      }
+      n /= nn;
+      if (n.dot(eb.n_P) < 0.0) n = -n;
+      g.n_B = n;
+      // Closest points of the two lines.
+      const Eigen::Vector3d w0 = a0 - b0;
+      const double b = da.dot(db), d = da.dot(w0), e = db.dot(w0);
+      const double denom = 1.0 - b * b;
+      const double sa = (b * e - d) / denom;
+      const double sb = (e - b * d) / denom;
+      g.p_B = 0.5 * ((a0 + sa * da) + (b0 + sb * db));
+      break;
+    }
+    default:
+      CFPLAN_DEMAND(false, "degenerate PC type in sampler");
+  }
+  return g;
+}
+
+Eigen::Isometry3d RotateAbout(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
+                              const Eigen::Vector3d& c_B, double angle) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, r_B).toRotationMatrix();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R * X_BA.linear();
+  X.translation() = c_B + R * (X_BA.translation() - c_B);
+  return X;
+}
+
+Eigen::Isometry3d Orthonormalized(const Eigen::Isometry3d& X) {
+  Eigen::Isometry3d Y = X;
+  Y.linear() = Eigen::Quaterniond(X.linear()).normalized().toRotationMatrix();
+  return Y;
+}
+
+}  // namespace cfplan::sampling_internal
