@@ -8,6 +8,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/validity.h"
+#include "cfplan/sampling/projection.h"
 #include "cfplan/sampling/sampling_tolerances.h"
 
 namespace cfplan::sampling_internal {
@@ -559,9 +560,26 @@ std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry
     s.projection_rotation = std::min(max_r, 1.1 * s.projection_rotation);
     return Candidate{*X, true};
   }
-  s.projection_translation *= 0.8;
-  s.projection_rotation *= 0.8;
+  // Shrink, but never below a thousandth of the initial step.
+  s.projection_translation = std::max(1e-3 * kProjectionInitialTranslation * scale,
+                                      0.8 * s.projection_translation);
+  s.projection_rotation = std::max(1e-3 * kProjectionInitialRotation, 0.8 * s.projection_rotation);
   return std::nullopt;
 }
 
 }  // namespace cfplan::sampling_internal
+
+namespace cfplan {
+
+Eigen::VectorXd ContactConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
+                                           const Eigen::Isometry3d& X_BA) {
+  return sampling_internal::ConstraintResiduals(pair, cf, X_BA);
+}
+
+std::optional<Eigen::Isometry3d> ProjectOntoContactFormation(const ContactPair& pair,
+                                                             const ContactFormation& cf,
+                                                             const Eigen::Isometry3d& X_BA) {
+  return sampling_internal::ProjectOntoCf(pair, cf, X_BA);
+}
+
+}  // namespace cfplan
