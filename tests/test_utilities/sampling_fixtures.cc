@@ -1,0 +1,114 @@
+#include "test_utilities/sampling_fixtures.h"
+
+#include <cstdlib>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/pose.h"
+#include "cfplan/core/validity.h"
+#include "cfplan/sampling/projection.h"
+
+namespace cfplan::testing {
+namespace {
+constexpr double kLookupTolerance = 1e-6;  // relative to the model's diagonal
+}
+
+ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P, const Eigen::Vector3d& p_P) {
+  const double tol = kLookupTolerance * P.diagonal();
+  for (int f = 0; f < P.num_faces(); ++f) {
+    const Face& face = P.face(FaceIndex(f));
+    if ((face.n_P - n_P.normalized()).norm() < 1e-9 && std::abs(face.n_P.dot(p_P) - face.offset) < tol)
+      return ElementRef::Face(f);
+  }
+  ADD_FAILURE() << "no face with normal " << n_P.transpose() << " through " << p_P.transpose()
+                << " in " << P.name();
+  return ElementRef::Face(0);
+}
+
+ElementRef VertexAt(const Polyhedron& P, const Eigen::Vector3d& p_P) {
+  const double tol = kLookupTolerance * P.diagonal();
+  for (int v = 0; v < P.num_vertices(); ++v)
+    if ((P.vertex(VertexIndex(v)).p_P - p_P).norm() < tol) return ElementRef::Vertex(v);
+  ADD_FAILURE() << "no vertex at " << p_P.transpose() << " in " << P.name();
+  return ElementRef::Vertex(0);
+}
+
+ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  const ElementRef a = VertexAt(P, p), b = VertexAt(P, q);
+  const EdgeIndex e = P.FindEdge(VertexIndex(a.index), VertexIndex(b.index));
+  if (!e.is_valid()) {
+    ADD_FAILURE() << "no edge " << p.transpose() << " - " << q.transpose() << " in " << P.name();
+    return ElementRef::Edge(0);
+  }
+  return ElementRef::Edge(e.value());
+}
+
+Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double degrees) {
+  return Eigen::AngleAxisd(degrees * 3.14159265358979323846 / 180.0, axis.normalized())
+      .toRotationMatrix();
+}
+
+Eigen::Isometry3d MakePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = t;
+  return X;
+}
+
+bool FindSeed(const ContactPair& pair, const ContactFormation& cf, const Eigen::Isometry3d& guess,
+              Eigen::Isometry3d* seed, int tries, std::uint64_t rng_seed) {
+  RandomGenerator rng(rng_seed);
+  const double scale = pair.moving().diagonal();
+  for (int i = 0; i < tries; ++i) {
+    Eigen::Isometry3d X = guess;
+    if (i > 0) {
+      const double grow = static_cast<double>(i) / tries;
+      Eigen::Vector3d w(rng.Normal(), rng.Normal(), rng.Normal());
+      const Eigen::Vector3d t(rng.Normal(), rng.Normal(), rng.Normal());
+      w *= 0.3 * grow;
+      const Eigen::Vector3d o = guess * pair.moving().bounding_box().center();
+      const Eigen::Matrix3d R = w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                                             : Eigen::Matrix3d::Identity();
+      X.linear() = R * guess.linear();
+      X.translation() = o + 0.1 * grow * scale * t + R * (guess.translation() - o);
+    }
+    const std::optional<Eigen::Isometry3d> P = ProjectOntoContactFormation(pair, cf, X);
+    if (P && CheckConfiguration(pair, cf, *P).valid) {
+      *seed = *P;
+      return true;
+    }
+  }
+  return false;
+}
+
+BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
+                        const std::vector<Eigen::Isometry3d>& samples, bool global) {
+  BatchVerdict v;
+  v.count = static_cast<int>(samples.size());
+  for (const Eigen::Isometry3d& X : samples) {
+    const ValidityReport r = CheckConfiguration(pair, cf, X, global);
+    if (!r.valid) {
+      if (v.invalid == 0) {
+        std::ostringstream out;
+        const PoseArray a = PoseToArray(X);
+        out << "identified '" << r.identified.cf.ToString() << "' (" << r.identified.degenerate.size()
+            << " degenerate), locally_valid " << r.locally_valid << ", globally_valid "
+            << r.globally_valid << " at [";
+        for (double x : a) out << x << " ";
+        out << "]";
+        v.first_failure = out.str();
+      }
+      ++v.invalid;
+    }
+  }
+  return v;
+}
+
+int SamplingTestCount(int fallback) {
+  const char* env = std::getenv("CFPLAN_SAMPLING_TEST_COUNT");
+  if (env != nullptr && std::atoi(env) > 0) return std::atoi(env);
+  return fallback;
+}
+
+}  // namespace cfplan::testing
