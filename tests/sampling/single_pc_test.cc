@@ -14,11 +14,11 @@ namespace cfplan {
 namespace {
 
 using Eigen::Vector3d;
-using testing::EdgeAt;
-using testing::FaceAt;
-using testing::MakePose;
-using testing::Rot;
-using testing::VertexAt;
+using sampling_testing::EdgeAt;
+using sampling_testing::FaceAt;
+using sampling_testing::MakePose;
+using sampling_testing::Rot;
+using sampling_testing::VertexAt;
 
 const double kSqrt2 = std::sqrt(2.0);
 const double kSqrt3 = std::sqrt(3.0);
@@ -40,13 +40,13 @@ class SinglePcTest : public ::testing::Test {
     SampleRequest request;
     request.cf = cf;
     request.seed_X_BA = seed;
-    request.count = testing::SamplingTestCount();
+    request.count = sampling_testing::SamplingTestCount();
     request.strategy = strategy;
     RandomGenerator rng(42);
     const SampleResult result = SampleContacts(pair_, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << result.message;
     ASSERT_EQ(static_cast<int>(result.samples.size()), request.count);
-    const testing::BatchVerdict verdict = testing::CheckBatch(pair_, cf, result.samples);
+    const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair_, cf, result.samples);
     EXPECT_EQ(verdict.invalid, 0) << cf.ToString() << ": " << verdict.first_failure;
     // The samples move: not all equal to the seed.
     double spread = 0.0;

@@ -9,7 +9,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/projection.h"
 
-namespace cfplan::testing {
+namespace cfplan::sampling_testing {
 namespace {
 constexpr double kLookupTolerance = 1e-6;  // relative to the model's diagonal
 }
@@ -111,4 +111,4 @@ int SamplingTestCount(int fallback) {
   return fallback;
 }
 
-}  // namespace cfplan::testing
+}  // namespace cfplan::sampling_testing

@@ -13,7 +13,7 @@
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/random.h"
 
-namespace cfplan::testing {
+namespace cfplan::sampling_testing {
 
 /// The face of P with outward normal n_P (unit) whose plane contains p_P. Fails the test if none.
 ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P, const Eigen::Vector3d& p_P);
@@ -46,4 +46,4 @@ BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
 /// Samples per validity test: CFPLAN_SAMPLING_TEST_COUNT if set, else `fallback`.
 int SamplingTestCount(int fallback = 10000);
 
-}  // namespace cfplan::testing
+}  // namespace cfplan::sampling_testing
