@@ -1,5 +1,6 @@
 #include "cfplan/sampling/contact_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <spdlog/spdlog.h>
@@ -36,6 +37,18 @@ std::string SampleStatusName(SampleStatus status) {
     case SampleStatus::kUnsupported: return "unsupported";
   }
   return "?";
+}
+
+void AccumulateStats(const SampleStats& part, SampleStats* total) {
+  total->tries += part.tries;
+  total->rejections += part.rejections;
+  total->convergent_iterations_total += part.convergent_iterations_total;
+  total->convergent_iterations_max =
+      std::max(total->convergent_iterations_max, part.convergent_iterations_max);
+  total->resamplings_total += part.resamplings_total;
+  total->resamplings_max = std::max(total->resamplings_max, part.resamplings_max);
+  total->paper_samples += part.paper_samples;
+  total->projection_samples += part.projection_samples;
 }
 
 namespace {
@@ -101,8 +114,10 @@ SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& reques
       }
       if (!candidate || (!candidate->validated && !state.IsValid(candidate->X_BA))) {
         ++result.stats.rejections;
+        state.last_rejected = true;
         continue;
       }
+      state.last_rejected = false;
       previous = candidate->X_BA;
       result.samples.push_back(previous);
       if (use_projection) {

@@ -233,6 +233,15 @@ Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
 
 std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
                                          const PrincipalContact& pc) {
+  if (s.last_rejected) {
+    // Local translation within FindTransRange along a random direction of the contact plane,
+    // then rotation about a point of the contact region.
+    const Eigen::Vector3d v = RandomOrthogonal(ContactNormal(s.pair, pc, X_seed), s.rng);
+    const Interval iv = FindTransRange(s.events, X_seed, v, s.limit);
+    const Eigen::Isometry3d C = Translated(X_seed, UniformIn(iv, s.rng) * v);
+    const PcGeometry g = s.Geometry(pc, C);
+    return Candidate{Rotate1PC(s, C, pc, g.p_B), false};
+  }
   Eigen::Vector3d p;
   const Eigen::Isometry3d C = Trans1PC(s, X_seed, pc, &p);
   return Candidate{Rotate1PC(s, C, pc, p), false};

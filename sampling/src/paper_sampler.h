@@ -30,6 +30,10 @@ struct SamplerState {
   // Projection sampler's adaptive perturbation sizes.
   double projection_translation = 0.0;
   double projection_rotation = 0.0;
+  // True when the previous candidate was rejected: the next single-PC draw then translates
+  // within the computed event-free range along a random direction of the contact plane instead
+  // of the paper's global trans_1PC (keeps tight fits, e.g. a peg in a hole, sampleable).
+  bool last_rejected = false;
 
   // Independent validity verdict (contact identification and penetration tests).
   bool IsValid(const Eigen::Isometry3d& X_BA) const;

@@ -105,6 +105,9 @@ struct SampleStats {
   std::int64_t projection_samples = 0;
 };
 
+/// Adds the counters of `part` to `*total` (sums, and maxima for the `_max` fields).
+void AccumulateStats(const SampleStats& part, SampleStats* total);
+
 /// The samples and how they were obtained.
 struct SampleResult {
   /// The valid samples, poses of A in B, in draw order.
