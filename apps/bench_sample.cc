@@ -1,0 +1,159 @@
+// `cfplan bench sample [--json]`: the paper's Table 2 (Ji & Xiao 2000) re-measured — seconds per
+// 1000 samples for each example, beside the paper's figure — with the convergent-iteration and
+// resampling counts, the fraction of samples that identification accepts, and OMPL's
+// ProjectedStateSpace sampling the same CF in the same run.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "cfplan/core/validity.h"
+#include "cfplan/sampling/contact_sampler.h"
+#include "cfplan/sampling/ompl_sampling.h"
+#include "cfplan/sampling/paper_examples.h"
+#include "cli_common.h"
+#include "command_registry.h"
+#include "progress_bar.h"
+
+#ifndef CFPLAN_DATA_DIR
+#define CFPLAN_DATA_DIR "data"
+#endif
+
+namespace cfplan::app {
+namespace {
+
+std::string Fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+nlohmann::json Number(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+class BenchSampleCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.add_option("--data", data_dir_, "Data folder holding models/paper")->capture_default_str();
+    app.add_option("--count", count_, "cfplan samples per row")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--ompl-count", ompl_count_, "OMPL ProjectedStateSpace samples per row")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    AddOutputOptions(app, &output_);
+  }
+
+  int Run(const CommonOptions& common) override {
+    const std::vector<PaperExample> examples = PaperTable2Examples(data_dir_);
+    struct Row {
+      const PaperExample* example;
+      SampleStrategy strategy;
+    };
+    std::vector<Row> rows;
+    for (const PaperExample& e : examples) {
+      if (e.hybrid) {
+        rows.push_back({&e, SampleStrategy::kConverge});
+        rows.push_back({&e, SampleStrategy::kResample});
+      } else {
+        rows.push_back({&e, SampleStrategy::kDirect});
+      }
+    }
+    nlohmann::json table = nlohmann::json::array();
+    std::ostringstream text;
+    text << "cfplan bench sample: " << count_ << " samples per row (one core), OMPL "
+         << "ProjectedStateSpace " << ompl_count_ << " samples per row\n";
+    text << "CF            strategy  s/1000   paper s/1000  x paper  valid  conv max  resample max"
+            "  OMPL samples/s  OMPL valid  OMPL valid/s  cfplan valid/s  x OMPL\n";
+    ProgressBar progress("bench sample", static_cast<int>(rows.size()), common.quiet);
+    std::map<const PaperExample*, OmplProjectedSampling> ompl_cache;
+    for (const Row& row : rows) {
+      const PaperExample& e = *row.example;
+      SampleRequest request;
+      request.cf = e.cf;
+      request.seed_X_BA = e.seed_X_BA;
+      request.count = count_;
+      request.strategy = row.strategy;
+      RandomGenerator rng(common.seed);
+      const auto start = std::chrono::steady_clock::now();
+      const SampleResult result = SampleContacts(*e.pair, request, rng);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      int valid = 0;
+      for (const Eigen::Isometry3d& X : result.samples)
+        if (CheckConfiguration(*e.pair, e.cf, X).valid) ++valid;
+      const double n = static_cast<double>(result.samples.size());
+      const double seconds_per_1000 = n > 0 ? seconds / n * 1000.0 : std::numeric_limits<double>::infinity();
+      const double paper = row.strategy == SampleStrategy::kResample ? e.paper_seconds_resample
+                                                                     : e.paper_seconds_converge;
+      const double valid_fraction = n > 0 ? valid / n : 0.0;
+      const double cfplan_valid_per_second = valid / seconds;
+      if (!ompl_cache.count(&e)) {
+        ompl_cache[&e] = ompl_count_ > 0 ? SampleWithOmplProjectedStateSpace(
+                                               *e.pair, e.cf, e.seed_X_BA, ompl_count_, common.seed)
+                                         : OmplProjectedSampling{};
+      }
+      const OmplProjectedSampling& o = ompl_cache[&e];
+      const double ompl_per_second = o.seconds > 0 ? o.samples / o.seconds : 0.0;
+      const double ompl_valid_per_second = o.seconds > 0 ? o.valid / o.seconds : 0.0;
+      const double ompl_valid_fraction = o.samples > 0 ? static_cast<double>(o.valid) / o.samples : 0.0;
+      const double ratio_vs_ompl = ompl_valid_per_second > 0
+                                       ? cfplan_valid_per_second / ompl_valid_per_second
+                                       : std::numeric_limits<double>::infinity();
+      table.push_back({{"cf", e.name},
+                       {"cf_text", e.cf.ToString()},
+                       {"figure", e.figure},
+                       {"dof", e.paper_dof},
+                       {"strategy", SampleStrategyName(row.strategy)},
+                       {"samples", result.samples.size()},
+                       {"status", SampleStatusName(result.status)},
+                       {"seconds_per_1000", Number(seconds_per_1000)},
+                       {"paper_seconds_per_1000", paper},
+                       {"ratio_vs_paper", Number(paper / seconds_per_1000)},
+                       {"valid_fraction", valid_fraction},
+                       {"tries", result.stats.tries},
+                       {"rejections", result.stats.rejections},
+                       {"convergent_iterations_max", result.stats.convergent_iterations_max},
+                       {"convergent_iterations_total", result.stats.convergent_iterations_total},
+                       {"resamplings_max", result.stats.resamplings_max},
+                       {"resamplings_total", result.stats.resamplings_total},
+                       {"ompl_samples_per_second", ompl_per_second},
+                       {"ompl_valid_fraction", ompl_valid_fraction},
+                       {"ompl_valid_per_second", ompl_valid_per_second},
+                       {"ompl_codimension", o.codimension},
+                       {"cfplan_valid_per_second", cfplan_valid_per_second},
+                       {"ratio_vs_ompl", Number(ratio_vs_ompl)}});
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "%-13s %-9s %-8s %-13s %-8s %-6s %-9d %-13d %-15s %-11s %-13s %-15s %s\n",
+                    e.name.c_str(), SampleStrategyName(row.strategy).c_str(),
+                    Fixed(seconds_per_1000, 4).c_str(), Fixed(paper, 2).c_str(),
+                    Fixed(paper / seconds_per_1000, 1).c_str(), Fixed(valid_fraction, 3).c_str(),
+                    result.stats.convergent_iterations_max, result.stats.resamplings_max,
+                    Fixed(ompl_per_second, 0).c_str(), Fixed(ompl_valid_fraction, 3).c_str(),
+                    Fixed(ompl_valid_per_second, 1).c_str(), Fixed(cfplan_valid_per_second, 0).c_str(),
+                    Fixed(ratio_vs_ompl, 1).c_str());
+      text << line;
+      progress.Advance();
+    }
+    Emit(output_, table, text.str());
+    return kExitSuccess;
+  }
+
+ private:
+  std::string data_dir_ = CFPLAN_DATA_DIR;
+  int count_ = 1000;
+  int ompl_count_ = 300;
+  OutputOptions output_;
+};
+
+}  // namespace
+}  // namespace cfplan::app
+
+CFPLAN_REGISTER_COMMAND(cfplan::app::BenchSampleCommand, "bench sample",
+                        "The paper's Table 2 re-measured, beside OMPL's ProjectedStateSpace")
