@@ -3,7 +3,7 @@
 // resampling counts, the fraction of samples that identification accepts, and OMPL's
 // ProjectedStateSpace sampling the same CF in the same run.
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -24,6 +24,13 @@
 
 namespace cfplan::app {
 namespace {
+
+// CPU time of this process [s]: the machine may be shared, and the rows are single-threaded.
+double CpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::string Fixed(double value, int digits) {
   if (!std::isfinite(value)) return "inf";
@@ -66,7 +73,7 @@ class BenchSampleCommand final : public Command {
     }
     nlohmann::json table = nlohmann::json::array();
     std::ostringstream text;
-    text << "cfplan bench sample: " << count_ << " samples per row (one core), OMPL "
+    text << "cfplan bench sample: " << count_ << " samples per row (CPU time, one core), OMPL "
          << "ProjectedStateSpace " << ompl_count_ << " samples per row\n";
     text << "CF            strategy  s/1000   paper s/1000  x paper  valid  conv max  resample max"
             "  OMPL samples/s  OMPL valid  OMPL valid/s  cfplan valid/s  x OMPL\n";
@@ -80,10 +87,9 @@ class BenchSampleCommand final : public Command {
       request.count = count_;
       request.strategy = row.strategy;
       RandomGenerator rng(common.seed);
-      const auto start = std::chrono::steady_clock::now();
+      const double start = CpuSeconds();
       const SampleResult result = SampleContacts(*e.pair, request, rng);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = CpuSeconds() - start;
       int valid = 0;
       for (const Eigen::Isometry3d& X : result.samples)
         if (CheckConfiguration(*e.pair, e.cf, X).valid) ++valid;

@@ -1,6 +1,6 @@
 #include "cfplan/sampling/ompl_sampling.h"
 
-#include <chrono>
+#include <ctime>
 
 #include <Eigen/SVD>
 #include <ompl/base/Constraint.h>
@@ -184,14 +184,19 @@ OmplProjectedSampling SampleWithOmplProjectedStateSpace(const ContactPair& pair,
   OmplProjectedSampling out;
   out.codimension = rank + 1;
   std::vector<Eigen::Isometry3d> projected;
-  const auto start = std::chrono::steady_clock::now();
+  auto cpu_seconds = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const double start = cpu_seconds();
   for (int i = 0; i < count; ++i) {
     sampler->sampleUniform(state);
     ++out.samples;
     const auto* v = state->as<ob::ConstrainedStateSpace::StateType>();
     if (constraint->isSatisfied(*v)) projected.push_back(PoseOf(*v));
   }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = cpu_seconds() - start;
   space->freeState(state);
   out.projected = static_cast<std::int64_t>(projected.size());
   for (const Eigen::Isometry3d& X : projected)

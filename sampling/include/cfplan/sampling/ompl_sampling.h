@@ -42,7 +42,7 @@ struct OmplProjectedSampling {
   std::int64_t projected = 0;
   /// Samples that contact identification accepts as valid configurations of the CF.
   std::int64_t valid = 0;
-  /// Wall time of sampling and projection (identification excluded) [s].
+  /// CPU time of sampling and projection (identification excluded) [s].
   double seconds = 0.0;
   /// Co-dimension of the constraint given to OMPL.
   int codimension = 0;
