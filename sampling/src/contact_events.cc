@@ -31,7 +31,7 @@ class RotationAccumulator {
   // Roots of f in (-pi, pi]; `on_element` tells whether the event point at t is on the element.
   template <typename OnElement>
   void AddRoots(const Trig& f, OnElement&& on_element) {
-    const double R = std::hypot(f.a, f.b);
+    const double R = std::sqrt(f.a * f.a + f.b * f.b);
     if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
     if (R <= 0.0 || std::abs(f.c) > R + zero_tol_) return;      // never zero
     const double phi = std::atan2(f.b, f.a);
@@ -82,8 +82,8 @@ double DistanceToCircle(const Eigen::Vector3d& s, const Eigen::Vector3d& m,
                         const Eigen::Vector3d& r, double rho) {
   const Eigen::Vector3d d = s - m;
   const double h = r.dot(d);
-  const double radial = (d - h * r).norm();
-  return std::hypot(h, radial - rho);
+  const double radial = std::sqrt(std::max(0.0, d.squaredNorm() - h * h));
+  return std::sqrt(h * h + (radial - rho) * (radial - rho));
 }
 
 }  // namespace

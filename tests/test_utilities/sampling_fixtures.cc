@@ -1,5 +1,6 @@
 #include "test_utilities/sampling_fixtures.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -108,7 +109,11 @@ BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
 int SamplingTestCount(int fallback) {
   const char* env = std::getenv("CFPLAN_SAMPLING_TEST_COUNT");
   if (env != nullptr && std::atoi(env) > 0) return std::atoi(env);
+#if defined(__SANITIZE_ADDRESS__)
+  return std::max(1, fallback / 10);  // sanitizer builds run ~10x slower
+#else
   return fallback;
+#endif
 }
 
 }  // namespace cfplan::sampling_testing

@@ -43,7 +43,8 @@ struct BatchVerdict {
 BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
                         const std::vector<Eigen::Isometry3d>& samples, bool global = false);
 
-/// Samples per validity test: CFPLAN_SAMPLING_TEST_COUNT if set, else `fallback`.
+/// Samples per validity test: CFPLAN_SAMPLING_TEST_COUNT if set, else `fallback` (a tenth of it in
+/// AddressSanitizer builds).
 int SamplingTestCount(int fallback = 10000);
 
 }  // namespace cfplan::sampling_testing
