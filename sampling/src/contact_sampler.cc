@@ -105,7 +105,9 @@ SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& reques
     for (int attempt = 0; attempt < request.max_tries_per_sample && !found; ++attempt) {
       ++result.stats.tries;
       std::optional<sampling_internal::Candidate> candidate;
-      if (use_projection) {
+      // After half the budget without a valid paper sample, fall back to projection.
+      const bool project = use_projection || 2 * attempt >= request.max_tries_per_sample;
+      if (project) {
         candidate = sampling_internal::ProjectionSample(state, previous, cf);
       } else if (cf.size() == 1) {
         candidate = sampling_internal::RandomSample1PC(state, previous, cf[0]);
@@ -120,7 +122,7 @@ SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& reques
       state.last_rejected = false;
       previous = candidate->X_BA;
       result.samples.push_back(previous);
-      if (use_projection) {
+      if (project) {
         ++result.stats.projection_samples;
       } else {
         ++result.stats.paper_samples;

@@ -10,7 +10,8 @@
 ///   Method (resampling or convergent iteration) where the paper uses it;
 /// - three or more PCs, or a two-PC CF whose geometry the paper's table does not cover:
 ///   projection onto the CF's constraint manifold (Gauss-Newton) from a random perturbation of the
-///   previous sample (beyond the paper).
+///   previous sample (beyond the paper); also the fallback for the second half of a sample's try
+///   budget when the paper's method found no valid candidate in the first half.
 /// Every candidate is finally checked with contact identification (`CheckConfiguration`); only
 /// valid configurations are returned. Each draw starts from the previous valid sample (paper §3,
 /// last paragraph), so disconnected regions of a CF are reached evenly.
@@ -82,7 +83,7 @@ enum class SampleStatus {
   kOk,               ///< `count` valid samples were drawn.
   kSeedInvalid,      ///< the seed pose is not a valid configuration of the CF.
   kBudgetExhausted,  ///< some sample found no valid candidate within the try budget.
-  kUnsupported,      ///< no method applies to this CF.
+  kUnsupported,      ///< no method applies to this CF (reserved: projection applies to every CF).
 };
 
 /// "ok", "seed-invalid", "budget-exhausted", "unsupported".
