@@ -86,14 +86,97 @@ double DistanceToCircle(const Eigen::Vector3d& s, const Eigen::Vector3d& m,
   return std::sqrt(h * h + (radial - rho) * (radial - rho));
 }
 
+
+double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - p).norm();
+}
+
+// True when p_P (in P's frame) lies on element e of P, boundary included.
+bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
+                    const Eigen::Vector3d& p_P, double tol) {
+  switch (e.kind) {
+    case ElementKind::kVertex:
+      return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
+    case ElementKind::kEdge: {
+      const Edge& edge = P.edge(EdgeIndex(e.index));
+      return PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
+    }
+    case ElementKind::kFace: {
+      const Face& face = P.face(FaceIndex(e.index));
+      return std::abs(face.n_P.dot(p_P) - face.offset) <= tol && PointInFace(T, e.index, p_P, tol, true);
+    }
+  }
+  return false;
+}
+
+// True when face y of P has a convex edge of `closure` that passes through p_P.
+bool OnConvexEdgeOf(const Polyhedron& P, const Closure& closure, int y, const Eigen::Vector3d& p_P,
+                    double tol) {
+  for (int e : closure.edges) {
+    const Edge& edge = P.edge(EdgeIndex(e));
+    if (!edge.convex || (edge.left.value() != y && edge.right.value() != y)) continue;
+    if (PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
+  }
+  return false;
+}
+
+// Event kinds, for the anchor filter.
+bool SkipVertexAFaceB(const EventContext& ctx, int va, int fb, const Eigen::Vector3d& q_B) {
+  for (const EventContext::Anchor& an : ctx.anchors) {
+    if (an.a.kind == ElementKind::kVertex && an.a.index == va) continue;  // the PC's own point
+    if (!an.closure_a.HasVertex(va)) continue;
+    if (an.b.kind == ElementKind::kFace && an.b.index == fb) continue;
+    if (OnConvexEdgeOf(ctx.pair->fixed(), an.closure_b, fb, q_B, ctx.on_element_tol)) return true;
+  }
+  return false;
+}
+
+bool SkipVertexBFaceA(const EventContext& ctx, int vb, int fa, const Eigen::Vector3d& q_A) {
+  for (const EventContext::Anchor& an : ctx.anchors) {
+    if (an.b.kind == ElementKind::kVertex && an.b.index == vb) continue;
+    if (!an.closure_b.HasVertex(vb)) continue;
+    if (an.a.kind == ElementKind::kFace && an.a.index == fa) continue;
+    if (OnConvexEdgeOf(ctx.pair->moving(), an.closure_a, fa, q_A, ctx.on_element_tol)) return true;
+  }
+  return false;
+}
+
+bool SkipEdgeEdge(const EventContext& ctx, int ea, int eb, const Eigen::Vector3d& q_B,
+                  const Eigen::Isometry3d& X_BA) {
+  for (const EventContext::Anchor& an : ctx.anchors) {
+    if (an.closure_b.HasEdge(eb) && ctx.pair->fixed().edge(EdgeIndex(eb)).convex &&
+        an.a.kind != ElementKind::kVertex &&
+        PointOnElement(ctx.pair->moving(), *ctx.tables_A, an.a, X_BA.inverse() * q_B,
+                       ctx.on_element_tol))
+      return true;
+    if (an.closure_a.HasEdge(ea) && ctx.pair->moving().edge(EdgeIndex(ea)).convex &&
+        an.b.kind != ElementKind::kVertex &&
+        PointOnElement(ctx.pair->fixed(), *ctx.tables_B, an.b, q_B, ctx.on_element_tol))
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
+void EventContext::AddAnchor(const PrincipalContact& pc) {
+  anchors.push_back({pc.a, pc.b, ClosureOf(pair->moving(), pc.a), ClosureOf(pair->fixed(), pc.b)});
+}
+
 double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                              Eigen::Vector3d* mid) {
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
   double s = 0.0, t = 0.0;
-  if (a <= 0.0 && e <= 0.0) return r.norm();
+  if (a <= 0.0 && e <= 0.0) {
+    if (mid) *mid = 0.5 * (p0 + q0);
+    return r.norm();
+  }
   if (a <= 0.0) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -114,6 +197,7 @@ double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
       }
     }
   }
+  if (mid) *mid = 0.5 * ((p0 + s * d1) + (q0 + t * d2));
   return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
@@ -146,7 +230,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
       acc.AddRoots(g, [&](double t) {
         const Eigen::Vector3d q = c_B + Eigen::AngleAxisd(t, r) * x;
-        return PointInFace(*ctx.tables_B, f, q, etol, true);
+        return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, v, f, q);
       });
     }
   }
@@ -167,7 +251,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       Trig g;
       g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
       acc.AddRoots(g, [&](double t) {
-        return PointInFace(*ctx.tables_A, f, pose_at(t).inverse() * p, etol, true);
+        const Eigen::Vector3d p_A = pose_at(t).inverse() * p;
+        return PointInFace(*ctx.tables_A, f, p_A, etol, true) && !SkipVertexBFaceA(ctx, v, f, p_A);
       });
     }
   }
@@ -197,7 +282,9 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
         const Eigen::AngleAxisd R(t, r);
         const Eigen::Vector3d a0 = c_B + R * (q0 - c_B);
         const Eigen::Vector3d a1 = c_B + R * (q1 - c_B);
-        return SegmentSegmentDistance(a0, a1, p0, p1) <= etol;
+        Eigen::Vector3d q;
+        return SegmentSegmentDistance(a0, a1, p0, p1, &q) <= etol &&
+               (ctx.anchors.empty() || !SkipEdgeEdge(ctx, ea, eb, q, pose_at(t)));
       });
     }
   }
@@ -229,7 +316,8 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
       if (Excluded(ctx.exclude_B, ElementKind::kFace, f)) continue;
       const Face& face = B.face(FaceIndex(f));
       add(face.n_P.dot(qA[vi]) - face.offset, face.n_P.dot(v), [&](double d) {
-        return PointInFace(*ctx.tables_B, f, qA[vi] + d * v, etol, true);
+        const Eigen::Vector3d q = qA[vi] + d * v;
+        return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, vi, f, q);
       });
     }
   }
@@ -243,7 +331,8 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
       const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(vi)).p_P;
       // Moving A by d v moves B's vertex by -d v relative to A.
       add(face.n_P.dot(p_A) - face.offset, -face.n_P.dot(v_A), [&](double d) {
-        return PointInFace(*ctx.tables_A, f, p_A - d * v_A, etol, true);
+        const Eigen::Vector3d q_A = p_A - d * v_A;
+        return PointInFace(*ctx.tables_A, f, q_A, etol, true) && !SkipVertexBFaceA(ctx, vi, f, q_A);
       });
     }
   }
@@ -262,7 +351,12 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
       if (uw.norm() < ctx.pair->tolerances().angle) continue;  // parallel edges
       const Eigen::Vector3d nuw = uw.normalized();
       add((q0 - p0).dot(nuw), v.dot(nuw), [&](double d) {
-        return SegmentSegmentDistance(q0 + d * v, q1 + d * v, p0, p1) <= etol;
+        Eigen::Vector3d q;
+        if (SegmentSegmentDistance(q0 + d * v, q1 + d * v, p0, p1, &q) > etol) return false;
+        if (ctx.anchors.empty()) return true;
+        Eigen::Isometry3d X = X_BA;
+        X.translation() += d * v;
+        return !SkipEdgeEdge(ctx, ea, eb, q, X);
       });
     }
   }

@@ -25,6 +25,17 @@ struct EventContext {
   // one PC only). Empty for the full range.
   std::vector<Closure> exclude_A;
   std::vector<Closure> exclude_B;
+  // PCs whose contact region contains a point fixed by the motion (the rotation centre, or the
+  // meeting point of trans_1PC), so that the PC holds throughout: events that only move the
+  // boundary of such a PC's region across a convex edge of uA or uB (e.g. A's face sliding over
+  // the convex rim of B's face) create no new contact and are not counted.
+  struct Anchor {
+    ElementRef a, b;
+    Closure closure_a, closure_b;
+  };
+  std::vector<Anchor> anchors;
+  // Adds `pc` as an anchor.
+  void AddAnchor(const PrincipalContact& pc);
 };
 
 // An interval [lo, hi] around 0 of the motion parameter, lo <= 0 <= hi.
@@ -44,8 +55,10 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                                  const Eigen::Vector3d& v_B, double limit);
 
-// Distance between segments [p0, p1] and [q0, q1].
+// Distance between segments [p0, p1] and [q0, q1]; *mid (when given) is the midpoint of the
+// closest points.
 double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
+                              const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                              Eigen::Vector3d* mid = nullptr);
 
 }  // namespace cfplan::sampling_internal

@@ -114,7 +114,10 @@ SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& reques
       } else {
         candidate = sampling_internal::RandomSample2PC(state, previous, pc1, pc2);
       }
-      if (!candidate || (!candidate->validated && !state.IsValid(candidate->X_BA))) {
+      const bool trusted = candidate && (candidate->validated ||
+                                         (candidate->by_construction && !request.verify_direct &&
+                                          !request.globally_valid));
+      if (!candidate || (!trusted && !state.IsValid(candidate->X_BA))) {
         ++result.stats.rejections;
         state.last_rejected = true;
         continue;

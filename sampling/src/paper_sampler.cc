@@ -222,10 +222,12 @@ Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
   Eigen::Isometry3d C = X_BA;
   Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();
   const int d = RotationalDofs(pc);
+  EventContext events = s.events;  // the PC holds throughout: rotation about a point of it
+  events.AddAnchor(pc);
   for (int l = 1; l <= d; ++l) {
     const Eigen::Vector3d r = GetAxis(s, C, l, pc, axis2);
     if (l == 2) axis2 = r;
-    const Interval iv = FindAngleRange(s.events, C, r, p_contact_B);
+    const Interval iv = FindAngleRange(events, C, r, p_contact_B);
     C = RotateAbout(C, r, p_contact_B, UniformIn(iv, s.rng));
   }
   return Orthonormalized(C);
@@ -240,11 +242,22 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
     const Interval iv = FindTransRange(s.events, X_seed, v, s.limit);
     const Eigen::Isometry3d C = Translated(X_seed, UniformIn(iv, s.rng) * v);
     const PcGeometry g = s.Geometry(pc, C);
-    return Candidate{Rotate1PC(s, C, pc, g.p_B), false};
+    return Candidate{Rotate1PC(s, C, pc, g.p_B), false, g.witness_found};
   }
   Eigen::Vector3d p;
   const Eigen::Isometry3d C = Trans1PC(s, X_seed, pc, &p);
-  return Candidate{Rotate1PC(s, C, pc, p), false};
+  // The jump is valid by construction when the straight translation to it meets no contact
+  // event (only worth computing when unchecked direct samples are asked for).
+  bool by_construction = false;
+  if (!s.request.verify_direct) {
+    const Eigen::Vector3d delta = C.translation() - X_seed.translation();
+    const double length = delta.norm();
+    EventContext events = s.events;  // the end point is in the PC's region (p1 = p2)
+    events.AddAnchor(pc);
+    by_construction = length <= s.pair.tolerances().length ||
+                      length < FindTransRange(events, X_seed, delta / length, s.limit).hi;
+  }
+  return Candidate{Rotate1PC(s, C, pc, p), false, by_construction};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -354,12 +367,17 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
   if (l == 1) {
     // X: along the normal of CP1 through a point of PC2.
     const PcGeometry g2 = s.Geometry(pc2, X);
+    EventContext events = s.events;  // PC2 holds throughout: the axis passes through it
+    events.AddAnchor(pc2);
     if (strategy == SampleStrategy::kDirect) {
-      const Interval iv = FindAngleRange(s.events, X, n1, g2.p_B);
-      return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false};
+      const Interval iv = FindAngleRange(events, X, n1, g2.p_B);
+      return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false,
+                       C.by_construction && g2.witness_found};
     }
     // Hybrid: the range keeps PC2 only; PC1 is checked afterwards.
-    const Interval iv = FindAngleRange(s.ExcludingPc(pc1), X, n1, g2.p_B);
+    EventContext pc2_only = s.ExcludingPc(pc1);
+    pc2_only.AddAnchor(pc2);
+    const Interval iv = FindAngleRange(pc2_only, X, n1, g2.p_B);
     double theta = UniformIn(iv, s.rng);
     for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
       const Eigen::Isometry3d Y = Orthonormalized(RotateAbout(X, n1, g2.p_B, theta));
@@ -423,8 +441,12 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     c = g1.p_B;
   }
   (void)kind;
-  const Interval iv = FindAngleRange(s.events, X, r, c);
-  return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false};
+  EventContext events = s.events;  // both PCs hold throughout: the axis passes through both
+  events.AddAnchor(pc1);
+  events.AddAnchor(pc2);
+  const Interval iv = FindAngleRange(events, X, r, c);
+  return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false,
+                   (C.validated || C.by_construction) && g1.witness_found && g2.witness_found};
 }
 
 std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
@@ -438,7 +460,7 @@ std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3
   } else {
     v = n1.cross(ContactNormal(s.pair, pc2, X_seed)).normalized();  // along CL
   }
-  Candidate C{Trans2PC(s, X_seed, v), false};
+  Candidate C{Trans2PC(s, X_seed, v), false, true};
   for (int l : AxesOf(kind)) {
     std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2, kind);
     if (!next) return std::nullopt;

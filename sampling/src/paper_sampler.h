@@ -46,6 +46,8 @@ struct SamplerState {
 struct Candidate {
   Eigen::Isometry3d X_BA;
   bool validated = false;
+  // Reached from a valid configuration by motions bounded by computed event-free ranges only.
+  bool by_construction = false;
 };
 
 // §3.1: a random configuration of the single-PC CF {pc} from a valid configuration.

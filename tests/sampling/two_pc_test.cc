@@ -10,6 +10,7 @@
 #include "cfplan/core/identification.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
+#include "cfplan/sampling/paper_examples.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/sampling_fixtures.h"
 
@@ -220,6 +221,31 @@ TEST(RandomSample2PC, ParallelPlanesOther) {
   ContactPair pair(Cube(), testing::LoadModel("paper/u_channel.obj"));
   ExpectKindSamplesValid(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(30, 40, 40)),
                          "f-f+f-f", 3);
+}
+
+}  // namespace
+}  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+// Direct Calculation alone (no identification check of its by-construction samples, as in the
+// paper) still gives only valid samples, on every example of the paper's Table 2.
+TEST(SampleContacts, UncheckedDirectSamplesAreValidOnTable2Examples) {
+  for (const PaperExample& e : PaperTable2Examples(CFPLAN_DATA_DIR)) {
+    SampleRequest request;
+    request.cf = e.cf;
+    request.seed_X_BA = e.seed_X_BA;
+    request.count = sampling_testing::SamplingTestCount(3000);
+    request.strategy = e.hybrid ? SampleStrategy::kConverge : SampleStrategy::kDirect;
+    request.verify_direct = false;
+    RandomGenerator rng(31);
+    const SampleResult result = SampleContacts(*e.pair, request, rng);
+    ASSERT_EQ(result.status, SampleStatus::kOk) << e.name << ": " << result.message;
+    const sampling_testing::BatchVerdict verdict =
+        sampling_testing::CheckBatch(*e.pair, e.cf, result.samples);
+    EXPECT_EQ(verdict.invalid, 0) << e.name << " " << e.cf.ToString() << ": " << verdict.first_failure;
+  }
 }
 
 }  // namespace

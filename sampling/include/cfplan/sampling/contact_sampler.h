@@ -76,6 +76,11 @@ struct SampleRequest {
   int max_hybrid_iterations = 200;
   /// Also require global validity: A and B overlap nowhere (for non-convex parts).
   bool globally_valid = false;
+  /// Check with identification also the candidates that Direct Calculation made valid by
+  /// construction (event-bounded motions from a valid configuration). When false, those are
+  /// returned unchecked, as in the paper ("all sampled configurations are valid ones"); every
+  /// other candidate is always checked. Ignored (always checked) when globally_valid is set.
+  bool verify_direct = true;
 };
 
 /// Outcome of a sampling request.
