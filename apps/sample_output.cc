@@ -24,7 +24,12 @@ nlohmann::json SamplesJson(const SampleRequest& request, std::uint64_t seed,
   doc["status"] = SampleStatusName(result.status);
   doc["message"] = result.message;
   nlohmann::json samples = nlohmann::json::array();
-  for (const Eigen::Isometry3d& X : result.samples) samples.push_back(PoseJson(X));
+  for (const Eigen::Isometry3d& X : result.samples) {
+    nlohmann::json pose = PoseJson(X);
+    for (auto& v : pose)
+      if (v.get<double>() == 0.0) v = 0.0;  // no "-0.0"
+    samples.push_back(pose);
+  }
   doc["samples"] = samples;
   const SampleStats& s = result.stats;
   doc["stats"] = {{"tries", s.tries},
