@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -70,13 +71,16 @@ struct CellHash {
 
 // Greedy welding in input order: a point joins the first representative within `tolerance`,
 // else becomes one. Representatives are pairwise farther apart than `tolerance`.
+// Cells are counted from `origin` (the bounding box's minimum corner), so their indices stay
+// below diagonal / tolerance whatever the coordinates' magnitude.
 std::vector<int> Weld(const std::vector<Vector3>& points, const std::vector<bool>& used,
-                      double tolerance, std::vector<Vector3>* welded) {
+                      const Vector3& origin, double tolerance, std::vector<Vector3>* welded) {
   std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
   auto cell = [&](const Vector3& p) {
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / tolerance)),
-                                       static_cast<std::int64_t>(std::floor(p.y() / tolerance)),
-                                       static_cast<std::int64_t>(std::floor(p.z() / tolerance))};
+    const Vector3 q = (p - origin) / tolerance;
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(q.x())),
+                                       static_cast<std::int64_t>(std::floor(q.y())),
+                                       static_cast<std::int64_t>(std::floor(q.z()))};
   };
   std::vector<int> map(points.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -165,22 +169,25 @@ std::pair<double, double> ProjectOnSegment(const Vector3& a, const Vector3& b, c
 struct MergedFace {
   std::vector<Loop> loops;  // Welded vertex indices; loops[0] outer.
   Vector3 normal;           // The group's normal, then the face's fitted normal.
+  int first_triangle = -1;  // Smallest index of the triangles it was merged from.
 };
 
 class Importer {
  public:
   Importer(std::vector<Vector3> vertices, std::vector<std::array<int, 3>> triangles,
-           std::string name, double tolerance, double diagonal)
+           std::string name, double tolerance, double diagonal, bool drop_degenerate)
       : vertices_(std::move(vertices)),
         triangles_(std::move(triangles)),
         name_(std::move(name)),
         tolerance_(tolerance),
-        diagonal_(diagonal) {}
+        diagonal_(diagonal),
+        drop_degenerate_(drop_degenerate) {}
 
   Polyhedron Run() {
     ComputeTriangleGeometry();
     GroupByPlane();
     for (std::size_t g = 0; g < groups_.size(); ++g) MergeGroup(g);
+    OrderFacesAsInFile();
     SimplifyLoops();
     SnapToPlanes();
     std::vector<Vector3> points;
@@ -212,6 +219,7 @@ class Importer {
 
  private:
   void ComputeTriangleGeometry() {
+    if (drop_degenerate_) DropDegenerateTriangles();
     const int n = static_cast<int>(triangles_.size());
     normals_.resize(n);
     areas_.resize(n);
@@ -233,6 +241,26 @@ class Importer {
       areas_[t] = 0.5 * cross.norm();
       normals_[t] = cross.normalized();
     }
+  }
+
+  // Height of a triangle over its longest side (0 when two corners coincide).
+  double Height(const std::array<int, 3>& tri) const {
+    const Vector3& a = vertices_[tri[0]];
+    const Vector3& b = vertices_[tri[1]];
+    const Vector3& c = vertices_[tri[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    return longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+  }
+
+  void DropDegenerateTriangles() {
+    std::vector<std::array<int, 3>> kept;
+    for (const auto& tri : triangles_) {
+      if (Height(tri) > tolerance_) kept.push_back(tri);
+    }
+    spdlog::debug("Import '{}': dropped {} degenerate triangles", name_,
+                  triangles_.size() - kept.size());
+    CFPLAN_THROW_UNLESS(!kept.empty(), name_, ": every triangle has zero area");
+    triangles_ = std::move(kept);
   }
 
   bool OnPlane(const Plane& plane, int t) const {
@@ -416,10 +444,38 @@ class Importer {
                           " lies in no face (inconsistent triangle orientation)");
       group_faces[best].loops.push_back(hole);
     }
-    for (MergedFace& face : group_faces) {
-      face_plane_group_.push_back(static_cast<int>(g));
-      faces_.push_back(std::move(face));
+    // Each triangle belongs to the smallest outer loop containing its centroid.
+    for (int t : members) {
+      int best = outers.size() == 1 ? 0 : -1;
+      double best_area = 0.0;
+      const Vector2 centroid = (pts[triangles_[t][0]] + pts[triangles_[t][1]] +
+                                pts[triangles_[t][2]]) / 3.0;
+      for (std::size_t o = 0; o < outers.size() && outers.size() > 1; ++o) {
+        const double area = SignedArea2(pts, outers[o]);
+        if (InsideLoop(pts, outers[o], centroid) && (best < 0 || area < best_area)) {
+          best = static_cast<int>(o);
+          best_area = area;
+        }
+      }
+      if (best >= 0 && (group_faces[best].first_triangle < 0 ||
+                        t < group_faces[best].first_triangle)) {
+        group_faces[best].first_triangle = t;
+      }
     }
+    for (MergedFace& face : group_faces) faces_.push_back(std::move(face));
+  }
+
+  // Numbers faces in file order: by their first triangle (then by smallest vertex, which is
+  // also in file order, for a face no triangle centroid fell in).
+  void OrderFacesAsInFile() {
+    auto key = [](const MergedFace& face) {
+      const Loop& outer = face.loops[0];
+      return std::make_pair(face.first_triangle < 0 ? std::numeric_limits<int>::max()
+                                                    : face.first_triangle,
+                            *std::min_element(outer.begin(), outer.end()));
+    };
+    std::stable_sort(faces_.begin(), faces_.end(),
+                     [&](const MergedFace& a, const MergedFace& b) { return key(a) < key(b); });
   }
 
   // Drops loop points that are straight (collinear mid-edge points) in every loop that uses them,
@@ -527,13 +583,13 @@ class Importer {
   std::string name_;
   double tolerance_;
   double diagonal_;
+  bool drop_degenerate_;
   std::vector<Vector3> normals_;
   std::vector<double> areas_;
   std::vector<int> group_of_;
   std::vector<std::vector<int>> groups_;
   std::vector<Plane> planes_;
   std::vector<MergedFace> faces_;
-  std::vector<int> face_plane_group_;
   std::vector<bool> kept_;
 };
 
@@ -566,16 +622,19 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
     box.extend(scaled[i]);
   }
   const double diagonal = box.diagonal().norm();
+  CFPLAN_THROW_UNLESS(std::isfinite(diagonal), name,
+                      ": non-finite bounding box (coordinates too large)");
   CFPLAN_THROW_UNLESS(diagonal > 0.0, name, ": fewer than 4 vertices: all vertices coincide");
   const double tolerance = params.relative_tolerance * diagonal;
   std::vector<Vector3> welded;
-  const std::vector<int> map = Weld(scaled, used, tolerance, &welded);
+  const std::vector<int> map = Weld(scaled, used, box.min(), tolerance, &welded);
   CFPLAN_THROW_UNLESS(welded.size() >= 4, name, ": fewer than 4 vertices (", welded.size(),
                       " distinct after welding)");
   std::vector<std::array<int, 3>> welded_triangles;
   welded_triangles.reserve(triangles.size());
   for (const auto& t : triangles) welded_triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
-  Importer importer(std::move(welded), std::move(welded_triangles), name, tolerance, diagonal);
+  Importer importer(std::move(welded), std::move(welded_triangles), name, tolerance, diagonal,
+                    params.drop_degenerate_triangles);
   return importer.Run();
 }
 

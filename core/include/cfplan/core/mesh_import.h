@@ -19,6 +19,10 @@ struct ImportParams {
   double relative_tolerance = kDefaultRelativeImportTolerance;
   /// Uniform scale applied to every coordinate (unit conversion), > 0.
   double scale = 1.0;
+  /// When false (default), a triangle lower than the tolerance is a zero-area error; when true,
+  /// such slivers (left by T-junction repair in some exporters) are dropped before merging; the
+  /// mesh must still close up without them.
+  bool drop_degenerate_triangles = false;
 };
 
 /// Loads a mesh file (format from its content/extension, via assimp) into a Polyhedron: welds
@@ -32,7 +36,10 @@ struct ImportParams {
 /// ungrouped triangle and take every triangle facing the same way whose three corners lie within
 /// `tol` of the refitted plane; boundary points within `tol` of the segment between their
 /// neighbours are dropped unless they are a corner of another face. The result's indices are
-/// deterministic for a given file (see `Polyhedron::FromPolygons`; vertices follow file order).
+/// deterministic for a given file and follow it: vertices in order of first use, faces in order
+/// of their first triangle (coplanar faces of one plane by smallest vertex), each loop starting at
+/// its smallest vertex; edges as in `Polyhedron::FromPolygons`. For a file with one polygon per
+/// face (like `data/models/paper/`), face i is the file's i-th polygon.
 /// Materials (.mtl) are not needed. Never prints; logs at debug/trace.
 /// @throws InputError naming the file and the problem: unreadable, not closed, not manifold,
 ///         self-intersecting, zero-area faces, fewer than four vertices, non-finite numbers.
