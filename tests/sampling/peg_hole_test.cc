@@ -42,11 +42,9 @@ TEST(SampleContactsPegHole, AghSquarePegOnHoleWall) {
 
 TEST(SampleContactsPegHole, AghSquarePegInHoleCorner) {
   // Shifted by the clearance along y as well: against two walls ({f-f, f-f}, 1 dof). The STL's
-  // float32 clearance is 14.49569988 - 14.14210033 = 0.35359955 (see the scenario's comment);
-  // the printed 0.3536 (also the start pose's x) would push the peg 4.5e-7 into both walls, which
-  // the local penetration test reports at the corner (the global test does not; reported).
-  ExpectScenarioSamplesValid(
-      "agh_4gon.yaml", Eigen::Vector3d(0.35359955 - 0.3536, 0.35359955, 0), 2);
+  // float32 clearance is 14.49569988 - 14.14210033 = 0.35359954833984375, the start pose's x
+  // (see the scenario's comment).
+  ExpectScenarioSamplesValid("agh_4gon.yaml", Eigen::Vector3d(0, 0.35359954833984375, 0), 2);
 }
 
 TEST(SampleContactsPegHole, FactoryPegOnHoleWall) {
