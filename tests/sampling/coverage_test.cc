@@ -68,7 +68,8 @@ TEST(SampleContactsCoverage, FaceFaceContactPointAndRotationAreUniform) {
   SampleRequest request;
   request.cf = ContactFormation({pc});
   request.seed_X_BA = MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 0, 20));
-  request.count = sampling_testing::SamplingTestCount();
+  // A statistical test keeps its sample size in every build (not reduced under sanitizers).
+  request.count = 10000;
   RandomGenerator rng(2024);
   const SampleResult result = SampleContacts(pair, request, rng);
   ASSERT_EQ(result.status, SampleStatus::kOk) << result.message;
@@ -145,7 +146,7 @@ void ExpectStrategiesAgree(const HybridCase& c) {
   ASSERT_EQ(cf.size(), 2) << c.name << ": " << cf.ToString();
   ASSERT_TRUE(CheckConfiguration(pair, cf, c.seed).valid) << c.name;
   constexpr int kThin = 4;
-  const int n = sampling_testing::SamplingTestCount(4000);
+  const int n = 4000;  // statistical test: the same sample size in every build
   std::vector<std::vector<std::vector<double>>> vars;
   const std::pair<SampleStrategy, std::uint64_t> runs[] = {{SampleStrategy::kResample, 5},
                                                            {SampleStrategy::kResample, 6},
