@@ -177,6 +177,9 @@ OmplProjectedSampling SampleWithOmplProjectedStateSpace(const ContactPair& pair,
   constraint->setTolerance(pair.tolerances().length);
   auto space = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
   auto si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+  // The baseline's samples are judged by contact identification below, not by OMPL; an
+  // accept-all checker keeps OMPL from warning that none is set.
+  si->setStateValidityChecker([](const ob::State*) { return true; });
   si->setup();
   auto sampler = space->allocDefaultStateSampler();
   ob::State* state = space->allocState();
