@@ -10,7 +10,9 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
   echo "== sanitizer build (ASan+UBSan)"
+  # -O1 -g1 keeps the instrumented build fast on two cores and its reports symbolised.
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCFPLAN_SANITIZE=ON \
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
         -DCFPLAN_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j"$jobs"
   # Tests that run OMPL's SpaceInformation::setup are left out here: inside Debian's libompl,
