@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cfplan/core/polyhedron.h"
+#include "cfplan/core/predicates.h"
 
 namespace cfplan::sampling_internal {
 namespace {
@@ -170,35 +171,9 @@ void EventContext::AddAnchor(const PrincipalContact& pc) {
 double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                               const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
                               Eigen::Vector3d* mid) {
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= 0.0 && e <= 0.0) {
-    if (mid) *mid = 0.5 * (p0 + q0);
-    return r.norm();
-  }
-  if (a <= 0.0) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 0.0) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      s = denom > 1e-300 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  if (mid) *mid = 0.5 * ((p0 + s * d1) + (q0 + t * d2));
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+  const SegmentClosestPoints c = ClosestPointsOfSegments(p0, p1, q0, q1);
+  if (mid) *mid = 0.5 * (c.p + c.q);
+  return c.distance;
 }
 
 Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,

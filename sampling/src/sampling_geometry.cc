@@ -5,20 +5,9 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
+#include "cfplan/core/predicates.h"
 
 namespace cfplan::sampling_internal {
-namespace {
-
-double SegmentDistance2d(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double s = len2 > 0.0 ? (q - a).dot(ab) / len2 : 0.0;
-  s = std::clamp(s, 0.0, 1.0);
-  return (a + s * ab - q).norm();
-}
-
-}  // namespace
 
 PolyhedronTables BuildTables(const Polyhedron& P) {
   PolyhedronTables tables;
@@ -64,7 +53,7 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
     for (int i = 0, j = n - 1; i < n; j = i++) {
       const Eigen::Vector2d& a = loop[j];
       const Eigen::Vector2d& b = loop[i];
-      if (SegmentDistance2d(q, a, b) <= tol) return inclusive;
+      if (DistanceToSegment(q, a, b) <= tol) return inclusive;
       if ((a.y() > q.y()) != (b.y() > q.y())) {
         const double x = a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
         if (x > q.x()) inside = !inside;
