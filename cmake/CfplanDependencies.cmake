@@ -1,4 +1,9 @@
-# All third-party dependencies come from Debian packages (see .ci/run and README.md).
+# All third-party dependencies come from Debian packages (see scripts/setup.sh and README.md).
+# Beyond the mandated Eigen, Boost.Graph, OMPL, FCL, spdlog and GoogleTest:
+# - assimp: one maintained reader for OBJ, ASCII/binary STL, OFF and PLY (no hand-written parsers);
+# - yaml-cpp: scenario files, with line/column marks for error messages;
+# - nlohmann-json: JSON output of every command;
+# - CLI11: subcommands, --help and option validation for the cfplan tool.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS graph serialization filesystem system)
 find_package(fcl REQUIRED)
