@@ -209,6 +209,15 @@ std::string ContactFormation::ToString() const {
   return out;
 }
 
+std::string ContactFormation::TypeSummary() const {
+  std::vector<std::string> types;
+  for (const PrincipalContact& pc : pcs_) types.emplace_back(ContactTypeName(pc.type()));
+  std::sort(types.begin(), types.end());
+  std::string out;
+  for (const std::string& t : types) out += (out.empty() ? "" : "+") + t;
+  return out;
+}
+
 bool ContactFormation::Contains(const PrincipalContact& pc) const {
   return std::binary_search(pcs_.begin(), pcs_.end(), pc);
 }

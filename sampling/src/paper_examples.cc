@@ -7,6 +7,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/mesh_import.h"
+#include "cfplan/core/primitives.h"
 #include "cfplan/core/validity.h"
 
 namespace cfplan {
@@ -37,33 +38,6 @@ Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, double x_lo, doub
   return Vector3d(x_lo - mx, y, z_lo - mz);
 }
 
-// A prism: the profile (counter-clockwise in the xz-plane) extruded over y in [0, depth].
-Polyhedron Prism(const std::vector<Eigen::Vector2d>& profile, double depth, const std::string& name) {
-  const int n = static_cast<int>(profile.size());
-  std::vector<Vector3d> points;
-  for (const auto& p : profile) points.emplace_back(p.x(), 0.0, p.y());
-  for (const auto& p : profile) points.emplace_back(p.x(), depth, p.y());
-  std::vector<std::vector<std::vector<int>>> faces;
-  std::vector<int> front, back;
-  for (int i = 0; i < n; ++i) front.push_back(i);
-  for (int i = 2 * n - 1; i >= n; --i) back.push_back(i);
-  faces.push_back({front});
-  faces.push_back({back});
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    faces.push_back({{i, n + i, n + j, j}});
-  }
-  return Polyhedron::FromPolygons(points, faces, name);
-}
-
-std::string TypeSummary(const ContactFormation& cf) {
-  std::vector<std::string> types;
-  for (const auto& pc : cf.pcs()) types.emplace_back(ContactTypeName(pc.type()));
-  std::sort(types.begin(), types.end());
-  std::string out;
-  for (const auto& t : types) out += (out.empty() ? "" : "+") + t;
-  return out;
-}
 
 }  // namespace
 
@@ -73,8 +47,8 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
   const Polyhedron l_shape = LoadPolyhedron(dir + "l_shape.obj");
   const Polyhedron bar = LoadPolyhedron(dir + "bar.obj");
   const Polyhedron slanted_l =
-      Prism({{0, 0}, {80, 0}, {80, 20}, {30, 20}, {10, 80}, {0, 80}}, 80, "slanted_l");
-  const Polyhedron knife_l = Prism(
+      MakePrism({{0, 0}, {80, 0}, {80, 20}, {30, 20}, {10, 80}, {0, 80}}, 80, "slanted_l");
+  const Polyhedron knife_l = MakePrism(
       {{0, 0}, {80, 0}, {80, 20}, {20, 20}, {20, 26}, {30, 30}, {20, 34}, {20, 80}, {0, 80}}, 80,
       "knife_l");
   auto cube_l = std::make_shared<const ContactPair>(cube, l_shape);
@@ -94,7 +68,7 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
     e.pair = std::move(pair);
     e.seed_X_BA = seed;
     e.cf = Identify(*e.pair, seed).cf;
-    CFPLAN_THROW_UNLESS(TypeSummary(e.cf) == types && CheckConfiguration(*e.pair, e.cf, seed).valid,
+    CFPLAN_THROW_UNLESS(e.cf.TypeSummary() == types && CheckConfiguration(*e.pair, e.cf, seed).valid,
                         "paper example ", e.name, ": the seed identifies as '", e.cf.ToString(),
                         "', not a valid ", types);
     out.push_back(std::move(e));

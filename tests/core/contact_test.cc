@@ -92,3 +92,16 @@ TEST(ContactTypes, NamesAndClasses) {
 
 }  // namespace
 }  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+TEST(ContactFormation, TypeSummaryListsSortedTypes) {
+  EXPECT_EQ(ContactFormation::Parse("A.f0-B.f2+A.e3-B.f1+A.v1-B.f0").TypeSummary(),
+            "e-f+f-f+v-f");
+  EXPECT_EQ(ContactFormation::Parse("A.e1-B.e2").TypeSummary(), "e-e-c");
+  EXPECT_EQ(ContactFormation().TypeSummary(), "");
+}
+
+}  // namespace
+}  // namespace cfplan

@@ -40,22 +40,13 @@ Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, const Vector3d& l
 
 const double kFree = std::numeric_limits<double>::quiet_NaN();
 
-// "e-f+f-f" style summary of a CF's PC types, sorted.
-std::string TypeSummary(const ContactFormation& cf) {
-  std::vector<std::string> types;
-  for (const auto& pc : cf.pcs()) types.emplace_back(ContactTypeName(pc.type()));
-  std::sort(types.begin(), types.end());
-  std::string out;
-  for (const auto& t : types) out += (out.empty() ? "" : "+") + t;
-  return out;
-}
 
 // Samples the CF identified at `seed` (which must have the PC types `expected_types`) with each
 // strategy and checks every sample.
 void ExpectKindSamplesValid(const ContactPair& pair, const Eigen::Isometry3d& seed,
                             const std::string& expected_types, int expected_dof) {
   const ContactFormation cf = Identify(pair, seed).cf;
-  ASSERT_EQ(TypeSummary(cf), expected_types) << "seed CF " << cf.ToString();
+  ASSERT_EQ(cf.TypeSummary(), expected_types) << "seed CF " << cf.ToString();
   {
     const ValidityReport r = CheckConfiguration(pair, cf, seed);
     ASSERT_TRUE(r.valid) << cf.ToString() << " cf_matches " << r.cf_matches << " locally_valid "

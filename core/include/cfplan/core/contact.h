@@ -117,6 +117,8 @@ class ContactFormation {
 
   /// The canonical text form; "" for the empty CF (no contact).
   std::string ToString() const;
+  /// The PC types, sorted and joined by '+', e.g. "e-f+f-f"; "" for the empty CF.
+  std::string TypeSummary() const;
 
   const std::vector<PrincipalContact>& pcs() const { return pcs_; }
   int size() const { return static_cast<int>(pcs_.size()); }
