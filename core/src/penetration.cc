@@ -91,7 +91,7 @@ bool AnyCrossing(const std::vector<PlacedTriangle>& as, const std::vector<Placed
     const Eigen::AlignedBox3d box_a(a.box.min() - margin, a.box.max() + margin);
     for (const PlacedTriangle& b : bs) {
       if (!box_a.intersects(b.box)) continue;
-      if (ClassifyTrianglePair(a.triangle, b.triangle, tol) == TriangleContact::kCrossing) {
+      if (TrianglesCross(a.triangle, b.triangle, tol)) {
         return true;
       }
     }
@@ -248,7 +248,7 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
         const PlacedTriangle a = Place(A, A.face(fa), data.moving.triangles[ta], X_BA);
         const PlacedTriangle b =
             Place(B, B.face(fb), data.fixed.triangles[tb], Eigen::Isometry3d::Identity());
-        if (ClassifyTrianglePair(a.triangle, b.triangle, tol) != TriangleContact::kCrossing) {
+        if (!TrianglesCross(a.triangle, b.triangle, tol)) {
           return false;
         }
         Logger().trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());

@@ -286,16 +286,11 @@ double TriangleDistance(const Points& a, const Points& b) {
   return best;
 }
 
-TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
-                                     double tolerance) {
+bool TrianglesCross(const OrientedTriangle& a, const OrientedTriangle& b, double tolerance) {
   const double tol = tolerance;
   const Vec3 n_a = UnitNormal(a.p_F);
   const Vec3 n_b = UnitNormal(b.p_F);
-  auto touching_or_separate = [&] {
-    return TriangleDistance(a.p_F, b.p_F) <= tol ? TriangleContact::kTouching
-                                                 : TriangleContact::kSeparate;
-  };
-  if (n_a.squaredNorm() == 0.0 || n_b.squaredNorm() == 0.0) return touching_or_separate();
+  if (n_a.squaredNorm() == 0.0 || n_b.squaredNorm() == 0.0) return false;
 
   const std::array<double, 3> d_a = SignedDistances(a.p_F, n_b, b.p_F[0]);  // a vs b's plane
   const std::array<double, 3> d_b = SignedDistances(b.p_F, n_a, a.p_F[0]);  // b vs a's plane
@@ -303,18 +298,13 @@ TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTr
   const double max_a = std::max({d_a[0], d_a[1], d_a[2]});
   const double min_b = std::min({d_b[0], d_b[1], d_b[2]});
   const double max_b = std::max({d_b[0], d_b[1], d_b[2]});
-  if (min_a > tol || max_a < -tol || min_b > tol || max_b < -tol) {
-    return TriangleContact::kSeparate;
-  }
+  if (min_a > tol || max_a < -tol || min_b > tol || max_b < -tol) return false;
 
   const bool a_in_plane_b = std::max(max_a, -min_a) <= tol;
   const bool b_in_plane_a = std::max(max_b, -min_b) <= tol;
   if (a_in_plane_b || b_in_plane_a) {
-    if (n_a.dot(n_b) > 0.0 &&
-        CoplanarInteriorsOverlap(a.p_F, b.p_F, a_in_plane_b ? n_b : n_a, tol)) {
-      return TriangleContact::kCrossing;
-    }
-    return touching_or_separate();
+    return n_a.dot(n_b) > 0.0 &&
+           CoplanarInteriorsOverlap(a.p_F, b.p_F, a_in_plane_b ? n_b : n_a, tol);
   }
 
   if (max_a > tol && min_a < -tol && max_b > tol && min_b < -tol) {
@@ -323,12 +313,17 @@ TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTr
       const Vec3 u = cross.normalized();
       const auto [lo_a, hi_a] = SectionInterval(a.p_F, d_a, u);
       const auto [lo_b, hi_b] = SectionInterval(b.p_F, d_b, u);
-      if (std::min(hi_a, hi_b) - std::max(lo_a, lo_b) > tol) return TriangleContact::kCrossing;
+      if (std::min(hi_a, hi_b) - std::max(lo_a, lo_b) > tol) return true;
     }
   }
+  return Dips(a, d_a, b, n_b, tol) || Dips(b, d_b, a, n_a, tol);
+}
 
-  if (Dips(a, d_a, b, n_b, tol) || Dips(b, d_b, a, n_a, tol)) return TriangleContact::kCrossing;
-  return touching_or_separate();
+TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
+                                     double tolerance) {
+  if (TrianglesCross(a, b, tolerance)) return TriangleContact::kCrossing;
+  return TriangleDistance(a.p_F, b.p_F) <= tolerance ? TriangleContact::kTouching
+                                                     : TriangleContact::kSeparate;
 }
 
 }  // namespace cfplan

@@ -25,48 +25,87 @@ struct Trig {
   double At(double t) const { return a * std::cos(t) + b * std::sin(t) + c; }
 };
 
-// Collects the event-free interval: the nearest event on each side of 0.
+// A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
+// applied algebraically; only the two roots that bound the interval are turned into angles.
+struct RootDirection {
+  double cos_t = 1.0, sin_t = 0.0;
+  // Rodrigues: x rotated by t about unit r.
+  Eigen::Vector3d Rotate(const Eigen::Vector3d& r, const Eigen::Vector3d& x) const {
+    return cos_t * x + sin_t * r.cross(x) + ((1.0 - cos_t) * r.dot(x)) * r;
+  }
+  // A strictly increasing function of t on (-pi, pi], with values in (-2, 2].
+  double PseudoAngle() const { return sin_t >= 0.0 ? 1.0 - cos_t : cos_t - 1.0; }
+  // t in (-pi, pi], consistent with PseudoAngle (sin t = -0 counts as >= 0).
+  double Angle() const {
+    const double t = std::atan2(std::abs(sin_t), cos_t);
+    return sin_t >= 0.0 ? t : -t;
+  }
+  // The rotation by t about unit r.
+  Eigen::Matrix3d Matrix(const Eigen::Vector3d& r) const {
+    Eigen::Matrix3d K;
+    K << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+    return cos_t * Eigen::Matrix3d::Identity() + sin_t * K + (1.0 - cos_t) * r * r.transpose();
+  }
+};
+
+// Collects the event-free interval: the nearest event on each side of 0. Distances from 0 are
+// compared as pseudo-angles in (0, 4] (4 for a full turn), increasing with the angle itself.
 class RotationAccumulator {
  public:
   explicit RotationAccumulator(double zero_tol) : zero_tol_(zero_tol) {}
-  // Roots of f in (-pi, pi]; `on_element` tells whether the event point at t is on the element.
+  // Roots of f; `on_element(root)` tells whether the event point at the root is on the element.
   template <typename OnElement>
   void AddRoots(const Trig& f, OnElement&& on_element) {
-    const double R = std::sqrt(f.a * f.a + f.b * f.b);
+    const double R2 = f.a * f.a + f.b * f.b;
+    const double R = std::sqrt(R2);
     if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
     if (R <= 0.0 || std::abs(f.c) > R + zero_tol_) return;      // never zero
-    const double phi = std::atan2(f.b, f.a);
-    const double delta = std::acos(std::clamp(-f.c / R, -1.0, 1.0));
+    // Roots at phi +- delta, (cos phi, sin phi) = (a, b) / R, cos delta = -c / R.
+    const double cos_phi = f.a / R, sin_phi = f.b / R;
+    const double cos_delta = std::clamp(-f.c / R, -1.0, 1.0);
+    const double sin_delta = std::sqrt(std::max(0.0, 1.0 - cos_delta * cos_delta));
     const bool touching_now = std::abs(f.a + f.c) <= zero_tol_;
-    for (double t : {phi + delta, phi - delta}) {
-      t = std::remainder(t, 2.0 * kPi);
+    for (double sign : {1.0, -1.0}) {
+      RootDirection root;
+      root.cos_t = cos_phi * cos_delta - sign * sin_phi * sin_delta;
+      root.sin_t = sin_phi * cos_delta + sign * cos_phi * sin_delta;
       // An existing contact at t = 0 (part of the current contact state) is not an event.
-      if (touching_now && std::abs(t) < kNearZeroAngle) continue;
-      const double up = t > 0.0 ? t : t + 2.0 * kPi;
-      const double down = t < 0.0 ? -t : 2.0 * kPi - t;
-      if (up >= hi_ && down >= -lo_) continue;  // cannot tighten: skip the element test
-      if (!on_element(t)) continue;
-      hi_ = std::min(hi_, up);
-      lo_ = std::max(lo_, -down);
+      if (touching_now && root.cos_t > 0.0 && std::abs(root.sin_t) < kNearZeroAngle) continue;
+      const double p = root.PseudoAngle();
+      if (p == 0.0) continue;  // t = 0 bounds neither side
+      const double up = p > 0.0 ? p : p + 4.0;
+      const double down = p < 0.0 ? -p : 4.0 - p;
+      if (up >= up_ && down >= down_) continue;  // cannot tighten: skip the element test
+      if (!on_element(root)) continue;
+      if (up < up_) {
+        up_ = up;
+        hi_root_ = root;
+      }
+      if (down < down_) {
+        down_ = down;
+        lo_root_ = root;
+      }
     }
   }
   Interval Result() const {
     Interval iv;
-    if (hi_ >= 2.0 * kPi && lo_ <= -2.0 * kPi) {
+    if (up_ >= 4.0 && down_ >= 4.0) {
       iv.lo = -kPi;  // no event: the whole circle
       iv.hi = kPi;
-    } else {
-      iv.lo = lo_;  // hi - lo <= 2 pi; may extend past +-pi
-      iv.hi = hi_;
+      return iv;
     }
+    // hi - lo <= 2 pi; the interval may extend past +-pi.
+    const double hi = hi_root_.Angle(), lo = lo_root_.Angle();
+    iv.hi = up_ >= 4.0 ? 2.0 * kPi : (hi > 0.0 ? hi : hi + 2.0 * kPi);
+    iv.lo = down_ >= 4.0 ? -2.0 * kPi : (lo < 0.0 ? lo : lo - 2.0 * kPi);
     return iv;
   }
 
  private:
   static constexpr double kNearZeroAngle = 1e-7;
   double zero_tol_;
-  double lo_ = -2.0 * kPi;
-  double hi_ = 2.0 * kPi;
+  double up_ = 4.0, down_ = 4.0;  // pseudo-distances of the nearest events above and below 0
+  RootDirection hi_root_, lo_root_;
 };
 
 bool Excluded(const std::vector<Closure>& closures, ElementKind kind, int index) {
@@ -188,7 +227,15 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   std::vector<Eigen::Vector3d> qA(A.num_vertices());
   for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
 
-  auto pose_at = [&](double t) { return RotateAbout(X_BA, r, c_B, t); };
+  // A's pose after the rotation to `root`.
+  auto pose_at = [&](const RootDirection& root) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Matrix3d R = root.Matrix(r);
+    X.linear() = R * X_BA.linear();
+    X.translation() = c_B + R * (X_BA.translation() - c_B);
+    return X;
+  };
+  const Eigen::Isometry3d X_AB = X_BA.inverse();
 
   // Vertices of A against faces of B.
   for (int v = 0; v < A.num_vertices(); ++v) {
@@ -203,8 +250,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       const Face& face = B.face(FaceIndex(f));
       Trig g;
       g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
-      acc.AddRoots(g, [&](double t) {
-        const Eigen::Vector3d q = c_B + Eigen::AngleAxisd(t, r) * x;
+      acc.AddRoots(g, [&](const RootDirection& root) {
+        const Eigen::Vector3d q = c_B + root.Rotate(r, x);
         return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, v, f, q);
       });
     }
@@ -225,8 +272,10 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (DistanceToCircle(p, m, r, rho) > poly.radius + etol) continue;
       Trig g;
       g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
-      acc.AddRoots(g, [&](double t) {
-        const Eigen::Vector3d p_A = pose_at(t).inverse() * p;
+      acc.AddRoots(g, [&](const RootDirection& root) {
+        // Rotating A by t about the axis moves B's vertex by -t relative to A.
+        const RootDirection back{root.cos_t, -root.sin_t};
+        const Eigen::Vector3d p_A = X_AB * (c_B + back.Rotate(r, p - c_B));
         return PointInFace(*ctx.tables_A, f, p_A, etol, true) && !SkipVertexBFaceA(ctx, v, f, p_A);
       });
     }
@@ -253,13 +302,12 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       Trig g;
       g.Add(w.cross(c_B - p0), u, r, 0.0);
       g.Add(w, (q0 - c_B).cross(u), r, 0.0);
-      acc.AddRoots(g, [&](double t) {
-        const Eigen::AngleAxisd R(t, r);
-        const Eigen::Vector3d a0 = c_B + R * (q0 - c_B);
-        const Eigen::Vector3d a1 = c_B + R * (q1 - c_B);
+      acc.AddRoots(g, [&](const RootDirection& root) {
+        const Eigen::Vector3d a0 = c_B + root.Rotate(r, q0 - c_B);
+        const Eigen::Vector3d a1 = c_B + root.Rotate(r, q1 - c_B);
         Eigen::Vector3d q;
         return SegmentSegmentDistance(a0, a1, p0, p1, &q) <= etol &&
-               (ctx.anchors.empty() || !SkipEdgeEdge(ctx, ea, eb, q, pose_at(t)));
+               (ctx.anchors.empty() || !SkipEdgeEdge(ctx, ea, eb, q, pose_at(root)));
       });
     }
   }

@@ -63,6 +63,11 @@ struct OrientedTriangle {
 TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTriangle& b,
                                      double tolerance);
 
+/// True when ClassifyTrianglePair(a, b, tolerance) is kCrossing; the same rules, without the
+/// distance computation that only tells touching from separate (penetration tests need only
+/// this verdict).
+bool TrianglesCross(const OrientedTriangle& a, const OrientedTriangle& b, double tolerance);
+
 /// Euclidean distance between two closed triangles in the same frame (0 when they intersect).
 double TriangleDistance(const std::array<Eigen::Vector3d, 3>& a,
                         const std::array<Eigen::Vector3d, 3>& b);
