@@ -108,24 +108,95 @@ class RotationAccumulator {
   RootDirection hi_root_, lo_root_;
 };
 
-bool Excluded(const std::vector<Closure>& closures, ElementKind kind, int index) {
-  for (const Closure& c : closures) {
-    if (kind == ElementKind::kVertex && c.HasVertex(index)) return true;
-    if (kind == ElementKind::kEdge && c.HasEdge(index)) return true;
-    if (kind == ElementKind::kFace && c.HasFace(index)) return true;
+// The axial and radial extent of a set of points about an axis (unit r through c): both are
+// invariant under rotation about the axis, so two elements can meet during the rotation only
+// when their bands overlap.
+struct Band {
+  double h_lo = 0.0, h_hi = 0.0, rho_lo = 0.0, rho_hi = 0.0;
+  bool Meets(const Band& o, double tol) const {
+    return h_lo <= o.h_hi + tol && o.h_lo <= h_hi + tol && rho_lo <= o.rho_hi + tol &&
+           o.rho_lo <= rho_hi + tol;
   }
-  return false;
-}
+};
 
-// Distance from point s to the circle (centre m, unit axis r, radius rho).
-double DistanceToCircle(const Eigen::Vector3d& s, const Eigen::Vector3d& m,
-                        const Eigen::Vector3d& r, double rho) {
-  const Eigen::Vector3d d = s - m;
-  const double h = r.dot(d);
-  const double radial = std::sqrt(std::max(0.0, d.squaredNorm() - h * h));
-  return std::sqrt(h * h + (radial - rho) * (radial - rho));
-}
+class AxisFrame {
+ public:
+  AxisFrame(const Eigen::Vector3d& r, const Eigen::Vector3d& c) : r_(r), c_(c) {}
+  Band Point(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d x = p - c_;
+    const double h = r_.dot(x);
+    const double rho = (x - h * r_).norm();
+    return {h, h, rho, rho};
+  }
+  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    const Eigen::Vector3d x0 = p0 - c_, d = p1 - p0;
+    const double h0 = r_.dot(x0), hd = r_.dot(d);
+    // Radial vector w0 + s wd, s in [0, 1]: |w|^2 is convex in s.
+    const Eigen::Vector3d w0 = x0 - h0 * r_, wd = d - hd * r_;
+    const double wd2 = wd.squaredNorm();
+    const double s = wd2 > 0.0 ? std::clamp(-w0.dot(wd) / wd2, 0.0, 1.0) : 0.0;
+    return {std::min(h0, h0 + hd), std::max(h0, h0 + hd), (w0 + s * wd).norm(),
+            std::max(w0.norm(), (w0 + wd).norm())};
+  }
+  Band Sphere(const Eigen::Vector3d& centre, double radius) const {
+    const Band b = Point(centre);
+    return {b.h_lo - radius, b.h_hi + radius, std::max(0.0, b.rho_lo - radius),
+            b.rho_hi + radius};
+  }
 
+ private:
+  Eigen::Vector3d r_, c_;
+};
+
+// The extent of a set of points in an orthonormal frame (e1, e2, v): under a translation along
+// v the (e1, e2) extent is invariant and the v extent shifts, so two elements can meet at a
+// translation d only when their (e1, e2) extents overlap and the v extents overlap after the
+// shift.
+struct Slab {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  // True when this (moving) slab can meet the fixed slab o for some d in [d_lo, d_hi].
+  bool Meets(const Slab& o, double d_lo, double d_hi, double tol) const {
+    return lo.x() <= o.hi.x() + tol && o.lo.x() <= hi.x() + tol && lo.y() <= o.hi.y() + tol &&
+           o.lo.y() <= hi.y() + tol && lo.z() + d_lo <= o.hi.z() + tol &&
+           o.lo.z() <= hi.z() + d_hi + tol;
+  }
+};
+
+class SlabFrame {
+ public:
+  explicit SlabFrame(const Eigen::Vector3d& v) {
+    const Eigen::Vector3d e1 = v.unitOrthogonal();
+    R_.row(0) = e1.transpose();
+    R_.row(1) = v.cross(e1).transpose();
+    R_.row(2) = v.transpose();
+  }
+  Slab Point(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d q = R_ * p;
+    return {q, q};
+  }
+  Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    const Eigen::Vector3d a = R_ * p0, b = R_ * p1;
+    return {a.cwiseMin(b), a.cwiseMax(b)};
+  }
+  Slab Sphere(const Eigen::Vector3d& centre, double radius) const {
+    const Eigen::Vector3d q = R_ * centre;
+    return {q.array() - radius, q.array() + radius};
+  }
+
+ private:
+  Eigen::Matrix3d R_;
+};
+
+// Flags of the elements of one kind that `closures` exclude.
+std::vector<char> ExcludedFlags(const std::vector<Closure>& closures, ElementKind kind, int n) {
+  std::vector<char> flags(n, 0);
+  for (const Closure& c : closures) {
+    const std::vector<int>& list =
+        kind == ElementKind::kVertex ? c.vertices : kind == ElementKind::kEdge ? c.edges : c.faces;
+    for (int i : list) flags[i] = 1;
+  }
+  return flags;
+}
 
 double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b) {
@@ -223,9 +294,37 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   const double etol = ctx.on_element_tol;
   RotationAccumulator acc(tol);
   const Eigen::Vector3d r = r_B.normalized();
+  const AxisFrame axis(r, c_B);
 
   std::vector<Eigen::Vector3d> qA(A.num_vertices());
   for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
+  // Bands of every element about the axis, and the excluded elements.
+  std::vector<Band> band_vA(A.num_vertices()), band_eA(A.num_edges()), band_fA(A.num_faces());
+  std::vector<Band> band_vB(B.num_vertices()), band_eB(B.num_edges()), band_fB(B.num_faces());
+  for (int i = 0; i < A.num_vertices(); ++i) band_vA[i] = axis.Point(qA[i]);
+  for (int i = 0; i < A.num_edges(); ++i) {
+    const Edge& e = A.edge(EdgeIndex(i));
+    band_eA[i] = axis.Segment(qA[e.v0.value()], qA[e.v1.value()]);
+  }
+  for (int i = 0; i < A.num_faces(); ++i) {
+    const FacePolygon& poly = ctx.tables_A->faces[i];
+    band_fA[i] = axis.Sphere(X_BA * poly.center_P, poly.radius);
+  }
+  for (int i = 0; i < B.num_vertices(); ++i) band_vB[i] = axis.Point(B.vertex(VertexIndex(i)).p_P);
+  for (int i = 0; i < B.num_edges(); ++i) {
+    const Edge& e = B.edge(EdgeIndex(i));
+    band_eB[i] = axis.Segment(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P);
+  }
+  for (int i = 0; i < B.num_faces(); ++i) {
+    const FacePolygon& poly = ctx.tables_B->faces[i];
+    band_fB[i] = axis.Sphere(poly.center_P, poly.radius);
+  }
+  const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
+  const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
+  const std::vector<char> out_fA = ExcludedFlags(ctx.exclude_A, ElementKind::kFace, A.num_faces());
+  const std::vector<char> out_vB = ExcludedFlags(ctx.exclude_B, ElementKind::kVertex, B.num_vertices());
+  const std::vector<char> out_eB = ExcludedFlags(ctx.exclude_B, ElementKind::kEdge, B.num_edges());
+  const std::vector<char> out_fB = ExcludedFlags(ctx.exclude_B, ElementKind::kFace, B.num_faces());
 
   // A's pose after the rotation to `root`.
   auto pose_at = [&](const RootDirection& root) {
@@ -239,14 +338,10 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 
   // Vertices of A against faces of B.
   for (int v = 0; v < A.num_vertices(); ++v) {
-    if (Excluded(ctx.exclude_A, ElementKind::kVertex, v)) continue;
+    if (out_vA[v]) continue;
     const Eigen::Vector3d x = qA[v] - c_B;
-    const Eigen::Vector3d m = c_B + r * r.dot(x);
-    const double rho = (x - r * r.dot(x)).norm();
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (Excluded(ctx.exclude_B, ElementKind::kFace, f)) continue;
-      const FacePolygon& poly = ctx.tables_B->faces[f];
-      if (DistanceToCircle(poly.center_P, m, r, rho) > poly.radius + etol) continue;
+      if (out_fB[f] || !band_vA[v].Meets(band_fB[f], etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       Trig g;
       g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
@@ -258,18 +353,14 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   // Vertices of B against faces of A.
   for (int f = 0; f < A.num_faces(); ++f) {
-    if (Excluded(ctx.exclude_A, ElementKind::kFace, f)) continue;
+    if (out_fA[f]) continue;
     const Face& face = A.face(FaceIndex(f));
     const FacePolygon& poly = ctx.tables_A->faces[f];
     const Eigen::Vector3d nA = X_BA.linear() * face.n_P;
     const Eigen::Vector3d g0 = X_BA * poly.p_PF;
-    const Eigen::Vector3d s = X_BA * poly.center_P - c_B;
-    const Eigen::Vector3d m = c_B + r * r.dot(s);
-    const double rho = (s - r * r.dot(s)).norm();
     for (int v = 0; v < B.num_vertices(); ++v) {
-      if (Excluded(ctx.exclude_B, ElementKind::kVertex, v)) continue;
+      if (out_vB[v] || !band_fA[f].Meets(band_vB[v], etol)) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
-      if (DistanceToCircle(p, m, r, rho) > poly.radius + etol) continue;
       Trig g;
       g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
       acc.AddRoots(g, [&](const RootDirection& root) {
@@ -282,22 +373,16 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   // Edges of A against edges of B.
   for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (Excluded(ctx.exclude_A, ElementKind::kEdge, ea)) continue;
+    if (out_eA[ea]) continue;
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     const Eigen::Vector3d q0 = qA[edge_a.v0.value()];
     const Eigen::Vector3d q1 = qA[edge_a.v1.value()];
     const Eigen::Vector3d u = (q1 - q0).normalized();
-    const Eigen::Vector3d mid = 0.5 * (q0 + q1) - c_B;
-    const Eigen::Vector3d m = c_B + r * r.dot(mid);
-    const double rho = (mid - r * r.dot(mid)).norm();
-    const double half_a = 0.5 * edge_a.length;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (Excluded(ctx.exclude_B, ElementKind::kEdge, eb)) continue;
+      if (out_eB[eb] || !band_eA[ea].Meets(band_eB[eb], etol)) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
-      if (DistanceToCircle(0.5 * (p0 + p1), m, r, rho) > half_a + 0.5 * edge_b.length + etol)
-        continue;
       const Eigen::Vector3d& w = edge_b.direction_P;
       Trig g;
       g.Add(w.cross(c_B - p0), u, r, 0.0);
@@ -309,6 +394,27 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
         return SegmentSegmentDistance(a0, a1, p0, p1, &q) <= etol &&
                (ctx.anchors.empty() || !SkipEdgeEdge(ctx, ea, eb, q, pose_at(root)));
       });
+    }
+  }
+  // An e-e-c anchor: its two edges keep crossing at the rotation centre, so their edge-edge
+  // condition is identically zero and cannot bound the rotation. The contact changes (and, past
+  // it, A's edge enters a face of B at the crossing point or B's edge a face of A) where A's edge
+  // becomes coplanar with a face of B at B's edge, or B's edge with a face of A at A's edge.
+  for (const EventContext::Anchor& an : ctx.anchors) {
+    if (an.a.kind != ElementKind::kEdge || an.b.kind != ElementKind::kEdge) continue;
+    const Edge& edge_a = A.edge(EdgeIndex(an.a.index));
+    const Edge& edge_b = B.edge(EdgeIndex(an.b.index));
+    const Eigen::Vector3d u = X_BA.linear() * edge_a.direction_P;
+    // Scaled by the edges' lengths: the conditions as distances, comparable with tol.
+    for (FaceIndex fb : {edge_b.left, edge_b.right}) {
+      Trig g;
+      g.Add(edge_a.length * B.face(fb).n_P, u, r, 0.0);
+      acc.AddRoots(g, [](const RootDirection&) { return true; });
+    }
+    for (FaceIndex fa : {edge_a.left, edge_a.right}) {
+      Trig g;
+      g.Add(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
+      acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
   }
   return acc.Result();
@@ -333,10 +439,39 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
   };
   std::vector<Eigen::Vector3d> qA(A.num_vertices());
   for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
+  // Slabs of every element along v, and the excluded elements.
+  const SlabFrame frame(v);
+  std::vector<Slab> slab_vA(A.num_vertices()), slab_eA(A.num_edges()), slab_fA(A.num_faces());
+  std::vector<Slab> slab_vB(B.num_vertices()), slab_eB(B.num_edges()), slab_fB(B.num_faces());
+  for (int i = 0; i < A.num_vertices(); ++i) slab_vA[i] = frame.Point(qA[i]);
+  for (int i = 0; i < A.num_edges(); ++i) {
+    const Edge& e = A.edge(EdgeIndex(i));
+    slab_eA[i] = frame.Segment(qA[e.v0.value()], qA[e.v1.value()]);
+  }
+  for (int i = 0; i < A.num_faces(); ++i) {
+    const FacePolygon& poly = ctx.tables_A->faces[i];
+    slab_fA[i] = frame.Sphere(X_BA * poly.center_P, poly.radius);
+  }
+  for (int i = 0; i < B.num_vertices(); ++i) slab_vB[i] = frame.Point(B.vertex(VertexIndex(i)).p_P);
+  for (int i = 0; i < B.num_edges(); ++i) {
+    const Edge& e = B.edge(EdgeIndex(i));
+    slab_eB[i] = frame.Segment(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P);
+  }
+  for (int i = 0; i < B.num_faces(); ++i) {
+    const FacePolygon& poly = ctx.tables_B->faces[i];
+    slab_fB[i] = frame.Sphere(poly.center_P, poly.radius);
+  }
+  const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
+  const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
+  const std::vector<char> out_fA = ExcludedFlags(ctx.exclude_A, ElementKind::kFace, A.num_faces());
+  const std::vector<char> out_vB = ExcludedFlags(ctx.exclude_B, ElementKind::kVertex, B.num_vertices());
+  const std::vector<char> out_eB = ExcludedFlags(ctx.exclude_B, ElementKind::kEdge, B.num_edges());
+  const std::vector<char> out_fB = ExcludedFlags(ctx.exclude_B, ElementKind::kFace, B.num_faces());
+
   for (int vi = 0; vi < A.num_vertices(); ++vi) {
-    if (Excluded(ctx.exclude_A, ElementKind::kVertex, vi)) continue;
+    if (out_vA[vi]) continue;
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (Excluded(ctx.exclude_B, ElementKind::kFace, f)) continue;
+      if (out_fB[f] || !slab_vA[vi].Meets(slab_fB[f], lo, hi, etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       add(face.n_P.dot(qA[vi]) - face.offset, face.n_P.dot(v), [&](double d) {
         const Eigen::Vector3d q = qA[vi] + d * v;
@@ -347,10 +482,10 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
   const Eigen::Isometry3d X_AB = X_BA.inverse();
   const Eigen::Vector3d v_A = X_AB.linear() * v;
   for (int f = 0; f < A.num_faces(); ++f) {
-    if (Excluded(ctx.exclude_A, ElementKind::kFace, f)) continue;
+    if (out_fA[f]) continue;
     const Face& face = A.face(FaceIndex(f));
     for (int vi = 0; vi < B.num_vertices(); ++vi) {
-      if (Excluded(ctx.exclude_B, ElementKind::kVertex, vi)) continue;
+      if (out_vB[vi] || !slab_fA[f].Meets(slab_vB[vi], lo, hi, etol)) continue;
       const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(vi)).p_P;
       // Moving A by d v moves B's vertex by -d v relative to A.
       add(face.n_P.dot(p_A) - face.offset, -face.n_P.dot(v_A), [&](double d) {
@@ -360,13 +495,13 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     }
   }
   for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (Excluded(ctx.exclude_A, ElementKind::kEdge, ea)) continue;
+    if (out_eA[ea]) continue;
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     const Eigen::Vector3d& q0 = qA[edge_a.v0.value()];
     const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
     const Eigen::Vector3d u = (q1 - q0) / edge_a.length;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (Excluded(ctx.exclude_B, ElementKind::kEdge, eb)) continue;
+      if (out_eB[eb] || !slab_eA[ea].Meets(slab_eB[eb], lo, hi, etol)) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;

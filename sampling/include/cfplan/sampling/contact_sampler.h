@@ -77,10 +77,12 @@ struct SampleRequest {
   /// Also require global validity: A and B overlap nowhere (for non-convex parts).
   bool globally_valid = false;
   /// Check with identification also the candidates that Direct Calculation made valid by
-  /// construction (event-bounded motions from a valid configuration). When false, those are
-  /// returned unchecked, as in the paper ("all sampled configurations are valid ones"); every
-  /// other candidate is always checked. Ignored (always checked) when globally_valid is set.
-  bool verify_direct = true;
+  /// construction (motions bounded by computed contact events, from a valid configuration).
+  /// When false (the default) those are returned unchecked, as in the paper ("all sampled
+  /// configurations are valid ones"); every other candidate (hybrid steps, trans_1PC jumps whose
+  /// straight path meets an event, projection) is always checked. Ignored (always checked) when
+  /// globally_valid is set. The tests judge the unchecked samples independently.
+  bool verify_direct = false;
 };
 
 /// Outcome of a sampling request.
