@@ -17,6 +17,9 @@ struct TriangleMesh {
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
   /// triangles[i]: the vertex indices of triangle i (as in Face::triangles).
   std::vector<std::array<VertexIndex, 3>> triangles;
+  /// on_face_boundary[i][k]: the edge from vertex k to k + 1 of triangle i lies on its face's
+  /// boundary (a polyhedron edge), not on a diagonal of the triangulation.
+  std::vector<std::array<bool, 3>> on_face_boundary;
   /// triangle_face[i]: the face that triangle i belongs to.
   std::vector<FaceIndex> triangle_face;
   /// first_triangle[f]: index of face f's first triangle; face f owns

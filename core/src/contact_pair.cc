@@ -7,6 +7,22 @@
 
 namespace cfplan {
 
+namespace {
+
+bool IsLoopEdge(const Face& face, VertexIndex u, VertexIndex v) {
+  for (const auto& loop : face.loops) {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0; i < n; ++i) {
+      const VertexIndex p = loop[i];
+      const VertexIndex q = loop[(i + 1) % n];
+      if ((p == u && q == v) || (p == v && q == u)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   TriangleMesh mesh;
   std::vector<fcl::Vector3d> points;
@@ -16,8 +32,11 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   mesh.first_triangle.reserve(P.num_faces() + 1);
   for (int f = 0; f < P.num_faces(); ++f) {
     mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
-    for (const auto& t : P.face(FaceIndex(f)).triangles) {
+    const Face& face = P.face(FaceIndex(f));
+    for (const auto& t : face.triangles) {
       mesh.triangles.push_back(t);
+      mesh.on_face_boundary.push_back({IsLoopEdge(face, t[0], t[1]), IsLoopEdge(face, t[1], t[2]),
+                                       IsLoopEdge(face, t[2], t[0])});
       mesh.triangle_face.push_back(FaceIndex(f));
       triangles.emplace_back(t[0].value(), t[1].value(), t[2].value());
     }

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -27,36 +25,43 @@ struct PlacedTriangle {
   Eigen::AlignedBox3d box;
 };
 
-bool IsLoopEdge(const Face& face, VertexIndex u, VertexIndex v) {
-  for (const auto& loop : face.loops) {
-    const int n = static_cast<int>(loop.size());
-    for (int i = 0; i < n; ++i) {
-      const VertexIndex p = loop[i];
-      const VertexIndex q = loop[(i + 1) % n];
-      if ((p == u && q == v) || (p == v && q == u)) return true;
-    }
-  }
-  return false;
-}
-
-// Triangle t of face f of P, placed by X (P's frame to B's frame), with its face-boundary flags.
-PlacedTriangle Place(const Polyhedron& P, const Face& face, const std::array<VertexIndex, 3>& t,
+// Triangle i of a part's mesh, placed by X (the part's frame to B's frame).
+PlacedTriangle Place(const Polyhedron& P, const TriangleMesh& mesh, int i,
                      const Eigen::Isometry3d& X) {
   PlacedTriangle placed;
-  for (int i = 0; i < 3; ++i) {
-    placed.triangle.p_F[i] = X * P.vertex(t[i]).p_P;
-    placed.triangle.on_face_boundary[i] = IsLoopEdge(face, t[i], t[(i + 1) % 3]);
-    placed.box.extend(placed.triangle.p_F[i]);
+  for (int k = 0; k < 3; ++k) {
+    placed.triangle.p_F[k] = X * P.vertex(mesh.triangles[i][k]).p_P;
+    placed.box.extend(placed.triangle.p_F[k]);
   }
+  placed.triangle.on_face_boundary = mesh.on_face_boundary[i];
   return placed;
 }
 
-void AppendFace(const Polyhedron& P, FaceIndex f, const Eigen::Isometry3d& X,
-                std::vector<PlacedTriangle>& out) {
-  const Face& face = P.face(f);
-  for (const auto& t : face.triangles) out.push_back(Place(P, face, t, X));
-}
+// The triangles of faces of one part placed by X, each face placed once, on first use.
+class FacePlacer {
+ public:
+  FacePlacer(const Polyhedron& P, const TriangleMesh& mesh, const Eigen::Isometry3d& X)
+      : P_(P), mesh_(mesh), X_(X), placed_(P.num_faces(), false) {}
+  // Face f's triangles, placed: [first, last) of triangles().
+  std::pair<int, int> Range(FaceIndex f) {
+    const int first = mesh_.first_triangle[f.value()];
+    const int last = mesh_.first_triangle[f.value() + 1];
+    if (!placed_[f.value()]) {
+      placed_[f.value()] = true;
+      if (static_cast<int>(triangles_.size()) < last) triangles_.resize(mesh_.triangles.size());
+      for (int i = first; i < last; ++i) triangles_[i] = Place(P_, mesh_, i, X_);
+    }
+    return {first, last};
+  }
+  const PlacedTriangle& triangle(int i) const { return triangles_[i]; }
 
+ private:
+  const Polyhedron& P_;
+  const TriangleMesh& mesh_;
+  Eigen::Isometry3d X_;
+  std::vector<bool> placed_;
+  std::vector<PlacedTriangle> triangles_;
+};
 
 // The faces directly connected to element u: those incident to any vertex of u's closure
 // (paper §3), sorted.
@@ -75,25 +80,27 @@ std::vector<FaceIndex> StarFaces(const Polyhedron& P, const ElementRef& u) {
       }
       break;
   }
-  std::set<FaceIndex> faces;
-  if (u.kind == ElementKind::kFace) faces.insert(FaceIndex(u.index));
+  std::vector<FaceIndex> faces;
+  if (u.kind == ElementKind::kFace) faces.push_back(FaceIndex(u.index));
   for (VertexIndex v : closure) {
-    for (FaceIndex f : P.vertex(v).faces) faces.insert(f);
+    faces.insert(faces.end(), P.vertex(v).faces.begin(), P.vertex(v).faces.end());
   }
-  return {faces.begin(), faces.end()};
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
 }
 
-// True when some pair of triangles, one from each set, crosses.
-bool AnyCrossing(const std::vector<PlacedTriangle>& as, const std::vector<PlacedTriangle>& bs,
-                 double tol) {
+// True when some pair of triangles, one of face fa of A and one of face fb of B, crosses.
+bool AnyCrossing(FacePlacer& A, FaceIndex fa, FacePlacer& B, FaceIndex fb, double tol) {
   const Vec3 margin = Vec3::Constant(tol);
-  for (const PlacedTriangle& a : as) {
+  const auto [a_first, a_last] = A.Range(fa);
+  const auto [b_first, b_last] = B.Range(fb);
+  for (int i = a_first; i < a_last; ++i) {
+    const PlacedTriangle& a = A.triangle(i);
     const Eigen::AlignedBox3d box_a(a.box.min() - margin, a.box.max() + margin);
-    for (const PlacedTriangle& b : bs) {
-      if (!box_a.intersects(b.box)) continue;
-      if (TrianglesCross(a.triangle, b.triangle, tol)) {
-        return true;
-      }
+    for (int j = b_first; j < b_last; ++j) {
+      const PlacedTriangle& b = B.triangle(j);
+      if (box_a.intersects(b.box) && TrianglesCross(a.triangle, b.triangle, tol)) return true;
     }
   }
   return false;
@@ -200,24 +207,26 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
   const double tol = pair.tolerances().length;
   // Faces are placed once per call and each pair of star faces is classified once, even when
   // PCs share elements.
-  std::map<int, std::vector<PlacedTriangle>> placed_A, placed_B;
-  auto placed = [](std::map<int, std::vector<PlacedTriangle>>& cache, const Polyhedron& P,
-                   FaceIndex f, const Eigen::Isometry3d& X) -> const std::vector<PlacedTriangle>& {
-    auto [it, inserted] = cache.try_emplace(f.value());
-    if (inserted) AppendFace(P, f, X, it->second);
-    return it->second;
-  };
-  std::set<std::pair<FaceIndex, FaceIndex>> done;
+  const ContactPair::CollisionData& data = pair.collision_data();
+  FacePlacer placer_A(A, data.moving, X_BA);
+  FacePlacer placer_B(B, data.fixed, Eigen::Isometry3d::Identity());
+  std::vector<std::vector<FaceIndex>> stars_A, stars_B;
   for (const PrincipalContact& pc : cf.pcs()) {
     CheckElementExists(A, pc.a, "A");
     CheckElementExists(B, pc.b, "B");
-    const std::vector<FaceIndex> star_A = StarFaces(A, pc.a);
-    const std::vector<FaceIndex> star_B = StarFaces(B, pc.b);
-    for (FaceIndex fa : star_A) {
-      for (FaceIndex fb : star_B) {
-        if (!done.insert({fa, fb}).second) continue;
-        if (AnyCrossing(placed(placed_A, A, fa, X_BA),
-                        placed(placed_B, B, fb, Eigen::Isometry3d::Identity()), tol)) {
+    stars_A.push_back(StarFaces(A, pc.a));
+    stars_B.push_back(StarFaces(B, pc.b));
+    const size_t k = stars_A.size() - 1;
+    for (FaceIndex fa : stars_A[k]) {
+      for (FaceIndex fb : stars_B[k]) {
+        // Already classified for an earlier PC whose stars hold both faces.
+        bool done = false;
+        for (size_t j = 0; j < k && !done; ++j) {
+          done = std::binary_search(stars_A[j].begin(), stars_A[j].end(), fa) &&
+                 std::binary_search(stars_B[j].begin(), stars_B[j].end(), fb);
+        }
+        if (done) continue;
+        if (AnyCrossing(placer_A, fa, placer_B, fb, tol)) {
           Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
                         cf.ToString(), pc.ToString(), fa.value(), fb.value());
           return true;
@@ -245,9 +254,8 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
       *data.moving.bvh, X_BA, *data.fixed.bvh, tol, [&](int ta, int tb) {
         const FaceIndex fa = data.moving.triangle_face[ta];
         const FaceIndex fb = data.fixed.triangle_face[tb];
-        const PlacedTriangle a = Place(A, A.face(fa), data.moving.triangles[ta], X_BA);
-        const PlacedTriangle b =
-            Place(B, B.face(fb), data.fixed.triangles[tb], Eigen::Isometry3d::Identity());
+        const PlacedTriangle a = Place(A, data.moving, ta, X_BA);
+        const PlacedTriangle b = Place(B, data.fixed, tb, Eigen::Isometry3d::Identity());
         if (!TrianglesCross(a.triangle, b.triangle, tol)) {
           return false;
         }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
@@ -178,14 +179,35 @@ class SlabFrame {
     const Eigen::Vector3d a = R_ * p0, b = R_ * p1;
     return {a.cwiseMin(b), a.cwiseMax(b)};
   }
-  Slab Sphere(const Eigen::Vector3d& centre, double radius) const {
-    const Eigen::Vector3d q = R_ * centre;
-    return {q.array() - radius, q.array() + radius};
-  }
 
  private:
   Eigen::Matrix3d R_;
 };
+
+// The band of a face from its vertices' bands (axial extent and largest radius are attained at
+// vertices) and its bounding sphere's band (a lower bound of the smallest radius).
+Band FaceBand(const Face& face, const std::vector<Band>& vertex_bands, const Band& sphere) {
+  Band b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+         sphere.rho_lo, 0.0};
+  for (VertexIndex v : face.loops.front()) {
+    const Band& vb = vertex_bands[v.value()];
+    b.h_lo = std::min(b.h_lo, vb.h_lo);
+    b.h_hi = std::max(b.h_hi, vb.h_hi);
+    b.rho_hi = std::max(b.rho_hi, vb.rho_hi);
+  }
+  return b;
+}
+
+// The slab of a face: the box of its outer loop's vertices.
+Slab FaceSlab(const Face& face, const std::vector<Slab>& vertex_slabs) {
+  Slab s{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+         Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  for (VertexIndex v : face.loops.front()) {
+    s.lo = s.lo.cwiseMin(vertex_slabs[v.value()].lo);
+    s.hi = s.hi.cwiseMax(vertex_slabs[v.value()].hi);
+  }
+  return s;
+}
 
 // Flags of the elements of one kind that `closures` exclude.
 std::vector<char> ExcludedFlags(const std::vector<Closure>& closures, ElementKind kind, int n) {
@@ -308,7 +330,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   for (int i = 0; i < A.num_faces(); ++i) {
     const FacePolygon& poly = ctx.tables_A->faces[i];
-    band_fA[i] = axis.Sphere(X_BA * poly.center_P, poly.radius);
+    band_fA[i] = FaceBand(A.face(FaceIndex(i)), band_vA, axis.Sphere(X_BA * poly.center_P, poly.radius));
   }
   for (int i = 0; i < B.num_vertices(); ++i) band_vB[i] = axis.Point(B.vertex(VertexIndex(i)).p_P);
   for (int i = 0; i < B.num_edges(); ++i) {
@@ -317,7 +339,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   for (int i = 0; i < B.num_faces(); ++i) {
     const FacePolygon& poly = ctx.tables_B->faces[i];
-    band_fB[i] = axis.Sphere(poly.center_P, poly.radius);
+    band_fB[i] = FaceBand(B.face(FaceIndex(i)), band_vB, axis.Sphere(poly.center_P, poly.radius));
   }
   const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
   const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
@@ -448,19 +470,13 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     const Edge& e = A.edge(EdgeIndex(i));
     slab_eA[i] = frame.Segment(qA[e.v0.value()], qA[e.v1.value()]);
   }
-  for (int i = 0; i < A.num_faces(); ++i) {
-    const FacePolygon& poly = ctx.tables_A->faces[i];
-    slab_fA[i] = frame.Sphere(X_BA * poly.center_P, poly.radius);
-  }
+  for (int i = 0; i < A.num_faces(); ++i) slab_fA[i] = FaceSlab(A.face(FaceIndex(i)), slab_vA);
   for (int i = 0; i < B.num_vertices(); ++i) slab_vB[i] = frame.Point(B.vertex(VertexIndex(i)).p_P);
   for (int i = 0; i < B.num_edges(); ++i) {
     const Edge& e = B.edge(EdgeIndex(i));
     slab_eB[i] = frame.Segment(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P);
   }
-  for (int i = 0; i < B.num_faces(); ++i) {
-    const FacePolygon& poly = ctx.tables_B->faces[i];
-    slab_fB[i] = frame.Sphere(poly.center_P, poly.radius);
-  }
+  for (int i = 0; i < B.num_faces(); ++i) slab_fB[i] = FaceSlab(B.face(FaceIndex(i)), slab_vB);
   const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
   const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
   const std::vector<char> out_fA = ExcludedFlags(ctx.exclude_A, ElementKind::kFace, A.num_faces());

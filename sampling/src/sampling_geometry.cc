@@ -26,6 +26,7 @@ PolyhedronTables BuildTables(const Polyhedron& P) {
         const Eigen::Vector3d& p = P.vertex(v).p_P;
         box.extend(p);
         loop2d.push_back((poly.R_PF.transpose() * (p - poly.p_PF)).head<2>());
+        if (poly.loops.empty()) poly.box_F.extend(loop2d.back());
       }
       poly.loops.push_back(std::move(loop2d));
     }
@@ -47,17 +48,26 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
                  bool inclusive) {
   const FacePolygon& poly = tables.faces[f];
   const Eigen::Vector2d q = (poly.R_PF.transpose() * (p_P - poly.p_PF)).head<2>();
+  // Farther than tol outside the outer loop's box: neither inside nor near the boundary.
+  if (poly.box_F.exteriorDistance(q) > tol) return false;
+  // In the face by the crossing number; near the boundary decides when within tol of it.
   bool inside = false;
   for (const auto& loop : poly.loops) {
     const int n = static_cast<int>(loop.size());
     for (int i = 0, j = n - 1; i < n; j = i++) {
       const Eigen::Vector2d& a = loop[j];
       const Eigen::Vector2d& b = loop[i];
-      if (DistanceToSegment(q, a, b) <= tol) return inclusive;
       if ((a.y() > q.y()) != (b.y() > q.y())) {
         const double x = a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
         if (x > q.x()) inside = !inside;
       }
+    }
+  }
+  if (inside == inclusive) return inside;  // inside and inclusive, or outside and strict
+  for (const auto& loop : poly.loops) {
+    const int n = static_cast<int>(loop.size());
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+      if (DistanceToSegment(q, loop[j], loop[i]) <= tol) return inclusive;
     }
   }
   return inside;

@@ -18,6 +18,7 @@ struct FacePolygon {
   Eigen::Matrix3d R_PF;       // rotation of the face frame in the polyhedron frame P
   Eigen::Vector3d p_PF;       // origin of the face frame in P
   std::vector<std::vector<Eigen::Vector2d>> loops;  // outer then holes, in F
+  Eigen::AlignedBox2d box_F;  // bounding box of the outer loop, in F
   Eigen::Vector3d center_P;   // centre of the face's bounding sphere, in P
   double radius = 0.0;        // radius of that sphere
   std::vector<double> cumulative_area;  // of `triangles`, for area-uniform sampling
