@@ -247,15 +247,21 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
   Eigen::Vector3d p;
   const Eigen::Isometry3d C = Trans1PC(s, X_seed, pc, &p);
   // The jump is valid by construction when the straight translation to it meets no contact
-  // event (only worth computing when unchecked direct samples are asked for).
+  // event (only worth computing when unchecked direct samples are asked for). Otherwise the
+  // jump itself is judged before any rotation is computed; a valid one makes the rotated
+  // candidate valid by construction again.
   bool by_construction = false;
-  if (!s.request.verify_direct) {
+  if (!s.request.verify_direct && !s.request.globally_valid) {
     const Eigen::Vector3d delta = C.translation() - X_seed.translation();
     const double length = delta.norm();
     EventContext events = s.events;  // the end point is in the PC's region (p1 = p2)
     events.AddAnchor(pc);
     by_construction = length <= s.pair.tolerances().length ||
                       length < FindTransRange(events, X_seed, delta / length, s.limit).hi;
+    if (!by_construction) {
+      if (!s.IsValid(C)) return std::nullopt;
+      by_construction = true;
+    }
   }
   return Candidate{Rotate1PC(s, C, pc, p), false, by_construction};
 }
