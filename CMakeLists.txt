@@ -25,6 +25,12 @@ endif()
 if(CFPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen assumes glibc's malloc is 16-byte aligned except under AddressSanitizer, where it
+  # switches to its own offset-storing aligned allocator. The prebuilt libraries we link (OMPL)
+  # were compiled with the plain one, and the inline aligned_malloc/aligned_free of the two
+  # configurations collide at link time: memory malloc()-ed in libompl is then freed by ours
+  # ("free on address which was not malloc()-ed"). Keep the prebuilt libraries' choice.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

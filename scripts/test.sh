@@ -15,11 +15,6 @@ if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
         -DCFPLAN_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j"$jobs"
-  # Tests that run OMPL's SpaceInformation::setup are left out here: inside Debian's libompl,
-  # ProjectionMatrix::ComputeRandom frees an Eigen buffer that ASan reports as "not malloc()-ed"
-  # (an allocation/free mismatch within the uninstrumented library, not in cfplan's code). They run
-  # in the Release stage above.
-  ompl_tests='MakeContactValidStateSampler\.DrawsValidContactSamplesIntoSe3States|SampleWithOmplProjectedStateSpace\.|CfplanBenchSample\.'
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$ompl_tests"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi

@@ -221,21 +221,25 @@ namespace cfplan {
 namespace {
 
 // Direct Calculation alone (no identification check of its by-construction samples, as in the
-// paper) still gives only valid samples, on every example of the paper's Table 2.
+// paper: the default) gives only valid samples on every example of the paper's Table 2; so does
+// the checked mode (verify_direct), which takes other code paths (no by-construction shortcut).
 TEST(SampleContacts, UncheckedDirectSamplesAreValidOnTable2Examples) {
-  for (const PaperExample& e : PaperTable2Examples(CFPLAN_DATA_DIR)) {
-    SampleRequest request;
-    request.cf = e.cf;
-    request.seed_X_BA = e.seed_X_BA;
-    request.count = sampling_testing::SamplingTestCount(3000);
-    request.strategy = e.hybrid ? SampleStrategy::kConverge : SampleStrategy::kDirect;
-    request.verify_direct = false;
-    RandomGenerator rng(31);
-    const SampleResult result = SampleContacts(*e.pair, request, rng);
-    ASSERT_EQ(result.status, SampleStatus::kOk) << e.name << ": " << result.message;
-    const sampling_testing::BatchVerdict verdict =
-        sampling_testing::CheckBatch(*e.pair, e.cf, result.samples);
-    EXPECT_EQ(verdict.invalid, 0) << e.name << " " << e.cf.ToString() << ": " << verdict.first_failure;
+  for (const bool verify : {false, true}) {
+    for (const PaperExample& e : PaperTable2Examples(CFPLAN_DATA_DIR)) {
+      SampleRequest request;
+      request.cf = e.cf;
+      request.seed_X_BA = e.seed_X_BA;
+      request.count = sampling_testing::SamplingTestCount(3000);
+      request.strategy = e.hybrid ? SampleStrategy::kConverge : SampleStrategy::kDirect;
+      request.verify_direct = verify;
+      RandomGenerator rng(31);
+      const SampleResult result = SampleContacts(*e.pair, request, rng);
+      ASSERT_EQ(result.status, SampleStatus::kOk) << e.name << ": " << result.message;
+      const sampling_testing::BatchVerdict verdict =
+          sampling_testing::CheckBatch(*e.pair, e.cf, result.samples);
+      EXPECT_EQ(verdict.invalid, 0) << e.name << " " << e.cf.ToString() << " verify " << verify
+                                    << ": " << verdict.first_failure;
+    }
   }
 }
 
