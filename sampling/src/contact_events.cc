@@ -209,16 +209,27 @@ Slab FaceSlab(const Face& face, const std::vector<Slab>& vertex_slabs) {
   return s;
 }
 
-// Flags of the elements of one kind that `closures` exclude.
-std::vector<char> ExcludedFlags(const std::vector<Closure>& closures, ElementKind kind, int n) {
-  std::vector<char> flags(n, 0);
-  for (const Closure& c : closures) {
-    const std::vector<int>& list =
-        kind == ElementKind::kVertex ? c.vertices : kind == ElementKind::kEdge ? c.edges : c.faces;
-    for (int i : list) flags[i] = 1;
+// The elements of one part that the closures exclude (no storage when there are none).
+class Exclusions {
+ public:
+  Exclusions(const std::vector<Closure>& closures, const Polyhedron& P) {
+    if (closures.empty()) return;
+    vertex_.assign(P.num_vertices(), 0);
+    edge_.assign(P.num_edges(), 0);
+    face_.assign(P.num_faces(), 0);
+    for (const Closure& c : closures) {
+      for (int i : c.vertices) vertex_[i] = 1;
+      for (int i : c.edges) edge_[i] = 1;
+      for (int i : c.faces) face_[i] = 1;
+    }
   }
-  return flags;
-}
+  bool vertex(int i) const { return !vertex_.empty() && vertex_[i]; }
+  bool edge(int i) const { return !edge_.empty() && edge_[i]; }
+  bool face(int i) const { return !face_.empty() && face_[i]; }
+
+ private:
+  std::vector<char> vertex_, edge_, face_;
+};
 
 double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b) {
@@ -341,12 +352,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     const FacePolygon& poly = ctx.tables_B->faces[i];
     band_fB[i] = FaceBand(B.face(FaceIndex(i)), band_vB, axis.Sphere(poly.center_P, poly.radius));
   }
-  const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
-  const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
-  const std::vector<char> out_fA = ExcludedFlags(ctx.exclude_A, ElementKind::kFace, A.num_faces());
-  const std::vector<char> out_vB = ExcludedFlags(ctx.exclude_B, ElementKind::kVertex, B.num_vertices());
-  const std::vector<char> out_eB = ExcludedFlags(ctx.exclude_B, ElementKind::kEdge, B.num_edges());
-  const std::vector<char> out_fB = ExcludedFlags(ctx.exclude_B, ElementKind::kFace, B.num_faces());
+  const Exclusions out_A(ctx.exclude_A, A);
+  const Exclusions out_B(ctx.exclude_B, B);
 
   // A's pose after the rotation to `root`.
   auto pose_at = [&](const RootDirection& root) {
@@ -360,10 +367,10 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 
   // Vertices of A against faces of B.
   for (int v = 0; v < A.num_vertices(); ++v) {
-    if (out_vA[v]) continue;
+    if (out_A.vertex(v)) continue;
     const Eigen::Vector3d x = qA[v] - c_B;
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (out_fB[f] || !band_vA[v].Meets(band_fB[f], etol)) continue;
+      if (out_B.face(f) || !band_vA[v].Meets(band_fB[f], etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       Trig g;
       g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
@@ -375,13 +382,13 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   // Vertices of B against faces of A.
   for (int f = 0; f < A.num_faces(); ++f) {
-    if (out_fA[f]) continue;
+    if (out_A.face(f)) continue;
     const Face& face = A.face(FaceIndex(f));
     const FacePolygon& poly = ctx.tables_A->faces[f];
     const Eigen::Vector3d nA = X_BA.linear() * face.n_P;
     const Eigen::Vector3d g0 = X_BA * poly.p_PF;
     for (int v = 0; v < B.num_vertices(); ++v) {
-      if (out_vB[v] || !band_fA[f].Meets(band_vB[v], etol)) continue;
+      if (out_B.vertex(v) || !band_fA[f].Meets(band_vB[v], etol)) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
       Trig g;
       g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
@@ -395,13 +402,13 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
   // Edges of A against edges of B.
   for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (out_eA[ea]) continue;
+    if (out_A.edge(ea)) continue;
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     const Eigen::Vector3d q0 = qA[edge_a.v0.value()];
     const Eigen::Vector3d q1 = qA[edge_a.v1.value()];
     const Eigen::Vector3d u = (q1 - q0).normalized();
     for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (out_eB[eb] || !band_eA[ea].Meets(band_eB[eb], etol)) continue;
+      if (out_B.edge(eb) || !band_eA[ea].Meets(band_eB[eb], etol)) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
@@ -477,17 +484,13 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     slab_eB[i] = frame.Segment(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P);
   }
   for (int i = 0; i < B.num_faces(); ++i) slab_fB[i] = FaceSlab(B.face(FaceIndex(i)), slab_vB);
-  const std::vector<char> out_vA = ExcludedFlags(ctx.exclude_A, ElementKind::kVertex, A.num_vertices());
-  const std::vector<char> out_eA = ExcludedFlags(ctx.exclude_A, ElementKind::kEdge, A.num_edges());
-  const std::vector<char> out_fA = ExcludedFlags(ctx.exclude_A, ElementKind::kFace, A.num_faces());
-  const std::vector<char> out_vB = ExcludedFlags(ctx.exclude_B, ElementKind::kVertex, B.num_vertices());
-  const std::vector<char> out_eB = ExcludedFlags(ctx.exclude_B, ElementKind::kEdge, B.num_edges());
-  const std::vector<char> out_fB = ExcludedFlags(ctx.exclude_B, ElementKind::kFace, B.num_faces());
+  const Exclusions out_A(ctx.exclude_A, A);
+  const Exclusions out_B(ctx.exclude_B, B);
 
   for (int vi = 0; vi < A.num_vertices(); ++vi) {
-    if (out_vA[vi]) continue;
+    if (out_A.vertex(vi)) continue;
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (out_fB[f] || !slab_vA[vi].Meets(slab_fB[f], lo, hi, etol)) continue;
+      if (out_B.face(f) || !slab_vA[vi].Meets(slab_fB[f], lo, hi, etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       add(face.n_P.dot(qA[vi]) - face.offset, face.n_P.dot(v), [&](double d) {
         const Eigen::Vector3d q = qA[vi] + d * v;
@@ -498,10 +501,10 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
   const Eigen::Isometry3d X_AB = X_BA.inverse();
   const Eigen::Vector3d v_A = X_AB.linear() * v;
   for (int f = 0; f < A.num_faces(); ++f) {
-    if (out_fA[f]) continue;
+    if (out_A.face(f)) continue;
     const Face& face = A.face(FaceIndex(f));
     for (int vi = 0; vi < B.num_vertices(); ++vi) {
-      if (out_vB[vi] || !slab_fA[f].Meets(slab_vB[vi], lo, hi, etol)) continue;
+      if (out_B.vertex(vi) || !slab_fA[f].Meets(slab_vB[vi], lo, hi, etol)) continue;
       const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(vi)).p_P;
       // Moving A by d v moves B's vertex by -d v relative to A.
       add(face.n_P.dot(p_A) - face.offset, -face.n_P.dot(v_A), [&](double d) {
@@ -511,13 +514,13 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     }
   }
   for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (out_eA[ea]) continue;
+    if (out_A.edge(ea)) continue;
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     const Eigen::Vector3d& q0 = qA[edge_a.v0.value()];
     const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
     const Eigen::Vector3d u = (q1 - q0) / edge_a.length;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (out_eB[eb] || !slab_eA[ea].Meets(slab_eB[eb], lo, hi, etol)) continue;
+      if (out_B.edge(eb) || !slab_eA[ea].Meets(slab_eB[eb], lo, hi, etol)) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
