@@ -227,8 +227,10 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
         }
         if (done) continue;
         if (AnyCrossing(placer_A, fa, placer_B, fb, tol)) {
-          Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
-                        cf.ToString(), pc.ToString(), fa.value(), fb.value());
+          if (Logger().should_log(spdlog::level::trace)) {
+            Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
+                           cf.ToString(), pc.ToString(), fa.value(), fb.value());
+          }
           return true;
         }
       }

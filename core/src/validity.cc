@@ -25,4 +25,11 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
   return report;
 }
 
+bool IsValidConfiguration(const ContactPair& pair, const ContactFormation& cf,
+                          const Eigen::Isometry3d& X_BA, bool check_global) {
+  const Identification identified = Identify(pair, X_BA);
+  return identified.cf == cf && identified.degenerate.empty() &&
+         !HasLocalPenetration(pair, cf, X_BA) && (!check_global || !HasGlobalOverlap(pair, X_BA));
+}
+
 }  // namespace cfplan

@@ -58,9 +58,11 @@ class RotationAccumulator {
   template <typename OnElement>
   void AddRoots(const Trig& f, OnElement&& on_element) {
     const double R2 = f.a * f.a + f.b * f.b;
+    const double c_margin = std::abs(f.c) - zero_tol_;
+    if (c_margin > 0.0 && c_margin * c_margin > R2) return;  // |c| > R + tol: never zero
     const double R = std::sqrt(R2);
     if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
-    if (R <= 0.0 || std::abs(f.c) > R + zero_tol_) return;      // never zero
+    if (R <= 0.0) return;                                        // never zero
     // Roots at phi +- delta, (cos phi, sin phi) = (a, b) / R, cos delta = -c / R.
     const double cos_phi = f.a / R, sin_phi = f.b / R;
     const double cos_delta = std::clamp(-f.c / R, -1.0, 1.0);

@@ -170,7 +170,7 @@ SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& requ
 }
 
 bool SamplerState::IsValid(const Eigen::Isometry3d& X_BA) const {
-  return CheckConfiguration(pair, request.cf, X_BA, request.globally_valid).valid;
+  return IsValidConfiguration(pair, request.cf, X_BA, request.globally_valid);
 }
 
 EventContext SamplerState::ExcludingPc(const PrincipalContact& pc) const {

@@ -111,5 +111,28 @@ TEST_F(CheckConfigurationTest, CubeSunkIntoTheWallIsNotValid) {
   EXPECT_FALSE(r.valid);
 }
 
+// The short-circuiting verdict agrees with the full report on valid poses, on wrong CFs, and on
+// poses pushed in or lifted off along each axis (local and global checks).
+TEST_F(CheckConfigurationTest, IsValidConfigurationAgreesWithTheReport) {
+  const double tol = pair_.tolerances().length;
+  int valid = 0, invalid = 0;
+  for (const auto& c : cases_) {
+    for (const auto& other : cases_) {
+      for (const V& shift : {V(0, 0, 0), V(0, 0, -10 * tol), V(0, 0, 10 * tol), V(-10 * tol, 0, 0),
+                             V(10 * tol, 0, 0), V(0, 0, -3.0)}) {
+        const Eigen::Isometry3d X = testing::Shifted(c.X_BA, shift);
+        for (const bool global : {false, true}) {
+          const bool expected = CheckConfiguration(pair_, other.cf, X, global).valid;
+          EXPECT_EQ(IsValidConfiguration(pair_, other.cf, X, global), expected)
+              << c.name << " pose, CF of " << other.name << ", shift " << shift.transpose();
+          (expected ? valid : invalid)++;
+        }
+      }
+    }
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(invalid, 0);
+}
+
 }  // namespace
 }  // namespace cfplan

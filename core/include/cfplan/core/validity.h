@@ -31,4 +31,9 @@ struct ValidityReport {
 ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormation& cf,
                                   const Eigen::Isometry3d& X_BA, bool check_global = false);
 
+/// CheckConfiguration(pair, cf, X_BA, check_global).valid, stopping at the first failed test
+/// (identification, then local penetration, then global overlap); for samplers' inner loops.
+bool IsValidConfiguration(const ContactPair& pair, const ContactFormation& cf,
+                          const Eigen::Isometry3d& X_BA, bool check_global = false);
+
 }  // namespace cfplan
