@@ -160,7 +160,7 @@ class BenchSampleCommand final : public Command {
  private:
   std::string data_dir_ = CFPLAN_DATA_DIR;
   int count_ = 1000;
-  int ompl_count_ = 300;
+  int ompl_count_ = 1000;
   bool verify_ = false;
   OutputOptions output_;
 };

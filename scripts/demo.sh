@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds cfplan, then identifies the contact formation of the bundled cube-on-L scenario at its
-# start and goal poses and inspects the cube model.
+# Builds cfplan, identifies the contact formation of the bundled cube-on-L scenario at two poses,
+# samples contact configurations of it (one and two PCs) and of the AGH square peg on its hole's
+# wall (JSON + VRML in build/demo/), and inspects the cube model.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -14,6 +15,19 @@ echo "== cfplan identify data/scenarios/cube_on_l.yaml --pose 30,40,30,1,0,0,0  
 echo
 echo "== cfplan dof data/scenarios/cube_on_l.yaml --json"
 "$cfplan" dof data/scenarios/cube_on_l.yaml --json
+echo
+mkdir -p build/demo
+echo "== cfplan sample data/scenarios/cube_on_l.yaml -n 1000 --seed 1   (CF at the start pose: f-f)"
+"$cfplan" sample data/scenarios/cube_on_l.yaml -n 1000 --seed 1 \
+  --out build/demo/cube_floor.json --vrml build/demo/cube_floor.wrl
+echo
+echo "== cfplan sample data/scenarios/cube_on_l.yaml --seed-pose 30,40,30,1,0,0,0 -n 1000 --strategy converge   (f-f + f-f)"
+"$cfplan" sample data/scenarios/cube_on_l.yaml --seed-pose 30,40,30,1,0,0,0 -n 1000 --seed 1 \
+  --strategy converge --out build/demo/cube_corner.json --vrml build/demo/cube_corner.wrl
+echo
+echo "== cfplan sample data/scenarios/agh_4gon.yaml -n 1000 --seed 1   (square peg on the hole's wall)"
+"$cfplan" sample data/scenarios/agh_4gon.yaml -n 1000 --seed 1 \
+  --out build/demo/agh_peg_wall.json --vrml build/demo/agh_peg_wall.wrl
 echo
 echo "== cfplan inspect data/models/paper/cube.obj"
 "$cfplan" inspect data/models/paper/cube.obj
