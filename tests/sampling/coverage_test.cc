@@ -138,19 +138,21 @@ std::vector<int> Histogram(const std::vector<double>& v, double lo, double hi, i
 
 // Resampling and convergent iteration must cover the same ranges (issue #3). They do not have the
 // same density: convergent iteration maps a rejected value t to k t, k^2 t, ..., i.e. towards the
-// previous sample, so that it lands between the previous sample and the nearest boundary of the
-// valid set; the chain therefore piles up near the boundaries (up to ~60x resampling's density in
-// the outermost bins) and a Kolmogorov-Smirnov test of resample vs converge fails on every
-// hybrid kind. What both must share is the SUPPORT, tested here per free variable (absolute
-// position of A's origin and rotation vector) with a binned two-sample support test:
+// previous sample, so it lands between the previous sample and the nearest boundary of the valid
+// set; the chain piles up near the boundaries (histograms of 16,000 samples: up to ~20x
+// resampling's density in an outermost bin of ten) and a Kolmogorov-Smirnov test of resample vs
+// converge fails on every hybrid kind, while both reach the same extremes. What both must share
+// is the SUPPORT, tested here per free variable (absolute position of A's origin and rotation
+// vector) with a binned two-sample support test:
 //  - kBins = 10 equal bins over the pooled range of the three chains;
 //  - a chain "fills" a bin when it holds at least kFilled = n / (4 kBins) = 100 of its n = 4000
-//    samples there (a quarter of the share a uniform density would give), and then the other
-//    chain must reach that bin (at least one sample). A bin that one chain fills has, under a
-//    common support, an expected count in the other chain of 100 / (density ratio), at least ~2
-//    even at the worst boundary pile-up seen (ratio ~50 at 16,000 samples), while a chain confined
-//    to half the range leaves ~kBins / 2 bins empty that the other fills with ~n / kBins = 400
-//    samples each (checked by restricting convergent iteration to half of the Y and X ranges).
+//    samples there (a quarter of the share of a uniform density); then the other chain must
+//    reach that bin (at least one sample). Under a common support and a density ratio of at most
+//    ~20, the other chain's expected count there is >= 5 (an empty bin has Poisson probability
+//    < 1%), while a chain confined to half the range leaves ~kBins / 2 bins empty that the other
+//    fills with up to ~n / kBins = 400 samples each (checked by rejecting, in convergent iteration
+//    only, every pose whose x lies beyond the middle of its range, and by halving the hybrid
+//    steps' ranges to one side: every hybrid kind then fails).
 // Control that the harness is sensitive: two resampling chains with different seeds agree in
 // distribution (two-sample KS at the 0.1% level on every fourth sample, which mixes).
 // Every sample of every chain is checked with CheckConfiguration.
