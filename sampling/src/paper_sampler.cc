@@ -456,8 +456,13 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
       return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false,
                        C.by_construction && g2.witness_found};
     }
-    // Hybrid: the range keeps PC2 only; PC1 is checked afterwards.
-    EventContext pc2_only = s.ExcludingPc(pc1);
+    // Hybrid: the range keeps PC2 and creates no contact except with PC1's element of B; PC1
+    // (anchored: its region may slide over a convex rim of its face, or vanish) is checked
+    // afterwards. Excluding PC1's element of A as well would let A's other elements of PC1 (the
+    // vertices of a face or edge on CP1) swing into PC2's face or elsewhere into B unseen.
+    EventContext pc2_only = s.events;
+    pc2_only.exclude_B.push_back(ClosureOf(s.pair.fixed(), pc1.b));
+    pc2_only.AddAnchor(pc1);
     pc2_only.AddAnchor(pc2);
     const Interval iv = FindAngleRange(pc2_only, X, n1, g2.p_B);
     double theta = UniformIn(iv, s.rng);
