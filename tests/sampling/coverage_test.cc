@@ -139,11 +139,13 @@ std::vector<int> Histogram(const std::vector<double>& v, double lo, double hi, i
 // Resampling and convergent iteration must cover the same ranges (issue #3). They do not have the
 // same density: convergent iteration maps a rejected value t to k t, k^2 t, ..., i.e. towards the
 // previous sample, so it lands between the previous sample and the nearest boundary of the valid
-// set; the chain piles up near the boundaries (histograms of 16,000 samples: up to ~20x
-// resampling's density in an outermost bin of ten) and a Kolmogorov-Smirnov test of resample vs
-// converge fails on every hybrid kind, while both reach the same extremes. What both must share
-// is the SUPPORT, tested here per free variable (absolute position of A's origin and rotation
-// vector) with a binned two-sample support test:
+// set; the chain piles up near the boundaries (histograms of 16,000 samples: up to ~7x
+// resampling's density in an outermost bin of ten, ~20x before the hybrid ranges excluded values
+// that are certainly invalid) and a Kolmogorov-Smirnov test of resample vs converge fails on every
+// kind with a Y step, while both reach the same extremes (on point+plane, whose X range is now
+// nearly the valid set, the two agree even in distribution). What both must share is the
+// SUPPORT, tested here per free variable (absolute position of A's origin and rotation vector)
+// with a binned two-sample support test:
 //  - kBins = 10 equal bins over the pooled range of the three chains;
 //  - a chain "fills" a bin when it holds at least kFilled = n / (4 kBins) = 100 of its n = 4000
 //    samples there (a quarter of the share of a uniform density); then the other chain must
