@@ -453,20 +453,30 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 
 Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                                  const Eigen::Vector3d& v_B, double limit) {
+  return FreeTranslationIntervals(ctx, X_BA, v_B, limit).anchored;
+}
+
+TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                                              const Eigen::Vector3d& v_B, double limit) {
   const Polyhedron& A = ctx.pair->moving();
   const Polyhedron& B = ctx.pair->fixed();
   const double tol = ctx.pair->tolerances().length;
   const double etol = ctx.on_element_tol;
   const Eigen::Vector3d v = v_B.normalized();
-  double lo = -limit, hi = limit;
+  // Every event bounds [lo, hi]; events the anchors skip do not bound [alo, ahi] (a superset).
+  double lo = -limit, hi = limit, alo = -limit, ahi = limit;
+  enum Verdict { kOff, kSkipped, kEvent };
   // Adds the root d of k0 + k1 d = 0 (k0 the value at d = 0, in length units).
   auto add = [&](double k0, double k1, auto&& on_element) {
     if (std::abs(k1) <= 1e-12) return;  // parallel motion: identically zero or never zero
     const double d = -k0 / k1;
     if (std::abs(k0) <= tol && std::abs(d) <= 10.0 * tol) return;  // existing contact
-    if (d >= hi || d <= lo) return;
-    if (!on_element(d)) return;
-    if (d > 0.0) hi = d; else lo = d;
+    if (d >= ahi || d <= alo) return;
+    const Verdict verdict = on_element(d);
+    if (verdict == kOff) return;
+    if (d > 0.0) hi = std::min(hi, d); else lo = std::max(lo, d);
+    if (verdict == kSkipped) return;
+    if (d > 0.0) ahi = d; else alo = d;
   };
   std::vector<Eigen::Vector3d> qA(A.num_vertices());
   for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
@@ -492,11 +502,12 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
   for (int vi = 0; vi < A.num_vertices(); ++vi) {
     if (out_A.vertex(vi)) continue;
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (out_B.face(f) || !slab_vA[vi].Meets(slab_fB[f], lo, hi, etol)) continue;
+      if (out_B.face(f) || !slab_vA[vi].Meets(slab_fB[f], alo, ahi, etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       add(face.n_P.dot(qA[vi]) - face.offset, face.n_P.dot(v), [&](double d) {
         const Eigen::Vector3d q = qA[vi] + d * v;
-        return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, vi, f, q);
+        if (!PointInFace(*ctx.tables_B, f, q, etol, true)) return kOff;
+        return SkipVertexAFaceB(ctx, vi, f, q) ? kSkipped : kEvent;
       });
     }
   }
@@ -506,12 +517,13 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     if (out_A.face(f)) continue;
     const Face& face = A.face(FaceIndex(f));
     for (int vi = 0; vi < B.num_vertices(); ++vi) {
-      if (out_B.vertex(vi) || !slab_fA[f].Meets(slab_vB[vi], lo, hi, etol)) continue;
+      if (out_B.vertex(vi) || !slab_fA[f].Meets(slab_vB[vi], alo, ahi, etol)) continue;
       const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(vi)).p_P;
       // Moving A by d v moves B's vertex by -d v relative to A.
       add(face.n_P.dot(p_A) - face.offset, -face.n_P.dot(v_A), [&](double d) {
         const Eigen::Vector3d q_A = p_A - d * v_A;
-        return PointInFace(*ctx.tables_A, f, q_A, etol, true) && !SkipVertexBFaceA(ctx, vi, f, q_A);
+        if (!PointInFace(*ctx.tables_A, f, q_A, etol, true)) return kOff;
+        return SkipVertexBFaceA(ctx, vi, f, q_A) ? kSkipped : kEvent;
       });
     }
   }
@@ -522,7 +534,7 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
     const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
     const Eigen::Vector3d u = (q1 - q0) / edge_a.length;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (out_B.edge(eb) || !slab_eA[ea].Meets(slab_eB[eb], lo, hi, etol)) continue;
+      if (out_B.edge(eb) || !slab_eA[ea].Meets(slab_eB[eb], alo, ahi, etol)) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
@@ -531,18 +543,18 @@ Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3
       const Eigen::Vector3d nuw = uw.normalized();
       add((q0 - p0).dot(nuw), v.dot(nuw), [&](double d) {
         Eigen::Vector3d q;
-        if (SegmentSegmentDistance(q0 + d * v, q1 + d * v, p0, p1, &q) > etol) return false;
-        if (ctx.anchors.empty()) return true;
+        if (SegmentSegmentDistance(q0 + d * v, q1 + d * v, p0, p1, &q) > etol) return kOff;
+        if (ctx.anchors.empty()) return kEvent;
         Eigen::Isometry3d X = X_BA;
         X.translation() += d * v;
-        return !SkipEdgeEdge(ctx, ea, eb, q, X);
+        return SkipEdgeEdge(ctx, ea, eb, q, X) ? kSkipped : kEvent;
       });
     }
   }
-  Interval iv;
-  iv.lo = lo;
-  iv.hi = hi;
-  return iv;
+  TranslationIntervals result;
+  result.strict = {lo, hi};
+  result.anchored = {alo, ahi};
+  return result;
 }
 
 }  // namespace cfplan::sampling_internal

@@ -55,6 +55,14 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                                  const Eigen::Vector3d& v_B, double limit);
 
+// Both translation intervals of one event search: `strict` bounded by every event, `anchored`
+// (a superset) by the events that the context's anchors do not skip.
+struct TranslationIntervals {
+  Interval strict, anchored;
+};
+TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                                              const Eigen::Vector3d& v_B, double limit);
+
 // Distance between segments [p0, p1] and [q0, q1]; *mid (when given) is the midpoint of the
 // closest points.
 double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/SVD>
 
@@ -440,10 +441,59 @@ Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_B
   return FreeTranslationInterval(events, X_BA, v_B, limit);
 }
 
-Eigen::Isometry3d Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
-                           const Eigen::Vector3d& v_B) {
-  const Interval iv = FindTransRange(s.events, X_BA, v_B, s.limit);
-  return Translated(X_BA, UniformIn(iv, s.rng) * v_B);
+namespace {
+
+// Translations d along unit v_B for which the elements of `pc` still overlap along v_B (their
+// extents along v_B intersect): a necessary condition for the PC's region to be non-empty.
+Interval OverlapAlong(const SamplerState& s, const Eigen::Isometry3d& X_BA,
+                      const Eigen::Vector3d& v_B, const PrincipalContact& pc) {
+  auto extent = [&](const Polyhedron& P, const ElementRef& e, const Eigen::Isometry3d& X) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int v : ClosureOf(P, e).vertices) {
+      const double x = v_B.dot(X * P.vertex(VertexIndex(v)).p_P);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return std::pair{lo, hi};
+  };
+  const auto [a_lo, a_hi] = extent(s.pair.moving(), pc.a, X_BA);
+  const auto [b_lo, b_hi] = extent(s.pair.fixed(), pc.b, Eigen::Isometry3d::Identity());
+  const double tol = s.pair.tolerances().length;
+  return {b_lo - a_hi - tol, b_hi - a_lo + tol};
+}
+
+}  // namespace
+
+Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& v_B,
+                   const PrincipalContact& pc1, const PrincipalContact& pc2) {
+  // The paper's range (`strict`): no contact event at all, valid by construction. Beyond the
+  // paper (`loose`): the range that ignores the PCs' regions sliding over a convex rim of their
+  // elements (an event of measure zero: the region is cut, not left, e.g. a contact edge
+  // overhanging the end of a face), within the translations that keep both PCs' elements
+  // overlapping. Drawn uniformly; a value outside the paper's range is checked by
+  // identification and redrawn when invalid, so the samples are uniform over the valid part.
+  EventContext anchored = s.events;
+  anchored.AddAnchor(pc1);
+  anchored.AddAnchor(pc2);
+  const TranslationIntervals ranges = FreeTranslationIntervals(anchored, X_BA, v_B, s.limit);
+  const Interval strict = ranges.strict;
+  Interval loose = ranges.anchored;
+  for (const PrincipalContact* pc : {&pc1, &pc2}) {
+    const Interval overlap = OverlapAlong(s, X_BA, v_B, *pc);
+    loose.lo = std::max(loose.lo, overlap.lo);
+    loose.hi = std::min(loose.hi, overlap.hi);
+  }
+  loose.lo = std::min(loose.lo, strict.lo);
+  loose.hi = std::max(loose.hi, strict.hi);
+  if (loose.length() > strict.length()) {
+    for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
+      const double d = UniformIn(loose, s.rng);
+      const Eigen::Isometry3d Y = Translated(X_BA, d * v_B);
+      if (d >= strict.lo && d <= strict.hi) return Candidate{Y, false, true};
+      if (s.IsValid(Y)) return Candidate{Y, true, false};
+    }
+  }
+  return Candidate{Translated(X_BA, UniformIn(strict, s.rng) * v_B), false, true};
 }
 
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
@@ -460,7 +510,7 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     if (strategy == SampleStrategy::kDirect) {
       const Interval iv = FindAngleRange(events, X, n1, g2.p_B);
       return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false,
-                       C.by_construction && g2.witness_found};
+                       (C.validated || C.by_construction) && g2.witness_found};
     }
     // Hybrid: the range keeps PC2 and creates no contact except with PC1's element of B; PC1
     // (anchored: its region may slide over a convex rim of its face, or vanish) is checked
@@ -557,7 +607,7 @@ std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3
   } else {
     v = n1.cross(ContactNormal(s.pair, pc2, X_seed)).normalized();  // along CL
   }
-  Candidate C{Trans2PC(s, X_seed, v), false, true};
+  Candidate C = Trans2PC(s, X_seed, v, pc1, pc2);
   for (int l : AxesOf(kind)) {
     std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2, kind);
     if (!next) return std::nullopt;

@@ -90,9 +90,10 @@ TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
 std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
                                          const PrincipalContact& pc1,
                                          const PrincipalContact& pc2);
-// §3.2: random translation along unit v_B within FindTransRange.
-Eigen::Isometry3d Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
-                           const Eigen::Vector3d& v_B);
+// §3.2: random translation along unit v_B within FindTransRange; beyond the paper, also over
+// the PCs' regions sliding across convex rims (those values checked, redrawn when invalid).
+Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& v_B,
+                   const PrincipalContact& pc1, const PrincipalContact& pc2);
 // §3.2: translations along v_B keeping both PCs and creating no new contact.
 Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
                         const Eigen::Vector3d& v_B, double limit);

@@ -169,15 +169,20 @@ void ExpectStrategiesAgree(const HybridCase& c) {
   constexpr int kThin = 4;
   // vars[run][variable][sample]
   std::vector<std::vector<std::vector<double>>> vars;
+  // The last run is the projection sampler (beyond the paper: random perturbation projected onto
+  // the CF's constraints, judged by identification), an independent reference for the support.
   const std::pair<SampleStrategy, std::uint64_t> runs[] = {{SampleStrategy::kResample, 5},
                                                            {SampleStrategy::kResample, 6},
-                                                           {SampleStrategy::kConverge, 5}};
-  for (const auto& [strategy, seed] : runs) {
+                                                           {SampleStrategy::kConverge, 5},
+                                                           {SampleStrategy::kResample, 7}};
+  for (std::size_t run = 0; run < std::size(runs); ++run) {
+    const auto& [strategy, seed] = runs[run];
     SampleRequest request;
     request.cf = cf;
     request.seed_X_BA = c.seed;
     request.count = n;
     request.strategy = strategy;
+    if (run == 3) request.method = SampleMethod::kProjection;
     RandomGenerator rng(seed);
     const SampleResult result = SampleContacts(pair, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << c.name << ": " << result.message;
@@ -208,6 +213,13 @@ void ExpectStrategiesAgree(const HybridCase& c) {
       EXPECT_FALSE(converge[b] >= kFilled && resample[b] == 0)
           << c.name << " " << names[k] << " in [" << bin_lo << ", " << bin_hi
           << "]: convergent iteration has " << converge[b] << " samples, resampling none";
+      // What the independent projection sampler fills, both paper strategies reach (the
+      // projection chain mixes more slowly, so the converse is not asked).
+      const std::vector<int> projection = Histogram(vars[3][k], lo, hi, kBins);
+      EXPECT_FALSE(projection[b] >= kFilled && (resample[b] == 0 || converge[b] == 0))
+          << c.name << " " << names[k] << " in [" << bin_lo << ", " << bin_hi
+          << "]: projection has " << projection[b] << " samples, resampling " << resample[b]
+          << ", convergent iteration " << converge[b];
     }
     // Control: two resampling chains with different seeds agree in distribution.
     std::vector<double> a, b;
@@ -253,6 +265,68 @@ TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) {
   const Polyhedron wedge = testing::MakePrism({{-10, -10}, {10, -10}, {-15, 10}}, 20, "wedge");
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
   ExpectStrategiesAgree({"point+plane (X)", wedge, LShape(), MakePose(R, PushTo(wedge, R, 20, 20, 30))});
+}
+
+// Direct Calculation reaches every region of the CF that the independent projection sampler
+// fills (the binned support test of ExpectStrategiesAgree, one direction), e.g. contact regions
+// that overhang the end of a face; every sample checked.
+void ExpectDirectCoversProjection(const HybridCase& c) {
+  ContactPair pair(c.A, c.B);
+  const ContactFormation cf = Identify(pair, c.seed).cf;
+  ASSERT_EQ(cf.size(), 2) << c.name << ": " << cf.ToString();
+  constexpr int n = 4000;
+  constexpr int kBins = 10;
+  constexpr int kFilled = n / (4 * kBins);
+  std::vector<std::vector<std::vector<double>>> vars;
+  for (const SampleMethod method : {SampleMethod::kAuto, SampleMethod::kProjection}) {
+    SampleRequest request;
+    request.cf = cf;
+    request.seed_X_BA = c.seed;
+    request.count = n;
+    request.strategy = SampleStrategy::kDirect;
+    request.method = method;
+    RandomGenerator rng(11);
+    const SampleResult result = SampleContacts(pair, request, rng);
+    ASSERT_EQ(result.status, SampleStatus::kOk) << c.name << ": " << result.message;
+    const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair, cf, result.samples);
+    EXPECT_EQ(verdict.invalid, 0) << c.name << ": " << verdict.first_failure;
+    vars.push_back(Variables(result.samples, 1));
+  }
+  const char* names[] = {"x", "y", "z", "wx", "wy", "wz"};
+  for (int k = 0; k < 6; ++k) {
+    double lo = vars[0][k].front(), hi = lo;
+    for (const auto& run : vars)
+      for (double x : run[k]) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    if (hi - lo < 1e-6 * (std::abs(lo) + std::abs(hi) + 1.0)) continue;  // fixed by the CF
+    const std::vector<int> direct = Histogram(vars[0][k], lo, hi, kBins);
+    const std::vector<int> projection = Histogram(vars[1][k], lo, hi, kBins);
+    for (int b = 0; b < kBins; ++b) {
+      EXPECT_FALSE(projection[b] >= kFilled && direct[b] == 0)
+          << c.name << " " << names[k] << " in [" << lo + (hi - lo) * b / kBins << ", "
+          << lo + (hi - lo) * (b + 1) / kBins << "]: projection has " << projection[b]
+          << " samples, direct calculation none";
+    }
+  }
+}
+
+TEST(SampleContactsCoverage, DirectCoversProjectionTwoPlanes) {
+  ExpectDirectCoversProjection({"two planes (corner)", Cube(), LShape(),
+                                MakePose(Eigen::Matrix3d::Identity(), Vector3d(30, 40, 30))});
+}
+
+TEST(SampleContactsCoverage, DirectCoversProjectionTwoParallelLines) {
+  const double s = 10 * std::sqrt(2.0);
+  ExpectDirectCoversProjection({"two parallel lines (Y)", Cube(), LShape(),
+                                MakePose(Rot(Vector3d::UnitY(), 45), Vector3d(20 + s, 40, 20 + s))});
+}
+
+TEST(SampleContactsCoverage, DirectCoversProjectionPointPlane) {
+  const Polyhedron wedge = testing::MakePrism({{-10, -10}, {10, -10}, {-15, 10}}, 20, "wedge");
+  const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
+  ExpectDirectCoversProjection({"point+plane (X)", wedge, LShape(), MakePose(R, PushTo(wedge, R, 20, 20, 30))});
 }
 
 TEST(SampleContactsCoverage, SameSeedSameSamples) {
