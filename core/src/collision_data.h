@@ -8,11 +8,28 @@
 #include <fcl/fcl.h>
 
 #include "cfplan/core/contact_pair.h"
+#include "cfplan/core/predicates.h"
 
 namespace cfplan {
 
-/// The triangles of one part's face triangulations, as an FCL BVH plus the map back to faces.
+/// Coordinates of p in the plane basis (u, v).
+inline Eigen::Vector2d ProjectOntoBasis(const std::array<Eigen::Vector3d, 2>& basis,
+                                        const Eigen::Vector3d& p) {
+  return {basis[0].dot(p), basis[1].dot(p)};
+}
+
+/// A face as a 2-D polygon in its own plane: basis (u, v) in the part's frame (PlaneBasis of the
+/// face normal) and the loops' vertices in (u, v) coordinates. Pose-independent.
+struct FacePlanePolygon {
+  std::array<Eigen::Vector3d, 2> basis;
+  Polygon2d polygon;
+};
+
+/// The triangles of one part's face triangulations, as an FCL BVH plus the map back to faces,
+/// and the faces' plane polygons (built once per pair, shared by every query).
 struct TriangleMesh {
+  /// face_polygons[f]: face f in its plane.
+  std::vector<FacePlanePolygon> face_polygons;
   /// BVH over all face triangles, in the part's own frame.
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
   /// triangles[i]: the vertex indices of triangle i (as in Face::triangles).

@@ -12,7 +12,7 @@ namespace internal {
 namespace {
 
 Eigen::Vector2d Project(const std::array<Eigen::Vector3d, 2>& basis, const Eigen::Vector3d& p) {
-  return {basis[0].dot(p), basis[1].dot(p)};
+  return ProjectOntoBasis(basis, p);
 }
 
 double DistanceToLine(const Eigen::Vector3d& x, const Eigen::Vector3d& origin,
@@ -43,7 +43,9 @@ TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_B
       X_BA_(X_BA),
       tol_(pair.tolerances().length),
       angle_tol_(pair.tolerances().angle),
-      area_tol_(pair.tolerances().length * pair.tolerances().scale) {
+      area_tol_(pair.tolerances().length * pair.tolerances().scale),
+      polygons_A_(pair.collision_data().moving.face_polygons),
+      polygons_B_(pair.collision_data().fixed.face_polygons) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
                       X_BA.matrix());
   X_AB_ = X_BA_.inverse(Eigen::Isometry);
@@ -56,43 +58,15 @@ TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_B
     n_BfA_.push_back(n);
     offset_BfA_.push_back(f.offset + n.dot(X_BA_.translation()));
   }
-  polygons_A_.resize(A_.num_faces());
-  polygons_B_.resize(B_.num_faces());
 }
 
 void TouchContext::CheckElement(ElementRef e, bool of_moving) const {
   CheckElementExists(of_moving ? A_ : B_, e, of_moving ? "A" : "B");
 }
 
-const TouchContext::FacePolygon& TouchContext::PolygonOfB(int f) const {
-  std::optional<FacePolygon>& cached = polygons_B_[f];
-  if (!cached) {
-    const Face& face = B_.face(FaceIndex(f));
-    FacePolygon fp;
-    fp.basis = PlaneBasis(face.n_P);
-    for (const auto& loop : face.loops) {
-      fp.polygon.emplace_back();
-      for (VertexIndex v : loop) fp.polygon.back().push_back(Project(fp.basis, B_.vertex(v).p_P));
-    }
-    cached = std::move(fp);
-  }
-  return *cached;
-}
+const FacePlanePolygon& TouchContext::PolygonOfB(int f) const { return polygons_B_[f]; }
 
-const TouchContext::FacePolygon& TouchContext::PolygonOfA(int f) const {
-  std::optional<FacePolygon>& cached = polygons_A_[f];
-  if (!cached) {
-    const Face& face = A_.face(FaceIndex(f));
-    FacePolygon fp;
-    fp.basis = PlaneBasis(face.n_P);
-    for (const auto& loop : face.loops) {
-      fp.polygon.emplace_back();
-      for (VertexIndex v : loop) fp.polygon.back().push_back(Project(fp.basis, A_.vertex(v).p_P));
-    }
-    cached = std::move(fp);
-  }
-  return *cached;
-}
+const FacePlanePolygon& TouchContext::PolygonOfA(int f) const { return polygons_A_[f]; }
 
 bool TouchContext::VertexVertex(int vA, int vB) const {
   return (p_BvA_[vA] - B_.vertex(VertexIndex(vB)).p_P).norm() <= tol_;
@@ -113,7 +87,7 @@ bool TouchContext::VertexFace(int vA, int fB, ContactRegion* region) const {
   const Eigen::Vector3d& p = p_BvA_[vA];
   const double d = SignedDistanceToPlane(face.n_P, face.offset, p);
   if (std::abs(d) > tol_) return false;
-  const FacePolygon& fp = PolygonOfB(fB);
+  const FacePlanePolygon& fp = PolygonOfB(fB);
   if (LocatePoint(fp.polygon, Project(fp.basis, p), tol_) != PointLocation::kInside) return false;
   if (region != nullptr) {
     region->n_B = face.n_P;
@@ -127,7 +101,7 @@ bool TouchContext::FaceVertex(int fA, int vB, ContactRegion* region) const {
   const Eigen::Vector3d& p_B = B_.vertex(VertexIndex(vB)).p_P;
   const double d = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], p_B);
   if (std::abs(d) > tol_) return false;
-  const FacePolygon& fp = PolygonOfA(fA);
+  const FacePlanePolygon& fp = PolygonOfA(fA);
   const Eigen::Vector3d p_A = X_AB_ * p_B;
   if (LocatePoint(fp.polygon, Project(fp.basis, p_A), tol_) != PointLocation::kInside) {
     return false;
@@ -148,7 +122,7 @@ bool TouchContext::EdgeFace(int eA, int fB, ContactRegion* region) const {
   const double d0 = SignedDistanceToPlane(face.n_P, face.offset, p0);
   const double d1 = SignedDistanceToPlane(face.n_P, face.offset, p1);
   if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
-  const FacePolygon& fp = PolygonOfB(fB);
+  const FacePlanePolygon& fp = PolygonOfB(fB);
   const auto intervals = ClipSegmentToPolygonInterior(fp.polygon, Project(fp.basis, p0),
                                                       Project(fp.basis, p1), tol_);
   double fraction = 0.0;
@@ -173,7 +147,7 @@ bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
   const double d0 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q0);
   const double d1 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q1);
   if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
-  const FacePolygon& fp = PolygonOfA(fA);
+  const FacePlanePolygon& fp = PolygonOfA(fA);
   const auto intervals = ClipSegmentToPolygonInterior(
       fp.polygon, Project(fp.basis, X_AB_ * q0), Project(fp.basis, X_AB_ * q1), tol_);
   double fraction = 0.0;
@@ -201,7 +175,7 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   }
   // Overlap area by clipping triangle pairs (the triangulations tile each face exactly, so the
   // sum is the overlap area; convex clipping is robust to coincident edges).
-  const FacePolygon& fpB = PolygonOfB(fB);
+  const FacePlanePolygon& fpB = PolygonOfB(fB);
   const auto& basis = fpB.basis;
   auto triangle = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                       const Eigen::Vector3d& p2) {

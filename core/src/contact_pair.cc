@@ -33,6 +33,12 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   for (int f = 0; f < P.num_faces(); ++f) {
     mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
     const Face& face = P.face(FaceIndex(f));
+    FacePlanePolygon& fp = mesh.face_polygons.emplace_back();
+    fp.basis = PlaneBasis(face.n_P);
+    for (const auto& loop : face.loops) {
+      fp.polygon.emplace_back();
+      for (VertexIndex v : loop) fp.polygon.back().push_back(ProjectOntoBasis(fp.basis, P.vertex(v).p_P));
+    }
     for (const auto& t : face.triangles) {
       mesh.triangles.push_back(t);
       mesh.on_face_boundary.push_back({IsLoopEdge(face, t[0], t[1]), IsLoopEdge(face, t[1], t[2]),

@@ -12,6 +12,7 @@
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/predicates.h"
+#include "collision_data.h"
 
 namespace cfplan::internal {
 
@@ -51,12 +52,9 @@ class TouchContext {
   std::optional<ContactType> EdgeEdge(int eA, int eB, ContactRegion* region) const;
 
  private:
-  struct FacePolygon {
-    std::array<Eigen::Vector3d, 2> basis;  // (u, v) of the face plane, in the face's own part
-    Polygon2d polygon;                     // loops in (u, v) coordinates
-  };
-  const FacePolygon& PolygonOfB(int f) const;
-  const FacePolygon& PolygonOfA(int f) const;  // in A's frame
+  // Faces in their planes (basis in the face's own part), precomputed by the pair.
+  const FacePlanePolygon& PolygonOfB(int f) const;
+  const FacePlanePolygon& PolygonOfA(int f) const;  // in A's frame
 
   const Polyhedron& A_;
   const Polyhedron& B_;
@@ -68,8 +66,8 @@ class TouchContext {
   std::vector<Eigen::Vector3d> p_BvA_;
   std::vector<Eigen::Vector3d> n_BfA_;
   std::vector<double> offset_BfA_;
-  mutable std::vector<std::optional<FacePolygon>> polygons_A_;
-  mutable std::vector<std::optional<FacePolygon>> polygons_B_;
+  const std::vector<FacePlanePolygon>& polygons_A_;
+  const std::vector<FacePlanePolygon>& polygons_B_;
 };
 
 /// True when element x lies in the closure of element y of the same polyhedron (x == y, or x is
