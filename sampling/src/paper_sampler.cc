@@ -236,6 +236,25 @@ void RecordHybrid(SampleStats& stats, SampleStrategy strategy, int iterations) {
   }
 }
 
+// The Hybrid Method's loop over one variable: `draw` samples a value, `pose` maps it to a
+// candidate (nullopt: none for this value); an invalid candidate is redrawn (resampling) or its
+// value scaled by k towards the previous sample (convergent iteration).
+template <typename Draw, typename Pose>
+std::optional<Candidate> HybridLoop(SamplerState& s, SampleStrategy strategy, Draw&& draw,
+                                    Pose&& pose) {
+  double value = draw();
+  for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
+    const std::optional<Eigen::Isometry3d> Y = pose(value);
+    if (Y && s.IsValid(*Y)) {
+      RecordHybrid(s.stats, strategy, it);
+      return Candidate{*Y, true};
+    }
+    value = strategy == SampleStrategy::kResample ? draw() : value * s.request.k;
+  }
+  RecordHybrid(s.stats, strategy, s.request.max_hybrid_iterations);
+  return std::nullopt;
+}
+
 }  // namespace
 
 SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in,
@@ -521,21 +540,11 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     pc2_only.AddAnchor(pc1);
     pc2_only.AddAnchor(pc2);
     const Interval iv = FindAngleRange(pc2_only, X, n1, g2.p_B);
-    double theta = UniformIn(iv, s.rng);
-    for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
-      const Eigen::Isometry3d Y = Orthonormalized(RotateAbout(X, n1, g2.p_B, theta));
-      if (s.IsValid(Y)) {
-        RecordHybrid(s.stats, strategy, it);
-        return Candidate{Y, true};
-      }
-      if (strategy == SampleStrategy::kResample) {
-        theta = UniformIn(iv, s.rng);
-      } else {
-        theta *= s.request.k;
-      }
-    }
-    RecordHybrid(s.stats, strategy, s.request.max_hybrid_iterations);
-    return std::nullopt;
+    return HybridLoop(
+        s, strategy, [&] { return UniformIn(iv, s.rng); },
+        [&](double theta) -> std::optional<Eigen::Isometry3d> {
+          return Orthonormalized(RotateAbout(X, n1, g2.p_B, theta));
+        });
   }
   if (l == 2) {
     // Y: combined translation d along v (on CP1, perpendicular to CL) and a guarded rotation
@@ -551,27 +560,16 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     const std::vector<Segment> restorable = RestorableTranslations(s.pair, pc2, X, v, r, g1.p_B, iv);
     const SampleStrategy hybrid =
         strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge : SampleStrategy::kResample;
-    double d = UniformInUnion(restorable, s.rng);
-    for (int it = 0; it < s.request.max_hybrid_iterations; ++it) {
-      const Eigen::Isometry3d Xt = Translated(X, d * v);
-      const Eigen::Vector3d c = g1.p_B + d * v;
-      const std::optional<TrigEquation> f = RestoringEquation(s.pair, pc2, Xt, r, c);
-      const std::optional<double> theta = f ? SmallestRestoringAngle(*f) : std::nullopt;
-      if (theta) {
-        const Eigen::Isometry3d Y = Orthonormalized(RotateAbout(Xt, r, c, *theta));
-        if (s.IsValid(Y)) {
-          RecordHybrid(s.stats, hybrid, it);
-          return Candidate{Y, true};
-        }
-      }
-      if (hybrid == SampleStrategy::kResample) {
-        d = UniformInUnion(restorable, s.rng);
-      } else {
-        d *= s.request.k;
-      }
-    }
-    RecordHybrid(s.stats, hybrid, s.request.max_hybrid_iterations);
-    return std::nullopt;
+    return HybridLoop(
+        s, hybrid, [&] { return UniformInUnion(restorable, s.rng); },
+        [&](double d) -> std::optional<Eigen::Isometry3d> {
+          const Eigen::Isometry3d Xt = Translated(X, d * v);
+          const Eigen::Vector3d c = g1.p_B + d * v;
+          const std::optional<TrigEquation> f = RestoringEquation(s.pair, pc2, Xt, r, c);
+          const std::optional<double> theta = f ? SmallestRestoringAngle(*f) : std::nullopt;
+          if (!theta) return std::nullopt;
+          return Orthonormalized(RotateAbout(Xt, r, c, *theta));
+        });
   }
   // Z: through the two contact points, or along the common contact line (Direct Calculation).
   const PcGeometry g1 = s.Geometry(pc1, X);
