@@ -244,28 +244,39 @@ Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, double x_lo, doub
   return Vector3d(x_lo - mx, y, z_lo - mz);
 }
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoParallelLines) {
+// The two-PC cases of the coverage tests (cube or wedge against the L-shape).
+HybridCase TwoParallelLinesCase() {
   const double s = 10 * std::sqrt(2.0);
-  ExpectStrategiesAgree({"two parallel lines (Y)", Cube(), LShape(),
-                         MakePose(Rot(Vector3d::UnitY(), 45), Vector3d(20 + s, 40, 20 + s))});
+  return {"two parallel lines (Y)", Cube(), LShape(),
+          MakePose(Rot(Vector3d::UnitY(), 45), Vector3d(20 + s, 40, 20 + s))};
 }
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreePointLine) {
+HybridCase PointLineCase() {
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 45);
-  ExpectStrategiesAgree({"point+line (X, Y)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))});
+  return {"point+line (X, Y)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))};
 }
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoPoints) {
+HybridCase TwoPointsCase() {
   const Eigen::Matrix3d R =
       Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 30) * Rot(Vector3d::UnitY(), 15);
-  ExpectStrategiesAgree({"two points (X, Y, Z)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))});
+  return {"two points (X, Y, Z)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))};
 }
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) {
+HybridCase PointPlaneCase() {
   const Polyhedron wedge = testing::MakePrism({{-10, -10}, {10, -10}, {-15, 10}}, 20, "wedge");
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
-  ExpectStrategiesAgree({"point+plane (X)", wedge, LShape(), MakePose(R, PushTo(wedge, R, 20, 20, 30))});
+  return {"point+plane (X)", wedge, LShape(), MakePose(R, PushTo(wedge, R, 20, 20, 30))};
 }
+
+TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoParallelLines) {
+  ExpectStrategiesAgree(TwoParallelLinesCase());
+}
+
+TEST(SampleContactsCoverage, HybridStrategiesAgreePointLine) { ExpectStrategiesAgree(PointLineCase()); }
+
+TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoPoints) { ExpectStrategiesAgree(TwoPointsCase()); }
+
+TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) { ExpectStrategiesAgree(PointPlaneCase()); }
 
 // Direct Calculation reaches every region of the CF that the independent projection sampler
 // fills (the binned support test of ExpectStrategiesAgree, one direction), e.g. contact regions
@@ -319,26 +330,19 @@ TEST(SampleContactsCoverage, DirectCoversProjectionTwoPlanes) {
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionTwoParallelLines) {
-  const double s = 10 * std::sqrt(2.0);
-  ExpectDirectCoversProjection({"two parallel lines (Y)", Cube(), LShape(),
-                                MakePose(Rot(Vector3d::UnitY(), 45), Vector3d(20 + s, 40, 20 + s))});
+  ExpectDirectCoversProjection(TwoParallelLinesCase());
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionPointPlane) {
-  const Polyhedron wedge = testing::MakePrism({{-10, -10}, {10, -10}, {-15, 10}}, 20, "wedge");
-  const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
-  ExpectDirectCoversProjection({"point+plane (X)", wedge, LShape(), MakePose(R, PushTo(wedge, R, 20, 20, 30))});
+  ExpectDirectCoversProjection(PointPlaneCase());
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionPointLine) {
-  const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 45);
-  ExpectDirectCoversProjection({"point+line (X, Y)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))});
+  ExpectDirectCoversProjection(PointLineCase());
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionTwoPoints) {
-  const Eigen::Matrix3d R =
-      Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 30) * Rot(Vector3d::UnitY(), 15);
-  ExpectDirectCoversProjection({"two points (X, Y, Z)", Cube(), LShape(), MakePose(R, PushTo(Cube(), R, 20, 20, 40))});
+  ExpectDirectCoversProjection(TwoPointsCase());
 }
 
 // Disabled: the paper's single-PC method reaches this region too rarely to be seen, not a code
