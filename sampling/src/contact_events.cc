@@ -23,7 +23,6 @@ struct Trig {
     b += n.dot(r.cross(x));
     c += rx * rn + k;
   }
-  double At(double t) const { return a * std::cos(t) + b * std::sin(t) + c; }
 };
 
 // A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
