@@ -1,0 +1,80 @@
+#include "cfplan/graph/relaxation.h"
+
+#include <algorithm>
+
+#include "cfplan/core/error.h"
+
+namespace cfplan {
+namespace {
+
+// The boundary edges of face f of P, in loop order.
+const std::vector<EdgeIndex>& FaceEdges(const Polyhedron& P, int f) {
+  return P.face(FaceIndex(f)).edges;
+}
+
+}  // namespace
+
+const char* RelaxationKindName(RelaxationKind kind) {
+  switch (kind) {
+    case RelaxationKind::kDropPc: return "drop";
+    case RelaxationKind::kReplacePc: return "replace";
+  }
+  return "?";
+}
+
+std::vector<PrincipalContact> TopologicalNeighbours(const Polyhedron& A, const Polyhedron& B,
+                                                    const PrincipalContact& pc) {
+  CheckElementExists(A, pc.a, "A");
+  CheckElementExists(B, pc.b, "B");
+  std::vector<PrincipalContact> out;
+  auto add = [&](ElementRef a, ElementRef b) { out.push_back(PrincipalContact{a, b}); };
+  switch (pc.type()) {
+    case ContactType::kFaceFace:
+      for (EdgeIndex e : FaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
+      for (EdgeIndex e : FaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      break;
+    case ContactType::kEdgeFace: {
+      const Edge& edge = A.edge(EdgeIndex(pc.a.index));
+      add(ElementRef::Vertex(edge.v0.value()), pc.b);
+      add(ElementRef::Vertex(edge.v1.value()), pc.b);
+      for (EdgeIndex e : FaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      break;
+    }
+    case ContactType::kFaceEdge: {
+      const Edge& edge = B.edge(EdgeIndex(pc.b.index));
+      add(pc.a, ElementRef::Vertex(edge.v0.value()));
+      add(pc.a, ElementRef::Vertex(edge.v1.value()));
+      for (EdgeIndex e : FaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
+      break;
+    }
+    default:
+      break;  // point PCs: no principal contact of lower dimension
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<Relaxation> LessConstrainedNeighbours(const Polyhedron& A, const Polyhedron& B,
+                                                  const ContactFormation& cf) {
+  std::vector<Relaxation> out;
+  for (const PrincipalContact& pc : cf.pcs()) {
+    CheckElementExists(A, pc.a, "A");
+    CheckElementExists(B, pc.b, "B");
+  }
+  for (const PrincipalContact& pc : cf.pcs()) {
+    if (cf.size() >= 2) out.push_back({cf.Without(pc), RelaxationKind::kDropPc, pc, {}});
+    for (const PrincipalContact& to : TopologicalNeighbours(A, B, pc)) {
+      if (cf.Contains(to)) continue;
+      out.push_back({cf.Without(pc).With(to), RelaxationKind::kReplacePc, pc, to});
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Relaxation& x, const Relaxation& y) { return x.cf < y.cf; });
+  out.erase(std::unique(out.begin(), out.end(),
+                        [](const Relaxation& x, const Relaxation& y) { return x.cf == y.cf; }),
+            out.end());
+  return out;
+}
+
+}  // namespace cfplan
