@@ -34,10 +34,9 @@ Eigen::Isometry3d Perturbed(const ContactPair& pair, const Eigen::Isometry3d& X,
 
 }  // namespace
 
-SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormation& parent,
-                                   const Eigen::Isometry3d& parent_seed,
-                                   const ContactFormation& target, RandomGenerator& rng,
-                                   const SeedSearchOptions& options) {
+namespace {
+
+void CheckOptions(const SeedSearchOptions& options) {
   CFPLAN_THROW_UNLESS(options.parent_samples >= 0, "parent_samples ", options.parent_samples,
                       " must be >= 0");
   CFPLAN_THROW_UNLESS(options.tries_per_start >= 1, "tries_per_start ", options.tries_per_start,
@@ -45,13 +44,18 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
   CFPLAN_THROW_UNLESS(options.min_step > 0.0 && options.min_step <= options.max_step,
                       "seed-search steps must satisfy 0 < min_step <= max_step (got ",
                       options.min_step, ", ", options.max_step, ")");
-  for (const PrincipalContact& pc : target.pcs()) {
-    CheckElementExists(pair.moving(), pc.a, "A");
-    CheckElementExists(pair.fixed(), pc.b, "B");
-  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Isometry3d> SeedSearchStarts(const ContactPair& pair,
+                                                const ContactFormation& parent,
+                                                const Eigen::Isometry3d& parent_seed,
+                                                RandomGenerator& rng,
+                                                const SeedSearchOptions& options) {
+  CheckOptions(options);
   CFPLAN_THROW_UNLESS(CheckConfiguration(pair, parent, parent_seed).valid,
                       "the parent seed does not satisfy the parent CF '", parent.ToString(), "'");
-
   std::vector<Eigen::Isometry3d> starts = {parent_seed};
   if (options.parent_samples > 0 && !parent.empty()) {
     SampleRequest request;
@@ -60,6 +64,17 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
     request.count = options.parent_samples;
     const SampleResult samples = SampleContacts(pair, request, rng);
     starts.insert(starts.end(), samples.samples.begin(), samples.samples.end());
+  }
+  return starts;
+}
+
+SeedSearchResult FindSeedNear(const ContactPair& pair, const std::vector<Eigen::Isometry3d>& starts,
+                              const ContactFormation& target, RandomGenerator& rng,
+                              const SeedSearchOptions& options) {
+  CheckOptions(options);
+  for (const PrincipalContact& pc : target.pcs()) {
+    CheckElementExists(pair.moving(), pc.a, "A");
+    CheckElementExists(pair.fixed(), pc.b, "B");
   }
   const double diagonal = pair.moving().diagonal();
   const double log_min = std::log(options.min_step), log_max = std::log(options.max_step);
@@ -79,9 +94,16 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
       }
     }
   }
-  Logger().debug("no seed for CF '{}' near '{}' in {} tries", target.ToString(), parent.ToString(),
-                 result.tries);
+  Logger().debug("no seed for CF '{}' in {} tries", target.ToString(), result.tries);
   return result;
+}
+
+SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormation& parent,
+                                   const Eigen::Isometry3d& parent_seed,
+                                   const ContactFormation& target, RandomGenerator& rng,
+                                   const SeedSearchOptions& options) {
+  return FindSeedNear(pair, SeedSearchStarts(pair, parent, parent_seed, rng, options), target,
+                      rng, options);
 }
 
 }  // namespace cfplan

@@ -5,6 +5,7 @@
 /// configuration of the parent CF and verified by contact identification.
 
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -48,5 +49,20 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
                                    const Eigen::Isometry3d& parent_seed,
                                    const ContactFormation& target, RandomGenerator& rng,
                                    const SeedSearchOptions& options = {});
+
+/// The starts FindNeighbourSeed uses for `parent`: its seed, then `options.parent_samples`
+/// samples of the parent CF drawn from it.
+/// @throws InputError as FindNeighbourSeed.
+std::vector<Eigen::Isometry3d> SeedSearchStarts(const ContactPair& pair,
+                                                const ContactFormation& parent,
+                                                const Eigen::Isometry3d& parent_seed,
+                                                RandomGenerator& rng,
+                                                const SeedSearchOptions& options = {});
+
+/// FindNeighbourSeed from given start configurations (e.g. SeedSearchStarts, computed once for
+/// all the neighbours of one parent).
+SeedSearchResult FindSeedNear(const ContactPair& pair, const std::vector<Eigen::Isometry3d>& starts,
+                              const ContactFormation& target, RandomGenerator& rng,
+                              const SeedSearchOptions& options = {});
 
 }  // namespace cfplan
