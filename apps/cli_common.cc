@@ -54,13 +54,7 @@ nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
   return nlohmann::json(std::vector<double>(values.begin(), values.end()));
 }
 
-std::string PoseText(const Eigen::Isometry3d& X) {
-  std::ostringstream out;
-  out.precision(std::numeric_limits<double>::max_digits10);
-  const PoseArray values = PoseToArray(X);
-  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
-  return out.str();
-}
+std::string PoseText(const Eigen::Isometry3d& X) { return PoseToText(X); }
 
 nlohmann::json ContactJson(ContactType type, const ElementRef& a, const ElementRef& b) {
   return {{"type", std::string(ContactTypeName(type))}, {"a", a.ToString()}, {"b", b.ToString()}};

@@ -1,6 +1,7 @@
 #include "cfplan/core/pose.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "cfplan/core/error.h"
@@ -64,6 +65,14 @@ PoseArray PoseToArray(const Eigen::Isometry3d& X) {
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   const Eigen::Vector3d t = X.translation();
   return {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+std::string PoseToText(const Eigen::Isometry3d& X) {
+  std::ostringstream out;
+  out.precision(std::numeric_limits<double>::max_digits10);
+  const PoseArray values = PoseToArray(X);
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  return out.str();
 }
 
 bool IsRigidTransform(const Eigen::Isometry3d& X) {

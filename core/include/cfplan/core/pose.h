@@ -27,6 +27,9 @@ Eigen::Isometry3d ParsePose(const std::string& text, const std::string& what = "
 /// `[x, y, z, qw, qx, qy, qz]` of a pose, with qw >= 0 (the canonical one of ±q).
 PoseArray PoseToArray(const Eigen::Isometry3d& X);
 
+/// PoseToArray as text, `x,y,z,qw,qx,qy,qz`, with round-trip precision (ParsePose reads it back).
+std::string PoseToText(const Eigen::Isometry3d& X);
+
 /// True when `X` is a finite rigid transform (rotation orthonormal within 1e-9, det +1).
 bool IsRigidTransform(const Eigen::Isometry3d& X);
 
