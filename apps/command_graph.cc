@@ -1,0 +1,128 @@
+// `cfplan graph SCENARIO [--goal-pose P] [--goal-cf CF] [--max-nodes N] [--seed S] [--json]
+//  [--out graph.json] [--dot graph.dot] [--graphml graph.graphml]`: the contact-state graph
+// grown from a goal CF by divide and merge (DESIGN.md), as JSON, GraphViz DOT and GraphML.
+
+#include <sstream>
+
+#include "cfplan/core/atomic_file.h"
+#include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/pose.h"
+#include "cfplan/core/scenario.h"
+#include "cfplan/graph/contact_state_graph.h"
+#include "cli_common.h"
+#include "command_registry.h"
+
+namespace cfplan::app {
+namespace {
+
+nlohmann::json GraphJson(const GraphResult& result) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (int i = 0; i < result.graph.num_nodes(); ++i) {
+    const CfNode& n = result.graph.nodes()[i];
+    nodes.push_back({{"id", i},
+                     {"cf", n.cf.ToString()},
+                     {"types", n.cf.TypeSummary()},
+                     {"dof", DofJson(n.dof)},
+                     {"seed", PoseJson(n.seed_X_BA)},
+                     {"goal", n.goal}});
+  }
+  nlohmann::json edges = nlohmann::json::array();
+  for (const CfEdge& e : result.graph.edges()) {
+    edges.push_back({{"parent", e.parent},
+                     {"child", e.child},
+                     {"kind", RelaxationKindName(e.kind)},
+                     {"from", e.from.ToString()},
+                     {"to", e.kind == RelaxationKind::kReplacePc ? e.to.ToString() : ""}});
+  }
+  return {{"nodes", nodes},
+          {"edges", edges},
+          {"candidates", result.candidates},
+          {"unseeded", result.unseeded},
+          {"truncated", result.truncated}};
+}
+
+class GraphCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
+    app.add_option("--goal-pose", pose_text_,
+                   "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
+                   "goal.pose)");
+    app.add_option("--goal-cf", cf_text_,
+                   "Goal CF (default: the scenario's goal.cf, else the CF identified at the goal "
+                   "pose)");
+    app.add_option("--max-nodes", max_nodes_, "Stop growing the graph at this many CFs")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--dot", dot_path_, "GraphViz DOT output file (written atomically)");
+    app.add_option("--graphml", graphml_path_, "GraphML output file (written atomically)");
+    AddOutputOptions(app, &output_);
+  }
+
+  int Run(const CommonOptions& common) override {
+    const Scenario scenario = LoadScenario(scenario_path_);
+    const ContactPair pair = ScenarioContactPair(scenario);
+    GoalCf goal;
+    if (!pose_text_.empty()) {
+      goal.seed_X_BA = ParsePose(pose_text_, "--goal-pose");
+    } else {
+      CFPLAN_THROW_UNLESS(scenario.goal.X_BA.has_value(), scenario.path,
+                          ": no --goal-pose given and the scenario has no goal.pose");
+      goal.seed_X_BA = *scenario.goal.X_BA;
+    }
+    if (!cf_text_.empty()) {
+      try {
+        goal.cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
+      } catch (const InputError& e) {
+        throw InputError(std::string("--goal-cf: ") + e.what());
+      }
+    } else if (pose_text_.empty() && scenario.goal.cf) {
+      goal.cf = *scenario.goal.cf;
+    } else {
+      goal.cf = Identify(pair, goal.seed_X_BA).cf;
+    }
+    CFPLAN_THROW_UNLESS(!goal.cf.empty(), "the goal pose ", PoseText(goal.seed_X_BA),
+                        " has no contact; give a goal pose in contact (--goal-pose) or --goal-cf");
+    GraphOptions options;
+    options.max_nodes = max_nodes_;
+    RandomGenerator rng(common.seed);
+    const GraphResult result = GenerateContactStateGraph(pair, {goal}, rng, options);
+
+    nlohmann::json document = GraphJson(result);
+    document["scenario"] = scenario.path;
+    document["seed"] = common.seed;
+    document["goal"] = {{"cf", goal.cf.ToString()}, {"pose", PoseJson(goal.seed_X_BA)}};
+    if (!dot_path_.empty()) WriteFileAtomically(dot_path_, ContactStateGraphToDot(result.graph));
+    if (!graphml_path_.empty()) {
+      WriteFileAtomically(graphml_path_, ContactStateGraphToGraphMl(result.graph));
+    }
+    std::ostringstream text;
+    text << "goal: " << goal.cf.ToString() << " at " << PoseText(goal.seed_X_BA) << "\n"
+         << "graph: " << result.graph.num_nodes() << " CFs, " << result.graph.num_edges()
+         << " edges (" << result.candidates << " neighbour candidates, " << result.unseeded
+         << " without a seed" << (result.truncated ? ", cut at --max-nodes" : "") << ")\n";
+    for (int i = 0; i < result.graph.num_nodes(); ++i) {
+      const CfNode& n = result.graph.nodes()[i];
+      text << "  " << i << "  " << n.cf.TypeSummary() << "  " << n.cf.ToString() << "  dof "
+           << DofText(n.dof) << (n.goal ? "  (goal)" : "") << "\n";
+    }
+    Emit(output_, document, text.str());
+    return kExitSuccess;
+  }
+
+ private:
+  std::string scenario_path_;
+  std::string pose_text_;
+  std::string cf_text_;
+  int max_nodes_ = 1000;
+  std::string dot_path_;
+  std::string graphml_path_;
+  OutputOptions output_;
+};
+
+}  // namespace
+}  // namespace cfplan::app
+
+CFPLAN_REGISTER_COMMAND(cfplan::app::GraphCommand, "graph",
+                        "Contact-state graph from a goal CF (divide and merge), as JSON, DOT, GraphML")
