@@ -30,16 +30,18 @@ int ContactStateGraph::AddNode(CfNode node) {
   return num_nodes() - 1;
 }
 
+bool ContactStateGraph::Joined(int i, int j) const {
+  for (const CfEdge& e : edges_) {
+    if ((e.parent == i && e.child == j) || (e.parent == j && e.child == i)) return true;
+  }
+  return false;
+}
+
 bool ContactStateGraph::AddEdge(const CfEdge& edge) {
   CFPLAN_DEMAND(edge.parent >= 0 && edge.parent < num_nodes() && edge.child >= 0 &&
                     edge.child < num_nodes() && edge.parent != edge.child,
                 "edge between invalid nodes");
-  for (const CfEdge& e : edges_) {
-    if ((e.parent == edge.parent && e.child == edge.child) ||
-        (e.parent == edge.child && e.child == edge.parent)) {
-      return false;
-    }
-  }
+  if (Joined(edge.parent, edge.child)) return false;
   edges_.push_back(edge);
   return true;
 }
@@ -84,18 +86,14 @@ GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector
     std::vector<Eigen::Isometry3d> starts;  // sampled on the first unseen neighbour only
     for (const Relaxation& r : relaxations) {
       ++result.candidates;
-      const CfEdge edge{parent, -1, r.kind, r.from, r.to};
-      if (const std::optional<int> known = graph.Find(r.cf)) {
-        // A known CF: joined only if it is realisable near this parent too.
-        CfEdge e = edge;
-        e.child = *known;
-        graph.AddEdge(e);
-        continue;
-      }
-      if (graph.num_nodes() >= options.max_nodes) {
+      CfEdge edge{parent, -1, r.kind, r.from, r.to};
+      const std::optional<int> known = graph.Find(r.cf);
+      if (known && graph.Joined(parent, *known)) continue;
+      if (!known && graph.num_nodes() >= options.max_nodes) {
         result.truncated = true;
         continue;
       }
+      // A neighbour, known or new, is joined only when realisable near this parent.
       if (starts.empty()) {
         starts = SeedSearchStarts(pair, node.cf, node.seed_X_BA, rng, options.seed_search);
       }
@@ -104,10 +102,13 @@ GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector
         ++result.unseeded;
         continue;
       }
-      CfEdge e = edge;
-      e.child = graph.AddNode({r.cf, ComputeDof(pair, r.cf, *seed.seed), *seed.seed, false});
-      graph.AddEdge(e);
-      queue.push_back(e.child);
+      if (known) {
+        edge.child = *known;
+      } else {
+        edge.child = graph.AddNode({r.cf, ComputeDof(pair, r.cf, *seed.seed), *seed.seed, false});
+        queue.push_back(edge.child);
+      }
+      graph.AddEdge(edge);
     }
   }
   Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed{}",

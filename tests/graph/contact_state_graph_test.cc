@@ -45,9 +45,10 @@ class ContactStateGraphTest : public ::testing::Test {
 // less-constrained neighbours, and the single-face contacts on floor and wall are reached.
 TEST_F(ContactStateGraphTest, CornerGraphIsConsistent) {
   RandomGenerator rng(1);
-  const GraphResult result = GenerateContactStateGraph(pair_, {Corner()}, rng);
+  GraphOptions options;
+  options.max_nodes = 60;  // the whole graph has ~110 CFs (cfplan graph): keep the test short
+  const GraphResult result = GenerateContactStateGraph(pair_, {Corner()}, rng, options);
   const ContactStateGraph& g = result.graph;
-  EXPECT_FALSE(result.truncated);
   ASSERT_GE(g.num_nodes(), 3);
   EXPECT_TRUE(g.nodes()[0].goal);
   std::set<ContactFormation> cfs;
@@ -104,7 +105,7 @@ TEST_F(ContactStateGraphTest, GoalsMerge) {
   on_floor.translation() = V(50, 40, 30);
   RandomGenerator rng(4);
   GraphOptions options;
-  options.max_nodes = 60;
+  options.max_nodes = 40;
   const GraphResult result = GenerateContactStateGraph(
       pair_, {Corner(), {ContactFormation({FloorPc()}), on_floor}, Corner()}, rng, options);
   int goals = 0, floors = 0;

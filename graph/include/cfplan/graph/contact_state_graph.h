@@ -45,6 +45,8 @@ class ContactStateGraph {
   std::optional<int> Find(const ContactFormation& cf) const;
   /// Adds a node (its CF must be new); returns its index.
   int AddNode(CfNode node);
+  /// True when nodes i and j are joined by an edge.
+  bool Joined(int i, int j) const;
   /// Adds the edge unless the two nodes are already joined; returns whether it was added.
   bool AddEdge(const CfEdge& edge);
   const std::vector<CfNode>& nodes() const { return nodes_; }
@@ -84,8 +86,9 @@ struct GraphResult {
 };
 
 /// Divide and merge: grows each goal CF's relaxation graph breadth-first (a candidate neighbour
-/// is kept when FindSeedNear finds a valid configuration of it near the parent's seed or samples;
-/// that configuration becomes its seed), merging CFs with the same canonical form into one node.
+/// is joined when FindSeedNear finds a valid configuration of it near the parent's seed or
+/// samples; for a new CF that configuration becomes its seed), merging CFs with the same
+/// canonical form into one node.
 /// Deterministic for a given generator state.
 /// @throws InputError when a goal's seed does not satisfy its CF or an option is out of range.
 GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector<GoalCf>& goals,
