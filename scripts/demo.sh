@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds cfplan, identifies the contact formation of the bundled cube-on-L scenario at two poses,
 # samples contact configurations of it (one and two PCs) and of the AGH square peg on its hole's
-# wall (JSON + VRML in build/demo/), and inspects the cube model.
+# wall (JSON + VRML in build/demo/), builds the contact-state graph from the scenario's goal CF
+# (JSON, DOT, GraphML in build/demo/), and inspects the cube model.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -28,6 +29,13 @@ echo
 echo "== cfplan sample data/scenarios/agh_4gon.yaml -n 1000 --seed 1   (square peg on the hole's wall)"
 "$cfplan" sample data/scenarios/agh_4gon.yaml -n 1000 --seed 1 \
   --out build/demo/agh_peg_wall.json --vrml build/demo/agh_peg_wall.wrl
+echo
+echo "== cfplan graph data/scenarios/cube_on_l.yaml   (contact-state graph from the goal: the cube in the corner)"
+"$cfplan" graph data/scenarios/cube_on_l.yaml --seed 1 --out build/demo/cube_on_l_graph.json \
+  --dot build/demo/cube_on_l_graph.dot --graphml build/demo/cube_on_l_graph.graphml \
+  > build/demo/cube_on_l_graph.txt
+head -12 build/demo/cube_on_l_graph.txt
+echo "   ... (every CF in build/demo/cube_on_l_graph.txt, .json, .dot, .graphml)"
 echo
 echo "== cfplan inspect data/models/paper/cube.obj"
 "$cfplan" inspect data/models/paper/cube.obj
