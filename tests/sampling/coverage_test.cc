@@ -349,12 +349,12 @@ TEST(SampleContactsCoverage, DirectCoversProjectionTwoPoints) {
 // defect found so far. With the cube overhanging the L's front end next to the wall (centre x in
 // [15, 23], y < 0, turned so that its corner clears the wall) the projection sampler puts ~4% of
 // its 4000 samples there, all valid (identification, local and global), and direct calculation
-// none of 40,000. Two factors of the paper's scheme meet there: trans_1PC's uniform pair of
-// contact points weights a configuration by its overlap area (small when overhanging), and the
-// jump keeps the previous orientation, so it is accepted only when that translated intermediate
-// is valid, which next to the wall needs an orientation close to the final one. The projection
-// chain, a random walk, also lingers there, so its density is no fair reference: the two-PC
-// cases above pass the same test. To be decided: draw the rotation jointly with the jump.
+// none of 40,000 (closest centre x = 23.9). trans_1PC's uniform pair of contact points weights a
+// configuration by its overlap area, which is small there; drawing the rotation about the normal
+// jointly with the jump (an experiment, not kept) still reached it only once in 40,000. The
+// projection chain, a random walk, lingers there, so its density is no fair reference for a
+// single PC (the two-PC cases above pass the same test). Enable if the sampler's target measure
+// changes (e.g. uniform over the CF's configurations rather than over contact-point pairs).
 TEST(SampleContactsCoverage, DISABLED_DirectCoversProjectionFaceOnFloor) {
   ExpectDirectCoversProjection({"f-f (floor)", Cube(), LShape(),
                                 MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 30))});
