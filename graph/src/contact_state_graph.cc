@@ -18,14 +18,14 @@
 namespace cfplan {
 
 std::optional<int> ContactStateGraph::Find(const ContactFormation& cf) const {
-  for (int i = 0; i < num_nodes(); ++i) {
-    if (nodes_[i].cf == cf) return i;
-  }
-  return std::nullopt;
+  const auto it = index_.find(cf);
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
 }
 
 int ContactStateGraph::AddNode(CfNode node) {
-  CFPLAN_DEMAND(!Find(node.cf), "CF already in the graph");
+  const bool inserted = index_.emplace(node.cf, num_nodes()).second;
+  CFPLAN_DEMAND(inserted, "CF already in the graph");
   nodes_.push_back(std::move(node));
   return num_nodes() - 1;
 }

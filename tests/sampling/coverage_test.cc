@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -129,6 +130,18 @@ struct HybridCase {
   Eigen::Isometry3d seed;
 };
 
+// The range of free variable k over every run (vars[run][variable][sample]).
+std::pair<double, double> PooledRange(const std::vector<std::vector<std::vector<double>>>& vars, int k) {
+  double lo = vars[0][k].front(), hi = lo;
+  for (const auto& run : vars) {
+    for (double x : run[k]) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  return {lo, hi};
+}
+
 // Counts of `v` in `bins` equal bins over [lo, hi].
 std::vector<int> Histogram(const std::vector<double>& v, double lo, double hi, int bins) {
   std::vector<int> counts(bins, 0);
@@ -195,12 +208,7 @@ void ExpectStrategiesAgree(const HybridCase& c) {
   const char* names[] = {"x", "y", "z", "wx", "wy", "wz"};
   int free_variables = 0;
   for (int k = 0; k < 6; ++k) {
-    double lo = vars[0][k].front(), hi = lo;
-    for (const auto& run : vars)
-      for (double x : run[k]) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
+    const auto [lo, hi] = PooledRange(vars, k);
     if (hi - lo < 1e-6 * (std::abs(lo) + std::abs(hi) + 1.0)) continue;  // fixed by the CF
     ++free_variables;
     const std::vector<int> resample = Histogram(vars[0][k], lo, hi, kBins);
@@ -306,12 +314,7 @@ void ExpectDirectCoversProjection(const HybridCase& c) {
   }
   const char* names[] = {"x", "y", "z", "wx", "wy", "wz"};
   for (int k = 0; k < 6; ++k) {
-    double lo = vars[0][k].front(), hi = lo;
-    for (const auto& run : vars)
-      for (double x : run[k]) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
+    const auto [lo, hi] = PooledRange(vars, k);
     if (hi - lo < 1e-6 * (std::abs(lo) + std::abs(hi) + 1.0)) continue;  // fixed by the CF
     const std::vector<int> direct = Histogram(vars[0][k], lo, hi, kBins);
     const std::vector<int> projection = Histogram(vars[1][k], lo, hi, kBins);

@@ -5,6 +5,7 @@
 /// less-constrained neighbours found from it.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ class ContactStateGraph {
  private:
   std::vector<CfNode> nodes_;
   std::vector<CfEdge> edges_;
+  std::map<ContactFormation, int> index_;  // node of each CF
 };
 
 /// A CF the generator starts from, with a valid configuration of it.
