@@ -7,8 +7,10 @@
 
 #include <fcl/fcl.h>
 
+#include "cfplan/core/contact.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/predicates.h"
+#include "cfplan/core/triangle_contact.h"
 
 namespace cfplan {
 
@@ -42,6 +44,26 @@ struct TriangleMesh {
   /// first_triangle[f]: index of face f's first triangle; face f owns
   /// [first_triangle[f], first_triangle[f + 1]).
   std::vector<int> first_triangle;
+  /// Triangle i in the part's own frame (with its boundary flags), its box and its unit normal
+  /// (TriangleUnitNormal): a fixed part's triangles need no placing per query.
+  std::vector<OrientedTriangle> part_triangles;
+  std::vector<Eigen::AlignedBox3d> part_boxes;
+  std::vector<Eigen::Vector3d> triangle_normals;
+  /// face_boxes[f]: the box of face f in the part's frame.
+  std::vector<Eigen::AlignedBox3d> face_boxes;
+  /// edge_boxes[e]: the box of edge e in the part's frame.
+  std::vector<Eigen::AlignedBox3d> edge_boxes;
+  /// The star faces of each element (paper §3, the faces "directly connected" to it): the faces
+  /// incident to any vertex of its closure, and a face itself; sorted.
+  std::vector<std::vector<FaceIndex>> vertex_stars, edge_stars, face_stars;
+  const std::vector<FaceIndex>& StarFaces(const ElementRef& u) const {
+    switch (u.kind) {
+      case ElementKind::kVertex: return vertex_stars[u.index];
+      case ElementKind::kEdge: return edge_stars[u.index];
+      case ElementKind::kFace: break;
+    }
+    return face_stars[u.index];
+  }
 };
 
 /// Builds the triangle mesh of a polyhedron.

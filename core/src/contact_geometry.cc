@@ -38,7 +38,8 @@ bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
 }  // namespace
 
 TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
-    : A_(pair.moving()),
+    : pair_(pair),
+      A_(pair.moving()),
       B_(pair.fixed()),
       X_BA_(X_BA),
       tol_(pair.tolerances().length),

@@ -21,6 +21,19 @@ bool IsLoopEdge(const Face& face, VertexIndex u, VertexIndex v) {
   return false;
 }
 
+// The faces incident to any vertex of `closure`, plus `face` when it is one; sorted, unique.
+std::vector<FaceIndex> StarOf(const Polyhedron& P, const std::vector<VertexIndex>& closure,
+                              const FaceIndex* face) {
+  std::vector<FaceIndex> faces;
+  if (face) faces.push_back(*face);
+  for (VertexIndex v : closure) {
+    faces.insert(faces.end(), P.vertex(v).faces.begin(), P.vertex(v).faces.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
 }  // namespace
 
 TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
@@ -48,6 +61,34 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     }
   }
   mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    OrientedTriangle& t = mesh.part_triangles.emplace_back();
+    Eigen::AlignedBox3d& box = mesh.part_boxes.emplace_back();
+    for (int k = 0; k < 3; ++k) {
+      t.p_F[k] = P.vertex(mesh.triangles[i][k]).p_P;
+      box.extend(t.p_F[k]);
+    }
+    t.on_face_boundary = mesh.on_face_boundary[i];
+    mesh.triangle_normals.push_back(TriangleUnitNormal(t.p_F));
+  }
+  for (int f = 0; f < P.num_faces(); ++f) {
+    Eigen::AlignedBox3d& box = mesh.face_boxes.emplace_back();
+    for (const auto& loop : P.face(FaceIndex(f)).loops) {
+      for (VertexIndex v : loop) box.extend(P.vertex(v).p_P);
+    }
+    const FaceIndex face(f);
+    std::vector<VertexIndex> closure;
+    for (const auto& loop : P.face(face).loops) closure.insert(closure.end(), loop.begin(), loop.end());
+    mesh.face_stars.push_back(StarOf(P, closure, &face));
+  }
+  for (const Edge& e : P.edges()) {
+    mesh.edge_boxes.emplace_back(P.vertex(e.v0).p_P.cwiseMin(P.vertex(e.v1).p_P),
+                                 P.vertex(e.v0).p_P.cwiseMax(P.vertex(e.v1).p_P));
+    mesh.edge_stars.push_back(StarOf(P, {e.v0, e.v1}, nullptr));
+  }
+  for (int v = 0; v < P.num_vertices(); ++v) {
+    mesh.vertex_stars.push_back(StarOf(P, {VertexIndex(v)}, nullptr));
+  }
   mesh.bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   mesh.bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
   mesh.bvh->addSubModel(points, triangles);

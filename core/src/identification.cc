@@ -40,30 +40,44 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
   box_B.max().array() += tol;
   if (!box_A.intersects(box_B)) return touching;
 
+  // Per-thread scratch buffers, reused across calls (identification runs once per candidate
+  // configuration in the samplers' inner loops).
+  struct Scratch {
+    std::vector<int> near_A, near_B;
+    std::vector<Eigen::AlignedBox3d> edge_boxes_A, edge_boxes_B;
+    std::vector<char> on_plane_of_B, plane_of_B_hit, on_plane_of_A, plane_of_A_hit;
+  };
+  thread_local Scratch scratch;
   // Vertices that can touch anything of the other part at all.
-  std::vector<int> near_A, near_B;
+  std::vector<int>& near_A = scratch.near_A;
+  std::vector<int>& near_B = scratch.near_B;
+  near_A.clear();
+  near_B.clear();
   for (int i = 0; i < A.num_vertices(); ++i) {
     if (box_B.contains(context.p_BvA(i))) near_A.push_back(i);
   }
   for (int j = 0; j < B.num_vertices(); ++j) {
     if (box_A.contains(B.vertex(VertexIndex(j)).p_P)) near_B.push_back(j);
   }
-  std::vector<Eigen::AlignedBox3d> edge_boxes_A, edge_boxes_B;
-  edge_boxes_A.reserve(A.num_edges());
+  std::vector<Eigen::AlignedBox3d>& edge_boxes_A = scratch.edge_boxes_A;
+  std::vector<Eigen::AlignedBox3d>& edge_boxes_B = scratch.edge_boxes_B;
+  edge_boxes_A.clear();
   for (const Edge& e : A.edges()) {
     edge_boxes_A.push_back(SegmentBox(context.p_BvA(e.v0), context.p_BvA(e.v1), tol));
   }
-  edge_boxes_B.reserve(B.num_edges());
-  for (const Edge& e : B.edges()) {
-    edge_boxes_B.push_back(SegmentBox(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P, tol));
+  edge_boxes_B.clear();
+  for (const Eigen::AlignedBox3d& box : context.pair().collision_data().fixed.edge_boxes) {
+    edge_boxes_B.emplace_back(box.min().array() - tol, box.max().array() + tol);
   }
 
   // on_plane_of_B[fb * nA + i]: A's vertex i lies within tol of the plane of B's face fb; and
   // the same for B's vertices and A's faces.
   const int nA = A.num_vertices();
   const int nB = B.num_vertices();
-  std::vector<char> on_plane_of_B(static_cast<std::size_t>(B.num_faces()) * nA);
-  std::vector<char> plane_of_B_hit(B.num_faces(), 0);
+  std::vector<char>& on_plane_of_B = scratch.on_plane_of_B;
+  std::vector<char>& plane_of_B_hit = scratch.plane_of_B_hit;
+  on_plane_of_B.resize(static_cast<std::size_t>(B.num_faces()) * nA);
+  plane_of_B_hit.assign(B.num_faces(), 0);
   for (int fb = 0; fb < B.num_faces(); ++fb) {
     const Face& face = B.face(FaceIndex(fb));
     for (int i = 0; i < nA; ++i) {
@@ -72,8 +86,10 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
       plane_of_B_hit[fb] |= on;
     }
   }
-  std::vector<char> on_plane_of_A(static_cast<std::size_t>(A.num_faces()) * nB);
-  std::vector<char> plane_of_A_hit(A.num_faces(), 0);
+  std::vector<char>& on_plane_of_A = scratch.on_plane_of_A;
+  std::vector<char>& plane_of_A_hit = scratch.plane_of_A_hit;
+  on_plane_of_A.resize(static_cast<std::size_t>(A.num_faces()) * nB);
+  plane_of_A_hit.assign(A.num_faces(), 0);
   for (int fa = 0; fa < A.num_faces(); ++fa) {
     for (int j = 0; j < nB; ++j) {
       const bool on = std::abs(context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) -

@@ -37,70 +37,78 @@ PlacedTriangle Place(const Polyhedron& P, const TriangleMesh& mesh, int i,
   return placed;
 }
 
-// The triangles of faces of one part placed by X, each face placed once, on first use.
+// The triangles of faces of one part in B's frame: a moving part's faces are placed by X (with
+// their normals and boxes) once per query, on first use; a fixed part's (X = identity) are the
+// mesh's own.
 class FacePlacer {
  public:
+  // Places the moving part's triangles by X.
   FacePlacer(const Polyhedron& P, const TriangleMesh& mesh, const Eigen::Isometry3d& X)
-      : P_(P), mesh_(mesh), X_(X), placed_(P.num_faces(), false) {}
-  // Face f's triangles, placed: [first, last) of triangles().
+      : P_(P), mesh_(mesh), X_(X), placed_(P.num_faces(), false), fixed_(false) {}
+  // The fixed part's triangles, as stored.
+  FacePlacer(const Polyhedron& P, const TriangleMesh& mesh)
+      : P_(P), mesh_(mesh), X_(Eigen::Isometry3d::Identity()), fixed_(true) {}
+  // Face f's triangles, placed: [first, last) of triangle().
   std::pair<int, int> Range(FaceIndex f) {
     const int first = mesh_.first_triangle[f.value()];
     const int last = mesh_.first_triangle[f.value() + 1];
-    if (!placed_[f.value()]) {
+    if (!fixed_ && !placed_[f.value()]) {
       placed_[f.value()] = true;
-      if (static_cast<int>(triangles_.size()) < last) triangles_.resize(mesh_.triangles.size());
-      for (int i = first; i < last; ++i) triangles_[i] = Place(P_, mesh_, i, X_);
+      if (triangles_.empty()) {
+        triangles_.resize(mesh_.triangles.size());
+        normals_.resize(mesh_.triangles.size());
+        face_boxes_.resize(P_.num_faces());
+      }
+      Eigen::AlignedBox3d face_box;
+      for (int i = first; i < last; ++i) {
+        triangles_[i] = Place(P_, mesh_, i, X_);
+        normals_[i] = X_.linear() * mesh_.triangle_normals[i];
+        face_box.extend(triangles_[i].box);
+      }
+      face_boxes_[f.value()] = face_box;
     }
     return {first, last};
   }
-  const PlacedTriangle& triangle(int i) const { return triangles_[i]; }
+  // Valid after Range(face of triangle i).
+  const OrientedTriangle& triangle(int i) const {
+    return fixed_ ? mesh_.part_triangles[i] : triangles_[i].triangle;
+  }
+  const Eigen::AlignedBox3d& box(int i) const {
+    return fixed_ ? mesh_.part_boxes[i] : triangles_[i].box;
+  }
+  const Eigen::Vector3d& normal(int i) const {
+    return fixed_ ? mesh_.triangle_normals[i] : normals_[i];
+  }
+  // Valid after Range(f).
+  const Eigen::AlignedBox3d& face_box(FaceIndex f) const {
+    return fixed_ ? mesh_.face_boxes[f.value()] : face_boxes_[f.value()];
+  }
 
  private:
   const Polyhedron& P_;
   const TriangleMesh& mesh_;
   Eigen::Isometry3d X_;
   std::vector<bool> placed_;
+  bool fixed_;
   std::vector<PlacedTriangle> triangles_;
+  std::vector<Eigen::Vector3d> normals_;
+  std::vector<Eigen::AlignedBox3d> face_boxes_;
 };
-
-// The faces directly connected to element u: those incident to any vertex of u's closure
-// (paper §3), sorted.
-std::vector<FaceIndex> StarFaces(const Polyhedron& P, const ElementRef& u) {
-  std::vector<VertexIndex> closure;
-  switch (u.kind) {
-    case ElementKind::kVertex: closure.push_back(VertexIndex(u.index)); break;
-    case ElementKind::kEdge: {
-      const Edge& e = P.edge(EdgeIndex(u.index));
-      closure = {e.v0, e.v1};
-      break;
-    }
-    case ElementKind::kFace:
-      for (const auto& loop : P.face(FaceIndex(u.index)).loops) {
-        closure.insert(closure.end(), loop.begin(), loop.end());
-      }
-      break;
-  }
-  std::vector<FaceIndex> faces;
-  if (u.kind == ElementKind::kFace) faces.push_back(FaceIndex(u.index));
-  for (VertexIndex v : closure) {
-    faces.insert(faces.end(), P.vertex(v).faces.begin(), P.vertex(v).faces.end());
-  }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  return faces;
-}
 
 // True when some pair of triangles, one of face fa of A and one of face fb of B, crosses.
 bool AnyCrossing(FacePlacer& A, FaceIndex fa, FacePlacer& B, FaceIndex fb, double tol) {
   const Vec3 margin = Vec3::Constant(tol);
   const auto [a_first, a_last] = A.Range(fa);
   const auto [b_first, b_last] = B.Range(fb);
+  const Eigen::AlignedBox3d face_a(A.face_box(fa).min() - margin, A.face_box(fa).max() + margin);
+  if (!face_a.intersects(B.face_box(fb))) return false;
   for (int i = a_first; i < a_last; ++i) {
-    const PlacedTriangle& a = A.triangle(i);
-    const Eigen::AlignedBox3d box_a(a.box.min() - margin, a.box.max() + margin);
+    const Eigen::AlignedBox3d box_a(A.box(i).min() - margin, A.box(i).max() + margin);
+    if (!box_a.intersects(B.face_box(fb))) continue;
     for (int j = b_first; j < b_last; ++j) {
-      const PlacedTriangle& b = B.triangle(j);
-      if (box_a.intersects(b.box) && TrianglesCross(a.triangle, b.triangle, tol)) return true;
+      if (box_a.intersects(B.box(j)) &&
+          TrianglesCross(A.triangle(i), A.normal(i), B.triangle(j), B.normal(j), tol))
+        return true;
     }
   }
   return false;
@@ -209,21 +217,23 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
   // PCs share elements.
   const ContactPair::CollisionData& data = pair.collision_data();
   FacePlacer placer_A(A, data.moving, X_BA);
-  FacePlacer placer_B(B, data.fixed, Eigen::Isometry3d::Identity());
-  std::vector<std::vector<FaceIndex>> stars_A, stars_B;
-  for (const PrincipalContact& pc : cf.pcs()) {
+  FacePlacer placer_B(B, data.fixed);
+  const std::vector<PrincipalContact>& pcs = cf.pcs();
+  for (std::size_t k = 0; k < pcs.size(); ++k) {
+    const PrincipalContact& pc = pcs[k];
     CheckElementExists(A, pc.a, "A");
     CheckElementExists(B, pc.b, "B");
-    stars_A.push_back(StarFaces(A, pc.a));
-    stars_B.push_back(StarFaces(B, pc.b));
-    const size_t k = stars_A.size() - 1;
-    for (FaceIndex fa : stars_A[k]) {
-      for (FaceIndex fb : stars_B[k]) {
+    const std::vector<FaceIndex>& star_A = data.moving.StarFaces(pc.a);
+    const std::vector<FaceIndex>& star_B = data.fixed.StarFaces(pc.b);
+    for (FaceIndex fa : star_A) {
+      for (FaceIndex fb : star_B) {
         // Already classified for an earlier PC whose stars hold both faces.
         bool done = false;
-        for (size_t j = 0; j < k && !done; ++j) {
-          done = std::binary_search(stars_A[j].begin(), stars_A[j].end(), fa) &&
-                 std::binary_search(stars_B[j].begin(), stars_B[j].end(), fb);
+        for (std::size_t j = 0; j < k && !done; ++j) {
+          const std::vector<FaceIndex>& earlier_A = data.moving.StarFaces(pcs[j].a);
+          const std::vector<FaceIndex>& earlier_B = data.fixed.StarFaces(pcs[j].b);
+          done = std::binary_search(earlier_A.begin(), earlier_A.end(), fa) &&
+                 std::binary_search(earlier_B.begin(), earlier_B.end(), fb);
         }
         if (done) continue;
         if (AnyCrossing(placer_A, fa, placer_B, fb, tol)) {
@@ -257,8 +267,8 @@ bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
         const FaceIndex fa = data.moving.triangle_face[ta];
         const FaceIndex fb = data.fixed.triangle_face[tb];
         const PlacedTriangle a = Place(A, data.moving, ta, X_BA);
-        const PlacedTriangle b = Place(B, data.fixed, tb, Eigen::Isometry3d::Identity());
-        if (!TrianglesCross(a.triangle, b.triangle, tol)) {
+        if (!TrianglesCross(a.triangle, X_BA.linear() * data.moving.triangle_normals[ta],
+                            data.fixed.part_triangles[tb], data.fixed.triangle_normals[tb], tol)) {
           return false;
         }
         Logger().trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());

@@ -30,6 +30,7 @@ class TouchContext {
   /// Throws InputError unless `e` names an element of A (`of_moving`) or B.
   void CheckElement(ElementRef e, bool of_moving) const;
 
+  const ContactPair& pair() const { return pair_; }
   const Polyhedron& A() const { return A_; }
   const Polyhedron& B() const { return B_; }
   double tol() const { return tol_; }
@@ -56,6 +57,7 @@ class TouchContext {
   const FacePlanePolygon& PolygonOfB(int f) const;
   const FacePlanePolygon& PolygonOfA(int f) const;  // in A's frame
 
+  const ContactPair& pair_;
   const Polyhedron& A_;
   const Polyhedron& B_;
   Eigen::Isometry3d X_BA_;

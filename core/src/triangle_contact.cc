@@ -286,10 +286,15 @@ double TriangleDistance(const Points& a, const Points& b) {
   return best;
 }
 
+Eigen::Vector3d TriangleUnitNormal(const std::array<Eigen::Vector3d, 3>& t) { return UnitNormal(t); }
+
 bool TrianglesCross(const OrientedTriangle& a, const OrientedTriangle& b, double tolerance) {
+  return TrianglesCross(a, UnitNormal(a.p_F), b, UnitNormal(b.p_F), tolerance);
+}
+
+bool TrianglesCross(const OrientedTriangle& a, const Eigen::Vector3d& n_a,
+                    const OrientedTriangle& b, const Eigen::Vector3d& n_b, double tolerance) {
   const double tol = tolerance;
-  const Vec3 n_a = UnitNormal(a.p_F);
-  const Vec3 n_b = UnitNormal(b.p_F);
   if (n_a.squaredNorm() == 0.0 || n_b.squaredNorm() == 0.0) return false;
 
   const std::array<double, 3> d_a = SignedDistances(a.p_F, n_b, b.p_F[0]);  // a vs b's plane

@@ -275,10 +275,30 @@ bool SamplerState::IsValid(const Eigen::Isometry3d& X_BA) const {
   return IsValidConfiguration(pair, request.cf, X_BA, request.globally_valid);
 }
 
-EventContext SamplerState::ExcludingPc(const PrincipalContact& pc) const {
-  EventContext ctx = events;
-  ctx.exclude_A.push_back(ClosureOf(pair.moving(), pc.a));
-  ctx.exclude_B.push_back(ClosureOf(pair.fixed(), pc.b));
+const EventContext& SamplerState::Events(const PrincipalContact* anchor1,
+                                         const PrincipalContact* anchor2,
+                                         const PrincipalContact* exclude,
+                                         const PrincipalContact* exclude_b) {
+  std::array<ElementRef, 8> key;  // absent arguments stay at index -1
+  int k = 0;
+  for (const PrincipalContact* pc : {anchor1, anchor2, exclude, exclude_b}) {
+    if (pc) {
+      key[k] = pc->a;
+      key[k + 1] = pc->b;
+    }
+    k += 2;
+  }
+  auto [it, added] = contexts_.try_emplace(key, events);
+  EventContext& ctx = it->second;
+  if (added) {
+    if (anchor1) ctx.AddAnchor(*anchor1);
+    if (anchor2) ctx.AddAnchor(*anchor2);
+    if (exclude) {
+      ctx.exclude_A.push_back(ClosureOf(pair.moving(), exclude->a));
+      ctx.exclude_B.push_back(ClosureOf(pair.fixed(), exclude->b));
+    }
+    if (exclude_b) ctx.exclude_B.push_back(ClosureOf(pair.fixed(), exclude_b->b));
+  }
   return ctx;
 }
 
@@ -324,8 +344,8 @@ Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
   Eigen::Isometry3d C = X_BA;
   Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();
   const int d = RotationalDofs(pc);
-  EventContext events = s.events;  // the PC holds throughout: rotation about a point of it
-  events.AddAnchor(pc);
+  // The PC holds throughout: rotation about a point of it.
+  const EventContext& events = s.Events(&pc);
   for (int l = 1; l <= d; ++l) {
     const Eigen::Vector3d r = GetAxis(s, C, l, pc, axis2);
     if (l == 2) axis2 = r;
@@ -356,10 +376,9 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
   if (!s.request.verify_direct && !s.request.globally_valid) {
     const Eigen::Vector3d delta = C.translation() - X_seed.translation();
     const double length = delta.norm();
-    EventContext events = s.events;  // the end point is in the PC's region (p1 = p2)
-    events.AddAnchor(pc);
+    // The end point is in the PC's region (p1 = p2).
     by_construction = length <= s.pair.tolerances().length ||
-                      length < FindTransRange(events, X_seed, delta / length, s.limit).hi;
+                      length < FindTransRange(s.Events(&pc), X_seed, delta / length, s.limit).hi;
     if (!by_construction) {
       if (!s.IsValid(C)) return std::nullopt;
       by_construction = true;
@@ -462,21 +481,22 @@ Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_B
 
 namespace {
 
-// Translations d along unit v_B for which the elements of `pc` still overlap along v_B (their
-// extents along v_B intersect): a necessary condition for the PC's region to be non-empty.
+// Translations d along unit v_B for which the elements of a PC (anchor: its elements and their
+// closures) still overlap along v_B (their extents along v_B intersect): a necessary condition for
+// the PC's region to be non-empty.
 Interval OverlapAlong(const SamplerState& s, const Eigen::Isometry3d& X_BA,
-                      const Eigen::Vector3d& v_B, const PrincipalContact& pc) {
-  auto extent = [&](const Polyhedron& P, const ElementRef& e, const Eigen::Isometry3d& X) {
+                      const Eigen::Vector3d& v_B, const EventContext::Anchor& pc) {
+  auto extent = [&](const Polyhedron& P, const Closure& closure, const Eigen::Isometry3d& X) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int v : ClosureOf(P, e).vertices) {
+    for (int v : closure.vertices) {
       const double x = v_B.dot(X * P.vertex(VertexIndex(v)).p_P);
       lo = std::min(lo, x);
       hi = std::max(hi, x);
     }
     return std::pair{lo, hi};
   };
-  const auto [a_lo, a_hi] = extent(s.pair.moving(), pc.a, X_BA);
-  const auto [b_lo, b_hi] = extent(s.pair.fixed(), pc.b, Eigen::Isometry3d::Identity());
+  const auto [a_lo, a_hi] = extent(s.pair.moving(), pc.closure_a, X_BA);
+  const auto [b_lo, b_hi] = extent(s.pair.fixed(), pc.closure_b, Eigen::Isometry3d::Identity());
   const double tol = s.pair.tolerances().length;
   return {b_lo - a_hi - tol, b_hi - a_lo + tol};
 }
@@ -491,14 +511,12 @@ Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::
   // overhanging the end of a face), within the translations that keep both PCs' elements
   // overlapping. Drawn uniformly; a value outside the paper's range is checked by
   // identification and redrawn when invalid, so the samples are uniform over the valid part.
-  EventContext anchored = s.events;
-  anchored.AddAnchor(pc1);
-  anchored.AddAnchor(pc2);
+  const EventContext& anchored = s.Events(&pc1, &pc2);
   const TranslationIntervals ranges = FreeTranslationIntervals(anchored, X_BA, v_B, s.limit);
   const Interval strict = ranges.strict;
   Interval loose = ranges.anchored;
-  for (const PrincipalContact* pc : {&pc1, &pc2}) {
-    const Interval overlap = OverlapAlong(s, X_BA, v_B, *pc);
+  for (const EventContext::Anchor& pc : anchored.anchors) {
+    const Interval overlap = OverlapAlong(s, X_BA, v_B, pc);
     loose.lo = std::max(loose.lo, overlap.lo);
     loose.hi = std::min(loose.hi, overlap.hi);
   }
@@ -524,8 +542,8 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
   if (l == 1) {
     // X: along the normal of CP1 through a point of PC2.
     const PcGeometry g2 = s.Geometry(pc2, X);
-    EventContext events = s.events;  // PC2 holds throughout: the axis passes through it
-    events.AddAnchor(pc2);
+    // PC2 holds throughout: the axis passes through it.
+    const EventContext& events = s.Events(&pc2);
     if (strategy == SampleStrategy::kDirect) {
       const Interval iv = FindAngleRange(events, X, n1, g2.p_B);
       return Candidate{Orthonormalized(RotateAbout(X, n1, g2.p_B, UniformIn(iv, s.rng))), false,
@@ -535,10 +553,7 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     // (anchored: its region may slide over a convex rim of its face, or vanish) is checked
     // afterwards. Excluding PC1's element of A as well would let A's other elements of PC1 (the
     // vertices of a face or edge on CP1) swing into PC2's face or elsewhere into B unseen.
-    EventContext pc2_only = s.events;
-    pc2_only.exclude_B.push_back(ClosureOf(s.pair.fixed(), pc1.b));
-    pc2_only.AddAnchor(pc1);
-    pc2_only.AddAnchor(pc2);
+    const EventContext& pc2_only = s.Events(&pc1, &pc2, nullptr, &pc1);
     const Interval iv = FindAngleRange(pc2_only, X, n1, g2.p_B);
     return HybridLoop(
         s, strategy, [&] { return UniformIn(iv, s.rng); },
@@ -556,7 +571,7 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     const Eigen::Vector3d v = n1.cross(cl).normalized();
     // d keeps PC1 (the paper's Direct Calculation with PC1 only) and lets the guarded
     // rotation restore PC2 (computed directly, RestorableTranslations); the rest is checked.
-    const Interval iv = FindTransRange(s.ExcludingPc(pc2), X, v, s.limit);
+    const Interval iv = FindTransRange(s.Events(nullptr, nullptr, &pc2), X, v, s.limit);
     const std::vector<Segment> restorable = RestorableTranslations(s.pair, pc2, X, v, r, g1.p_B, iv);
     const SampleStrategy hybrid =
         strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge : SampleStrategy::kResample;
@@ -586,10 +601,8 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     c = g1.p_B;
   }
   (void)kind;
-  EventContext events = s.events;  // both PCs hold throughout: the axis passes through both
-  events.AddAnchor(pc1);
-  events.AddAnchor(pc2);
-  const Interval iv = FindAngleRange(events, X, r, c);
+  // Both PCs hold throughout: the axis passes through both.
+  const Interval iv = FindAngleRange(s.Events(&pc1, &pc2), X, r, c);
   return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false,
                    (C.validated || C.by_construction) && g1.witness_found && g2.witness_found};
 }

@@ -3,6 +3,8 @@
 // projection sampler used beyond the paper. Internal to cfplan_sampling; the public entry point is
 // SampleContacts (contact_sampler.h).
 
+#include <array>
+#include <map>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -37,9 +39,16 @@ struct SamplerState {
 
   // Independent validity verdict (contact identification and penetration tests).
   bool IsValid(const Eigen::Isometry3d& X_BA) const;
-  // An event context that ignores every pair touching the closure of `pc`.
-  EventContext ExcludingPc(const PrincipalContact& pc) const;
+  // The event context anchored on `anchor1` and `anchor2` (each optional), ignoring every pair
+  // touching the closure of `exclude` (both of its elements) and of `exclude_b`'s element of B.
+  // Built once per request and kept (closures are computed once, not per sample).
+  const EventContext& Events(const PrincipalContact* anchor1, const PrincipalContact* anchor2 = nullptr,
+                             const PrincipalContact* exclude = nullptr,
+                             const PrincipalContact* exclude_b = nullptr);
   PcGeometry Geometry(const PrincipalContact& pc, const Eigen::Isometry3d& X_BA);
+
+ private:
+  std::map<std::array<ElementRef, 8>, EventContext> contexts_;  // Events(), by its arguments
 };
 
 // A candidate and whether it was already checked valid (by a hybrid step).

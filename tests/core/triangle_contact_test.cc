@@ -1,6 +1,8 @@
 #include "cfplan/core/triangle_contact.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -218,6 +220,40 @@ TEST(ClassifyTrianglePair, InvariantUnderRigidMotionAndSymmetricOnRandomPairs) {
   }
   EXPECT_GT(crossing, 20);
   EXPECT_GT(separate, 20);
+}
+
+// The penetration tests pass each triangle's normal computed once in its part's frame and
+// rotated with the part: the verdict must be the one from the placed vertices, also on the
+// touching cases at the tolerance boundary.
+TEST(TrianglesCross, PrecomputedRotatedNormalsGiveTheSameVerdict) {
+  RandomGenerator rng(11);
+  auto random_point = [&] { return Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)); };
+  const Eigen::Isometry3d X =
+      Eigen::Translation3d(0.3, -0.2, 0.1) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
+  auto placed = [&](OrientedTriangle t) {
+    for (Vec3& p : t.p_F) p = X * p;
+    return t;
+  };
+  std::vector<std::pair<OrientedTriangle, OrientedTriangle>> cases;
+  for (int i = 0; i < 300; ++i) {
+    cases.emplace_back(Tri(random_point(), random_point(), random_point()),
+                       Tri(random_point(), random_point(), random_point()));
+  }
+  for (double z : {-2.0 * kTol, -kTol, -0.5 * kTol, 0.0, 0.5 * kTol, kTol, 2.0 * kTol}) {
+    cases.emplace_back(VertexDown(z), Floor());
+    cases.emplace_back(Flipped(VertexDown(z)), Floor());
+  }
+  int crossing = 0;
+  for (const auto& [a, b] : cases) {
+    const OrientedTriangle Xa = placed(a), Xb = placed(b);
+    const bool expected = TrianglesCross(Xa, Xb, kTol);
+    const Vec3 n_a = X.linear() * TriangleUnitNormal(a.p_F);
+    const Vec3 n_b = X.linear() * TriangleUnitNormal(b.p_F);
+    EXPECT_EQ(TrianglesCross(Xa, n_a, Xb, n_b, kTol), expected);
+    crossing += expected;
+  }
+  EXPECT_GT(crossing, 20);
+  EXPECT_LT(crossing, static_cast<int>(cases.size()) - 20);
 }
 
 TEST(TriangleDistance, KnownDistances) {

@@ -68,6 +68,16 @@ TriangleContact ClassifyTrianglePair(const OrientedTriangle& a, const OrientedTr
 /// this verdict).
 bool TrianglesCross(const OrientedTriangle& a, const OrientedTriangle& b, double tolerance);
 
+/// TrianglesCross with the triangles' unit normals given (for callers that hold them: a mesh's
+/// triangle normals, rotated with the part). n_a and n_b must be the normals of a and b from their
+/// vertex order (up to rounding), or zero for a zero-area triangle.
+bool TrianglesCross(const OrientedTriangle& a, const Eigen::Vector3d& n_a,
+                    const OrientedTriangle& b, const Eigen::Vector3d& n_b, double tolerance);
+
+/// The unit normal of triangle t from its vertex order (counter-clockwise), or zero for a
+/// zero-area triangle: the normal TrianglesCross uses.
+Eigen::Vector3d TriangleUnitNormal(const std::array<Eigen::Vector3d, 3>& t);
+
 /// Euclidean distance between two closed triangles in the same frame (0 when they intersect).
 double TriangleDistance(const std::array<Eigen::Vector3d, 3>& a,
                         const std::array<Eigen::Vector3d, 3>& b);
