@@ -2,7 +2,9 @@
 //  [--out graph.json] [--dot graph.dot] [--graphml graph.graphml]`: the contact-state graph
 // grown from a goal CF by divide and merge (DESIGN.md), as JSON, GraphViz DOT and GraphML.
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
@@ -10,6 +12,7 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/graph/contact_state_graph.h"
+#include "cfplan/graph/lmc_discovery.h"
 #include "cli_common.h"
 #include "command_registry.h"
 
@@ -52,6 +55,10 @@ class GraphCommand final : public Command {
     app.add_option("--goal-cf", cf_text_,
                    "Goal CF (default: the scenario's goal.cf, else the CF identified at the goal "
                    "pose)");
+    app.add_option("--lmc-walks", lmc_walks_,
+                   "Guarded-motion walks from the goal pose whose CFs become further goals "
+                   "(default: 16 when the goal pose has no contact, else 0)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--max-nodes", max_nodes_, "Stop growing the graph at this many CFs")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -82,23 +89,50 @@ class GraphCommand final : public Command {
     } else {
       goal.cf = Identify(pair, goal.seed_X_BA).cf;
     }
-    CFPLAN_THROW_UNLESS(!goal.cf.empty(), "the goal pose ", PoseText(goal.seed_X_BA),
-                        " has no contact; give a goal pose in contact (--goal-pose) or --goal-cf");
+    RandomGenerator rng(common.seed);
+    // Goals: the goal CF, and the CFs that guarded motions from the goal reach (always when the
+    // goal pose has no contact, e.g. a peg seated in its hole with clearance).
+    const int walks = lmc_walks_ >= 0 ? lmc_walks_ : (goal.cf.empty() ? 16 : 0);
+    std::vector<GoalCf> goals;
+    if (!goal.cf.empty()) goals.push_back(goal);
+    nlohmann::json lmc_json = nullptr;
+    if (walks > 0) {
+      LmcSearchOptions lmc;
+      lmc.walks = walks;
+      const LmcSearchResult found = DiscoverLmcCfs(pair, goal.cf, goal.seed_X_BA, rng, lmc);
+      lmc_json = {{"walks", walks}, {"motions", found.motions}, {"kept", found.kept},
+                  {"cfs", nlohmann::json::array()}};
+      for (const GoalCf& g : found.cfs) {
+        lmc_json["cfs"].push_back({{"cf", g.cf.ToString()}, {"pose", PoseJson(g.seed_X_BA)}});
+        if (std::none_of(goals.begin(), goals.end(), [&](const GoalCf& h) { return h.cf == g.cf; }))
+          goals.push_back(g);
+      }
+    }
+    CFPLAN_THROW_UNLESS(!goals.empty(), "the goal pose ", PoseText(goal.seed_X_BA),
+                        " has no contact and no guarded motion from it (--lmc-walks ", walks,
+                        ") reached one; give a goal pose in contact (--goal-pose) or --goal-cf");
     GraphOptions options;
     options.max_nodes = max_nodes_;
-    RandomGenerator rng(common.seed);
-    const GraphResult result = GenerateContactStateGraph(pair, {goal}, rng, options);
+    const GraphResult result = GenerateContactStateGraph(pair, goals, rng, options);
 
     nlohmann::json document = GraphJson(result);
     document["scenario"] = scenario.path;
     document["seed"] = common.seed;
     document["goal"] = {{"cf", goal.cf.ToString()}, {"pose", PoseJson(goal.seed_X_BA)}};
+    document["lmc"] = lmc_json;
     if (!dot_path_.empty()) WriteFileAtomically(dot_path_, ContactStateGraphToDot(result.graph));
     if (!graphml_path_.empty()) {
       WriteFileAtomically(graphml_path_, ContactStateGraphToGraphMl(result.graph));
     }
     std::ostringstream text;
-    text << "goal: " << goal.cf.ToString() << " at " << PoseText(goal.seed_X_BA) << "\n"
+    text << "goal: " << (goal.cf.empty() ? "(no contact)" : goal.cf.ToString()) << " at "
+         << PoseText(goal.seed_X_BA) << "\n";
+    if (walks > 0) {
+      text << "guarded motions from the goal: " << lmc_json["cfs"].size() << " CFs reached ("
+           << lmc_json["kept"].get<int>() << " of " << lmc_json["motions"].get<int>()
+           << " motions kept, " << walks << " walks)\n";
+    }
+    text
          << "graph: " << result.graph.num_nodes() << " CFs, " << result.graph.num_edges()
          << " edges (" << result.candidates << " neighbour candidates, " << result.unseeded
          << " without a seed" << (result.truncated ? ", cut at --max-nodes" : "") << ")\n";
@@ -116,6 +150,7 @@ class GraphCommand final : public Command {
   std::string pose_text_;
   std::string cf_text_;
   int max_nodes_ = 1000;
+  int lmc_walks_ = -1;  // -1: automatic
   std::string dot_path_;
   std::string graphml_path_;
   OutputOptions output_;

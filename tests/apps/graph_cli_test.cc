@@ -50,10 +50,35 @@ TEST(CfplanGraph, WritesAGraphWhoseSeedsSatisfyTheirCfs) {
   EXPECT_EQ(ReadTextFile(dir.File("g.json")), ReadTextFile(dir.File("h.json")));
 }
 
-TEST(CfplanGraph, GoalWithoutContactIsBadInput) {
+// A goal pose without contact (the cube above the floor): guarded motions from it give the goal
+// CFs; each is a valid configuration of its CF and a goal node of the graph.
+TEST(CfplanGraph, GoalWithoutContactStartsFromGuardedMotions) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"graph", kCubeOnL, "--goal-pose", "50,40,60,1,0,0,0", "--out",
-                              dir.File("g.json")});
+  const auto run = RunCfplan({"graph", kCubeOnL, "--goal-pose", "50,40,60,1,0,0,0", "--max-nodes",
+                              "12", "--out", dir.File("g.json"), "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("g.json")));
+  const ContactPair pair = ScenarioContactPair(LoadScenario(kCubeOnL));
+  ASSERT_FALSE(doc["lmc"]["cfs"].empty());
+  EXPECT_EQ(doc["lmc"]["walks"].get<int>(), 16);
+  for (const auto& found : doc["lmc"]["cfs"]) {
+    const ContactFormation cf = ContactFormation::Parse(found["cf"].get<std::string>(),
+                                                        &pair.moving(), &pair.fixed());
+    EXPECT_TRUE(CheckConfiguration(pair, cf, PoseFromArray(found["pose"].get<PoseArray>())).valid)
+        << found.dump();
+    bool is_goal_node = false;
+    for (const auto& node : doc["nodes"]) {
+      is_goal_node |= node["cf"] == found["cf"] && node["goal"].get<bool>();
+    }
+    EXPECT_TRUE(is_goal_node) << found.dump();
+  }
+}
+
+// Without guarded motions, a goal pose without contact is bad input; nothing is written.
+TEST(CfplanGraph, GoalWithoutContactAndNoWalksIsBadInput) {
+  TemporaryDirectory dir;
+  const auto run = RunCfplan({"graph", kCubeOnL, "--goal-pose", "50,40,60,1,0,0,0",
+                              "--lmc-walks", "0", "--out", dir.File("g.json")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("has no contact"), std::string::npos) << run.err;
   EXPECT_TRUE(dir.Entries().empty());  // nothing half-written
