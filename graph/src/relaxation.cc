@@ -7,9 +7,16 @@
 namespace cfplan {
 namespace {
 
-// The boundary edges of face f of P, in loop order.
-const std::vector<EdgeIndex>& FaceEdges(const Polyhedron& P, int f) {
-  return P.face(FaceIndex(f)).edges;
+// The convex boundary edges of face f of P, in loop order. A reflex edge can carry no line or
+// edge-edge PC: near a reflex edge the part fills more than a half-space about the edge, so no
+// plane through the edge (the contact plane of e-f / f-e, or the plane of both edges of e-e-c)
+// has the part on one side, and every configuration realising such a PC penetrates locally.
+std::vector<EdgeIndex> ConvexFaceEdges(const Polyhedron& P, int f) {
+  std::vector<EdgeIndex> out;
+  for (EdgeIndex e : P.face(FaceIndex(f)).edges) {
+    if (P.edge(e).convex) out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace
@@ -30,21 +37,21 @@ std::vector<PrincipalContact> TopologicalNeighbours(const Polyhedron& A, const P
   auto add = [&](ElementRef a, ElementRef b) { out.push_back(PrincipalContact{a, b}); };
   switch (pc.type()) {
     case ContactType::kFaceFace:
-      for (EdgeIndex e : FaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
-      for (EdgeIndex e : FaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
+      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
       break;
     case ContactType::kEdgeFace: {
       const Edge& edge = A.edge(EdgeIndex(pc.a.index));
       add(ElementRef::Vertex(edge.v0.value()), pc.b);
       add(ElementRef::Vertex(edge.v1.value()), pc.b);
-      for (EdgeIndex e : FaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
       break;
     }
     case ContactType::kFaceEdge: {
       const Edge& edge = B.edge(EdgeIndex(pc.b.index));
       add(pc.a, ElementRef::Vertex(edge.v0.value()));
       add(pc.a, ElementRef::Vertex(edge.v1.value()));
-      for (EdgeIndex e : FaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
+      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
       break;
     }
     default:

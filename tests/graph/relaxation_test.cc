@@ -26,6 +26,12 @@ class RelaxationTest : public ::testing::Test {
     const Edge& e = P.edge(EdgeIndex(edge.index));
     return e.left.value() == face.index || e.right.value() == face.index;
   }
+  // Convex boundary edges of a face.
+  static int ConvexEdgesOf(const Polyhedron& P, ElementRef face) {
+    int n = 0;
+    for (EdgeIndex e : P.face(FaceIndex(face.index)).edges) n += P.edge(e).convex;
+    return n;
+  }
   ContactPair pair_;
 };
 
@@ -52,7 +58,9 @@ TEST_F(RelaxationTest, FaceFaceBecomesEdgeFaceAndFaceEdge) {
     }
   }
   EXPECT_EQ(ef, 4);  // the cube's bottom is a square
-  EXPECT_EQ(fe, static_cast<int>(B().face(FaceIndex(Floor().index)).edges.size()));
+  // The floor's edge at the foot of the wall is reflex: no face rests on it alone.
+  EXPECT_EQ(fe, ConvexEdgesOf(B(), Floor()));
+  EXPECT_EQ(fe, static_cast<int>(B().face(FaceIndex(Floor().index)).edges.size()) - 1);
 }
 
 // e-f: each end of the edge on the face (v-f), and the edge across each boundary edge of the
@@ -76,7 +84,7 @@ TEST_F(RelaxationTest, EdgeFaceBecomesVertexFaceAndEdgeEdgeCross) {
   }
   EXPECT_EQ(ends, (std::set<ElementRef>{testing::VertexAt(A(), V(-10, -10, -10)),
                                         testing::VertexAt(A(), V(10, -10, -10))}));
-  EXPECT_EQ(eec, static_cast<int>(B().face(FaceIndex(Floor().index)).edges.size()));
+  EXPECT_EQ(eec, ConvexEdgesOf(B(), Floor()));
 }
 
 // Point PCs have no principal neighbour of lower dimension; a lone point PC has no neighbour.

@@ -35,7 +35,9 @@ struct Relaxation {
 /// f-f -> e-f (each boundary edge of A's face) and f-e (each boundary edge of B's face);
 /// e-f -> v-f (each end of A's edge) and e-e-c (each boundary edge of B's face);
 /// f-e -> f-v (each end of B's edge) and e-e-c (each boundary edge of A's face);
-/// v-f, f-v and e-e-c have none (a lower one would be a degenerate contact). Sorted, unique.
+/// v-f, f-v and e-e-c have none (a lower one would be a degenerate contact). Only convex edges
+/// are proposed: a line or edge-edge PC on a reflex edge always penetrates locally (the part
+/// fills more than a half-space about the edge). Sorted, unique.
 /// @throws InputError when an element of `pc` does not exist in A or B.
 std::vector<PrincipalContact> TopologicalNeighbours(const Polyhedron& A, const Polyhedron& B,
                                                     const PrincipalContact& pc);
