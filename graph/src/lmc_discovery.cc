@@ -54,6 +54,7 @@ LmcSearchResult DiscoverLmcCfs(const ContactPair& pair, const ContactFormation& 
   for (int walk = 0; walk < options.walks; ++walk) {
     ContactFormation current = cf;
     Eigen::Isometry3d X = X_BA;
+    std::vector<Eigen::Isometry3d> path = {X_BA};
     for (int step = 0; step < options.max_steps; ++step) {
       const std::vector<Eigen::Vector3d> free = FreeTranslationDirections(pair, current, X);
       if (free.empty()) break;
@@ -76,6 +77,7 @@ LmcSearchResult DiscoverLmcCfs(const ContactPair& pair, const ContactFormation& 
         ++result.kept;
         current = reached;
         X = stop->X_BA;
+        path.push_back(X);
         moved = true;
       }
       if (!moved) break;
@@ -83,7 +85,10 @@ LmcSearchResult DiscoverLmcCfs(const ContactPair& pair, const ContactFormation& 
     if (current.empty() || current == cf) continue;
     const bool known = std::any_of(result.cfs.begin(), result.cfs.end(),
                                    [&](const GoalCf& g) { return g.cf == current; });
-    if (!known) result.cfs.push_back(GoalCf{current, X});
+    if (!known) {
+      result.cfs.push_back(GoalCf{current, X});
+      result.paths.push_back(std::move(path));
+    }
   }
   return result;
 }

@@ -26,6 +26,26 @@ Eigen::Isometry3d At(const V& p) {
 // penetration, no overlap anywhere; CFs unique and non-empty.
 void ExpectValidAndUnique(const ContactPair& pair, const LmcSearchResult& result) {
   std::set<ContactFormation> seen;
+  ASSERT_EQ(result.paths.size(), result.cfs.size());
+  for (size_t i = 0; i < result.cfs.size(); ++i) {
+    // The path ends at the CF's configuration; every segment is a pure translation along which
+    // the configurations before the stop keep the CF of the segment's start (checked at 16
+    // points per segment by identification).
+    const std::vector<Eigen::Isometry3d>& path = result.paths[i];
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_TRUE(path.back().isApprox(result.cfs[i].seed_X_BA, 0.0));
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      EXPECT_TRUE(path[k].linear().isApprox(path[k + 1].linear(), 0.0));
+      const ContactFormation start_cf = Identify(pair, path[k]).cf;
+      for (int t = 1; t < 16; ++t) {
+        Eigen::Isometry3d X = path[k];
+        X.translation() += (t / 16.0) * (path[k + 1].translation() - path[k].translation());
+        EXPECT_TRUE(IsValidConfiguration(pair, start_cf, X, true))
+            << "segment " << k << " of the path to " << result.cfs[i].cf.ToString() << " at "
+            << t << "/16: identified '" << Identify(pair, X).cf.ToString() << "'";
+      }
+    }
+  }
   for (const GoalCf& g : result.cfs) {
     EXPECT_FALSE(g.cf.empty());
     EXPECT_TRUE(seen.insert(g.cf).second) << "repeated " << g.cf.ToString();

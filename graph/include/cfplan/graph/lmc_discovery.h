@@ -35,6 +35,11 @@ struct LmcSearchResult {
   /// The CFs the walks ended in (non-empty, unique, in the order first found), each with the
   /// configuration reached (a valid configuration of it).
   std::vector<GoalCf> cfs;
+  /// paths[i]: the guarded motion that reached cfs[i], as the configurations where its
+  /// translations started and stopped (the start first, cfs[i].seed_X_BA last). Every straight
+  /// segment between consecutive poses is free of new contacts by construction (a planner may
+  /// follow it backwards from the CF to a start or goal without contact).
+  std::vector<std::vector<Eigen::Isometry3d>> paths;
   /// Guarded translations performed, and those whose stop was kept (a valid configuration of a
   /// CF holding every PC of the walk's current CF).
   int motions = 0;
