@@ -16,11 +16,7 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-Eigen::Isometry3d At(const V& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = p;
-  return X;
-}
+Eigen::Isometry3d At(const V& p) { return testing::PoseAt(p); }
 
 // Every CF found is judged at its configuration by identification: exactly that CF, no
 // penetration, no overlap anywhere; CFs unique and non-empty.

@@ -12,11 +12,7 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-Eigen::Isometry3d At(const V& t) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = t;
-  return X;
-}
+Eigen::Isometry3d At(const V& p) { return testing::PoseAt(p); }
 
 class SeedSearchTest : public ::testing::Test {
  protected:

@@ -17,11 +17,7 @@ using V = Eigen::Vector3d;
 class GuardedMotionTest : public ::testing::Test {
  protected:
   GuardedMotionTest() : pair_(testing::CubeLShapePair()) {}
-  Eigen::Isometry3d At(const V& p) const {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = p;
-    return X;
-  }
+  static Eigen::Isometry3d At(const V& p) { return testing::PoseAt(p); }
   ContactFormation Floor() const {
     return ContactFormation({{testing::FaceAt(pair_.moving(), -V::UnitZ(), V(0, 0, -10)),
                               testing::FaceAt(pair_.fixed(), V::UnitZ(), V(50, 40, 20))}});

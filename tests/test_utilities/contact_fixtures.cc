@@ -104,6 +104,10 @@ Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& 
   return X;
 }
 
+Eigen::Isometry3d PoseAt(const Eigen::Vector3d& p_B) {
+  return Shifted(Eigen::Isometry3d::Identity(), p_B);
+}
+
 ContactPair CubeLShapePair() {
   return ContactPair(LoadModel("paper/cube.obj"), LoadModel("paper/l_shape.obj"));
 }

@@ -50,6 +50,9 @@ Eigen::Isometry3d PoseTaking(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_
 /// X_BA moved by `d` along B's axis direction (pre-multiplied translation).
 Eigen::Isometry3d Shifted(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& d);
 
+/// The pose of A translated to p_B, unrotated.
+Eigen::Isometry3d PoseAt(const Eigen::Vector3d& p_B);
+
 /// A pose with the CF (and degenerate contacts) it was built to realise.
 struct ContactCase {
   std::string name;
