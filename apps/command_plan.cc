@@ -1,0 +1,184 @@
+// `cfplan plan SCENARIO [--start-pose P] [--goal-pose P] [--seed S] [--max-nodes N]
+//  [--roadmap-samples M] [--resolution R] [--local] --out plan.json [--vrml plan.wrl]`: a contact
+// motion from the start to the goal configuration (DESIGN.md, "Planning"): the contact-state
+// graph grown from the goal and start CFs, then the two-level planner.
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "cfplan/core/atomic_file.h"
+#include "cfplan/core/error.h"
+#include "cfplan/core/pose.h"
+#include "cfplan/core/scenario.h"
+#include "cfplan/planning/contact_planner.h"
+#include "cli_common.h"
+#include "command_registry.h"
+#include "sample_output.h"
+
+namespace cfplan::app {
+namespace {
+
+Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
+                             const std::optional<Eigen::Isometry3d>& fallback,
+                             const Scenario& scenario, const char* key) {
+  if (!text.empty()) return ParsePose(text, option);
+  CFPLAN_THROW_UNLESS(fallback.has_value(), scenario.path, ": no ", option,
+                      " given and the scenario has no ", key);
+  return *fallback;
+}
+
+nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph) {
+  return {{"graph_nodes", graph.graph.num_nodes()},
+          {"graph_edges", graph.graph.num_edges()},
+          {"graph_truncated", graph.truncated},
+          {"attempts", s.attempts},
+          {"edges_removed", s.edges_removed},
+          {"segments_planned", s.segments_planned},
+          {"segments_failed", s.segments_failed},
+          {"transitions_tried", s.transitions_tried},
+          {"roadmaps", s.roadmaps},
+          {"roadmap_nodes", s.roadmap_nodes},
+          {"local_paths_checked", s.local_paths_checked},
+          {"configurations_checked", s.configurations_checked}};
+}
+
+class PlanCommand final : public Command {
+ public:
+  void Configure(CLI::App& app) override {
+    app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
+    app.add_option("--start-pose", start_text_,
+                   "Start configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
+                   "start.pose)");
+    app.add_option("--goal-pose", goal_text_,
+                   "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
+                   "goal.pose)");
+    app.add_option("--max-nodes", max_nodes_, "Largest contact-state graph (CFs)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--roadmap-samples", roadmap_samples_, "Largest number of samples per CF roadmap")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--resolution", resolution_,
+                   "Largest translation step between waypoints [model units] (the rotation step "
+                   "is R / A's bounding radius); default 0.02 x A's bounding-box diagonal")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-attempts", max_attempts_, "CF sequences tried before giving up")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--time-budget", time_budget_, "Wall-clock budget of the planner [s], 0: none")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--local", local_,
+                 "Check local validity only (default: no overlap anywhere along the plan)");
+    app.add_option("--out", out_path_, "JSON output file (written atomically, only for a plan)")
+        ->required();
+    app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A along the plan");
+    app.add_option("--vrml-max", vrml_max_, "Largest number of A instances in the VRML file")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+  }
+
+  int Run(const CommonOptions& common) override {
+    const Scenario scenario = LoadScenario(scenario_path_);
+    const ContactPair pair = ScenarioContactPair(scenario);
+    const Eigen::Isometry3d X_start =
+        PoseOption(start_text_, "--start-pose", scenario.start.X_BA, scenario, "start.pose");
+    const Eigen::Isometry3d X_goal =
+        PoseOption(goal_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose");
+
+    PlannerOptions options;
+    options.max_attempts = max_attempts_;
+    options.time_budget_seconds = time_budget_;
+    options.roadmap.max_samples = roadmap_samples_;
+    options.roadmap.path.check_global = !local_;
+    options.roadmap.path.resolution = DefaultPathResolution(pair);
+    if (resolution_ > 0.0) {
+      options.roadmap.path.resolution.max_translation_step = resolution_;
+      options.roadmap.path.resolution.max_rotation_step =
+          resolution_ / PoseMetric(pair).bounding_radius();
+    }
+    GraphOptions graph_options;
+    graph_options.max_nodes = max_nodes_;
+
+    RandomGenerator rng(common.seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!common.quiet) std::fputs("plan: growing the contact-state graph...\n", stderr);
+    const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!common.quiet) {
+      std::fprintf(stderr, "plan: graph of %d CFs, %d edges; planning...\n",
+                   graph.graph.num_nodes(), graph.graph.num_edges());
+    }
+    const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, options);
+    const auto t2 = std::chrono::steady_clock::now();
+    const double graph_seconds = std::chrono::duration<double>(t1 - t0).count();
+    const double plan_seconds = std::chrono::duration<double>(t2 - t1).count();
+
+    if (!plan.ok()) {
+      std::fprintf(stderr, "cfplan: no plan (%s): %s\n", PlanStatusName(plan.status),
+                   plan.message.c_str());
+      return kExitNoSolution;
+    }
+    nlohmann::json cf_sequence = nlohmann::json::array();
+    for (const ContactFormation& cf : plan.cf_sequence) cf_sequence.push_back(cf.ToString());
+    nlohmann::json waypoints = nlohmann::json::array();
+    std::vector<Eigen::Isometry3d> poses;
+    for (const PlanWaypoint& w : plan.waypoints) {
+      waypoints.push_back({{"cf", w.cf.ToString()}, {"pose", PoseJson(w.X_BA)}});
+      poses.push_back(w.X_BA);
+    }
+    const PathResolution& resolution = options.roadmap.path.resolution;
+    const nlohmann::json document = {
+        {"scenario", scenario.path},
+        {"seed", common.seed},
+        {"status", PlanStatusName(plan.status)},
+        {"start", {{"cf", plan.waypoints.front().cf.ToString()}, {"pose", PoseJson(X_start)}}},
+        {"goal", {{"cf", plan.waypoints.back().cf.ToString()}, {"pose", PoseJson(X_goal)}}},
+        {"resolution",
+         {{"max_translation_step", resolution.max_translation_step},
+          {"max_rotation_step", resolution.max_rotation_step}}},
+        {"global", !local_},
+        {"cf_sequence", cf_sequence},
+        {"waypoints", waypoints},
+        {"stats", StatsJson(plan.stats, graph)}};
+    WriteFileAtomically(out_path_, document.dump(2) + "\n");
+    if (!vrml_path_.empty()) WriteFileAtomically(vrml_path_, SamplesVrml(pair, poses, vrml_max_));
+
+    std::ostringstream text;
+    text << "start: " << plan.cf_sequence.front().ToString() << " at " << PoseText(X_start) << "\n"
+         << "goal: " << plan.cf_sequence.back().ToString() << " at " << PoseText(X_goal) << "\n"
+         << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
+         << " edges in " << graph_seconds << " s\n"
+         << "plan: " << plan.cf_sequence.size() << " CFs, " << plan.waypoints.size()
+         << " waypoints in " << plan_seconds << " s (" << plan.stats.attempts
+         << " CF sequences, " << plan.stats.roadmap_nodes << " roadmap nodes, "
+         << plan.stats.local_paths_checked << " local paths checked)\n";
+    for (const ContactFormation& cf : plan.cf_sequence) {
+      text << "  " << cf.TypeSummary() << "  " << cf.ToString() << "\n";
+    }
+    text << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
+    if (!common.quiet) std::fputs(text.str().c_str(), stdout);
+    return kExitSuccess;
+  }
+
+ private:
+  std::string scenario_path_;
+  std::string start_text_;
+  std::string goal_text_;
+  int max_nodes_ = 1000;
+  int roadmap_samples_ = RoadmapOptions{}.max_samples;
+  double resolution_ = 0.0;
+  int max_attempts_ = PlannerOptions{}.max_attempts;
+  double time_budget_ = PlannerOptions{}.time_budget_seconds;
+  bool local_ = false;
+  std::string out_path_;
+  std::string vrml_path_;
+  int vrml_max_ = 100;
+};
+
+}  // namespace
+}  // namespace cfplan::app
+
+CFPLAN_REGISTER_COMMAND(cfplan::app::PlanCommand, "plan",
+                        "Contact motion from the start to the goal configuration (two-level planner)")

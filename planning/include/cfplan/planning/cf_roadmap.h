@@ -1,0 +1,133 @@
+#pragma once
+/// @file
+/// The roadmap of one contact formation (DESIGN.md, "Planning"): nodes are configurations of the
+/// CF drawn by the contact sampler (SampleContacts), plus the entry and exit configurations of
+/// queries; edges are compliant local paths (PlanCompliantPath) between nearest neighbours under
+/// PoseMetric::Distance (translation of A's bounding-box centre + A's bounding radius × rotation
+/// angle). Queries are answered lazily: a Boost.Graph Dijkstra search over candidate edges, whose
+/// local paths are checked only when they lie on the shortest path, invalid ones removed and the
+/// search repeated; the roadmap grows by more samples when entry and exit stay disconnected.
+/// Deterministic for a given generator state (no clocks, fixed iteration orders).
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact.h"
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/random.h"
+#include "cfplan/planning/compliant_path.h"
+
+namespace cfplan {
+
+/// Sizes and budgets of a CF roadmap.
+struct RoadmapOptions {
+  /// Samples drawn the first time a query needs the roadmap (split over the known seeds), >= 1.
+  int initial_samples = 24;
+  /// Samples added each time entry and exit stay disconnected, >= 1.
+  int growth_samples = 16;
+  /// Largest number of sampled nodes (entry and exit nodes not counted), >= 1.
+  int max_samples = 96;
+  /// Nearest neighbours each new node is joined to by a candidate edge (k of k-PRM), >= 1.
+  int neighbours = 8;
+  /// Sampler tries per sample (SampleRequest::max_tries_per_sample), >= 1.
+  int max_tries_per_sample = 200;
+  /// Local paths of the edges (resolution, global validity).
+  CompliantPathOptions path;
+};
+
+/// One end of a roadmap query: a configuration and the CF it satisfies — the roadmap's CF, or a
+/// more constrained neighbour of it (a transition configuration on its boundary).
+struct RoadmapEnd {
+  Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+  ContactFormation cf;
+};
+
+/// Counters of a roadmap over all its queries.
+struct RoadmapStats {
+  /// Sampled nodes and query (entry/exit) nodes.
+  int sample_nodes = 0;
+  int query_nodes = 0;
+  /// Candidate edges, and local paths checked / found invalid.
+  int candidate_edges = 0;
+  int edges_checked = 0;
+  int edges_invalid = 0;
+  /// Configurations projected and judged by all local paths.
+  long long configurations_checked = 0;
+};
+
+/// The answer to a roadmap query.
+struct RoadmapQueryResult {
+  /// True when entry and exit were connected.
+  bool found = false;
+  /// Dense waypoints from entry to exit inclusive (consecutive ones within the resolution); the
+  /// interior ones are configurations of the roadmap's CF.
+  std::vector<Eigen::Isometry3d> waypoints;
+  /// Roadmap nodes along the path (entry first), when found.
+  std::vector<int> nodes;
+  /// Why not, when not found.
+  std::string message;
+};
+
+/// A probabilistic roadmap of one CF, lazily checked (see the file comment).
+class CfRoadmap {
+ public:
+  /// @param pair the parts; must outlive the roadmap.
+  /// @param cf the CF, at least one PC.
+  /// @param seed_X_BA a valid configuration of `cf` to sample from (e.g. its graph node's seed).
+  /// @throws InputError when the CF is empty or an option is out of range.
+  CfRoadmap(const ContactPair& pair, ContactFormation cf, const Eigen::Isometry3d& seed_X_BA,
+            const RoadmapOptions& options = {});
+
+  /// Connects `entry` to `exit` (DESIGN.md, "Planning"): first the direct local path; else both
+  /// ends join the roadmap (sampled, on first use, from the seed and from valid configurations
+  /// of the CF found near each end) and the lazy search runs, growing the roadmap up to
+  /// max_samples. The query's ends stay in the roadmap as nodes.
+  /// @returns the dense path, or found = false with a message (not an exception).
+  RoadmapQueryResult Connect(const RoadmapEnd& entry, const RoadmapEnd& exit,
+                             RandomGenerator& rng);
+
+  /// Draws `count` samples of the CF from `seed_X_BA` (a valid configuration of it) and adds
+  /// them as nodes; returns how many were added (fewer when max_samples is reached or the
+  /// sampler gives up).
+  int AddSamples(const Eigen::Isometry3d& seed_X_BA, int count, RandomGenerator& rng);
+
+  /// The CF.
+  const ContactFormation& cf() const { return cf_; }
+  /// Node configurations, in insertion order.
+  const std::vector<Eigen::Isometry3d>& nodes() const { return nodes_; }
+  int num_nodes() const { return static_cast<int>(nodes_.size()); }
+  const RoadmapStats& stats() const { return stats_; }
+
+ private:
+  enum class EdgeState { kUnchecked, kValid, kInvalid };
+  struct Edge {
+    EdgeState state = EdgeState::kUnchecked;
+    double length = 0.0;
+    std::vector<Eigen::Isometry3d> waypoints;  // from the lower to the higher node, when valid
+  };
+
+  int AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& node_cf, bool sample);
+  void JoinToNearest(int node);
+  bool CheckEdge(int i, int j);
+  std::optional<std::vector<int>> ShortestPath(int from, int to) const;
+  std::vector<Eigen::Isometry3d> SeedsNear(const RoadmapEnd& end, RandomGenerator& rng) const;
+
+  const ContactPair& pair_;
+  ContactFormation cf_;
+  RoadmapOptions options_;
+  PoseMetric metric_;
+  std::vector<Eigen::Isometry3d> nodes_;
+  std::vector<ContactFormation> node_cfs_;
+  std::vector<Eigen::Isometry3d> sample_seeds_;  // valid configurations to sample from
+  std::map<std::pair<int, int>, Edge> edges_;     // keyed (lower, higher)
+  int samples_ = 0;
+  bool sampled_ = false;
+  RoadmapStats stats_;
+};
+
+}  // namespace cfplan

@@ -1,0 +1,363 @@
+#include "cfplan/planning/contact_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <utility>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+#include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/logging.h"
+#include "cfplan/core/pose.h"
+#include "cfplan/core/validity.h"
+#include "cfplan/graph/seed_search.h"
+#include "cfplan/sampling/contact_sampler.h"
+
+namespace cfplan {
+
+const char* PlanStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kStartNotInGraph: return "start-not-in-graph";
+    case PlanStatus::kGoalNotInGraph: return "goal-not-in-graph";
+    case PlanStatus::kNoCfSequence: return "no-cf-sequence";
+    case PlanStatus::kBudgetExhausted: return "budget-exhausted";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The CF identified at X, which must be a valid configuration of it.
+ContactFormation StateCf(const ContactPair& pair, const Eigen::Isometry3d& X, const char* what,
+                         bool check_global) {
+  CFPLAN_THROW_UNLESS(IsRigidTransform(X), "the ", what, " pose is not a rigid transform");
+  const Identification identified = Identify(pair, X);
+  CFPLAN_THROW_UNLESS(!identified.cf.empty(), "the ", what, " pose ", PoseToText(X),
+                      " has no contact (A does not touch B); give a ", what,
+                      " configuration in contact");
+  const ValidityReport report = CheckConfiguration(pair, identified.cf, X, check_global);
+  CFPLAN_THROW_UNLESS(report.valid, "the ", what, " pose ", PoseToText(X),
+                      " is not a valid configuration of its CF ", identified.cf.ToString(),
+                      identified.degenerate.empty() ? "" : " (degenerate contact)",
+                      report.locally_valid ? "" : " (local penetration)",
+                      check_global && !report.globally_valid ? " (A and B overlap)" : "");
+  return identified.cf;
+}
+
+using UndirectedEdge = std::pair<int, int>;  // (lower, higher) node
+
+UndirectedEdge EdgeKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// Exactly the same pose.
+bool SamePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return a.matrix() == b.matrix();
+}
+
+class Planner {
+ public:
+  Planner(const ContactPair& pair, const ContactStateGraph& graph, RandomGenerator& rng,
+          const PlannerOptions& options)
+      : pair_(pair), graph_(graph), rng_(rng), options_(options), metric_(pair) {
+    if (options_.time_budget_seconds > 0.0) {
+      deadline_ = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(options_.time_budget_seconds));
+    }
+    for (const CfEdge& e : graph_.edges()) parent_of_[EdgeKey(e.parent, e.child)] = e.parent;
+  }
+
+  PlanResult Run(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
+                 const Eigen::Isometry3d& X_goal, const ContactFormation& goal_cf) {
+    PlanResult result;
+    const std::optional<int> start_node = graph_.Find(start_cf);
+    const std::optional<int> goal_node = graph_.Find(goal_cf);
+    if (!start_node) {
+      result.status = PlanStatus::kStartNotInGraph;
+      result.message = "the start CF " + start_cf.ToString() +
+                       " is not a node of the contact-state graph (" +
+                       std::to_string(graph_.num_nodes()) + " CFs); grow the graph from the start";
+      return result;
+    }
+    if (!goal_node) {
+      result.status = PlanStatus::kGoalNotInGraph;
+      result.message = "the goal CF " + goal_cf.ToString() +
+                       " is not a node of the contact-state graph (" +
+                       std::to_string(graph_.num_nodes()) + " CFs)";
+      return result;
+    }
+    goal_X_ = X_goal;
+    goal_node_ = *goal_node;
+    std::string last_failure;
+    while (true) {
+      const std::optional<std::vector<int>> sequence = CfSequence(*start_node, *goal_node);
+      if (!sequence) {
+        result.status = PlanStatus::kNoCfSequence;
+        result.message = internal::StrCat(
+            "no CF sequence joins the start CF ", start_cf.ToString(), " to the goal CF ",
+            goal_cf.ToString(), " in the graph",
+            removed_.empty() ? "" : internal::StrCat(" after removing ", removed_.size(),
+                                                     " edges whose segments failed (last: ",
+                                                     last_failure, ")"));
+        break;
+      }
+      if (stats_.attempts >= options_.max_attempts || OutOfTime()) {
+        result.status = PlanStatus::kBudgetExhausted;
+        result.message = internal::StrCat(
+            "no plan within ", stats_.attempts, " CF sequences",
+            OutOfTime() ? internal::StrCat(" and ", options_.time_budget_seconds, " s") : "",
+            last_failure.empty() ? "" : " (last failure: " + last_failure + ")");
+        break;
+      }
+      ++stats_.attempts;
+      Logger().debug("plan attempt {}: {} CFs", stats_.attempts, sequence->size());
+      int failed_edge = -1;
+      std::optional<std::vector<PlanWaypoint>> waypoints =
+          Execute(*sequence, X_start, start_cf, X_goal, goal_cf, &failed_edge, &last_failure);
+      if (waypoints) {
+        result.status = PlanStatus::kOk;
+        result.node_sequence = *sequence;
+        for (int node : *sequence) result.cf_sequence.push_back(graph_.nodes()[node].cf);
+        result.waypoints = std::move(*waypoints);
+        break;
+      }
+      if (failed_edge < 0) {
+        result.status = PlanStatus::kBudgetExhausted;
+        result.message = "no plan: " + last_failure;
+        break;
+      }
+      removed_.insert(EdgeKey((*sequence)[failed_edge], (*sequence)[failed_edge + 1]));
+      ++stats_.edges_removed;
+    }
+    for (const auto& [node, roadmap] : roadmaps_) {
+      stats_.roadmap_nodes += roadmap->num_nodes();
+      stats_.local_paths_checked += roadmap->stats().edges_checked;
+      stats_.configurations_checked += roadmap->stats().configurations_checked;
+    }
+    stats_.roadmaps = static_cast<int>(roadmaps_.size());
+    result.stats = stats_;
+    return result;
+  }
+
+ private:
+  bool OutOfTime() const {
+    return deadline_ && std::chrono::steady_clock::now() > *deadline_;
+  }
+
+  const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
+
+  // High level: shortest CF sequence over the edges not removed (unit lengths).
+  std::optional<std::vector<int>> CfSequence(int from, int to) const {
+    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
+                                        boost::no_property,
+                                        boost::property<boost::edge_weight_t, double>>;
+    const int n = graph_.num_nodes();
+    Graph g(n);
+    for (const CfEdge& e : graph_.edges()) {
+      if (removed_.count(EdgeKey(e.parent, e.child))) continue;
+      boost::add_edge(e.parent, e.child, 1.0, g);
+    }
+    std::vector<Graph::vertex_descriptor> predecessor(n);
+    std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+    boost::dijkstra_shortest_paths(
+        g, static_cast<Graph::vertex_descriptor>(from),
+        boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
+    if (!(distance[to] < std::numeric_limits<double>::infinity())) return std::nullopt;
+    std::vector<int> path{to};
+    while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  CfRoadmap& RoadmapOf(int node) {
+    auto found = roadmaps_.find(node);
+    if (found == roadmaps_.end()) {
+      found = roadmaps_
+                  .emplace(node, std::make_unique<CfRoadmap>(pair_, CfOf(node),
+                                                             graph_.nodes()[node].seed_X_BA,
+                                                             options_.roadmap))
+                  .first;
+    }
+    return *found->second;
+  }
+
+  bool Valid(const ContactFormation& cf, const Eigen::Isometry3d& X) const {
+    return IsValidConfiguration(pair_, cf, X, options_.roadmap.path.check_global);
+  }
+
+  SeedSearchOptions SearchOptions() const {
+    SeedSearchOptions search;
+    search.parent_samples = 0;
+    search.globally_valid = options_.roadmap.path.check_global;
+    return search;
+  }
+
+  // True when a short compliant path leaves T (a configuration of `more`) into `less`.
+  bool LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
+                  const ContactFormation& less) {
+    const SeedSearchResult near = FindSeedNear(pair_, {T}, less, rng_, SearchOptions());
+    if (!near.seed) return false;
+    CompliantPathRequest request;
+    request.cf = less;
+    request.X_start = T;
+    request.start_cf = more;
+    request.X_end = *near.seed;
+    const CompliantPathResult path = PlanCompliantPath(pair_, request, options_.roadmap.path);
+    return path.ok();
+  }
+
+  // Transition configurations between consecutive CFs `from` (entered at `current`) and `to`:
+  // valid configurations of the more constrained of the two, nearest to `current` first (the
+  // goal first when it is one). Leaving into a less constrained CF, each must be left into it.
+  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current) {
+    const int more = parent_of_.at(EdgeKey(from, to));
+    const ContactFormation& more_cf = CfOf(more);
+    std::vector<Eigen::Isometry3d> pool;
+    if (more == to && to == goal_node_) pool.push_back(goal_X_);
+    if (current.cf == more_cf) pool.push_back(current.X_BA);
+    const SeedSearchResult near = FindSeedNear(pair_, {current.X_BA}, more_cf, rng_, SearchOptions());
+    if (near.seed) pool.push_back(*near.seed);
+    const Eigen::Isometry3d& seed = graph_.nodes()[more].seed_X_BA;
+    SampleRequest request;
+    request.cf = more_cf;
+    request.seed_X_BA = seed;
+    request.count = options_.transition_candidates;
+    request.max_tries_per_sample = options_.roadmap.max_tries_per_sample;
+    request.globally_valid = options_.roadmap.path.check_global;
+    const SampleResult samples = SampleContacts(pair_, request, rng_);
+    std::vector<Eigen::Isometry3d> others{seed};
+    others.insert(others.end(), samples.samples.begin(), samples.samples.end());
+    std::stable_sort(others.begin(), others.end(),
+                     [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+                       return metric_.Distance(current.X_BA, a) <
+                              metric_.Distance(current.X_BA, b);
+                     });
+    pool.insert(pool.end(), others.begin(), others.end());
+
+    std::vector<Eigen::Isometry3d> candidates;
+    for (const Eigen::Isometry3d& T : pool) {
+      if (static_cast<int>(candidates.size()) >= options_.transition_candidates) break;
+      const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
+                                         [&](const Eigen::Isometry3d& c) { return SamePose(c, T); });
+      if (duplicate || !Valid(more_cf, T)) continue;
+      if (more == from && !LeavesInto(T, more_cf, CfOf(to))) continue;
+      candidates.push_back(T);
+    }
+    return candidates;
+  }
+
+  static void Append(const std::vector<Eigen::Isometry3d>& path, const ContactFormation& interior,
+                     const ContactFormation& last, std::vector<PlanWaypoint>* out) {
+    for (std::size_t n = 1; n < path.size(); ++n) {
+      if (SamePose(path[n], out->back().X_BA)) continue;  // repeated pose
+      out->push_back({n + 1 == path.size() ? last : interior, path[n]});
+    }
+  }
+
+  // Low level over one CF sequence; on failure sets *failed_edge to the index i of the edge
+  // (sequence[i], sequence[i + 1]) to blame (-1 for none) and *why.
+  std::optional<std::vector<PlanWaypoint>> Execute(const std::vector<int>& sequence,
+                                                   const Eigen::Isometry3d& X_start,
+                                                   const ContactFormation& start_cf,
+                                                   const Eigen::Isometry3d& X_goal,
+                                                   const ContactFormation& goal_cf,
+                                                   int* failed_edge, std::string* why) {
+    std::vector<PlanWaypoint> waypoints{{start_cf, X_start}};
+    RoadmapEnd current{X_start, start_cf};
+    const int m = static_cast<int>(sequence.size()) - 1;
+    for (int i = 0; i < m; ++i) {
+      const int from = sequence[i];
+      const int to = sequence[i + 1];
+      const ContactFormation& more_cf = CfOf(parent_of_.at(EdgeKey(from, to)));
+      ++stats_.segments_planned;
+      bool found = false;
+      for (const Eigen::Isometry3d& T : TransitionCandidates(from, to, current)) {
+        ++stats_.transitions_tried;
+        const RoadmapQueryResult query = RoadmapOf(from).Connect(current, {T, more_cf}, rng_);
+        if (query.found) {
+          Append(query.waypoints, CfOf(from), more_cf, &waypoints);
+          current = {T, more_cf};
+          found = true;
+          break;
+        }
+        *why = query.message;
+        if (OutOfTime()) break;
+      }
+      if (!found) {
+        ++stats_.segments_failed;
+        if (why->empty()) *why = "no transition configuration";
+        *why = internal::StrCat("segment ", i, " in ", CfOf(from).ToString(), " towards ",
+                                CfOf(to).ToString(), ": ", *why);
+        *failed_edge = i;
+        return std::nullopt;
+      }
+    }
+    if (!(current.cf == goal_cf && SamePose(current.X_BA, X_goal))) {
+      ++stats_.segments_planned;
+      const RoadmapQueryResult query =
+          RoadmapOf(sequence[m]).Connect(current, {X_goal, goal_cf}, rng_);
+      if (!query.found) {
+        ++stats_.segments_failed;
+        *why = internal::StrCat("last segment in ", CfOf(sequence[m]).ToString(), ": ",
+                                query.message);
+        *failed_edge = m - 1;
+        return std::nullopt;
+      }
+      Append(query.waypoints, CfOf(sequence[m]), goal_cf, &waypoints);
+    }
+    return waypoints;
+  }
+
+  const ContactPair& pair_;
+  const ContactStateGraph& graph_;
+  RandomGenerator& rng_;
+  const PlannerOptions& options_;
+  PoseMetric metric_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  std::map<UndirectedEdge, int> parent_of_;  // the more constrained end of each graph edge
+  std::set<UndirectedEdge> removed_;
+  std::map<int, std::unique_ptr<CfRoadmap>> roadmaps_;
+  Eigen::Isometry3d goal_X_ = Eigen::Isometry3d::Identity();
+  int goal_node_ = -1;
+  PlanStats stats_;
+};
+
+}  // namespace
+
+PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& graph,
+                             const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal,
+                             RandomGenerator& rng, const PlannerOptions& options) {
+  CFPLAN_THROW_UNLESS(options.max_attempts >= 1, "planner: max_attempts ", options.max_attempts,
+                      " < 1");
+  CFPLAN_THROW_UNLESS(options.transition_candidates >= 1, "planner: transition_candidates ",
+                      options.transition_candidates, " < 1");
+  CFPLAN_THROW_UNLESS(options.time_budget_seconds >= 0.0, "planner: time_budget_seconds ",
+                      options.time_budget_seconds, " < 0");
+  const bool global = options.roadmap.path.check_global;
+  const ContactFormation start_cf = StateCf(pair, X_start, "start", global);
+  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", global);
+  Planner planner(pair, graph, rng, options);
+  PlanResult result = planner.Run(X_start, start_cf, X_goal, goal_cf);
+  Logger().debug("plan: {} ({} waypoints, {} attempts)", PlanStatusName(result.status),
+                 result.waypoints.size(), result.stats.attempts);
+  return result;
+}
+
+GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                  const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
+                                  const GraphOptions& options) {
+  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", false);
+  const ContactFormation start_cf = StateCf(pair, X_start, "start", false);
+  std::vector<GoalCf> roots{{goal_cf, X_goal}};
+  if (start_cf != goal_cf) roots.push_back({start_cf, X_start});
+  return GenerateContactStateGraph(pair, roots, rng, options);
+}
+
+}  // namespace cfplan
