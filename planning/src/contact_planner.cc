@@ -169,7 +169,10 @@ class Planner {
     boost::dijkstra_shortest_paths(
         g, static_cast<Graph::vertex_descriptor>(from),
         boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
-    if (!(distance[to] < std::numeric_limits<double>::infinity())) return std::nullopt;
+    // Boost marks unreached vertices by predecessor == itself (and distance DBL_MAX).
+  if (to != from && predecessor[to] == static_cast<Graph::vertex_descriptor>(to)) {
+    return std::nullopt;
+  }
     std::vector<int> path{to};
     while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
     std::reverse(path.begin(), path.end());

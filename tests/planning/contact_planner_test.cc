@@ -1,0 +1,168 @@
+// The two-level planner on the cube-on-L scenario: the scenario's slide into the corner, a plan
+// that starts tilted on an edge (e-f -> f-f -> f-f + f-f), and the failure values and errors.
+// Every plan is judged independently (planning_fixtures.h); graphs are capped at 60 CFs.
+
+#include "cfplan/planning/contact_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/identification.h"
+#include "cfplan/core/scenario.h"
+#include "test_utilities/expect.h"
+#include "test_utilities/planning_fixtures.h"
+
+namespace cfplan {
+namespace {
+
+using testing::ClaimedWaypoint;
+using testing::CubeOnLPair;
+using testing::PathIsCompliant;
+using testing::PoseAt;
+
+// Small graphs keep the tests fast (the growth still joins the CFs it has).
+constexpr int kMaxGraphNodes = 16;
+
+PlannerOptions SmallPlanner() {
+  PlannerOptions options;
+  options.roadmap.initial_samples = 16;
+  options.roadmap.growth_samples = 8;
+  options.roadmap.max_samples = 48;
+  options.time_budget_seconds = 0.0;  // deterministic: attempts only
+  return options;
+}
+
+// Judges `plan` independently and checks that its CF sequence is a path in `graph` and that its
+// waypoints follow that sequence.
+void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
+                     const PlanResult& plan, const Eigen::Isometry3d& X_start,
+                     const Eigen::Isometry3d& X_goal, const PathResolution& resolution) {
+  ASSERT_TRUE(plan.ok()) << PlanStatusName(plan.status) << ": " << plan.message;
+  ASSERT_FALSE(plan.waypoints.empty());
+  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
+  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
+  EXPECT_EQ(plan.waypoints.front().cf, Identify(pair, X_start).cf);
+  EXPECT_EQ(plan.waypoints.back().cf, Identify(pair, X_goal).cf);
+  // The CF sequence is a path in the graph.
+  ASSERT_EQ(plan.cf_sequence.size(), plan.node_sequence.size());
+  for (std::size_t i = 0; i < plan.node_sequence.size(); ++i) {
+    EXPECT_EQ(graph.nodes()[plan.node_sequence[i]].cf, plan.cf_sequence[i]);
+    if (i > 0) {
+      EXPECT_TRUE(graph.Joined(plan.node_sequence[i - 1], plan.node_sequence[i]));
+    }
+  }
+  // Each waypoint's CF is one of the sequence's, visited in order.
+  std::size_t at = 0;
+  for (const PlanWaypoint& w : plan.waypoints) {
+    while (at < plan.cf_sequence.size() && plan.cf_sequence[at] != w.cf) ++at;
+    ASSERT_LT(at, plan.cf_sequence.size()) << "waypoint CF " << w.cf.ToString()
+                                           << " out of the sequence's order";
+  }
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, resolution.max_translation_step,
+                              resolution.max_rotation_step, true));
+}
+
+TEST(PlanContactMotion, CubeOnLSlidesIntoTheCorner) {
+  const Scenario scenario = LoadScenario(testing::CubeOnLScenarioPath());
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const Eigen::Isometry3d X_start = *scenario.start.X_BA;
+  const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
+  RandomGenerator rng(0);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlannerOptions options = SmallPlanner();
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, options);
+  ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
+  EXPECT_EQ(plan.cf_sequence.size(), 2u);  // f-f on the floor, then f-f + f-f in the corner
+  EXPECT_EQ(plan.cf_sequence.back().size(), 2);
+}
+
+// The cube tilted by `angle` about y, resting on its bottom edge on the floor at (x, 40).
+Eigen::Isometry3d TiltedOnEdge(const ContactPair& pair, double x, double angle) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vertex& v : pair.moving().vertices()) lowest = std::min(lowest, (X.linear() * v.p_P).z());
+  X.translation() = Eigen::Vector3d(x, 40, 20 - lowest);
+  return X;
+}
+
+TEST(PlanContactMotion, FromAnEdgeThroughTheFloorIntoTheCorner) {
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  ASSERT_EQ(Identify(pair, X_start).cf.TypeSummary(), "e-f");
+  RandomGenerator rng(2);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng,
+                                            SmallPlanner());
+  ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
+  EXPECT_GE(plan.cf_sequence.size(), 3u);
+}
+
+TEST(PlanContactMotion, SameSeedSamePlan) {
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  std::vector<PlanResult> plans;
+  for (int run = 0; run < 2; ++run) {
+    RandomGenerator rng(5);
+    GraphOptions graph_options;
+    graph_options.max_nodes = kMaxGraphNodes;
+    const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+    plans.push_back(PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner()));
+  }
+  ASSERT_TRUE(plans[0].ok()) << plans[0].message;
+  ASSERT_EQ(plans[0].waypoints.size(), plans[1].waypoints.size());
+  EXPECT_EQ(plans[0].node_sequence, plans[1].node_sequence);
+  for (std::size_t i = 0; i < plans[0].waypoints.size(); ++i) {
+    EXPECT_EQ(plans[0].waypoints[i].X_BA.matrix(), plans[1].waypoints[i].X_BA.matrix());
+    EXPECT_EQ(plans[0].waypoints[i].cf, plans[1].waypoints[i].cf);
+  }
+}
+
+TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = PoseAt(50, 40, 30);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  RandomGenerator rng(0);
+  GraphOptions graph_options;
+  graph_options.max_nodes = 1;  // the goal CF only
+  const GraphResult graph =
+      GenerateContactStateGraph(pair, {{Identify(pair, X_goal).cf, X_goal}}, rng, graph_options);
+  ASSERT_EQ(graph.graph.num_nodes(), 1);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  EXPECT_EQ(plan.status, PlanStatus::kStartNotInGraph);
+  EXPECT_NE(plan.message.find(Identify(pair, X_start).cf.ToString()), std::string::npos)
+      << plan.message;
+  EXPECT_TRUE(plan.waypoints.empty());
+  // Start and goal both in the graph but not joined: no CF sequence.
+  ContactStateGraph two;
+  two.AddNode({Identify(pair, X_goal).cf, {}, X_goal, true});
+  two.AddNode({Identify(pair, X_start).cf, {}, X_start, false});
+  const PlanResult none = PlanContactMotion(pair, two, X_start, X_goal, rng, SmallPlanner());
+  EXPECT_EQ(none.status, PlanStatus::kNoCfSequence);
+  EXPECT_NE(none.message.find("no CF sequence"), std::string::npos) << none.message;
+}
+
+TEST(PlanContactMotion, StartWithoutContactIsAnInputError) {
+  const ContactPair pair = CubeOnLPair();
+  RandomGenerator rng(0);
+  const ContactStateGraph graph;
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PlanContactMotion(pair, graph, PoseAt(50, 40, 45), PoseAt(30, 40, 30), rng),
+      "has no contact");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      PlanContactMotion(pair, graph, PoseAt(25, 40, 30), PoseAt(30, 40, 30), rng),
+      "not a valid configuration");  // on the floor, 5 deep in the wall
+}
+
+}  // namespace
+}  // namespace cfplan
