@@ -146,8 +146,10 @@ class PlanCommand final : public Command {
     if (!vrml_path_.empty()) WriteFileAtomically(vrml_path_, SamplesVrml(pair, poses, vrml_max_));
 
     std::ostringstream text;
-    text << "start: " << plan.cf_sequence.front().ToString() << " at " << PoseText(X_start) << "\n"
-         << "goal: " << plan.cf_sequence.back().ToString() << " at " << PoseText(X_goal) << "\n"
+    const std::string goal_cf = plan.waypoints.back().cf.ToString();
+    text << "start: " << plan.waypoints.front().cf.ToString() << " at " << PoseText(X_start) << "\n"
+         << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
+         << "\n"
          << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
          << " edges in " << graph_seconds << " s\n"
          << "plan: " << plan.cf_sequence.size() << " CFs, " << plan.waypoints.size()
@@ -155,7 +157,7 @@ class PlanCommand final : public Command {
          << " CF sequences, " << plan.stats.roadmap_nodes << " roadmap nodes, "
          << plan.stats.local_paths_checked << " local paths checked)\n";
     for (const ContactFormation& cf : plan.cf_sequence) {
-      text << "  " << cf.TypeSummary() << "  " << cf.ToString() << "\n";
+      text << "  " << (cf.empty() ? "free" : cf.TypeSummary()) << "  " << cf.ToString() << "\n";
     }
     text << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
     if (!common.quiet) std::fputs(text.str().c_str(), stdout);

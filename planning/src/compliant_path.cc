@@ -165,15 +165,9 @@ std::string EndpointProblem(const ContactPair& pair, const ContactFormation& cf,
   return "";
 }
 
-}  // namespace
 
-CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPathRequest& request,
-                                      const CompliantPathOptions& options_in) {
-  CFPLAN_THROW_UNLESS(!request.cf.empty(), "compliant path: the CF is empty (no contact)");
-  CFPLAN_THROW_UNLESS(IsRigidTransform(request.X_start),
-                      "compliant path: the start pose is not a rigid transform");
-  CFPLAN_THROW_UNLESS(IsRigidTransform(request.X_end),
-                      "compliant path: the end pose is not a rigid transform");
+// The options with zero resolution fields defaulted, checked.
+CompliantPathOptions CompleteOptions(const ContactPair& pair, const CompliantPathOptions& options_in) {
   CompliantPathOptions options = options_in;
   const PathResolution fallback = DefaultPathResolution(pair);
   if (options.resolution.max_translation_step == 0.0) {
@@ -189,7 +183,19 @@ CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPa
   CFPLAN_THROW_UNLESS(options.max_subdivision_depth >= 0,
                       "compliant path: max_subdivision_depth ", options.max_subdivision_depth,
                       " < 0");
+  return options;
+}
 
+}  // namespace
+
+CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPathRequest& request,
+                                      const CompliantPathOptions& options_in) {
+  CFPLAN_THROW_UNLESS(!request.cf.empty(), "compliant path: the CF is empty (no contact)");
+  CFPLAN_THROW_UNLESS(IsRigidTransform(request.X_start),
+                      "compliant path: the start pose is not a rigid transform");
+  CFPLAN_THROW_UNLESS(IsRigidTransform(request.X_end),
+                      "compliant path: the end pose is not a rigid transform");
+  const CompliantPathOptions options = CompleteOptions(pair, options_in);
   const PoseMetric metric(pair);
   CompliantPathResult result;
   result.steps = metric.StepsNeeded(request.X_start, request.X_end, options.resolution);
@@ -227,6 +233,34 @@ CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPa
   }
   Logger().trace("compliant path in {}: {} steps, {} waypoints, {} checks", request.cf.ToString(),
                  result.steps, result.waypoints.size(), result.checks);
+  return result;
+}
+
+CompliantPathResult PlanFreePath(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                 const Eigen::Isometry3d& X_end,
+                                 const CompliantPathOptions& options_in) {
+  CFPLAN_THROW_UNLESS(IsRigidTransform(X_start) && IsRigidTransform(X_end),
+                      "free path: a pose is not a rigid transform");
+  const CompliantPathOptions options = CompleteOptions(pair, options_in);
+  const PoseMetric metric(pair);
+  const ContactFormation free;
+  CompliantPathResult result;
+  result.steps = metric.StepsNeeded(X_start, X_end, options.resolution);
+  result.waypoints.push_back(X_start);
+  for (int i = 1; i <= result.steps; ++i) {
+    const Eigen::Isometry3d X =
+        i == result.steps ? X_end : metric.Interpolate(X_start, X_end, static_cast<double>(i) / result.steps);
+    ++result.checks;
+    if (!IsValidConfiguration(pair, free, X, true)) {
+      result.status = i == result.steps ? CompliantPathStatus::kEndpointInvalid
+                                        : CompliantPathStatus::kInvalid;
+      result.failure_index = i;
+      result.message = internal::StrCat("free path: step ", i, " of ", result.steps,
+                                        " touches or overlaps B (pose ", PoseToText(X), ")");
+      return result;
+    }
+    result.waypoints.push_back(X);
+  }
   return result;
 }
 

@@ -15,6 +15,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/penetration.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/seed_search.h"
@@ -35,11 +36,17 @@ const char* PlanStatusName(PlanStatus status) {
 
 namespace {
 
-// The CF identified at X, which must be a valid configuration of it.
+// The CF identified at X, which must be a valid configuration of it; with `allow_free`, X may
+// also be a configuration without contact (the empty CF), which must then overlap B nowhere.
 ContactFormation StateCf(const ContactPair& pair, const Eigen::Isometry3d& X, const char* what,
-                         bool check_global) {
+                         bool check_global, bool allow_free = false) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X), "the ", what, " pose is not a rigid transform");
   const Identification identified = Identify(pair, X);
+  if (allow_free && identified.cf.empty() && identified.degenerate.empty()) {
+    CFPLAN_THROW_UNLESS(!HasGlobalOverlap(pair, X), "the ", what, " pose ", PoseToText(X),
+                        " has no contact but A overlaps B there");
+    return identified.cf;
+  }
   CFPLAN_THROW_UNLESS(!identified.cf.empty(), "the ", what, " pose ", PoseToText(X),
                       " has no contact (A does not touch B); give a ", what,
                       " configuration in contact");
@@ -95,6 +102,7 @@ class Planner {
     }
     goal_X_ = X_goal;
     goal_node_ = *goal_node;
+    removed_.clear();  // edges fail towards a goal; a new goal gets them back
     std::string last_failure;
     while (true) {
       const std::optional<std::vector<int>> sequence = CfSequence(*start_node, *goal_node);
@@ -136,14 +144,61 @@ class Planner {
       removed_.insert(EdgeKey((*sequence)[failed_edge], (*sequence)[failed_edge + 1]));
       ++stats_.edges_removed;
     }
+    return result;
+  }
+
+  // A plan to a goal without contact (`X_goal` free): a contact plan to a departure
+  // configuration — the start itself, else graph seeds nearest the goal — from which the
+  // straight free path reaches the goal.
+  PlanResult RunToFreeGoal(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
+                           const Eigen::Isometry3d& X_goal) {
+    std::vector<int> nodes(graph_.num_nodes());
+    for (int n = 0; n < graph_.num_nodes(); ++n) nodes[n] = n;
+    std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) {
+      return metric_.Distance(graph_.nodes()[a].seed_X_BA, X_goal) <
+             metric_.Distance(graph_.nodes()[b].seed_X_BA, X_goal);
+    });
+    PlanResult result;
+    result.status = PlanStatus::kBudgetExhausted;
+    result.message = "no free straight path to the goal from the start";
+    const int departures = std::min<int>(options_.transition_candidates, graph_.num_nodes());
+    for (int d = -1; d < departures && !OutOfTime(); ++d) {
+      const Eigen::Isometry3d& X_depart = d < 0 ? X_start : graph_.nodes()[nodes[d]].seed_X_BA;
+      if (d >= 0 && !Valid(CfOf(nodes[d]), X_depart)) continue;
+      const CompliantPathResult free = PlanFreePath(pair_, X_depart, X_goal, options_.roadmap.path);
+      if (!free.ok()) continue;
+      PlanResult contact;
+      if (d < 0) {
+        contact.node_sequence = {*graph_.Find(start_cf)};
+        contact.cf_sequence = {start_cf};
+        contact.waypoints = {{start_cf, X_start}};
+      } else {
+        contact = Run(X_start, start_cf, X_depart, CfOf(nodes[d]));
+        if (!contact.ok()) {
+          result.message = "no contact plan to a departure configuration: " + contact.message;
+          continue;
+        }
+      }
+      result = std::move(contact);
+      result.cf_sequence.push_back(ContactFormation{});
+      std::vector<PlanWaypoint>& w = result.waypoints;
+      for (std::size_t n = 1; n < free.waypoints.size(); ++n) w.push_back({ContactFormation{}, free.waypoints[n]});
+      result.status = PlanStatus::kOk;
+      result.message.clear();
+      break;
+    }
+    return result;
+  }
+
+  // Adds the roadmaps' counters to `result`.
+  void Finish(PlanResult* result) {
     for (const auto& [node, roadmap] : roadmaps_) {
       stats_.roadmap_nodes += roadmap->num_nodes();
       stats_.local_paths_checked += roadmap->stats().edges_checked;
       stats_.configurations_checked += roadmap->stats().configurations_checked;
     }
     stats_.roadmaps = static_cast<int>(roadmaps_.size());
-    result.stats = stats_;
-    return result;
+    result->stats = stats_;
   }
 
  private:
@@ -345,9 +400,17 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
                       options.time_budget_seconds, " < 0");
   const bool global = options.roadmap.path.check_global;
   const ContactFormation start_cf = StateCf(pair, X_start, "start", global);
-  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", global);
+  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", global, /*allow_free=*/true);
   Planner planner(pair, graph, rng, options);
-  PlanResult result = planner.Run(X_start, start_cf, X_goal, goal_cf);
+  PlanResult result;
+  if (goal_cf.empty() && !graph.Find(start_cf)) {
+    result.status = PlanStatus::kStartNotInGraph;
+    result.message = "the start CF " + start_cf.ToString() + " is not a node of the graph";
+  } else {
+    result = goal_cf.empty() ? planner.RunToFreeGoal(X_start, start_cf, X_goal)
+                             : planner.Run(X_start, start_cf, X_goal, goal_cf);
+  }
+  planner.Finish(&result);
   Logger().debug("plan: {} ({} waypoints, {} attempts)", PlanStatusName(result.status),
                  result.waypoints.size(), result.stats.attempts);
   return result;
@@ -356,9 +419,10 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
 GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options) {
-  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", false);
+  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", false, /*allow_free=*/true);
   const ContactFormation start_cf = StateCf(pair, X_start, "start", false);
-  std::vector<GoalCf> roots{{goal_cf, X_goal}};
+  std::vector<GoalCf> roots;
+  if (!goal_cf.empty()) roots.push_back({goal_cf, X_goal});
   if (start_cf != goal_cf) roots.push_back({start_cf, X_start});
   return GenerateContactStateGraph(pair, roots, rng, options);
 }

@@ -107,6 +107,32 @@ TEST(PlanContactMotion, FromAnEdgeThroughTheFloorIntoTheCorner) {
   EXPECT_GE(plan.cf_sequence.size(), 3u);
 }
 
+TEST(PlanContactMotion, PegLeavesTheHoleWallForTheAssembledPoseWithClearance) {
+  // The AGH square peg resting on the hole's +x wall; the goal (coaxial, clearance 0.35 per
+  // side) has no contact: the plan ends with a free straight path.
+  const Scenario scenario =
+      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const Eigen::Isometry3d X_start = *scenario.start.X_BA;
+  const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
+  ASSERT_TRUE(Identify(pair, X_goal).cf.empty());
+  RandomGenerator rng(0);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  ASSERT_EQ(plan.cf_sequence.size(), plan.node_sequence.size() + 1);
+  EXPECT_TRUE(plan.cf_sequence.back().empty());
+  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
+  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
+  EXPECT_TRUE(plan.waypoints.back().cf.empty());
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  const PathResolution r = DefaultPathResolution(pair);
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+}
+
 TEST(PlanContactMotion, SameSeedSamePlan) {
   const ContactPair pair = CubeOnLPair();
   const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);

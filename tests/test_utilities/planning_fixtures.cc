@@ -69,8 +69,10 @@ std::string Judge(const ContactPair& pair, const ContactFormation& cf, const Eig
     bool mid_ok = false;
     std::string mid_problem;
     for (const ContactFormation* cf : {&v.cf, &w.cf}) {
+      // Free space (the empty CF) has no equations to project onto.
       const std::optional<Eigen::Isometry3d> projected =
-          ProjectOntoContactFormation(pair, *cf, mid);
+          cf->empty() ? std::optional<Eigen::Isometry3d>(mid)
+                      : ProjectOntoContactFormation(pair, *cf, mid);
       if (!projected) continue;
       mid_problem = Judge(pair, *cf, *projected, check_global);
       if (mid_problem.empty()) mid_ok = true;

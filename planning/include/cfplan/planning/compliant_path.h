@@ -130,4 +130,14 @@ struct CompliantPathResult {
 CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPathRequest& request,
                                       const CompliantPathOptions& options = {});
 
+/// Checks a free local path: the straight SE(3) interpolation (PoseMetric) from X_start to X_end
+/// in StepsNeeded equal steps, every configuration after X_start (X_end included) without any
+/// contact and with no overlap anywhere (IsValidConfiguration for the empty CF, globally). No
+/// projection; halving never applies (steps are exact). X_start (typically a configuration in
+/// contact that the motion leaves) is not judged: the caller has.
+/// @throws InputError when a pose is not rigid or the resolution is not positive.
+CompliantPathResult PlanFreePath(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                 const Eigen::Isometry3d& X_end,
+                                 const CompliantPathOptions& options = {});
+
 }  // namespace cfplan

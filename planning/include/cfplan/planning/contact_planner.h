@@ -75,7 +75,8 @@ struct PlanResult {
   std::string message;
   /// Graph nodes of the CF sequence, start first (when found).
   std::vector<int> node_sequence;
-  /// Their CFs.
+  /// Their CFs; when the goal has no contact, followed by the empty CF (free space), which has
+  /// no node.
   std::vector<ContactFormation> cf_sequence;
   /// Waypoints from the start to the goal configuration inclusive; consecutive ones are within
   /// the resolution and every one satisfies its CF. A transition waypoint is labelled with the
@@ -85,9 +86,13 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::kOk; }
 };
 
-/// Plans a contact motion from X_start to X_goal (both configurations in contact) over `graph`.
-/// The start and goal CFs are those identified at the poses.
-/// @throws InputError when a pose is not rigid, has no contact, or is not a valid configuration
+/// Plans a contact motion from X_start (in contact) to X_goal over `graph`. The start and goal
+/// CFs are those identified at the poses. A goal without contact (e.g. a peg assembled with
+/// clearance) is reached by a straight free path (PlanFreePath: no contact, no overlap) from a
+/// departure configuration — the start, else the seeds of the graph's CFs nearest the goal
+/// (up to `transition_candidates`), each reached by a contact plan.
+/// @throws InputError when a pose is not rigid, the start has no contact (or the goal has none
+///         but A overlaps B there), or a pose is not a valid configuration
 ///         of the CF identified there (degenerate contact, penetration, or overlap when
 ///         `options.roadmap.path.check_global`), or an option is out of range.
 /// @returns the plan or a status with a message.
@@ -96,7 +101,7 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
                              RandomGenerator& rng, const PlannerOptions& options = {});
 
 /// The contact-state graph for planning from X_start to X_goal: GenerateContactStateGraph from
-/// the goal CF and the start CF (identified at the poses), so that both are nodes.
+/// the goal CF (unless the goal has no contact) and the start CF, so that both are nodes.
 /// @throws InputError as PlanContactMotion for the poses, and as GenerateContactStateGraph.
 GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
