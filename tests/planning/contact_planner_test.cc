@@ -82,6 +82,25 @@ TEST(PlanContactMotion, CubeOnLSlidesIntoTheCorner) {
   EXPECT_EQ(plan.cf_sequence.back().size(), 2);
 }
 
+TEST(PlanContactMotion, TurnedStartNextToTheWallGoesThroughTheRoadmap) {
+  // Turned by 45 degrees, 1.9 from the wall: turning back while sliding straight into the
+  // corner sweeps the cube into the wall, so the floor CF's roadmap must find the way.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = PoseAt(36, 10, 30, M_PI / 4);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  const ContactFormation floor = Identify(pair, X_start).cf;
+  const CompliantPathRequest direct{floor, X_start, std::nullopt, X_goal, Identify(pair, X_goal).cf};
+  ASSERT_FALSE(PlanCompliantPath(pair, direct).ok());
+  RandomGenerator rng(3);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
+  EXPECT_GT(plan.stats.roadmap_nodes, 0);
+  EXPECT_GT(plan.stats.local_paths_checked, 0);
+}
+
 // The cube tilted by `angle` about y, resting on its bottom edge on the floor at (x, 40).
 Eigen::Isometry3d TiltedOnEdge(const ContactPair& pair, double x, double angle) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
