@@ -28,8 +28,9 @@ Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
   return *fallback;
 }
 
-nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph) {
-  return {{"graph_nodes", graph.graph.num_nodes()},
+nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph, int graphs) {
+  return {{"graphs", graphs},
+          {"graph_nodes", graph.graph.num_nodes()},
           {"graph_edges", graph.graph.num_edges()},
           {"graph_truncated", graph.truncated},
           {"attempts", s.attempts},
@@ -53,7 +54,8 @@ class PlanCommand final : public Command {
     app.add_option("--goal-pose", goal_text_,
                    "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
                    "goal.pose)");
-    app.add_option("--max-nodes", max_nodes_, "Largest contact-state graph (CFs)")
+    app.add_option("--max-nodes", max_nodes_,
+                   "Largest contact-state graph (CFs); graphs of 16, 64, ... CFs are tried first")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     app.add_option("--roadmap-samples", roadmap_samples_, "Largest number of samples per CF roadmap")
@@ -98,22 +100,18 @@ class PlanCommand final : public Command {
       options.roadmap.path.resolution.max_rotation_step =
           resolution_ / PoseMetric(pair).bounding_radius();
     }
-    GraphOptions graph_options;
-    graph_options.max_nodes = max_nodes_;
+    GrowingGraphOptions graph_options;
+    graph_options.graph.max_nodes = max_nodes_;
 
     RandomGenerator rng(common.seed);
     const auto t0 = std::chrono::steady_clock::now();
-    if (!common.quiet) std::fputs("plan: growing the contact-state graph...\n", stderr);
-    const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (!common.quiet) {
-      std::fprintf(stderr, "plan: graph of %d CFs, %d edges; planning...\n",
-                   graph.graph.num_nodes(), graph.graph.num_edges());
-    }
-    const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, options);
-    const auto t2 = std::chrono::steady_clock::now();
-    const double graph_seconds = std::chrono::duration<double>(t1 - t0).count();
-    const double plan_seconds = std::chrono::duration<double>(t2 - t1).count();
+    if (!common.quiet) std::fputs("plan: planning over growing contact-state graphs...\n", stderr);
+    const GrowingGraphPlan grown = PlanWithGrowingGraph(pair, X_start, X_goal, rng, graph_options,
+                                                        options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const GraphResult& graph = grown.graph;
+    const PlanResult& plan = grown.plan;
 
     if (!plan.ok()) {
       std::fprintf(stderr, "cfplan: no plan (%s): %s\n", PlanStatusName(plan.status),
@@ -141,7 +139,7 @@ class PlanCommand final : public Command {
         {"global", !local_},
         {"cf_sequence", cf_sequence},
         {"waypoints", waypoints},
-        {"stats", StatsJson(plan.stats, graph)}};
+        {"stats", StatsJson(plan.stats, graph, grown.graphs)}};
     WriteFileAtomically(out_path_, document.dump(2) + "\n");
     if (!vrml_path_.empty()) WriteFileAtomically(vrml_path_, SamplesVrml(pair, poses, vrml_max_));
 
@@ -151,9 +149,9 @@ class PlanCommand final : public Command {
          << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
          << "\n"
          << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
-         << " edges in " << graph_seconds << " s\n"
+         << " edges (graph " << grown.graphs << " of growing size)\n"
          << "plan: " << plan.cf_sequence.size() << " CFs, " << plan.waypoints.size()
-         << " waypoints in " << plan_seconds << " s (" << plan.stats.attempts
+         << " waypoints in " << seconds << " s including the graphs (" << plan.stats.attempts
          << " CF sequences, " << plan.stats.roadmap_nodes << " roadmap nodes, "
          << plan.stats.local_paths_checked << " local paths checked)\n";
     for (const ContactFormation& cf : plan.cf_sequence) {

@@ -427,4 +427,31 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
   return GenerateContactStateGraph(pair, roots, rng, options);
 }
 
+GrowingGraphPlan PlanWithGrowingGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                      const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
+                                      const GrowingGraphOptions& graph_options,
+                                      const PlannerOptions& options) {
+  CFPLAN_THROW_UNLESS(graph_options.first_nodes >= 1, "growing graph: first_nodes ",
+                      graph_options.first_nodes, " < 1");
+  CFPLAN_THROW_UNLESS(graph_options.growth_factor >= 2, "growing graph: growth_factor ",
+                      graph_options.growth_factor, " < 2");
+  CFPLAN_THROW_UNLESS(graph_options.graph.max_nodes >= 1, "growing graph: max_nodes ",
+                      graph_options.graph.max_nodes, " < 1");
+  GrowingGraphPlan result;
+  long long nodes = std::min(graph_options.first_nodes, graph_options.graph.max_nodes);
+  while (true) {
+    GraphOptions options_now = graph_options.graph;
+    options_now.max_nodes = static_cast<int>(nodes);
+    result.graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, options_now);
+    ++result.graphs;
+    result.plan = PlanContactMotion(pair, result.graph.graph, X_start, X_goal, rng, options);
+    Logger().debug("growing graph: {} CFs: {}", result.graph.graph.num_nodes(),
+                   PlanStatusName(result.plan.status));
+    if (result.plan.ok() || !result.graph.truncated || nodes >= graph_options.graph.max_nodes) {
+      return result;
+    }
+    nodes = std::min<long long>(nodes * graph_options.growth_factor, graph_options.graph.max_nodes);
+  }
+}
+
 }  // namespace cfplan

@@ -152,6 +152,25 @@ TEST(PlanContactMotion, PegLeavesTheHoleWallForTheAssembledPoseWithClearance) {
   EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
+TEST(PlanWithGrowingGraph, GrowsTheGraphUntilACfSequenceExists) {
+  // From tilted on an edge: a graph of the goal and start CFs only has no edge between them
+  // (the e-f is no neighbour of the corner), so the graph must grow.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  GrowingGraphOptions graph_options;
+  graph_options.first_nodes = 2;
+  graph_options.growth_factor = 3;
+  graph_options.graph.max_nodes = 18;
+  RandomGenerator rng(6);
+  const GrowingGraphPlan grown =
+      PlanWithGrowingGraph(pair, X_start, X_goal, rng, graph_options, SmallPlanner());
+  EXPECT_GE(grown.graphs, 2);
+  EXPECT_LE(grown.graph.graph.num_nodes(), 18);
+  ExpectSoundPlan(pair, grown.graph.graph, grown.plan, X_start, X_goal,
+                  DefaultPathResolution(pair));
+}
+
 TEST(PlanContactMotion, SameSeedSamePlan) {
   const ContactPair pair = CubeOnLPair();
   const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);
@@ -171,6 +190,35 @@ TEST(PlanContactMotion, SameSeedSamePlan) {
     EXPECT_EQ(plans[0].waypoints[i].X_BA.matrix(), plans[1].waypoints[i].X_BA.matrix());
     EXPECT_EQ(plans[0].waypoints[i].cf, plans[1].waypoints[i].cf);
   }
+}
+
+TEST(PlanContactMotion, AFailedSegmentRemovesItsEdgeAndTheSearchGoesOn) {
+  // A hand-made graph: the floor f-f (start), the floor f-f + a vertical edge on the wall, and the
+  // corner (goal). A wrong edge claims the floor CF is the more constrained end of a direct
+  // floor-corner edge: no floor configuration leaves into the corner CF, so that segment fails,
+  // the edge is removed, and the longer sequence through the edge-on-wall CF is planned.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = PoseAt(50, 40, 30);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  const double turn = 0.3;
+  const Eigen::Isometry3d X_edge = PoseAt(20 + 10 * (std::cos(turn) + std::sin(turn)), 40, 30, turn);
+  const ContactFormation floor = Identify(pair, X_start).cf;
+  const ContactFormation edge_on_wall = Identify(pair, X_edge).cf;
+  const ContactFormation corner = Identify(pair, X_goal).cf;
+  ASSERT_EQ(edge_on_wall.TypeSummary(), "e-f+f-f");
+  ContactStateGraph graph;
+  const int g = graph.AddNode({corner, {}, X_goal, true});
+  const int s = graph.AddNode({floor, {}, X_start, false});
+  const int m = graph.AddNode({edge_on_wall, {}, X_edge, false});
+  graph.AddEdge({s, g, RelaxationKind::kDropPc, {}, {}});  // wrong: s is not more constrained
+  graph.AddEdge({g, m, RelaxationKind::kReplacePc, {}, {}});
+  graph.AddEdge({m, s, RelaxationKind::kDropPc, {}, {}});
+  RandomGenerator rng(4);
+  const PlanResult plan = PlanContactMotion(pair, graph, X_start, X_goal, rng, SmallPlanner());
+  ExpectSoundPlan(pair, graph, plan, X_start, X_goal, DefaultPathResolution(pair));
+  EXPECT_EQ(plan.stats.edges_removed, 1);
+  EXPECT_EQ(plan.stats.attempts, 2);
+  EXPECT_EQ(plan.node_sequence, (std::vector<int>{s, m, g}));
 }
 
 TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {

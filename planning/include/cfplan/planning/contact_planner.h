@@ -107,4 +107,33 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options = {});
 
+/// Options of PlanWithGrowingGraph.
+struct GrowingGraphOptions {
+  /// CFs of the first graph, >= 1.
+  int first_nodes = 16;
+  /// Each next graph has this many times the CFs of the previous one, >= 2.
+  int growth_factor = 4;
+  /// The last graph's options; its max_nodes caps every graph.
+  GraphOptions graph;
+};
+
+/// A plan and the graph it was planned over.
+struct GrowingGraphPlan {
+  PlanResult plan;
+  GraphResult graph;
+  /// Graphs generated (1 when the first one sufficed).
+  int graphs = 0;
+};
+
+/// Plans over contact-state graphs of growing size: GeneratePlanningGraph with first_nodes CFs
+/// (breadth-first from the goal and start CFs, so the CFs nearest both come first), then
+/// growth_factor times more, up to graph.max_nodes, until a plan is found or the graph is
+/// complete (not truncated) or the cap is reached. Each graph is generated anew from the current
+/// generator state; deterministic for a given generator state (unless the time budget is hit).
+/// @throws InputError as PlanContactMotion and GeneratePlanningGraph, or for bad options.
+GrowingGraphPlan PlanWithGrowingGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                      const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
+                                      const GrowingGraphOptions& graph_options = {},
+                                      const PlannerOptions& options = {});
+
 }  // namespace cfplan
