@@ -9,6 +9,7 @@
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/planning/contact_planner.h"
@@ -88,6 +89,22 @@ class PlanCommand final : public Command {
         PoseOption(start_text_, "--start-pose", scenario.start.X_BA, scenario, "start.pose");
     const Eigen::Isometry3d X_goal =
         PoseOption(goal_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose");
+
+    // A CF the scenario names for its start or goal must be the one that holds at the pose.
+    const struct {
+      const char* key;
+      const std::optional<ContactFormation>& cf;
+      const Eigen::Isometry3d& X;
+      bool pose_given;
+    } states[] = {{"start", scenario.start.cf, X_start, !start_text_.empty()},
+                  {"goal", scenario.goal.cf, X_goal, !goal_text_.empty()}};
+    for (const auto& state : states) {
+      if (!state.cf || state.pose_given) continue;
+      const ContactFormation identified = Identify(pair, state.X).cf;
+      CFPLAN_THROW_UNLESS(identified == *state.cf, scenario.path, ": ", state.key, ".cf '",
+                          state.cf->ToString(), "' does not hold at ", state.key, ".pose (",
+                          PoseText(state.X), " has '", identified.ToString(), "')");
+    }
 
     PlannerOptions options;
     options.max_attempts = max_attempts_;

@@ -177,6 +177,9 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
                       std::max<int>(1, static_cast<int>(seeds.size())));
   sampled_ = true;
   for (const Eigen::Isometry3d& seed : seeds) AddSamples(seed, per_seed, rng);
+  // The ends joined the roadmap before these samples existed: join them to their nearest again.
+  JoinToNearest(entry_node);
+  JoinToNearest(exit_node);
 
   while (true) {
     const std::optional<std::vector<int>> nodes = ShortestPath(entry_node, exit_node);
@@ -192,6 +195,8 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
             sampled.empty() ? sample_seeds_[rng.UniformIndex(sample_seeds_.size())]
                             : nodes_[sampled[rng.UniformIndex(sampled.size())]];
         AddSamples(from, options_.growth_samples, rng);
+        JoinToNearest(entry_node);
+        JoinToNearest(exit_node);
       }
       if (samples_ == before) {
         result.message = internal::StrCat("roadmap ", cf_.ToString(), ": entry and exit not ",

@@ -82,6 +82,21 @@ TEST(CfplanPlan, InvalidStartIsBadInputAndWritesNothing) {
   EXPECT_TRUE(dir.Entries().empty());
 }
 
+TEST(CfplanPlan, StartCfThatDoesNotHoldIsBadInputAndWritesNothing) {
+  TemporaryDirectory dir;
+  const std::string models = std::string(CFPLAN_DATA_DIR) + "/models/paper/";
+  const std::string scenario = dir.File("s.yaml");
+  // The start pose rests on the floor (A.f0-B.f4); the file claims the wall CF instead.
+  testing::WriteTextFile(scenario, "moving: {mesh: " + models + "cube.obj}\n" +
+                                       "fixed: {mesh: " + models + "l_shape.obj}\n" +
+                                       "start: {pose: [50, 40, 30, 1, 0, 0, 0], cf: A.f4-B.f5}\n" +
+                                       "goal: {pose: [30, 40, 30, 1, 0, 0, 0]}\n");
+  const auto run = RunCfplan({"plan", scenario, "--out", dir.File("p.json")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("start.cf 'A.f4-B.f5' does not hold"), std::string::npos) << run.err;
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"s.yaml"});
+}
+
 TEST(CfplanPlan, NoPlanIsExitThreeAndWritesNothing) {
   TemporaryDirectory dir;
   // A one-CF graph holds the goal's CF only: the start's CF is not in it.
