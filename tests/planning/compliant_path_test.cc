@@ -118,6 +118,23 @@ TEST(PlanCompliantPath, RejectsMalformedRequests) {
   CFPLAN_EXPECT_THROWS_MESSAGE(PlanCompliantPath(pair, request, options), "not positive");
 }
 
+TEST(PlanFreePath, StopsWhereTheCubeReachesTheFloor) {
+  const ContactPair pair = CubeOnLPair();
+  CompliantPathOptions options;
+  options.resolution = {0.5, 0.05};
+  // Up, away from everything: free all along.
+  const CompliantPathResult up = PlanFreePath(pair, PoseAt(50, 40, 50), PoseAt(60, 40, 70), options);
+  ASSERT_TRUE(up.ok()) << up.message;
+  EXPECT_EQ(up.waypoints.size(), static_cast<std::size_t>(up.steps) + 1);
+  // Straight down through the floor (top z = 20): 80 steps of 0.5; the cube's bottom (z - 10)
+  // touches the floor at step 20 (z = 30), which is no longer free.
+  const CompliantPathResult down =
+      PlanFreePath(pair, PoseAt(50, 40, 40), PoseAt(50, 40, 0), options);
+  EXPECT_EQ(down.status, CompliantPathStatus::kInvalid);
+  EXPECT_EQ(down.steps, 80);
+  EXPECT_EQ(down.failure_index, 20) << down.message;
+}
+
 TEST(PoseMetric, WeighsRotationByTheBoundingRadius) {
   const ContactPair pair = CubeOnLPair();
   const PoseMetric metric(pair);
