@@ -37,5 +37,19 @@ echo "== cfplan graph data/scenarios/cube_on_l.yaml   (contact-state graph from 
 head -12 build/demo/cube_on_l_graph.txt
 echo "   ... (every CF in build/demo/cube_on_l_graph.txt, .json, .dot, .graphml)"
 echo
+echo "== cfplan graph data/scenarios/agh_4gon.yaml --max-nodes 40   (goal without contact: the peg seated; goal CFs by guarded motions)"
+"$cfplan" graph data/scenarios/agh_4gon.yaml --seed 1 --max-nodes 40 \
+  --out build/demo/agh_graph.json > build/demo/agh_graph.txt
+head -4 build/demo/agh_graph.txt
+echo
+echo "== cfplan plan data/scenarios/cube_on_l.yaml   (the cube slides on the floor into the corner)"
+"$cfplan" plan data/scenarios/cube_on_l.yaml --seed 1 --out build/demo/cube_on_l_plan.json \
+  --vrml build/demo/cube_on_l_plan.wrl
+echo "   (waypoints in build/demo/cube_on_l_plan.json, animation frames in .wrl)"
+echo
+echo "== cfplan plan data/scenarios/agh_4gon.yaml   (square peg from the hole's wall to seated)"
+"$cfplan" plan data/scenarios/agh_4gon.yaml --seed 1 --out build/demo/agh_plan.json \
+  --vrml build/demo/agh_plan.wrl
+echo
 echo "== cfplan inspect data/models/paper/cube.obj"
 "$cfplan" inspect data/models/paper/cube.obj
