@@ -54,7 +54,7 @@ class PlanCommand final : public Command {
                    "start.pose)");
     app.add_option("--goal-pose", goal_text_,
                    "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
-                   "straight free path) (default: the scenario's goal.pose)");
+                   "free motion) (default: the scenario's goal.pose)");
     app.add_option("--max-nodes", max_nodes_,
                    "Largest contact-state graph (CFs); graphs of 16, 64, ... CFs are tried first")
         ->capture_default_str()

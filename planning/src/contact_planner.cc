@@ -20,6 +20,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
+#include "cfplan/sampling/guarded_motion.h"
 
 namespace cfplan {
 
@@ -147,9 +148,71 @@ class Planner {
     return result;
   }
 
+  // Escape points of a goal without contact: the goal translated along each axis of B and of A
+  // (both signs) as far as nothing is met (A's and B's diagonals together when nothing is, else
+  // half way to the first contact, by GuardedTranslation: exact); nearest to `from` first.
+  std::vector<Eigen::Isometry3d> EscapePoints(const Eigen::Isometry3d& X_goal) const {
+    const double reach = pair_.moving().diagonal() + pair_.fixed().diagonal();
+    std::vector<Eigen::Vector3d> directions;
+    for (int i = 0; i < 3; ++i) {
+      for (const Eigen::Vector3d& axis :
+           {Eigen::Vector3d(Eigen::Vector3d::Unit(i)), Eigen::Vector3d(X_goal.linear().col(i))}) {
+        for (double sign : {1.0, -1.0}) {
+          const Eigen::Vector3d v = sign * axis.normalized();
+          const bool known = std::any_of(directions.begin(), directions.end(),
+                                         [&](const Eigen::Vector3d& u) { return u.dot(v) > 1.0 - 1e-9; });
+          if (!known) directions.push_back(v);
+        }
+      }
+    }
+    std::vector<Eigen::Isometry3d> points;
+    for (const Eigen::Vector3d& v : directions) {
+      const std::optional<GuardedStop> stop =
+          GuardedTranslation(pair_, ContactFormation{}, X_goal, v, reach);
+      const double d = stop ? 0.5 * stop->distance : reach;
+      const double step = options_.roadmap.path.resolution.max_translation_step > 0.0
+                              ? options_.roadmap.path.resolution.max_translation_step
+                              : DefaultPathResolution(pair_).max_translation_step;
+      if (d <= step) continue;
+      Eigen::Isometry3d X = X_goal;
+      X.translation() += d * v;
+      points.push_back(X);
+    }
+    return points;
+  }
+
+  // The free motion from X_depart (in contact or not) to X_goal (free): the straight path, else
+  // through one of `escapes` (two straight paths), nearest to X_depart first. The waypoints
+  // after X_depart, or nullopt.
+  std::optional<std::vector<Eigen::Isometry3d>> FreeMotion(
+      const Eigen::Isometry3d& X_depart, const Eigen::Isometry3d& X_goal,
+      const std::vector<Eigen::Isometry3d>& escapes) const {
+    const CompliantPathResult direct = PlanFreePath(pair_, X_depart, X_goal, options_.roadmap.path);
+    if (direct.ok()) {
+      return std::vector<Eigen::Isometry3d>(direct.waypoints.begin() + 1, direct.waypoints.end());
+    }
+    std::vector<const Eigen::Isometry3d*> order;
+    for (const Eigen::Isometry3d& X : escapes) order.push_back(&X);
+    std::stable_sort(order.begin(), order.end(), [&](const Eigen::Isometry3d* a,
+                                                     const Eigen::Isometry3d* b) {
+      return metric_.Distance(X_depart, *a) < metric_.Distance(X_depart, *b);
+    });
+    for (const Eigen::Isometry3d* via : order) {
+      const CompliantPathResult out = PlanFreePath(pair_, X_depart, *via, options_.roadmap.path);
+      if (!out.ok()) continue;
+      const CompliantPathResult in = PlanFreePath(pair_, *via, X_goal, options_.roadmap.path);
+      if (!in.ok()) continue;
+      std::vector<Eigen::Isometry3d> waypoints(out.waypoints.begin() + 1, out.waypoints.end());
+      waypoints.insert(waypoints.end(), in.waypoints.begin() + 1, in.waypoints.end());
+      return waypoints;
+    }
+    return std::nullopt;
+  }
+
   // A plan to a goal without contact (`X_goal` free): a contact plan to a departure
-  // configuration — the start itself, else graph seeds nearest the goal — from which the
-  // straight free path reaches the goal.
+  // configuration — the start itself, else graph seeds nearest the goal — from which a free
+  // motion (FreeMotion: straight, or through an escape point of the goal, e.g. above a hole
+  // along its axis) reaches the goal.
   PlanResult RunToFreeGoal(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
                            const Eigen::Isometry3d& X_goal) {
     std::vector<int> nodes(graph_.num_nodes());
@@ -158,15 +221,17 @@ class Planner {
       return metric_.Distance(graph_.nodes()[a].seed_X_BA, X_goal) <
              metric_.Distance(graph_.nodes()[b].seed_X_BA, X_goal);
     });
+    const std::vector<Eigen::Isometry3d> escapes = EscapePoints(X_goal);
     PlanResult result;
     result.status = PlanStatus::kBudgetExhausted;
-    result.message = "no free straight path to the goal from the start";
+    result.message = internal::StrCat("no free motion to the goal from the start (straight or through ",
+                                      escapes.size(), " escape points of the goal)");
     const int departures = std::min<int>(options_.transition_candidates, graph_.num_nodes());
     for (int d = -1; d < departures && !OutOfTime(); ++d) {
       const Eigen::Isometry3d& X_depart = d < 0 ? X_start : graph_.nodes()[nodes[d]].seed_X_BA;
       if (d >= 0 && !Valid(CfOf(nodes[d]), X_depart)) continue;
-      const CompliantPathResult free = PlanFreePath(pair_, X_depart, X_goal, options_.roadmap.path);
-      if (!free.ok()) continue;
+      const std::optional<std::vector<Eigen::Isometry3d>> free = FreeMotion(X_depart, X_goal, escapes);
+      if (!free) continue;
       PlanResult contact;
       if (d < 0) {
         contact.node_sequence = {*graph_.Find(start_cf)};
@@ -182,7 +247,7 @@ class Planner {
       result = std::move(contact);
       result.cf_sequence.push_back(ContactFormation{});
       std::vector<PlanWaypoint>& w = result.waypoints;
-      for (std::size_t n = 1; n < free.waypoints.size(); ++n) w.push_back({ContactFormation{}, free.waypoints[n]});
+      for (const Eigen::Isometry3d& X : *free) w.push_back({ContactFormation{}, X});
       result.status = PlanStatus::kOk;
       result.message.clear();
       break;

@@ -152,6 +152,40 @@ TEST(PlanContactMotion, PegLeavesTheHoleWallForTheAssembledPoseWithClearance) {
   EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
+TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
+  // The AGH square peg standing on the plate's top face, half over the hole and turned 30 deg
+  // about its axis: no straight free path reaches the seated goal (it would cut the hole's rim),
+  // so the free motion goes through an escape point of the goal (above the hole, on its axis).
+  const Scenario scenario =
+      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
+  Eigen::Isometry3d X_start = Eigen::Isometry3d::Identity();
+  X_start.linear() = Eigen::AngleAxisd(0.5235987755982988, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_start.translation() = Eigen::Vector3d(-15, 5, 75);  // peg bottom (z = -50 in A) on z = 25
+  const ContactFormation start_cf = Identify(pair, X_start).cf;
+  ASSERT_EQ(start_cf.size(), 1);
+  ASSERT_EQ(start_cf[0].type(), ContactType::kFaceFace);
+  const PathResolution r = DefaultPathResolution(pair);
+  ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
+  RandomGenerator rng(0);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_TRUE(plan.cf_sequence.back().empty());
+  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
+  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+  // The motion rises above the plate before it enters the hole.
+  double highest = -1e9;
+  for (const PlanWaypoint& w : plan.waypoints) highest = std::max(highest, w.X_BA.translation().z());
+  EXPECT_GT(highest, 75.0);
+}
+
 TEST(PlanWithGrowingGraph, GrowsTheGraphUntilACfSequenceExists) {
   // From tilted on an edge: a graph of the goal and start CFs only has no edge between them
   // (the e-f is no neighbour of the corner), so the graph must grow.

@@ -88,9 +88,11 @@ struct PlanResult {
 
 /// Plans a contact motion from X_start (in contact) to X_goal over `graph`. The start and goal
 /// CFs are those identified at the poses. A goal without contact (e.g. a peg assembled with
-/// clearance) is reached by a straight free path (PlanFreePath: no contact, no overlap) from a
+/// clearance) is reached by a free motion (PlanFreePath: no contact, no overlap) from a
 /// departure configuration — the start, else the seeds of the graph's CFs nearest the goal
-/// (up to `transition_candidates`), each reached by a contact plan.
+/// (up to `transition_candidates`), each reached by a contact plan: the straight path, else two
+/// straight paths through an escape point of the goal (the goal translated along an axis of B or
+/// of A as far as nothing is met, found by GuardedTranslation; e.g. above a hole on its axis).
 /// @throws InputError when a pose is not rigid, the start has no contact (or the goal has none
 ///         but A overlaps B there), or a pose is not a valid configuration
 ///         of the CF identified there (degenerate contact, penetration, or overlap when
