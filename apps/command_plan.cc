@@ -50,8 +50,8 @@ class PlanCommand final : public Command {
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
     app.add_option("--start-pose", start_text_,
-                   "Start configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
-                   "start.pose)");
+                   "Start configuration x,y,z,qw,qx,qy,qz, in contact or free (left by a free "
+                   "motion) (default: the scenario's start.pose)");
     app.add_option("--goal-pose", goal_text_,
                    "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
                    "free motion) (default: the scenario's goal.pose)");
@@ -162,7 +162,9 @@ class PlanCommand final : public Command {
 
     std::ostringstream text;
     const std::string goal_cf = plan.waypoints.back().cf.ToString();
-    text << "start: " << plan.waypoints.front().cf.ToString() << " at " << PoseText(X_start) << "\n"
+    const std::string start_cf = plan.waypoints.front().cf.ToString();
+    text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
+         << PoseText(X_start) << "\n"
          << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
          << "\n"
          << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()

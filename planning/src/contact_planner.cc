@@ -255,6 +255,73 @@ class Planner {
     return result;
   }
 
+  // From a start without contact: a free motion (FreeMotion, through escape points of the free
+  // start and goal) to an arrival configuration — the goal itself, else the seeds of the graph's
+  // CFs nearest the start — then a contact plan from there to the goal.
+  PlanResult RunFromFreeStart(const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal,
+                              const ContactFormation& goal_cf) {
+    std::vector<Eigen::Isometry3d> escapes = EscapePoints(X_start);
+    PlanResult result;
+    result.status = PlanStatus::kBudgetExhausted;
+    if (goal_cf.empty()) {
+      const std::vector<Eigen::Isometry3d> more = EscapePoints(X_goal);
+      escapes.insert(escapes.end(), more.begin(), more.end());
+      const std::optional<std::vector<Eigen::Isometry3d>> free = FreeMotion(X_start, X_goal, escapes);
+      if (!free) {
+        result.message = internal::StrCat("no free motion from the start to the goal (straight or "
+                                          "through ", escapes.size(), " escape points)");
+        return result;
+      }
+      result.status = PlanStatus::kOk;
+      result.cf_sequence = {ContactFormation{}};
+      result.waypoints = {{ContactFormation{}, X_start}};
+      for (const Eigen::Isometry3d& X : *free) result.waypoints.push_back({ContactFormation{}, X});
+      return result;
+    }
+    result.message = "no free motion from the start to the goal or to a seed of the graph";
+    std::vector<int> nodes(graph_.num_nodes());
+    for (int n = 0; n < graph_.num_nodes(); ++n) nodes[n] = n;
+    std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) {
+      return metric_.Distance(graph_.nodes()[a].seed_X_BA, X_start) <
+             metric_.Distance(graph_.nodes()[b].seed_X_BA, X_start);
+    });
+    const int arrivals = std::min<int>(options_.transition_candidates, graph_.num_nodes());
+    for (int d = -1; d < arrivals && !OutOfTime(); ++d) {
+      const Eigen::Isometry3d& X_arrive = d < 0 ? X_goal : graph_.nodes()[nodes[d]].seed_X_BA;
+      const ContactFormation arrive_cf = d < 0 ? goal_cf : CfOf(nodes[d]);
+      if (d >= 0 && !Valid(arrive_cf, X_arrive)) continue;
+      // Planned backwards, from the arrival (in contact, not judged) to the free start.
+      const std::optional<std::vector<Eigen::Isometry3d>> back =
+          FreeMotion(X_arrive, X_start, escapes);
+      if (!back) continue;
+      PlanResult contact;
+      if (d < 0) {
+        const std::optional<int> node = graph_.Find(goal_cf);
+        if (node) contact.node_sequence = {*node};
+        contact.cf_sequence = {goal_cf};
+        contact.waypoints = {{goal_cf, X_goal}};
+      } else {
+        contact = Run(X_arrive, arrive_cf, X_goal, goal_cf);
+        if (!contact.ok()) {
+          result.message = "no contact plan from an arrival configuration: " + contact.message;
+          continue;
+        }
+      }
+      result = std::move(contact);
+      result.cf_sequence.insert(result.cf_sequence.begin(), ContactFormation{});
+      std::vector<PlanWaypoint> waypoints;
+      for (auto it = back->rbegin(); it != back->rend(); ++it) {
+        waypoints.push_back({ContactFormation{}, *it});  // the start first
+      }
+      waypoints.insert(waypoints.end(), result.waypoints.begin(), result.waypoints.end());
+      result.waypoints = std::move(waypoints);
+      result.status = PlanStatus::kOk;
+      result.message.clear();
+      break;
+    }
+    return result;
+  }
+
   // Adds the roadmaps' counters to `result`.
   void Finish(PlanResult* result) {
     for (const auto& [node, roadmap] : roadmaps_) {
@@ -464,11 +531,13 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
   CFPLAN_THROW_UNLESS(options.time_budget_seconds >= 0.0, "planner: time_budget_seconds ",
                       options.time_budget_seconds, " < 0");
   const bool global = options.roadmap.path.check_global;
-  const ContactFormation start_cf = StateCf(pair, X_start, "start", global);
+  const ContactFormation start_cf = StateCf(pair, X_start, "start", global, /*allow_free=*/true);
   const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", global, /*allow_free=*/true);
   Planner planner(pair, graph, rng, options);
   PlanResult result;
-  if (goal_cf.empty() && !graph.Find(start_cf)) {
+  if (start_cf.empty()) {
+    result = planner.RunFromFreeStart(X_start, X_goal, goal_cf);
+  } else if (goal_cf.empty() && !graph.Find(start_cf)) {
     result.status = PlanStatus::kStartNotInGraph;
     result.message = "the start CF " + start_cf.ToString() + " is not a node of the graph";
   } else {
@@ -485,10 +554,11 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options) {
   const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", false, /*allow_free=*/true);
-  const ContactFormation start_cf = StateCf(pair, X_start, "start", false);
+  const ContactFormation start_cf = StateCf(pair, X_start, "start", false, /*allow_free=*/true);
   std::vector<GoalCf> roots;
   if (!goal_cf.empty()) roots.push_back({goal_cf, X_goal});
-  if (start_cf != goal_cf) roots.push_back({start_cf, X_start});
+  if (!start_cf.empty() && start_cf != goal_cf) roots.push_back({start_cf, X_start});
+  if (roots.empty()) return GraphResult{};  // both free: no contact state to plan through
   return GenerateContactStateGraph(pair, roots, rng, options);
 }
 

@@ -63,13 +63,28 @@ TEST(CfplanPlan, WritesACompliantPlanFromStartToGoal) {
   EXPECT_EQ(ReadTextFile(dir.File("p.json")), ReadTextFile(dir.File("q.json")));
 }
 
-TEST(CfplanPlan, StartWithoutContactIsBadInputAndWritesNothing) {
+TEST(CfplanPlan, StartOverlappingWithoutContactIsBadInputAndWritesNothing) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,45,1,0,0,0",
+  // Sunk 5 into the floor: no touching pair, but A and B overlap.
+  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,25,1,0,0,0",
                               "--out", dir.File("p.json")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("has no contact"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("has no contact but A overlaps B"), std::string::npos) << run.err;
   EXPECT_TRUE(dir.Entries().empty());
+}
+
+TEST(CfplanPlan, FreeStartIsPlannedFromAFreeMotion) {
+  TemporaryDirectory dir;
+  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,45,1,0,0,0",
+                              "--max-nodes", "12", "--out", dir.File("p.json"), "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
+  ASSERT_FALSE(doc["waypoints"].empty());
+  EXPECT_EQ(doc["waypoints"][0]["cf"], "");
+  EXPECT_EQ(doc["cf_sequence"][0], "");
+  const ContactPair pair = testing::CubeOnLPair();
+  const Eigen::Isometry3d X_last = PoseFromArray(doc["waypoints"].back()["pose"].get<PoseArray>());
+  EXPECT_EQ(Identify(pair, X_last).cf.ToString(), doc["waypoints"].back()["cf"].get<std::string>());
 }
 
 TEST(CfplanPlan, InvalidStartIsBadInputAndWritesNothing) {

@@ -279,16 +279,64 @@ TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
   EXPECT_NE(none.message.find("no CF sequence"), std::string::npos) << none.message;
 }
 
-TEST(PlanContactMotion, StartWithoutContactIsAnInputError) {
+TEST(PlanContactMotion, StartOverlappingWithoutContactOrInvalidIsAnInputError) {
   const ContactPair pair = CubeOnLPair();
   RandomGenerator rng(0);
   const ContactStateGraph graph;
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      PlanContactMotion(pair, graph, PoseAt(50, 40, 45), PoseAt(30, 40, 30), rng),
-      "has no contact");
+      PlanContactMotion(pair, graph, PoseAt(50, 40, 25), PoseAt(30, 40, 30), rng),
+      "has no contact but A overlaps B");  // sunk 5 into the floor: crossing, not touching
   CFPLAN_EXPECT_THROWS_MESSAGE(
       PlanContactMotion(pair, graph, PoseAt(25, 40, 30), PoseAt(30, 40, 30), rng),
       "not a valid configuration");  // on the floor, 5 deep in the wall
+}
+
+TEST(PlanContactMotion, FreeStartAboveTheFloorReachesTheCorner) {
+  // The cube held 15 above the floor: a free motion to the corner (or to a seed of the graph),
+  // then the contact plan.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = PoseAt(50, 40, 45);
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  ASSERT_TRUE(Identify(pair, X_start).cf.empty());
+  RandomGenerator rng(2);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_TRUE(plan.cf_sequence.front().empty());
+  EXPECT_TRUE(plan.waypoints.front().cf.empty());
+  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
+  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
+  EXPECT_EQ(plan.waypoints.back().cf, Identify(pair, X_goal).cf);
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  const PathResolution r = DefaultPathResolution(pair);
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+}
+
+TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
+  // Start and goal both free: the AGH peg 70 above its seated pose and 10 to the side; the
+  // straight line cuts the hole's rim, the escape point above the hole does not.
+  const Scenario scenario =
+      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
+  Eigen::Isometry3d X_start = X_goal;
+  X_start.translation() += Eigen::Vector3d(10, 0, 80);
+  ASSERT_TRUE(Identify(pair, X_start).cf.empty());
+  ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
+  RandomGenerator rng(0);
+  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng);
+  EXPECT_EQ(graph.graph.num_nodes(), 0);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  ASSERT_EQ(plan.cf_sequence.size(), 1u);
+  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  const PathResolution r = DefaultPathResolution(pair);
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
 }  // namespace

@@ -86,16 +86,17 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::kOk; }
 };
 
-/// Plans a contact motion from X_start (in contact) to X_goal over `graph`. The start and goal
-/// CFs are those identified at the poses. A goal without contact (e.g. a peg assembled with
+/// Plans a contact motion from X_start to X_goal over `graph`. The start and goal CFs are those
+/// identified at the poses. A start without contact is left by a free motion (straight, or
+/// through an escape point of the start or goal) to an arrival configuration — the goal, else the
+/// seeds of the graph's CFs nearest the start — from which the contact plan continues. A goal without contact (e.g. a peg assembled with
 /// clearance) is reached by a free motion (PlanFreePath: no contact, no overlap) from a
 /// departure configuration — the start, else the seeds of the graph's CFs nearest the goal
 /// (up to `transition_candidates`), each reached by a contact plan: the straight path, else two
 /// straight paths through an escape point of the goal (the goal translated along an axis of B or
 /// of A as far as nothing is met, found by GuardedTranslation; e.g. above a hole on its axis).
-/// @throws InputError when a pose is not rigid, the start has no contact (or the goal has none
-///         but A overlaps B there), or a pose is not a valid configuration
-///         of the CF identified there (degenerate contact, penetration, or overlap when
+/// @throws InputError when a pose is not rigid, a pose without contact overlaps B, or a pose
+///         in contact is not a valid configuration of the CF identified there (degenerate contact, penetration, or overlap when
 ///         `options.roadmap.path.check_global`), or an option is out of range.
 /// @returns the plan or a status with a message.
 PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& graph,
