@@ -171,7 +171,7 @@ class PlanCommand final : public Command {
          << " edges (graph " << grown.graphs << " of growing size)\n"
          << "plan: " << plan.cf_sequence.size() << " CFs, " << plan.waypoints.size()
          << " waypoints in " << seconds << " s including the graphs (" << plan.stats.attempts
-         << " CF sequences, " << plan.stats.roadmap_nodes << " roadmap nodes, "
+         << " CF sequences searched in the graph, " << plan.stats.roadmap_nodes << " roadmap nodes, "
          << plan.stats.local_paths_checked << " local paths checked)\n";
     for (const ContactFormation& cf : plan.cf_sequence) {
       text << "  " << (cf.empty() ? "free" : cf.TypeSummary()) << "  " << cf.ToString() << "\n";
