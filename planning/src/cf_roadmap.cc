@@ -4,13 +4,11 @@
 #include <limits>
 #include <tuple>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/graph/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
+#include "weighted_graph.h"
 
 namespace cfplan {
 
@@ -114,9 +112,7 @@ bool CfRoadmap::CheckEdge(int i, int j) {
 }
 
 std::optional<std::vector<int>> CfRoadmap::ShortestPath(int from, int to) const {
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                      boost::no_property,
-                                      boost::property<boost::edge_weight_t, double>>;
+  using Graph = planning_internal::WeightedGraph;
   Graph graph(nodes_.size());
   for (const auto& [key, edge] : edges_) {
     if (edge.state == EdgeState::kInvalid) continue;
@@ -125,19 +121,7 @@ std::optional<std::vector<int>> CfRoadmap::ShortestPath(int from, int to) const 
     if (foreign(key.first) || foreign(key.second)) continue;
     boost::add_edge(key.first, key.second, edge.length, graph);
   }
-  std::vector<Graph::vertex_descriptor> predecessor(nodes_.size());
-  std::vector<double> distance(nodes_.size(), std::numeric_limits<double>::infinity());
-  boost::dijkstra_shortest_paths(
-      graph, static_cast<Graph::vertex_descriptor>(from),
-      boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
-  // Boost marks unreached vertices by predecessor == itself (and distance DBL_MAX).
-  if (to != from && predecessor[to] == static_cast<Graph::vertex_descriptor>(to)) {
-    return std::nullopt;
-  }
-  std::vector<int> path{to};
-  while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
-  std::reverse(path.begin(), path.end());
-  return path;
+  return planning_internal::ShortestPath(graph, from, to);
 }
 
 RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd& exit,

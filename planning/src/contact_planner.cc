@@ -9,9 +9,6 @@
 #include <set>
 #include <utility>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/logging.h"
@@ -21,6 +18,7 @@
 #include "cfplan/graph/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "cfplan/sampling/guarded_motion.h"
+#include "weighted_graph.h"
 
 namespace cfplan {
 
@@ -342,28 +340,14 @@ class Planner {
 
   // High level: shortest CF sequence over the edges not removed (unit lengths).
   std::optional<std::vector<int>> CfSequence(int from, int to) const {
-    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                        boost::no_property,
-                                        boost::property<boost::edge_weight_t, double>>;
+    using Graph = planning_internal::WeightedGraph;
     const int n = graph_.num_nodes();
     Graph g(n);
     for (const CfEdge& e : graph_.edges()) {
       if (removed_.count(EdgeKey(e.parent, e.child))) continue;
       boost::add_edge(e.parent, e.child, 1.0, g);
     }
-    std::vector<Graph::vertex_descriptor> predecessor(n);
-    std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-    boost::dijkstra_shortest_paths(
-        g, static_cast<Graph::vertex_descriptor>(from),
-        boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
-    // Boost marks unreached vertices by predecessor == itself (and distance DBL_MAX).
-  if (to != from && predecessor[to] == static_cast<Graph::vertex_descriptor>(to)) {
-    return std::nullopt;
-  }
-    std::vector<int> path{to};
-    while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
-    std::reverse(path.begin(), path.end());
-    return path;
+    return planning_internal::ShortestPath(g, from, to);
   }
 
   CfRoadmap& RoadmapOf(int node) {

@@ -36,15 +36,28 @@ PlannerOptions SmallPlanner() {
 
 // Judges `plan` independently and checks that its CF sequence is a path in `graph` and that its
 // waypoints follow that sequence.
-void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
-                     const PlanResult& plan, const Eigen::Isometry3d& X_start,
-                     const Eigen::Isometry3d& X_goal, const PathResolution& resolution) {
+// Any plan, also with free motions (start or goal without contact): ends at the poses, every
+// waypoint and step judged independently (global overlap included).
+void ExpectCompliantPlanWithFreeMotion(const ContactPair& pair, const PlanResult& plan,
+                                       const Eigen::Isometry3d& X_start,
+                                       const Eigen::Isometry3d& X_goal,
+                                       const PathResolution& r) {
   ASSERT_TRUE(plan.ok()) << PlanStatusName(plan.status) << ": " << plan.message;
   ASSERT_FALSE(plan.waypoints.empty());
   EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
   EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
   EXPECT_EQ(plan.waypoints.front().cf, Identify(pair, X_start).cf);
   EXPECT_EQ(plan.waypoints.back().cf, Identify(pair, X_goal).cf);
+  std::vector<ClaimedWaypoint> claimed;
+  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+}
+
+void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
+                     const PlanResult& plan, const Eigen::Isometry3d& X_start,
+                     const Eigen::Isometry3d& X_goal, const PathResolution& resolution) {
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, resolution);
+  if (!plan.ok()) return;
   // The CF sequence is a path in the graph.
   ASSERT_EQ(plan.cf_sequence.size(), plan.node_sequence.size());
   for (std::size_t i = 0; i < plan.node_sequence.size(); ++i) {
@@ -60,10 +73,6 @@ void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
     ASSERT_LT(at, plan.cf_sequence.size()) << "waypoint CF " << w.cf.ToString()
                                            << " out of the sequence's order";
   }
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, resolution.max_translation_step,
-                              resolution.max_rotation_step, true));
 }
 
 TEST(PlanContactMotion, CubeOnLSlidesIntoTheCorner) {
@@ -140,16 +149,9 @@ TEST(PlanContactMotion, PegLeavesTheHoleWallForTheAssembledPoseWithClearance) {
   graph_options.max_nodes = kMaxGraphNodes;
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
-  ASSERT_TRUE(plan.ok()) << plan.message;
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), plan.node_sequence.size() + 1);
   EXPECT_TRUE(plan.cf_sequence.back().empty());
-  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
-  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
-  EXPECT_TRUE(plan.waypoints.back().cf.empty());
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
-  const PathResolution r = DefaultPathResolution(pair);
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
 TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
@@ -166,20 +168,14 @@ TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
   const ContactFormation start_cf = Identify(pair, X_start).cf;
   ASSERT_EQ(start_cf.size(), 1);
   ASSERT_EQ(start_cf[0].type(), ContactType::kFaceFace);
-  const PathResolution r = DefaultPathResolution(pair);
   ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
   RandomGenerator rng(0);
   GraphOptions graph_options;
   graph_options.max_nodes = kMaxGraphNodes;
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
-  ASSERT_TRUE(plan.ok()) << plan.message;
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_TRUE(plan.cf_sequence.back().empty());
-  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
-  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
   // The motion rises above the plate before it enters the hole.
   double highest = -1e9;
   for (const PlanWaypoint& w : plan.waypoints) highest = std::max(highest, w.X_BA.translation().z());
@@ -303,16 +299,8 @@ TEST(PlanContactMotion, FreeStartAboveTheFloorReachesTheCorner) {
   graph_options.max_nodes = kMaxGraphNodes;
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
-  ASSERT_TRUE(plan.ok()) << plan.message;
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_TRUE(plan.cf_sequence.front().empty());
-  EXPECT_TRUE(plan.waypoints.front().cf.empty());
-  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
-  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
-  EXPECT_EQ(plan.waypoints.back().cf, Identify(pair, X_goal).cf);
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
-  const PathResolution r = DefaultPathResolution(pair);
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
 TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
@@ -330,13 +318,8 @@ TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng);
   EXPECT_EQ(graph.graph.num_nodes(), 0);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
-  ASSERT_TRUE(plan.ok()) << plan.message;
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), 1u);
-  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
-  const PathResolution r = DefaultPathResolution(pair);
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
 }  // namespace
