@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,27 @@ PlannerOptions SmallPlanner() {
 
 // Judges `plan` independently and checks that its CF sequence is a path in `graph` and that its
 // waypoints follow that sequence.
+// The AGH square peg and its hole (data/scenarios/agh_4gon.yaml).
+Scenario AghScenario() {
+  return LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+}
+
+// A plan over a small planning graph (kMaxGraphNodes CFs from the start and goal CFs).
+struct SmallGraphPlan {
+  GraphResult graph;
+  PlanResult plan;
+};
+SmallGraphPlan PlanOverSmallGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
+                                  const Eigen::Isometry3d& X_goal, std::uint64_t seed) {
+  RandomGenerator rng(seed);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  SmallGraphPlan result;
+  result.graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
+  result.plan = PlanContactMotion(pair, result.graph.graph, X_start, X_goal, rng, SmallPlanner());
+  return result;
+}
+
 // Any plan, also with free motions (start or goal without contact): ends at the poses, every
 // waypoint and step judged independently (global overlap included).
 void ExpectCompliantPlanWithFreeMotion(const ContactPair& pair, const PlanResult& plan,
@@ -80,12 +102,7 @@ TEST(PlanContactMotion, CubeOnLSlidesIntoTheCorner) {
   const ContactPair pair = ScenarioContactPair(scenario);
   const Eigen::Isometry3d X_start = *scenario.start.X_BA;
   const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
-  RandomGenerator rng(0);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlannerOptions options = SmallPlanner();
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, options);
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 0);
   ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_EQ(plan.cf_sequence.size(), 2u);  // f-f on the floor, then f-f + f-f in the corner
   EXPECT_EQ(plan.cf_sequence.back().size(), 2);
@@ -100,11 +117,7 @@ TEST(PlanContactMotion, TurnedStartNextToTheWallGoesThroughTheRoadmap) {
   const ContactFormation floor = Identify(pair, X_start).cf;
   const CompliantPathRequest direct{floor, X_start, std::nullopt, X_goal, Identify(pair, X_goal).cf};
   ASSERT_FALSE(PlanCompliantPath(pair, direct).ok());
-  RandomGenerator rng(3);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 3);
   ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_GT(plan.stats.roadmap_nodes, 0);
   EXPECT_GT(plan.stats.local_paths_checked, 0);
@@ -125,12 +138,7 @@ TEST(PlanContactMotion, FromAnEdgeThroughTheFloorIntoTheCorner) {
   const Eigen::Isometry3d X_start = TiltedOnEdge(pair, 50, 0.3);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
   ASSERT_EQ(Identify(pair, X_start).cf.TypeSummary(), "e-f");
-  RandomGenerator rng(2);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng,
-                                            SmallPlanner());
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 2);
   ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_GE(plan.cf_sequence.size(), 3u);
 }
@@ -138,17 +146,12 @@ TEST(PlanContactMotion, FromAnEdgeThroughTheFloorIntoTheCorner) {
 TEST(PlanContactMotion, PegLeavesTheHoleWallForTheAssembledPoseWithClearance) {
   // The AGH square peg resting on the hole's +x wall; the goal (coaxial, clearance 0.35 per
   // side) has no contact: the plan ends with a free straight path.
-  const Scenario scenario =
-      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const Scenario scenario = AghScenario();
   const ContactPair pair = ScenarioContactPair(scenario);
   const Eigen::Isometry3d X_start = *scenario.start.X_BA;
   const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
   ASSERT_TRUE(Identify(pair, X_goal).cf.empty());
-  RandomGenerator rng(0);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 0);
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), plan.node_sequence.size() + 1);
   EXPECT_TRUE(plan.cf_sequence.back().empty());
@@ -158,8 +161,7 @@ TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
   // The AGH square peg standing on the plate's top face, half over the hole and turned 30 deg
   // about its axis: no straight free path reaches the seated goal (it would cut the hole's rim),
   // so the free motion goes through an escape point of the goal (above the hole, on its axis).
-  const Scenario scenario =
-      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const Scenario scenario = AghScenario();
   const ContactPair pair = ScenarioContactPair(scenario);
   const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
   Eigen::Isometry3d X_start = Eigen::Isometry3d::Identity();
@@ -169,11 +171,7 @@ TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
   ASSERT_EQ(start_cf.size(), 1);
   ASSERT_EQ(start_cf[0].type(), ContactType::kFaceFace);
   ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
-  RandomGenerator rng(0);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 0);
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_TRUE(plan.cf_sequence.back().empty());
   // The motion rises above the plate before it enters the hole.
@@ -294,20 +292,15 @@ TEST(PlanContactMotion, FreeStartAboveTheFloorReachesTheCorner) {
   const Eigen::Isometry3d X_start = PoseAt(50, 40, 45);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
   ASSERT_TRUE(Identify(pair, X_start).cf.empty());
-  RandomGenerator rng(2);
-  GraphOptions graph_options;
-  graph_options.max_nodes = kMaxGraphNodes;
-  const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 2);
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_TRUE(plan.cf_sequence.front().empty());
 }
 
 TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
-  // Start and goal both free: the AGH peg 70 above its seated pose and 10 to the side; the
+  // Start and goal both free: the AGH peg 80 above its seated pose and 10 to the side; the
   // straight line cuts the hole's rim, the escape point above the hole does not.
-  const Scenario scenario =
-      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/agh_4gon.yaml");
+  const Scenario scenario = AghScenario();
   const ContactPair pair = ScenarioContactPair(scenario);
   const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
   Eigen::Isometry3d X_start = X_goal;
