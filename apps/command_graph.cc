@@ -15,6 +15,7 @@
 #include "cfplan/graph/lmc_discovery.h"
 #include "cli_common.h"
 #include "command_registry.h"
+#include "progress_bar.h"
 
 namespace cfplan::app {
 namespace {
@@ -113,6 +114,8 @@ class GraphCommand final : public Command {
                         ") reached one; give a goal pose in contact (--goal-pose) or --goal-cf");
     GraphOptions options;
     options.max_nodes = max_nodes_;
+    ProgressBar progress("graph: CFs examined", static_cast<int>(goals.size()), common.quiet);
+    options.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
     const GraphResult result = GenerateContactStateGraph(pair, goals, rng, options);
 
     nlohmann::json document = GraphJson(result);

@@ -29,6 +29,12 @@ void ProgressBar::Advance(int steps) {
   if (done_ == total_ || now - last_draw_ >= kRedrawInterval) Draw();
 }
 
+void ProgressBar::Update(int done, int total) {
+  total_ = std::max(total, 0);
+  done_ = std::clamp(done, 0, total_);
+  Advance(0);
+}
+
 void ProgressBar::Draw() {
   last_draw_ = std::chrono::steady_clock::now();
   const int filled = total_ > 0 ? done_ * kBarWidth / total_ : kBarWidth;

@@ -20,6 +20,9 @@ class ProgressBar {
 
   /// Marks `steps` more steps done and redraws when due.
   void Advance(int steps = 1);
+  /// Sets the steps done and the total (for work whose size grows as it goes, e.g. a graph), and
+  /// redraws when due.
+  void Update(int done, int total);
   /// True when the bar is drawn (stderr is a terminal and not quiet).
   bool enabled() const { return enabled_; }
 

@@ -77,6 +77,7 @@ GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector
         {goal.cf, ComputeDof(pair, goal.cf, goal.seed_X_BA), goal.seed_X_BA, true}));
   }
   // Divide: breadth-first over less-constrained neighbours.
+  int processed = 0;
   while (!queue.empty()) {
     const int parent = queue.front();
     queue.pop_front();
@@ -110,6 +111,8 @@ GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector
       }
       graph.AddEdge(edge);
     }
+    ++processed;
+    if (options.on_progress) options.on_progress(processed, graph.num_nodes());
   }
   Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed{}",
                  graph.num_nodes(), graph.num_edges(), result.candidates, result.unseeded,

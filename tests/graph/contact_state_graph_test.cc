@@ -126,3 +126,29 @@ TEST_F(ContactStateGraphTest, InvalidGoalSeedIsAnInputError) {
 
 }  // namespace
 }  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+// The progress callback sees every CF examined once, in order, never more than are known, and
+// ends with all of them examined.
+TEST_F(ContactStateGraphTest, ReportsProgressPerCfExamined) {
+  RandomGenerator rng(1);
+  GraphOptions options;
+  options.max_nodes = 12;
+  std::vector<std::pair<int, int>> calls;
+  options.on_progress = [&](int examined, int known) { calls.emplace_back(examined, known); };
+  const GraphResult result = GenerateContactStateGraph(pair_, {Corner()}, rng, options);
+  ASSERT_EQ(static_cast<int>(calls.size()), result.graph.num_nodes());
+  for (size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, static_cast<int>(i) + 1);
+    EXPECT_GE(calls[i].second, calls[i].first);
+    if (i > 0) {
+      EXPECT_GE(calls[i].second, calls[i - 1].second);
+    }
+  }
+  EXPECT_EQ(calls.back().second, result.graph.num_nodes());
+}
+
+}  // namespace
+}  // namespace cfplan

@@ -5,6 +5,7 @@
 /// less-constrained neighbours found from it.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -75,6 +76,9 @@ struct GraphOptions {
   int max_nodes = 1000;
   /// How seeds of neighbours are searched.
   SeedSearchOptions seed_search;
+  /// Called after each CF's neighbours were examined, with the CFs examined so far and the CFs
+  /// in the graph so far (equal once the growth ends; e.g. for a progress bar). May be empty.
+  std::function<void(int examined, int known)> on_progress;
 };
 
 /// The generator's result.
