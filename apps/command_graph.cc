@@ -114,9 +114,13 @@ class GraphCommand final : public Command {
                         ") reached one; give a goal pose in contact (--goal-pose) or --goal-cf");
     GraphOptions options;
     options.max_nodes = max_nodes_;
-    ProgressBar progress("graph: CFs examined", static_cast<int>(goals.size()), common.quiet);
-    options.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
-    const GraphResult result = GenerateContactStateGraph(pair, goals, rng, options);
+    const GraphResult result = [&] {
+      // The bar is cleared (destroyed) before any output is written.
+      ProgressBar progress("graph: CFs examined", static_cast<int>(goals.size()), common.quiet);
+      GraphOptions with_progress = options;
+      with_progress.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
+      return GenerateContactStateGraph(pair, goals, rng, with_progress);
+    }();
 
     nlohmann::json document = GraphJson(result);
     document["scenario"] = scenario.path;
