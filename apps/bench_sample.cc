@@ -53,8 +53,8 @@ class BenchSampleCommand final : public Command {
     app.add_option("--ompl-count", ompl_count_, "OMPL ProjectedStateSpace samples per row")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    app.add_flag("--verify", verify_,
-                 "Also check the samples that are valid by construction inside the sampler "
+    app.add_flag("--unchecked", unchecked_,
+                 "Return the samples valid by construction unchecked, as in the paper "
                  "(valid_fraction is always measured, outside the timed part)");
     AddOutputOptions(app, &output_);
   }
@@ -77,7 +77,7 @@ class BenchSampleCommand final : public Command {
     nlohmann::json table = nlohmann::json::array();
     std::ostringstream text;
     text << "cfplan bench sample: " << count_ << " samples per row (CPU time, one core"
-         << (verify_ ? ", every sample checked inside the sampler" : "") << "), OMPL ProjectedStateSpace "
+         << (unchecked_ ? ", samples valid by construction unchecked" : ", every sample checked inside the sampler") << "), OMPL ProjectedStateSpace "
          << ompl_count_ << " samples per row\n";
     text << "CF            strategy  s/1000   paper s/1000  x paper  valid  conv max  resample max"
             "  OMPL samples/s  OMPL valid  OMPL valid/s  cfplan valid/s  x OMPL\n";
@@ -90,7 +90,7 @@ class BenchSampleCommand final : public Command {
       request.seed_X_BA = e.seed_X_BA;
       request.count = count_;
       request.strategy = row.strategy;
-      request.verify_direct = verify_;
+      request.verify_direct = !unchecked_;
       RandomGenerator rng(common.seed);
       const double start = CpuSeconds();
       const SampleResult result = SampleContacts(*e.pair, request, rng);
@@ -121,7 +121,7 @@ class BenchSampleCommand final : public Command {
                        {"figure", e.figure},
                        {"dof", e.paper_dof},
                        {"strategy", SampleStrategyName(row.strategy)},
-                       {"verify_direct", verify_},
+                       {"verify_direct", !unchecked_},
                        {"samples", result.samples.size()},
                        {"status", SampleStatusName(result.status)},
                        {"seconds_per_1000", Number(seconds_per_1000)},
@@ -161,7 +161,7 @@ class BenchSampleCommand final : public Command {
   std::string data_dir_ = CFPLAN_DATA_DIR;
   int count_ = 1000;
   int ompl_count_ = 1000;
-  bool verify_ = false;
+  bool unchecked_ = false;
   OutputOptions output_;
 };
 

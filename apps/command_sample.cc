@@ -43,8 +43,10 @@ class SampleCommand final : public Command {
     app.add_flag("--projection", projection_,
                  "Sample by projection onto the constraint manifold instead of the paper's method");
     app.add_flag("--global", global_, "Require globally valid samples (no overlap anywhere)");
-    app.add_flag("--verify", verify_,
-                 "Also check with identification the samples that are valid by construction");
+    app.add_flag("--unchecked", unchecked_,
+                 "Return the samples Direct Calculation makes valid by construction unchecked (the "
+                 "paper's method, faster; can return penetrating samples near concave corners and "
+                 "hole rims)");
     app.add_option("--out", out_path_, "JSON output file (written atomically)")->required();
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A at the samples");
     app.add_option("--vrml-max", vrml_max_, "Largest number of samples drawn in the VRML file")
@@ -81,7 +83,7 @@ class SampleCommand final : public Command {
     request.k = k_;
     request.max_tries_per_sample = max_tries_;
     request.globally_valid = global_;
-    request.verify_direct = verify_;
+    request.verify_direct = !unchecked_;
     request.method = projection_ ? SampleMethod::kProjection : SampleMethod::kAuto;
 
     // Sample in chunks (each continuing from the last sample, same generator) for the progress
@@ -152,7 +154,7 @@ class SampleCommand final : public Command {
   int max_tries_ = 1000;
   bool projection_ = false;
   bool global_ = false;
-  bool verify_ = false;
+  bool unchecked_ = false;
   std::string out_path_;
   std::string vrml_path_;
   int vrml_max_ = 100;

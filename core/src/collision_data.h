@@ -49,6 +49,15 @@ struct TriangleMesh {
   std::vector<OrientedTriangle> part_triangles;
   std::vector<Eigen::AlignedBox3d> part_boxes;
   std::vector<Eigen::Vector3d> triangle_normals;
+  /// triangle_edges[i][k]: the polyhedron edge that side k of triangle i (its vertex k to k + 1)
+  /// lies on, or -1 for a diagonal of the face's triangulation.
+  std::vector<std::array<int, 3>> triangle_edges;
+  /// Angle-weighted pseudonormals (Baerentzen and Aanaes, 2005) in the part's frame: of each
+  /// vertex, and of each triangle side (the normalised sum of its two triangles' normals). At the
+  /// point c of the surface closest to p, the sign of pseudonormal . (p - c) tells whether p is
+  /// outside (+) or inside (-) the part, whichever feature (face, side, vertex) c lies on.
+  std::vector<Eigen::Vector3d> vertex_pseudonormals;
+  std::vector<std::array<Eigen::Vector3d, 3>> side_pseudonormals;
   /// face_boxes[f]: the box of face f in the part's frame.
   std::vector<Eigen::AlignedBox3d> face_boxes;
   /// edge_boxes[e]: the box of edge e in the part's frame.

@@ -1,6 +1,8 @@
 #include "cfplan/core/contact_pair.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "cfplan/core/error.h"
 #include "collision_data.h"
@@ -32,6 +34,39 @@ std::vector<FaceIndex> StarOf(const Polyhedron& P, const std::vector<VertexIndex
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
   return faces;
+}
+
+// Triangle sides' polyhedron edges and the pseudonormals of vertices and sides.
+void AddPseudonormals(const Polyhedron& P, TriangleMesh& mesh) {
+  const int n = static_cast<int>(mesh.triangles.size());
+  std::map<std::pair<int, int>, Eigen::Vector3d> side_sum;
+  mesh.vertex_pseudonormals.assign(P.num_vertices(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) {
+    const OrientedTriangle& t = mesh.part_triangles[i];
+    const Eigen::Vector3d& normal = mesh.triangle_normals[i];
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles[i][k].value(), b = mesh.triangles[i][(k + 1) % 3].value();
+      Eigen::Vector3d& sum = side_sum.try_emplace({std::min(a, b), std::max(a, b)},
+                                                  Eigen::Vector3d::Zero()).first->second;
+      sum += normal;
+      const Eigen::Vector3d u = t.p_F[(k + 1) % 3] - t.p_F[k];
+      const Eigen::Vector3d w = t.p_F[(k + 2) % 3] - t.p_F[k];
+      const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+      mesh.vertex_pseudonormals[a] += angle * normal;
+    }
+  }
+  for (Eigen::Vector3d& v : mesh.vertex_pseudonormals) v.normalize();
+  mesh.triangle_edges.resize(n);
+  mesh.side_pseudonormals.resize(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const VertexIndex a = mesh.triangles[i][k], b = mesh.triangles[i][(k + 1) % 3];
+      mesh.side_pseudonormals[i][k] =
+          side_sum[{std::min(a.value(), b.value()), std::max(a.value(), b.value())}].normalized();
+      const EdgeIndex e = mesh.on_face_boundary[i][k] ? P.FindEdge(a, b) : EdgeIndex();
+      mesh.triangle_edges[i][k] = e.is_valid() ? e.value() : -1;
+    }
+  }
 }
 
 }  // namespace
@@ -71,6 +106,7 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     t.on_face_boundary = mesh.on_face_boundary[i];
     mesh.triangle_normals.push_back(TriangleUnitNormal(t.p_F));
   }
+  AddPseudonormals(P, mesh);
   for (int f = 0; f < P.num_faces(); ++f) {
     Eigen::AlignedBox3d& box = mesh.face_boxes.emplace_back();
     for (const auto& loop : P.face(FaceIndex(f)).loops) {

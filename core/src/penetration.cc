@@ -2,6 +2,8 @@
 #include "cfplan/core/logging.h"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/pose.h"
+#include "cfplan/core/predicates.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
 
@@ -95,23 +98,344 @@ class FacePlacer {
   std::vector<Eigen::AlignedBox3d> face_boxes_;
 };
 
-// True when some pair of triangles, one of face fa of A and one of face fb of B, crosses.
-bool AnyCrossing(FacePlacer& A, FaceIndex fa, FacePlacer& B, FaceIndex fb, double tol) {
-  const Vec3 margin = Vec3::Constant(tol);
+// Gate of the penetration tests, relative to the contact tolerance: triangle pairs that cross by
+// this much (TrianglesCross) are candidates, and the depth of the overlap there decides. Below
+// the contact tolerance so that no overlap deeper than the tolerance is missed by the triangle
+// rules' length-based tests (a sharp vertex pushed in crosses only once its sections exceed the
+// gate), above rounding so that exact contacts are not candidates.
+constexpr double kRelativeCrossingGate = 0.1;
+
+// The depth of an overlap at one feature pair, with the features (DESIGN.md: penetration is
+// reported with its depth and elements).
+struct DepthFeature {
+  double depth = 0.0;
+  ElementRef a, b;
+  Vec3 p_B = Vec3::Zero();
+};
+
+// The surface point of a part nearest to p (in the part's frame), with the signed distance of p
+// to the surface there: negative inside, by the pseudonormal of the feature (face, side or vertex
+// of a triangle) the nearest point lies on. Triangles whose boxes are farther than the best so
+// far are skipped.
+struct NearestSurfacePoint {
+  double signed_distance = std::numeric_limits<double>::infinity();
+  int triangle = -1;
+};
+
+NearestSurfacePoint SignedDistanceToSurface(const TriangleMesh& mesh, const Vec3& p_P) {
+  NearestSurfacePoint best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(mesh.triangles.size()); ++i) {
+    if (mesh.part_boxes[i].exteriorDistance(p_P) >= best_distance) continue;
+    const TriangleClosestPoint c = ClosestPointOnTriangle(p_P, mesh.part_triangles[i].p_F);
+    const double distance = (c.point - p_P).norm();
+    if (distance >= best_distance) continue;
+    best_distance = distance;
+    const Vec3& normal = c.feature == 0   ? mesh.triangle_normals[i]
+                         : c.feature <= 3 ? mesh.side_pseudonormals[i][c.feature - 1]
+                                          : mesh.vertex_pseudonormals[mesh.triangles[i][c.feature - 4]];
+    best.signed_distance = normal.dot(p_P - c.point) < 0.0 ? -distance : distance;
+    best.triangle = i;
+  }
+  return best;
+}
+
+// One penetration query at a pose. A local query (paper §3: penetration through the elements
+// of a PC and those directly connected to them) counts a point inside the other part only when
+// the nearest surface point is on one of that part's star faces; a global query (null stars)
+// counts all.
+struct DepthQuery {
+  const ContactPair& pair;
+  Eigen::Isometry3d X_BA;
+  Eigen::Isometry3d X_AB;
+  const std::vector<FaceIndex>* star_A = nullptr;
+  const std::vector<FaceIndex>* star_B = nullptr;
+};
+
+// The depth of a point whose nearest surface point on a part is `nearest`: its distance inside,
+// or 0 when outside or, for a local query, when the nearest face is not one of the star's.
+double DepthInside(const NearestSurfacePoint& nearest, const TriangleMesh& mesh,
+                   const std::vector<FaceIndex>* star) {
+  if (nearest.triangle < 0 || !(nearest.signed_distance < 0.0)) return 0.0;
+  if (star != nullptr &&
+      !std::binary_search(star->begin(), star->end(), mesh.triangle_face[nearest.triangle])) {
+    return 0.0;
+  }
+  return -nearest.signed_distance;
+}
+
+// When triangle ta of A (placed by X_BA) lies in the plane of triangle tb of B (within the
+// tolerance) with the same orientation and they overlap, a point of the overlap (in B).
+std::optional<Vec3> CoplanarOverlapPoint(const DepthQuery& q, int ta, int tb) {
+  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
+  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
+  const double tol = q.pair.tolerances().length;
+  const Vec3& n = mesh_B.triangle_normals[tb];
+  const std::array<Vec3, 3>& b = mesh_B.part_triangles[tb].p_F;
+  if (!(n.dot(q.X_BA.linear() * mesh_A.triangle_normals[ta]) > 0.0)) return std::nullopt;
+  std::array<Vec3, 3> a;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = q.X_BA * mesh_A.part_triangles[ta].p_F[k];
+    if (std::abs(n.dot(a[k] - b[0])) > tol) return std::nullopt;
+  }
+  const std::array<Vec3, 2> basis = PlaneBasis(n);
+  std::array<Eigen::Vector2d, 3> a2, b2;
+  for (int k = 0; k < 3; ++k) {
+    a2[k] = ProjectOntoBasis(basis, a[k]);
+    b2[k] = ProjectOntoBasis(basis, b[k]);
+  }
+  std::vector<Eigen::Vector2d> corners;
+  if (TriangleOverlapArea(a2, b2, &corners) <= tol * tol || corners.empty()) return std::nullopt;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& x : corners) centre += x;
+  centre /= static_cast<double>(corners.size());
+  return basis[0] * centre.x() + basis[1] * centre.y() + n * n.dot(b[0]);
+}
+
+// The distance from `origin` (in the part's frame) along the unit direction `dir` to the first
+// triangle of the part hit farther than `skip` (Moeller-Trumbore); infinity when none is.
+double RayDepth(const TriangleMesh& mesh, const Vec3& origin, const Vec3& dir, double skip) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const OrientedTriangle& t : mesh.part_triangles) {
+    const Vec3 e1 = t.p_F[1] - t.p_F[0], e2 = t.p_F[2] - t.p_F[0];
+    const Vec3 h = dir.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) <= 1e-300) continue;
+    const Vec3 s = origin - t.p_F[0];
+    const double u = s.dot(h) / det;
+    const Vec3 r = s.cross(e1);
+    const double v = dir.dot(r) / det;
+    const double distance = e2.dot(r) / det;
+    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && distance > skip) {
+      best = std::min(best, distance);
+    }
+  }
+  return best;
+}
+
+// The middle of the part of segment [p0, p1] that lies over triangle t (within the prism of its
+// sides, in the triangle's frame), or nullopt when none does.
+std::optional<Vec3> MiddleOver(const Vec3& p0, const Vec3& p1, const std::array<Vec3, 3>& t,
+                               const Vec3& n) {
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 inward = n.cross(t[(k + 1) % 3] - t[k]);
+    const double s0 = inward.dot(p0 - t[k]), s1 = inward.dot(p1 - t[k]);
+    if (s0 < 0.0 && s1 < 0.0) return std::nullopt;
+    if (s0 < 0.0) lo = std::max(lo, s0 / (s0 - s1));
+    if (s1 < 0.0) hi = std::min(hi, s0 / (s0 - s1));
+    if (lo > hi) return std::nullopt;
+  }
+  return p0 + 0.5 * (lo + hi) * (p1 - p0);
+}
+
+// True when the segment [x0, x1] (in P's frame) crosses the planes of both faces of `edge` at
+// points of the faces (within tol of them).
+bool CrossesFacesNear(const Polyhedron& P, const TriangleMesh& mesh, const Edge& edge,
+                      const Vec3& x0, const Vec3& x1, double tol) {
+  for (FaceIndex f : {edge.left, edge.right}) {
+    const Face& face = P.face(f);
+    const double d0 = face.n_P.dot(x0) - face.offset, d1 = face.n_P.dot(x1) - face.offset;
+    if ((d0 > 0.0) == (d1 > 0.0) || d0 == d1) return false;
+    const Vec3 x = x0 + (d0 / (d0 - d1)) * (x1 - x0);
+    const FacePlanePolygon& fp = mesh.face_polygons[f.value()];
+    if (LocatePoint(fp.polygon, ProjectOntoBasis(fp.basis, x), tol) == PointLocation::kOutside) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// True when the unit direction v (perpendicular to an edge) lies in the cone spanned by the
+// edge's two face normals n1, n2, or within kConeSlack [rad] of it: at an edge on a face of the
+// other part (e-f, f-e) the direction between the edges is one of the face normals up to the
+// rounding of a direction between points a few tolerances apart.
+constexpr double kConeSlack = 1e-6;
+
+bool InNormalCone(const Vec3& n1, const Vec3& n2, const Vec3& v) {
+  const Vec3 axis = n1.cross(n2).normalized();
+  return n1.cross(v).dot(axis) >= -kConeSlack && v.cross(n2).dot(axis) >= -kConeSlack;
+}
+
+// The depth of the overlap where triangle ta of A (placed by X_BA) crosses triangle tb of B:
+// the largest of the depth inside B of ta's vertices, the depth inside A of tb's vertices, and
+// the depth inside one part of the middle of an edge of the other's triangle where it passes
+// over the first's, and the distance between a polyhedron edge of ta and one of tb that pass
+// through each other. An overlap of two polyhedral surfaces is deepest at such features; the
+// depth is the translation that would undo it there.
+DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
+  const Polyhedron& A = q.pair.moving();
+  const Polyhedron& B = q.pair.fixed();
+  const ContactPair::CollisionData& data = q.pair.collision_data();
+  const TriangleMesh& mesh_A = data.moving;
+  const TriangleMesh& mesh_B = data.fixed;
+  DepthFeature deepest;
+  auto consider = [&](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest.depth) deepest = {depth, a, b, p_B};
+  };
+  // Across a concave edge g of B (a side of tb), the plane of g's other face f runs inside B:
+  // the part of ta (or of one of its edges) lying in that plane beyond g is as deep inside B as
+  // it is behind tb's face. (Nothing else measures a face or an edge of A lying on a face of B
+  // and reaching over its concave boundary, in the plane.)
+  const double tol_overhang = q.pair.tolerances().length;
+  std::array<Vec3, 3> placed;
+  for (int k = 0; k < 3; ++k) placed[k] = q.X_BA * mesh_A.part_triangles[ta].p_F[k];
+  for (int l = 0; l < 3; ++l) {
+    const int g = mesh_B.triangle_edges[tb][l];
+    if (g < 0 || B.edge(EdgeIndex(g)).convex) continue;
+    const Edge& edge_g = B.edge(EdgeIndex(g));
+    const FaceIndex own = mesh_B.triangle_face[tb];
+    const Face& behind = B.face(own);
+    const Face& plane = B.face(edge_g.left == own ? edge_g.right : edge_g.left);
+    const Vec3& g0 = B.vertex(edge_g.v0).p_P;
+    const Vec3& g1 = B.vertex(edge_g.v1).p_P;
+    auto in_plane = [&](const Vec3& x) {
+      return std::abs(plane.n_P.dot(x) - plane.offset) <= tol_overhang;
+    };
+    auto depth_of = [&](const Vec3& x) { return behind.offset - behind.n_P.dot(x); };
+    // The points of segment [x0, x1] within g's extent: their deepest behind tb's face.
+    auto segment_depth = [&](const Vec3& x0, const Vec3& x1) {
+      const Vec3 w = edge_g.direction_P;
+      const double s0 = w.dot(x0 - g0), s1 = w.dot(x1 - g0), length = w.dot(g1 - g0);
+      double lo = 0.0, hi = 1.0;
+      if (s0 == s1) {
+        if (s0 < 0.0 || s0 > length) return 0.0;
+      } else {
+        const double t_start = (0.0 - s0) / (s1 - s0), t_end = (length - s0) / (s1 - s0);
+        lo = std::max(lo, std::min(t_start, t_end));
+        hi = std::min(hi, std::max(t_start, t_end));
+        if (lo > hi) return 0.0;
+      }
+      return std::max(depth_of(x0 + lo * (x1 - x0)), depth_of(x0 + hi * (x1 - x0)));
+    };
+    const bool whole = in_plane(placed[0]) && in_plane(placed[1]) && in_plane(placed[2]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& x0 = placed[k];
+      const Vec3& x1 = placed[(k + 1) % 3];
+      if (!(whole || (mesh_A.triangle_edges[ta][k] >= 0 && in_plane(x0) && in_plane(x1)))) continue;
+      consider(segment_depth(x0, x1),
+               whole ? ElementRef::Face(mesh_A.triangle_face[ta].value())
+                     : ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
+               ElementRef::Edge(g), x0);
+    }
+  }
+  if (const std::optional<Vec3> c = CoplanarOverlapPoint(q, ta, tb)) {
+    // Faces in one plane with the same orientation: both solids lie behind it, and overlap as
+    // deep as the thinner of them is there.
+    const Vec3 into = -mesh_B.triangle_normals[tb];
+    const double tol = q.pair.tolerances().length;
+    const double depth = std::min(RayDepth(mesh_B, *c, into, tol),
+                                  RayDepth(mesh_A, q.X_AB * *c, q.X_AB.linear() * into, tol));
+    consider(depth, ElementRef::Face(mesh_A.triangle_face[ta].value()),
+             ElementRef::Face(mesh_B.triangle_face[tb].value()), *c);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const VertexIndex v = mesh_A.triangles[ta][k];
+    const Vec3 p_B = q.X_BA * A.vertex(v).p_P;
+    const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, p_B);
+    if (in_B.triangle >= 0) {
+      consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Vertex(v.value()),
+               ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), p_B);
+    }
+    const VertexIndex w = mesh_B.triangles[tb][k];
+    const Vec3& q_B = B.vertex(w).p_P;
+    const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, q.X_AB * q_B);
+    if (in_A.triangle >= 0) {
+      consider(DepthInside(in_A, mesh_A, q.star_A), ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
+               ElementRef::Vertex(w.value()), q_B);
+    }
+  }
+  // Edges of one triangle passing behind the other: the middle of the part of the edge over
+  // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
+  for (int k = 0; k < 3; ++k) {
+    if (mesh_A.triangle_edges[ta][k] >= 0) {
+      const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
+      const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
+      if (const std::optional<Vec3> mid = MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F,
+                                                     mesh_B.triangle_normals[tb])) {
+        const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
+        consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
+                 ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), *mid);
+      }
+    }
+    if (mesh_B.triangle_edges[tb][k] >= 0) {
+      const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
+      const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
+      if (const std::optional<Vec3> mid = MiddleOver(q.X_AB * q0, q.X_AB * q1,
+                                                     mesh_A.part_triangles[ta].p_F,
+                                                     mesh_A.triangle_normals[ta])) {
+        const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
+        consider(DepthInside(in_A, mesh_A, q.star_A),
+                 ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
+                 ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *mid);
+      }
+    }
+  }
+  const double sin_parallel = std::sin(q.pair.tolerances().angle);
+  const double tol = q.pair.tolerances().length;
+  for (int k = 0; k < 3; ++k) {
+    const int ea = mesh_A.triangle_edges[ta][k];
+    if (ea < 0) continue;
+    const Edge& edge_A = A.edge(EdgeIndex(ea));
+    const Vec3 p0 = q.X_BA * A.vertex(edge_A.v0).p_P, p1 = q.X_BA * A.vertex(edge_A.v1).p_P;
+    for (int l = 0; l < 3; ++l) {
+      const int eb = mesh_B.triangle_edges[tb][l];
+      if (eb < 0) continue;
+      const Edge& edge_B = B.edge(EdgeIndex(eb));
+      const Vec3& q0 = B.vertex(edge_B.v0).p_P;
+      const Vec3& q1 = B.vertex(edge_B.v1).p_P;
+      if ((p1 - p0).normalized().cross((q1 - q0).normalized()).norm() <= sin_parallel) continue;
+      const SegmentClosestPoints c = ClosestPointsOfSegments(p0, p1, q0, q1);
+      if (!(c.s > 0.0 && c.s < 1.0 && c.t > 0.0 && c.t < 1.0) || !(c.distance > 0.0)) continue;
+      // Two convex edges pass through each other by `distance` when m, from A's edge to B's,
+      // points into A and out of B (-m among the normals of A's faces at its edge, m among B's):
+      // the wedges of their faces then overlap in the tetrahedron whose corners are where each
+      // edge crosses the other edge's two face planes, and only the plane of normal m, with A
+      // moved back by the distance, separates them. That holds where the faces and edges are
+      // there: every corner on its edge and in its face. (A convex edge cannot cross a concave
+      // one at a point without penetrating already; vertex and edge-middle depths cover them.)
+      if (!edge_A.convex || !edge_B.convex) continue;
+      const Vec3 m = (c.q - c.p) / c.distance;
+      const Eigen::Matrix3d R_BA = q.X_BA.linear();
+      if (!InNormalCone(R_BA * A.face(edge_A.left).n_P, R_BA * A.face(edge_A.right).n_P, -m) ||
+          !InNormalCone(B.face(edge_B.left).n_P, B.face(edge_B.right).n_P, m) ||
+          !CrossesFacesNear(B, mesh_B, edge_B, p0, p1, tol) ||
+          !CrossesFacesNear(A, mesh_A, edge_A, q.X_AB * q0, q.X_AB * q1, tol)) {
+        continue;
+      }
+      consider(c.distance, ElementRef::Edge(ea), ElementRef::Edge(eb), c.q);
+    }
+  }
+  return deepest;
+}
+
+// The deepest overlap (deeper than `depth_threshold`) where a triangle of face fa of A crosses
+// one of face fb of B; with `first`, the first such overlap found.
+std::optional<DepthFeature> DeepCrossing(FacePlacer& A, FaceIndex fa, FacePlacer& B, FaceIndex fb,
+                                         const DepthQuery& q, double gate, double depth_threshold,
+                                         bool first) {
+  const Vec3 margin = Vec3::Constant(q.pair.tolerances().length);
   const auto [a_first, a_last] = A.Range(fa);
   const auto [b_first, b_last] = B.Range(fb);
   const Eigen::AlignedBox3d face_a(A.face_box(fa).min() - margin, A.face_box(fa).max() + margin);
-  if (!face_a.intersects(B.face_box(fb))) return false;
+  if (!face_a.intersects(B.face_box(fb))) return std::nullopt;
+  std::optional<DepthFeature> deepest;
   for (int i = a_first; i < a_last; ++i) {
     const Eigen::AlignedBox3d box_a(A.box(i).min() - margin, A.box(i).max() + margin);
     if (!box_a.intersects(B.face_box(fb))) continue;
     for (int j = b_first; j < b_last; ++j) {
-      if (box_a.intersects(B.box(j)) &&
-          TrianglesCross(A.triangle(i), A.normal(i), B.triangle(j), B.normal(j), tol))
-        return true;
+      if (!box_a.intersects(B.box(j)) ||
+          !TrianglesCross(A.triangle(i), A.normal(i), B.triangle(j), B.normal(j), gate)) {
+        continue;
+      }
+      const DepthFeature f = CrossingDepth(q, i, j);
+      if (f.depth > depth_threshold && (!deepest || f.depth > deepest->depth)) {
+        deepest = f;
+        if (first) return deepest;
+      }
     }
   }
-  return false;
+  return deepest;
 }
 
 // Solid angle of triangle (a, b, c) seen from the origin, signed by orientation (Van Oosterom
@@ -155,18 +479,21 @@ std::vector<Vec3> SamplePoints(const Polyhedron& P, const Eigen::Isometry3d& X) 
   return points;
 }
 
-// True when the first sample point of `inner` (placed by X_inner) that is off the surface of
-// `outer` (placed by X_outer) lies inside `outer`. Without boundary crossings, the boundary of
-// `inner` is inside, outside or on that of `outer`, so one such point decides.
-bool ClearPointInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
-                      const Polyhedron& outer, const Eigen::Isometry3d& X_outer, double tol) {
+// The first sample point of `inner` (placed by X_inner) that is off the surface of `outer`
+// (placed by X_outer), when it lies inside `outer`, in outer's frame. Without boundary crossings,
+// the boundary of `inner` is inside, outside or on that of `outer`, so one such point decides.
+std::optional<Vec3> ClearPointInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
+                                     const Polyhedron& outer, const Eigen::Isometry3d& X_outer,
+                                     double tol) {
   Eigen::AlignedBox3d box;
   for (const Vertex& v : outer.vertices()) box.extend(X_outer * v.p_P);
   for (const Vec3& q : SamplePoints(inner, X_inner)) {
     const PointLocation location = Locate(q, outer, X_outer, box, tol);
-    if (location != PointLocation::kOnSurface) return location == PointLocation::kInside;
+    if (location == PointLocation::kOnSurface) continue;
+    if (location == PointLocation::kOutside) return std::nullopt;
+    return X_outer.inverse(Eigen::Isometry) * q;
   }
-  return false;
+  return std::nullopt;
 }
 
 // Calls visit(triangle of A, triangle of B) for every pair of BVH leaves whose bounding volumes
@@ -206,8 +533,9 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
 
 }  // namespace
 
-bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
-                         const Eigen::Isometry3d& X_BA) {
+std::optional<Penetration> FindLocalPenetration(const ContactPair& pair,
+                                                const ContactFormation& cf,
+                                                const Eigen::Isometry3d& X_BA, bool deepest) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
                       X_BA.matrix());
   const Polyhedron& A = pair.moving();
@@ -218,6 +546,7 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
   const ContactPair::CollisionData& data = pair.collision_data();
   FacePlacer placer_A(A, data.moving, X_BA);
   FacePlacer placer_B(B, data.fixed);
+  std::optional<DepthFeature> found;
   const std::vector<PrincipalContact>& pcs = cf.pcs();
   for (std::size_t k = 0; k < pcs.size(); ++k) {
     const PrincipalContact& pc = pcs[k];
@@ -225,6 +554,7 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
     CheckElementExists(B, pc.b, "B");
     const std::vector<FaceIndex>& star_A = data.moving.StarFaces(pc.a);
     const std::vector<FaceIndex>& star_B = data.fixed.StarFaces(pc.b);
+    const DepthQuery query{pair, X_BA, X_BA.inverse(Eigen::Isometry), &star_A, &star_B};
     for (FaceIndex fa : star_A) {
       for (FaceIndex fb : star_B) {
         // Already classified for an earlier PC whose stars hold both faces.
@@ -236,53 +566,91 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
                  std::binary_search(earlier_B.begin(), earlier_B.end(), fb);
         }
         if (done) continue;
-        if (AnyCrossing(placer_A, fa, placer_B, fb, tol)) {
-          if (Logger().should_log(spdlog::level::trace)) {
-            Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}",
-                           cf.ToString(), pc.ToString(), fa.value(), fb.value());
-          }
-          return true;
+        const std::optional<DepthFeature> f =
+            DeepCrossing(placer_A, fa, placer_B, fb, query, kRelativeCrossingGate * tol, tol,
+                         !deepest);
+        if (!f || (found && f->depth <= found->depth)) continue;
+        found = f;
+        if (Logger().should_log(spdlog::level::trace)) {
+          Logger().trace("local penetration of CF '{}' at PC {}: A.f{} crosses B.f{}, depth {}",
+                         cf.ToString(), pc.ToString(), fa.value(), fb.value(), f->depth);
         }
+        if (!deepest) return Penetration{f->depth, f->a, f->b, f->p_B};
       }
     }
   }
-  return false;
+  if (!found) return std::nullopt;
+  return Penetration{found->depth, found->a, found->b, found->p_B};
 }
 
-bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
+bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
+                         const Eigen::Isometry3d& X_BA) {
+  return FindLocalPenetration(pair, cf, X_BA, false).has_value();
+}
+
+namespace {
+
+// The overlap of A and B at X_BA: the first (or, with `deepest`, the deepest) crossing deeper
+// than the tolerance, else containment.
+std::optional<Penetration> Overlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA,
+                                   bool deepest) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
                       X_BA.matrix());
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   const double tol = pair.tolerances().length;
   const ContactPair::CollisionData& data = pair.collision_data();
+  const Eigen::Isometry3d X_AB = X_BA.inverse(Eigen::Isometry);
 
   // FCL's BVHs propose the candidate triangle pairs: every pair whose bounding volumes come
-  // within tol. fcl::collide would report only pairs that intersect exactly, and miss the
-  // touching-type crossings (coplanar with the same normal within tol, dipping); a transversal
-  // crossing intersects along more than tol and is proposed either way. Each candidate is
-  // classified exactly.
-  const bool crossing = VisitNearTrianglePairs(
-      *data.moving.bvh, X_BA, *data.fixed.bvh, tol, [&](int ta, int tb) {
-        const FaceIndex fa = data.moving.triangle_face[ta];
-        const FaceIndex fb = data.fixed.triangle_face[tb];
-        const PlacedTriangle a = Place(A, data.moving, ta, X_BA);
-        if (!TrianglesCross(a.triangle, X_BA.linear() * data.moving.triangle_normals[ta],
-                            data.fixed.part_triangles[tb], data.fixed.triangle_normals[tb], tol)) {
-          return false;
-        }
-        Logger().trace("global overlap: A.f{} crosses B.f{}", fa.value(), fb.value());
-        return true;
-      });
-  if (crossing) return true;
+  // within tol (fcl::collide would miss touching-type crossings: coplanar with the same normal,
+  // dipping). Each candidate that crosses by the gate has the depth of its overlap measured.
+  std::optional<DepthFeature> found;
+  VisitNearTrianglePairs(*data.moving.bvh, X_BA, *data.fixed.bvh, tol, [&](int ta, int tb) {
+    const FaceIndex fa = data.moving.triangle_face[ta];
+    const FaceIndex fb = data.fixed.triangle_face[tb];
+    const PlacedTriangle a = Place(A, data.moving, ta, X_BA);
+    if (!TrianglesCross(a.triangle, X_BA.linear() * data.moving.triangle_normals[ta],
+                        data.fixed.part_triangles[tb], data.fixed.triangle_normals[tb],
+                        kRelativeCrossingGate * tol)) {
+      return false;
+    }
+    const DepthQuery query{pair, X_BA, X_AB};
+    const DepthFeature f = CrossingDepth(query, ta, tb);
+    if (f.depth <= tol || (found && f.depth <= found->depth)) return false;
+    found = f;
+    Logger().trace("global overlap: A.f{} crosses B.f{}, depth {}", fa.value(), fb.value(),
+                   f.depth);
+    return !deepest;
+  });
+  if (found) return Penetration{found->depth, found->a, found->b, found->p_B};
 
   // No boundary crossing: one part may still contain the other.
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
-  if (ClearPointInside(A, X_BA, B, I, tol) || ClearPointInside(B, I, A, X_BA, tol)) {
-    Logger().trace("global overlap: containment");
-    return true;
+  if (const std::optional<Vec3> p_A = ClearPointInside(A, X_BA, B, I, tol)) {
+    const NearestSurfacePoint n = SignedDistanceToSurface(data.fixed, *p_A);
+    Logger().trace("global overlap: A inside B");
+    return Penetration{-n.signed_distance, ElementRef(),
+                       ElementRef::Face(data.fixed.triangle_face[n.triangle].value()), *p_A};
   }
-  return false;
+  if (const std::optional<Vec3> q_B = ClearPointInside(B, I, A, X_BA, tol)) {
+    const NearestSurfacePoint n = SignedDistanceToSurface(data.moving, X_AB * *q_B);
+    Logger().trace("global overlap: B inside A");
+    return Penetration{-n.signed_distance,
+                       ElementRef::Face(data.moving.triangle_face[n.triangle].value()),
+                       ElementRef(), *q_B};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool HasGlobalOverlap(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
+  return Overlap(pair, X_BA, false).has_value();
+}
+
+std::optional<Penetration> FindPenetration(const ContactPair& pair, const Eigen::Isometry3d& X_BA) {
+  return Overlap(pair, X_BA, true);
 }
 
 }  // namespace cfplan

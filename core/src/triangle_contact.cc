@@ -25,13 +25,6 @@ Vec3 UnitNormal(const Points& t) {
   return n / norm;
 }
 
-double PointSegmentDistance(const Vec3& p, const Vec3& s0, const Vec3& s1) {
-  const Vec3 d = s1 - s0;
-  const double dd = d.squaredNorm();
-  const double t = dd > 0.0 ? Clamp01(d.dot(p - s0) / dd) : 0.0;
-  return (s0 + t * d - p).norm();
-}
-
 // Distance from a segment to a triangle: endpoints and edges, plus the point where the segment
 // meets the triangle's plane (0 when the segment pierces the triangle).
 double SegmentTriangleDistance(const Vec3& s0, const Vec3& s1, const Points& t, const Vec3& n) {
@@ -202,41 +195,54 @@ const char* TriangleContactName(TriangleContact contact) {
   return "?";
 }
 
-double PointTriangleDistance(const Vec3& p, const Points& t) {
-  // Closest point by Voronoi regions of the triangle (after Ericson, Real-Time Collision
-  // Detection, §5.1.5); a zero-area triangle is treated as its three edges.
+TriangleClosestPoint ClosestPointOnTriangle(const Vec3& p, const Points& t) {
   const Vec3& a = t[0];
   const Vec3& b = t[1];
   const Vec3& c = t[2];
   const Vec3 ab = b - a;
   const Vec3 ac = c - a;
   if (!(ab.cross(ac).squaredNorm() > 0.0)) {
-    return std::min({PointSegmentDistance(p, a, b), PointSegmentDistance(p, b, c),
-                     PointSegmentDistance(p, c, a)});
+    TriangleClosestPoint best{a, 4};
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = t[(k + 1) % 3] - t[k];
+      const double dd = d.squaredNorm();
+      const double s = dd > 0.0 ? Clamp01(d.dot(p - t[k]) / dd) : 0.0;
+      const Vec3 x = t[k] + s * d;
+      if ((x - p).norm() < best_distance) {
+        best_distance = (x - p).norm();
+        best = {x, s == 0.0 ? 4 + k : s == 1.0 ? 4 + (k + 1) % 3 : 1 + k};
+      }
+    }
+    return best;
   }
   const Vec3 ap = p - a;
   const double d1 = ab.dot(ap);
   const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return ap.norm();
+  if (d1 <= 0.0 && d2 <= 0.0) return {a, 4};
   const Vec3 bp = p - b;
   const double d3 = ab.dot(bp);
   const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return bp.norm();
+  if (d3 >= 0.0 && d4 <= d3) return {b, 5};
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return (a + (d1 / (d1 - d3)) * ab - p).norm();
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return {a + (d1 / (d1 - d3)) * ab, 1};
   const Vec3 cp = p - c;
   const double d5 = ab.dot(cp);
   const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return cp.norm();
+  if (d6 >= 0.0 && d5 <= d6) return {c, 6};
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return (a + (d2 / (d2 - d6)) * ac - p).norm();
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return {a + (d2 / (d2 - d6)) * ac, 3};
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return (b + w * (c - b) - p).norm();
+    return {b + w * (c - b), 2};
   }
   const double denominator = va + vb + vc;
-  return (a + ab * (vb / denominator) + ac * (vc / denominator) - p).norm();
+  return {a + ab * (vb / denominator) + ac * (vc / denominator), 0};
+}
+
+double PointTriangleDistance(const Vec3& p, const Points& t) {
+  return (ClosestPointOnTriangle(p, t).point - p).norm();
 }
 
 double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {

@@ -240,6 +240,15 @@ double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (a + s * ab - p).norm();
 }
 
+// True when p lies within tol of the segment [a, b] and farther than tol from both ends.
+bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, double tol) {
+  const Eigen::Vector3d ab = b - a;
+  const double length = ab.norm();
+  const double s = (p - a).dot(ab) / length;
+  return s > tol && s < length - tol && PointSegmentDistance(p, a, b) <= tol;
+}
+
 // True when p_P (in P's frame) lies on element e of P, boundary included.
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
                     const Eigen::Vector3d& p_P, double tol) {
@@ -426,6 +435,77 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       });
     }
   }
+  // In-plane crossings of concave edges. A vertex of one part and an edge of the other that lie
+  // in one plane perpendicular to the axis stay in it, so their edge-edge and vertex-face
+  // conditions are identically zero (or never zero): a face of A turning in the plane of B's
+  // face past B's concave boundary edge, which enters B, needs the vertex-on-edge-line events.
+  // Crossing a concave edge starts with a vertex of one part reaching it, or with the edge's
+  // own end reaching an edge of the other part.
+  const double sin_tol = std::sin(ctx.pair->tolerances().angle);
+  auto in_plane = [&](const Eigen::Vector3d& direction) {
+    return std::abs(r.dot(direction)) <= sin_tol;
+  };
+  // A's vertex x (in B) reaching B's edge [p0, p1]. (A vertex reaching an edge's line at one of
+  // the edge's ends, or an edge's end reaching the other part's edge at that edge's own end, is
+  // not a crossing: the edges only meet end to end, e.g. a face of A sliding in the floor of a
+  // concave corner, along the corner line, past the line's end.)
+  auto vertex_A_on_edge_B = [&](const Eigen::Vector3d& x_B, const Eigen::Vector3d& p0,
+                                const Eigen::Vector3d& p1) {
+    if (std::abs(r.dot(x_B - p0)) > etol) return;
+    const Eigen::Vector3d x = x_B - c_B;
+    const Eigen::Vector3d n_e = r.cross((p1 - p0).normalized());
+    Trig g;
+    g.Add(n_e, x, r, n_e.dot(c_B - p0));
+    acc.AddRoots(g, [&](const RootDirection& root) {
+      return PointInsideSegment(c_B + root.Rotate(r, x), p0, p1, etol);
+    });
+  };
+  // B's vertex p reaching A's edge [q0, q1] (in B, turning with A).
+  auto vertex_B_on_edge_A = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
+                                const Eigen::Vector3d& q1) {
+    if (std::abs(r.dot(p - q0)) > etol) return;
+    const Eigen::Vector3d m = r.cross((q1 - q0).normalized());
+    Trig g;
+    g.Add(p - c_B, m, r, -m.dot(q0 - c_B));
+    acc.AddRoots(g, [&](const RootDirection& root) {
+      return PointInsideSegment(p, c_B + root.Rotate(r, q0 - c_B), c_B + root.Rotate(r, q1 - c_B),
+                                etol);
+    });
+  };
+  for (int eb = 0; eb < B.num_edges(); ++eb) {
+    const Edge& edge_b = B.edge(EdgeIndex(eb));
+    if (edge_b.convex || out_B.edge(eb) || !in_plane(edge_b.direction_P)) continue;
+    const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+    const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      if (!out_A.vertex(v)) vertex_A_on_edge_B(qA[v], p0, p1);
+    }
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      const Edge& edge_a = A.edge(EdgeIndex(ea));
+      const Eigen::Vector3d q0 = qA[edge_a.v0.value()], q1 = qA[edge_a.v1.value()];
+      if (out_A.edge(ea) || !in_plane(q1 - q0)) continue;
+      for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
+        if (!out_B.vertex(end.value())) vertex_B_on_edge_A(B.vertex(end).p_P, q0, q1);
+      }
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    const Eigen::Vector3d q0 = qA[edge_a.v0.value()], q1 = qA[edge_a.v1.value()];
+    if (edge_a.convex || out_A.edge(ea) || !in_plane(q1 - q0)) continue;
+    for (int v = 0; v < B.num_vertices(); ++v) {
+      if (!out_B.vertex(v)) vertex_B_on_edge_A(B.vertex(VertexIndex(v)).p_P, q0, q1);
+    }
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      if (out_B.edge(eb) || !in_plane(edge_b.direction_P)) continue;
+      for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
+        if (!out_A.vertex(end.value())) {
+          vertex_A_on_edge_B(qA[end.value()], B.vertex(edge_b.v0).p_P, B.vertex(edge_b.v1).p_P);
+        }
+      }
+    }
+  }
   // An e-e-c anchor: its two edges keep crossing at the rotation centre, so their edge-edge
   // condition is identically zero and cannot bound the rotation. The contact changes (and, past
   // it, A's edge enters a face of B at the crossing point or B's edge a face of A) where A's edge
@@ -548,6 +628,57 @@ TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eig
         X.translation() += d * v;
         return SkipEdgeEdge(ctx, ea, eb, q, X) ? kSkipped : kEvent;
       });
+    }
+  }
+  // In-plane crossings of concave edges (see FreeRotationInterval): a vertex whose path lies in
+  // one plane with an edge of the other part reaching it.
+  auto vertex_on_edge = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& p0,
+                            const Eigen::Vector3d& p1, double sign) {
+    const Eigen::Vector3d w = (p1 - p0).normalized();
+    const Eigen::Vector3d plane = v.cross(w);
+    if (plane.norm() < ctx.pair->tolerances().angle) return;
+    const Eigen::Vector3d n_plane = plane.normalized();
+    if (std::abs(n_plane.dot(x - p0)) > etol) return;
+    const Eigen::Vector3d n_e = n_plane.cross(w);
+    add(n_e.dot(x - p0), sign * n_e.dot(v), [&](double d) {
+      return PointInsideSegment(x + sign * d * v, p0, p1, etol) ? kEvent : kOff;
+    });
+  };
+  for (int eb = 0; eb < B.num_edges(); ++eb) {
+    const Edge& edge_b = B.edge(EdgeIndex(eb));
+    if (edge_b.convex || out_B.edge(eb)) continue;
+    const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+    const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+    for (int vi = 0; vi < A.num_vertices(); ++vi) {
+      if (!out_A.vertex(vi)) vertex_on_edge(qA[vi], p0, p1, 1.0);
+    }
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      const Edge& edge_a = A.edge(EdgeIndex(ea));
+      if (out_A.edge(ea)) continue;
+      for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
+        // Moving A by d v moves B's vertex by -d v relative to A's edge.
+        if (!out_B.vertex(end.value())) {
+          vertex_on_edge(B.vertex(end).p_P, qA[edge_a.v0.value()], qA[edge_a.v1.value()], -1.0);
+        }
+      }
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    if (edge_a.convex || out_A.edge(ea)) continue;
+    const Eigen::Vector3d& q0 = qA[edge_a.v0.value()];
+    const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
+    for (int vi = 0; vi < B.num_vertices(); ++vi) {
+      if (!out_B.vertex(vi)) vertex_on_edge(B.vertex(VertexIndex(vi)).p_P, q0, q1, -1.0);
+    }
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      if (out_B.edge(eb)) continue;
+      for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
+        if (!out_A.vertex(end.value())) {
+          vertex_on_edge(qA[end.value()], B.vertex(edge_b.v0).p_P, B.vertex(edge_b.v1).p_P, 1.0);
+        }
+      }
     }
   }
   TranslationIntervals result;

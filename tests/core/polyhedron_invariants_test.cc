@@ -52,9 +52,10 @@ bool Inside(const Polyhedron& P, const Vector3d& x) {
 }
 
 int ExpectedGenus(const std::string& name) {
-  // The insertion box has four through-holes, single-hole blocks and plates one; everything else
-  // is a ball.
+  // The insertion box has four through-holes, single-hole blocks and plates one; a blind hole
+  // and everything else is a ball.
   if (name.find("insertion_box") != std::string::npos) return 4;
+  if (name.find("blind") != std::string::npos) return 0;
   return (name.find("hole") != std::string::npos || name.find("_box_") != std::string::npos) ? 1
                                                                                                : 0;
 }

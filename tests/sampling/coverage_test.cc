@@ -305,6 +305,9 @@ void ExpectDirectCoversProjection(const HybridCase& c) {
     request.count = n;
     request.strategy = SampleStrategy::kDirect;
     request.method = method;
+    // The paper's method as the paper runs it: samples valid by construction unchecked inside
+    // the sampler (every one is judged below).
+    request.verify_direct = false;
     RandomGenerator rng(11);
     const SampleResult result = SampleContacts(pair, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << c.name << ": " << result.message;

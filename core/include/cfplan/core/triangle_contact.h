@@ -82,6 +82,18 @@ Eigen::Vector3d TriangleUnitNormal(const std::array<Eigen::Vector3d, 3>& t);
 double TriangleDistance(const std::array<Eigen::Vector3d, 3>& a,
                         const std::array<Eigen::Vector3d, 3>& b);
 
+/// The point of the closed triangle t closest to p, and the feature it lies on.
+struct TriangleClosestPoint {
+  Eigen::Vector3d point;
+  /// 0: the interior; 1 + k: side k (from t[k] to t[(k + 1) % 3]); 4 + k: vertex k.
+  int feature = 0;
+};
+
+/// The point of t closest to p (Voronoi regions, after Ericson, Real-Time Collision Detection,
+/// §5.1.5); a zero-area triangle is treated as its three sides.
+TriangleClosestPoint ClosestPointOnTriangle(const Eigen::Vector3d& p,
+                                            const std::array<Eigen::Vector3d, 3>& t);
+
 /// Euclidean distance from point p to the closed triangle t (both in the same frame).
 double PointTriangleDistance(const Eigen::Vector3d& p, const std::array<Eigen::Vector3d, 3>& t);
 

@@ -76,13 +76,16 @@ struct SampleRequest {
   int max_hybrid_iterations = 200;
   /// Also require global validity: A and B overlap nowhere (for non-convex parts).
   bool globally_valid = false;
-  /// Check with identification also the candidates that Direct Calculation made valid by
-  /// construction (motions bounded by computed contact events, from a valid configuration).
-  /// When false (the default) those are returned unchecked, as in the paper ("all sampled
+  /// Check with identification and the local penetration test also the candidates that Direct
+  /// Calculation makes valid by construction (motions bounded by computed contact events, from a
+  /// valid configuration). True by default: on the peg-in-hole models the event search misses
+  /// events where A's faces turn and slide past the hole's rims and concave corners, and about a
+  /// third of the unchecked samples of the Factory 8 mm peg on its hole wall penetrate (see
+  /// sampling/README.md). False returns them unchecked, as in the paper ("all sampled
   /// configurations are valid ones"); every other candidate (hybrid steps, trans_1PC jumps whose
   /// straight path meets an event, projection) is always checked. Ignored (always checked) when
-  /// globally_valid is set. The tests judge the unchecked samples independently.
-  bool verify_direct = false;
+  /// globally_valid is set.
+  bool verify_direct = true;
 };
 
 /// Outcome of a sampling request.

@@ -1,0 +1,71 @@
+// The generator of constructed contact cases, judged by identification, penetration and dofs.
+
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "cfplan/core/dof.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/penetration.h"
+#include "test_utilities/constructed_contacts.h"
+
+namespace cfplan {
+namespace {
+
+using testing::ConstructedCase;
+using testing::ConstructedCaseGenerator;
+
+std::string PoseText(const Eigen::Isometry3d& X) {
+  std::ostringstream out;
+  out.precision(17);
+  const Eigen::Quaterniond q(X.linear());
+  out << X.translation().x() << "," << X.translation().y() << "," << X.translation().z() << ","
+      << q.w() << "," << q.x() << "," << q.y() << "," << q.z();
+  return out.str();
+}
+
+// The first disagreement of one case with the library, or "".
+std::string Disagreement(const ConstructedCaseGenerator& g, const ConstructedCase& c) {
+  const ContactPair& pair = g.pair(c.pair);
+  const Identification id = Identify(pair, c.X_BA);
+  const bool global = HasGlobalOverlap(pair, c.X_BA);
+  if (c.penetrating) {
+    if (!global) return "penetrating pose without global overlap (CF '" + id.cf.ToString() + "')";
+    return "";
+  }
+  if (id.cf != c.cf) return "identified '" + id.cf.ToString() + "', expected '" + c.cf.ToString() + "'";
+  if (!id.degenerate.empty()) return "degenerate contact " + id.degenerate[0].ToString();
+  if (HasLocalPenetration(pair, c.cf, c.X_BA)) return "local penetration";
+  if (global) return "global overlap";
+  if (!c.cf.empty()) {
+    const int dof = ComputeDof(pair, c.cf, c.X_BA).total;
+    if (dof != c.dof) return "dof " + std::to_string(dof) + ", expected " + std::to_string(c.dof);
+  }
+  return "";
+}
+
+TEST(ConstructedContacts, EveryCaseAgreesWithIdentificationPenetrationAndDofs) {
+  const ConstructedCaseGenerator generator;
+  const std::vector<ConstructedCase> cases = generator.Generate(20, 1);
+  std::map<std::string, int> count, failed;
+  std::map<std::string, std::string> example;
+  int disagreements = 0;
+  for (const ConstructedCase& c : cases) {
+    count[c.family]++;
+    const std::string why = Disagreement(generator, c);
+    if (why.empty()) continue;
+    ++disagreements;
+    const std::string key = c.family + " d=" + std::to_string(c.displacement);
+    if (failed[key]++ == 0) {
+      example[key] = generator.pair_name(c.pair) + " at " + PoseText(c.X_BA) + ": " + why;
+    }
+  }
+  for (const auto& [family, n] : count) std::cout << "  " << family << ": " << n << "\n";
+  for (const auto& [key, n] : failed) std::cout << "FAIL " << key << " x" << n << ": " << example[key] << "\n";
+  std::cout << cases.size() << " cases, " << disagreements << " disagreements\n";
+  EXPECT_EQ(disagreements, 0);
+}
+
+}  // namespace
+}  // namespace cfplan
