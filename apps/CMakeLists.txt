@@ -5,6 +5,8 @@ add_executable(cfplan ${app_sources})
 target_link_libraries(cfplan PRIVATE cfplan_all CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default of `cfplan bench --data` (the source tree's data folder).
 target_compile_definitions(cfplan PRIVATE CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# `cfplan view`: the browser viewer's files (apps/viewer/) embedded as generated source.
+include(viewer/viewer_assets.cmake)
 
 if(CFPLAN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -12,6 +12,7 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/graph/contact_state_graph.h"
+#include "cfplan/graph/graph_goals.h"
 #include "cfplan/graph/lmc_discovery.h"
 #include "cli_common.h"
 #include "command_registry.h"
@@ -93,25 +94,19 @@ class GraphCommand final : public Command {
     RandomGenerator rng(common.seed);
     // Goals: the goal CF, and the CFs that guarded motions from the goal reach (always when the
     // goal pose has no contact, e.g. a peg seated in its hole with clearance).
-    const int walks = lmc_walks_ >= 0 ? lmc_walks_ : (goal.cf.empty() ? 16 : 0);
-    std::vector<GoalCf> goals;
-    if (!goal.cf.empty()) goals.push_back(goal);
+    GraphGoalsOptions goal_options;
+    goal_options.lmc_walks = lmc_walks_;
+    const GraphGoals found = FindGraphGoals(pair, goal, rng, goal_options);
+    const std::vector<GoalCf>& goals = found.goals;
+    const int walks = found.walks;
     nlohmann::json lmc_json = nullptr;
     if (walks > 0) {
-      LmcSearchOptions lmc;
-      lmc.walks = walks;
-      const LmcSearchResult found = DiscoverLmcCfs(pair, goal.cf, goal.seed_X_BA, rng, lmc);
-      lmc_json = {{"walks", walks}, {"motions", found.motions}, {"kept", found.kept},
+      lmc_json = {{"walks", walks}, {"motions", found.lmc.motions}, {"kept", found.lmc.kept},
                   {"cfs", nlohmann::json::array()}};
-      for (const GoalCf& g : found.cfs) {
+      for (const GoalCf& g : found.lmc.cfs) {
         lmc_json["cfs"].push_back({{"cf", g.cf.ToString()}, {"pose", PoseJson(g.seed_X_BA)}});
-        if (std::none_of(goals.begin(), goals.end(), [&](const GoalCf& h) { return h.cf == g.cf; }))
-          goals.push_back(g);
       }
     }
-    CFPLAN_THROW_UNLESS(!goals.empty(), "the goal pose ", PoseText(goal.seed_X_BA),
-                        " has no contact and no guarded motion from it (--lmc-walks ", walks,
-                        ") reached one; give a goal pose in contact (--goal-pose) or --goal-cf");
     GraphOptions options;
     options.max_nodes = max_nodes_;
     const GraphResult result = [&] {

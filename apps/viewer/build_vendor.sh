@@ -18,7 +18,7 @@ if ((check)); then
 fi
 mkdir -p "$out"
 node_modules/.bin/esbuild vendor_entry.js --bundle --minify --format=iife \
-  --global-name=CfplanVendor --target=es2020 --legal-comments=eof --charset=utf8 \
+  --global-name=CfplanVendor --target=es2020 --legal-comments=eof \
   --log-level=warning --outfile="$out/cfplan_vendor.min.js"
 cp node_modules/three/LICENSE "$out/LICENSE.three.txt"
 cp node_modules/cytoscape/LICENSE "$out/LICENSE.cytoscape.txt"
