@@ -15,6 +15,7 @@ endif()
 
 option(CFPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CFPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(CFPLAN_BUILD_PYTHON "Build the cfplan Python module (pybind11, Debian's python3)" ON)
 option(CFPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFPLAN_WERROR "Treat warnings as errors" OFF)
 

@@ -13,21 +13,13 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/planning/contact_planner.h"
+#include "cfplan/planning/scenario_plan_pose.h"
 #include "cli_common.h"
 #include "command_registry.h"
 #include "sample_output.h"
 
 namespace cfplan::app {
 namespace {
-
-Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
-                             const std::optional<Eigen::Isometry3d>& fallback,
-                             const Scenario& scenario, const char* key) {
-  if (!text.empty()) return ParsePose(text, option);
-  CFPLAN_THROW_UNLESS(fallback.has_value(), scenario.path, ": no ", option,
-                      " given and the scenario has no ", key);
-  return *fallback;
-}
 
 nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph, int graphs) {
   return {{"graphs", graphs},
@@ -85,26 +77,14 @@ class PlanCommand final : public Command {
   int Run(const CommonOptions& common) override {
     const Scenario scenario = LoadScenario(scenario_path_);
     const ContactPair pair = ScenarioContactPair(scenario);
-    const Eigen::Isometry3d X_start =
-        PoseOption(start_text_, "--start-pose", scenario.start.X_BA, scenario, "start.pose");
-    const Eigen::Isometry3d X_goal =
-        PoseOption(goal_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose");
-
     // A CF the scenario names for its start or goal must be the one that holds at the pose.
-    const struct {
-      const char* key;
-      const std::optional<ContactFormation>& cf;
-      const Eigen::Isometry3d& X;
-      bool pose_given;
-    } states[] = {{"start", scenario.start.cf, X_start, !start_text_.empty()},
-                  {"goal", scenario.goal.cf, X_goal, !goal_text_.empty()}};
-    for (const auto& state : states) {
-      if (!state.cf || state.pose_given) continue;
-      const ContactFormation identified = Identify(pair, state.X).cf;
-      CFPLAN_THROW_UNLESS(identified == *state.cf, scenario.path, ": ", state.key, ".cf '",
-                          state.cf->ToString(), "' does not hold at ", state.key, ".pose (",
-                          PoseText(state.X), " has '", identified.ToString(), "')");
-    }
+    const auto given = [](const std::string& text, const char* option) {
+      return text.empty() ? std::nullopt : std::optional<Eigen::Isometry3d>(ParsePose(text, option));
+    };
+    const Eigen::Isometry3d X_start = ScenarioPlanPose(
+        scenario, pair, "start", given(start_text_, "--start-pose"), "--start-pose");
+    const Eigen::Isometry3d X_goal = ScenarioPlanPose(
+        scenario, pair, "goal", given(goal_text_, "--goal-pose"), "--goal-pose");
 
     PlannerOptions options;
     options.max_attempts = max_attempts_;
