@@ -73,8 +73,10 @@ class JsonFile {
   }
 
   // The CF text at `name`, parsed against the parts and checked to hold at X_BA.
+  // With check_holds false only the elements are checked.
   std::string HoldingCf(const std::string& text, const std::string& name, const ContactPair& pair,
-                        const Eigen::Isometry3d& X_BA, const std::string& pose_name) const {
+                        const Eigen::Isometry3d& X_BA, const std::string& pose_name,
+                        bool check_holds = true) const {
     ContactFormation cf;
     try {
       cf = ContactFormation::Parse(text, &pair.moving(), &pair.fixed());
@@ -83,6 +85,7 @@ class JsonFile {
                                         " (a file made for another scenario's meshes?)"));
     }
     for (const PrincipalContact& pc : cf.pcs()) {
+      if (!check_holds) break;
       CFPLAN_THROW_UNLESS(PrincipalContactHolds(pair, pc, X_BA), path_, ": ", name, ": PC ",
                           pc.ToString(), " of '", text, "' does not hold at ", pose_name,
                           " with these meshes (a file made for another scenario's meshes?)");
@@ -105,10 +108,12 @@ ViewPlan ReadViewPlan(const std::string& path, const ContactPair& pair) {
   const JsonFile file(path);
   ViewPlan plan;
   plan.path = path;
-  const json& waypoints = file.At(file.root(), "waypoints", "", json::value_t::array);
-  CFPLAN_THROW_UNLESS(!waypoints.empty(), path, ": waypoints: the plan has no waypoints");
+  // The dense path when the file has one, else the waypoints (each within the resolution).
+  const std::string key = file.root().contains("path") ? "path" : "waypoints";
+  const json& waypoints = file.At(file.root(), key, "", json::value_t::array);
+  CFPLAN_THROW_UNLESS(!waypoints.empty(), path, ": ", key, ": the plan has no configurations");
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const std::string name = Indexed("waypoints", i);
+    const std::string name = Indexed(key, i);
     ViewFrame frame;
     frame.X_BA = file.Pose(file.At(waypoints[i], "pose", name, json::value_t::array),
                            name + ".pose");
@@ -169,13 +174,14 @@ ViewSamples ReadViewSamples(const std::string& path, const ContactPair& pair) {
   samples.path = path;
   const std::string cf = file.String(file.root(), "cf", "");
   const json& poses = file.At(file.root(), "samples", "", json::value_t::array);
+  // The CF's elements are checked even without samples (it holds at no pose then).
+  samples.cf = file.HoldingCf(cf, "cf", pair, Eigen::Isometry3d::Identity(), "", false);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::string name = Indexed("samples", i);
     const Eigen::Isometry3d X_BA = file.Pose(poses[i], name);
-    samples.cf = file.HoldingCf(cf, "cf", pair, X_BA, name);
+    file.HoldingCf(cf, "cf", pair, X_BA, name);
     samples.poses.push_back(X_BA);
   }
-  if (poses.empty()) samples.cf = cf;
   return samples;
 }
 

@@ -23,7 +23,8 @@ struct ViewFrame {
   Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
 };
 
-/// A plan (`cfplan plan --out`): its waypoints in order, consecutive ones within the resolution.
+/// A plan (`cfplan plan --out`): its dense `path` when the file has one, else its `waypoints`
+/// (consecutive ones within the resolution), in order.
 struct ViewPlan {
   /// The file, for messages.
   std::string path;

@@ -8,6 +8,10 @@ packages=(
   libompl-dev libfcl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  # Python bindings (apps/python/) and their pytest suite, for Debian's /usr/bin/python3
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest
+  # the browser test of `cfplan view` (tests/viewer/): headless Chromium with SwiftShader WebGL
+  chromium fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -26,6 +26,11 @@ foreach(module core sampling graph planning apps)
   endif()
 endforeach()
 
+# `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
+add_subdirectory(viewer)
+if(TARGET cfplan_python)
+  add_subdirectory(python)
+endif()
 
 # find_package(cfplan) from an installed tree, in a separate consumer project.
 if(NOT CFPLAN_SANITIZE)
