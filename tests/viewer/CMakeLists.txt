@@ -14,9 +14,10 @@ add_test(NAME viewer_browser
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
           --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data
           --work ${viewer_work}/browser)
-set_tests_properties(viewer_browser PROPERTIES LABELS viewer TIMEOUT 300
+set_tests_properties(viewer_browser PROPERTIES LABELS viewer TIMEOUT 300 COST 500
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
+# COST: the two longest tests start first, beside the rest.
 # Sizes with the default (full) graphs in the optimised build; the instrumented build checks the
 # same path on 40-CF graphs.
 if(CFPLAN_SANITIZE)
@@ -26,5 +27,5 @@ add_test(NAME viewer_sizes
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/size_test.py
           --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data
           --work ${viewer_work}/sizes ${size_arguments})
-set_tests_properties(viewer_sizes PROPERTIES LABELS viewer TIMEOUT 900
+set_tests_properties(viewer_sizes PROPERTIES LABELS viewer TIMEOUT 900 COST 1000
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

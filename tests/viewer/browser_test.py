@@ -4,7 +4,7 @@ Makes a plan, a contact-state graph and samples of a scenario with the cfplan CL
 view.html and scene.glb with `cfplan view`, opens the page from disk (file://, no server) and
 asserts from the page itself, through the DevTools protocol and the page's test hook
 `window.cfplanViewer`: the meshes in the scene, the plan's frame count, the graph's node count,
-the CF and highlighted PCs at a frame, A at a graph node's seed after a tap, an element name
+the CF and highlighted PCs at a frame, play/pause, A at a graph node's seed after a click, an element name
 under the mouse, no JavaScript error; a screenshot that is not blank; and the glTF file loaded
 by three.js's GLTFLoader in the same page (nodes, meshes, animation keyframes).
 
@@ -109,13 +109,35 @@ def check_plan_frames(browser, plan):
               f"plan frame {k}: PCs highlighted on both parts ({shown['highlights']})")
 
 
+def check_play_pause(browser):
+    """Real clicks on the Play button: the frame advances, a second click pauses."""
+    browser.evaluate("cfplanViewer.setFrame(0)")
+    button = browser.evaluate("cfplanViewer.elementOnPage('play')")
+    browser.click(*button)
+    browser.pump(0.4)
+    playing, frame = browser.evaluate("[cfplanViewer.playing(), cfplanViewer.frame()]")
+    browser.click(*button)
+    browser.pump(0.2)
+    paused, held = browser.evaluate("[cfplanViewer.playing(), cfplanViewer.frame()]")
+    browser.pump(0.3)
+    later = browser.evaluate("cfplanViewer.frame()")
+    check(frame > 0 and not paused and later == held,
+          f"play/pause: frame 0 -> {frame} while playing, held at {held} after pause")
+
+
 def check_graph_tap(browser, graph):
-    k = len(graph["nodes"]) - 1
-    selected = browser.evaluate(f"cfplanViewer.tapGraphNode({k})")
-    shown = browser.evaluate("cfplanViewer.shown()")
-    node = graph["nodes"][k]
-    check(selected == k and shown["cf"] == node["cf"] and same_pose(shown["poseOfA"], node["seed"]),
-          f"graph: a tap on CF {k} shows A at its seed with CF '{node['cf']}'")
+    for k in (len(graph["nodes"]) - 1, 0):
+        x, y = browser.evaluate(f"cfplanViewer.graphNodeOnPage({k})")
+        browser.click(x, y)  # a real click on the node in the graph panel
+        browser.pump(0.2)
+        selected = browser.evaluate("cfplanViewer.graphSelected()")
+        shown = browser.evaluate("cfplanViewer.shown()")
+        node = graph["nodes"][k]
+        check(selected == k and shown["cf"] == node["cf"] and
+              same_pose(shown["poseOfA"], node["seed"]),
+              f"graph: a click on CF {k} shows A at its seed with CF '{node['cf']}' (selected {selected})")
+    selected = browser.evaluate("cfplanViewer.tapGraphNode(1)")
+    check(selected == 1, "graph: a tap event on CF 1 selects it")
 
 
 def check_hover(browser):
@@ -185,6 +207,7 @@ def main():
         check(browser.evaluate("cfplanViewer.ready") is True, "page: viewer started")
         check_scene(browser, plan, graph, samples)
         check_plan_frames(browser, plan)
+        check_play_pause(browser)
         check_graph_tap(browser, graph)
         check_hover(browser)
         browser.evaluate("cfplanViewer.setFrame(Math.floor(cfplanViewer.stats().planFrames / 2))")

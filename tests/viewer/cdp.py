@@ -147,6 +147,14 @@ class Browser:
     def mouse_move(self, x, y):
         self.send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x, "y": y})
 
+    def click(self, x, y):
+        """A real left click (move, press, release) at page coordinates (x, y)."""
+        self.mouse_move(x, y)
+        for kind in ("mousePressed", "mouseReleased"):
+            self.send("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left",
+                                                   "buttons": 1 if kind == "mousePressed" else 0,
+                                                   "clickCount": 1})
+
     def screenshot_png(self):
         data = self.send("Page.captureScreenshot", {"format": "png"})["data"]
         return base64.b64decode(data)

@@ -67,7 +67,14 @@
       return selected;
     }
 
-    return { cy, select, tapNode, nodeCount: () => cy.nodes().length,
+    // Page coordinates of node i's centre (where a click selects it).
+    function nodeOnPage(i) {
+      const rect = cy.container().getBoundingClientRect();
+      const p = cy.$('#n' + i).renderedPosition();
+      return [rect.left + p.x, rect.top + p.y];
+    }
+
+    return { cy, select, tapNode, nodeOnPage, nodeCount: () => cy.nodes().length,
       edgeCount: () => cy.edges().length, selected: () => selected };
   }
 

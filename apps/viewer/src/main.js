@@ -161,6 +161,12 @@
       setFrame: (i) => { player.setPlaying(false); player.setFrame(i); return player.frame(); },
       play: () => player.setPlaying(true),
       tapGraphNode: (i) => graph.tapNode(i),
+      graphNodeOnPage: (i) => graph.nodeOnPage(i),
+      graphSelected: () => graph.selected(),
+      playing: () => player.playing(),
+      frame: () => player.frame(),
+      elementOnPage: (id) => { const r = document.getElementById(id).getBoundingClientRect();
+        return [r.left + r.width / 2, r.top + r.height / 2]; },
       shown: () => Object.assign({}, poseView.current(), { poseOfA: V.objectPose(partA.group),
         highlights: { A: partA.highlightCount(), B: partB.highlightCount() } }),
       pick: (x, y) => picker.pickAt(x, y),
