@@ -8,9 +8,8 @@ target_compile_definitions(cfplan PRIVATE CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}
 # `cfplan view`: the browser viewer's files (apps/viewer/) embedded as generated source.
 include(viewer/viewer_assets.cmake)
 
-# `import cfplan`: the Python bindings (apps/python/); not in the ASan+UBSan build (see
-# tests/python/CMakeLists.txt).
-if(CFPLAN_BUILD_PYTHON AND NOT CFPLAN_SANITIZE)
+# `import cfplan`: the Python bindings (apps/python/).
+if(CFPLAN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 

@@ -1,11 +1,21 @@
 # pytest suite of the Python bindings (apps/python/), run with Debian's python3 against the built
-# module. Under ASan+UBSan the module is not built (see apps/CMakeLists.txt): loading an
-# instrumented extension into an uninstrumented /usr/bin/python3 needs the sanitizer runtimes
-# preloaded and reports CPython's own allocations as leaks, so the sanitizer run covers the same
-# library code through the C++ and CLI tests instead.
+# module. In the ASan+UBSan build the instrumented module runs inside the uninstrumented
+# /usr/bin/python3: the sanitizer runtimes are preloaded (ASan must come first in the process),
+# and leak detection is off for this test only, since LeakSanitizer would report the
+# interpreter's and numpy's own allocations that live until exit (the library code the bindings
+# call is leak-checked by the C++ and CLI tests).
+set(python_environment
+  "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "CFPLAN_BINARY=$<TARGET_FILE:cfplan>"
+  "CFPLAN_DATA_DIR=${PROJECT_SOURCE_DIR}/data" "PYTHONDONTWRITEBYTECODE=1")
+if(CFPLAN_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                  OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND python_environment "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}"
+       "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 add_test(NAME python_tests
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(python_tests PROPERTIES
-  LABELS python
-  TIMEOUT 600
-  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CFPLAN_BINARY=$<TARGET_FILE:cfplan>;CFPLAN_DATA_DIR=${PROJECT_SOURCE_DIR}/data;PYTHONDONTWRITEBYTECODE=1")
+set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 600
+  ENVIRONMENT "${python_environment}")

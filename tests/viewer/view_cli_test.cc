@@ -92,6 +92,21 @@ TEST(CfplanView, PageHoldsTheLibrarysPartsAndTheInputFiles) {
   EXPECT_EQ(scene["samples"]["cf"], samples["cf"]);
 }
 
+TEST(CfplanView, EqualInputsGiveByteIdenticalFiles) {
+  TemporaryDirectory dir;
+  MakeInputs(dir);
+  for (const char* name : {"1", "2"}) {
+    const auto run = RunCfplan({"view", kCubeOnL, "--plan", dir.File("p.json"), "--graph",
+                                dir.File("g.json"), "--out", dir.File(std::string(name) + ".html"),
+                                "--gltf", dir.File(std::string(name) + ".glb"), "--quiet"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;  // --quiet
+  }
+  EXPECT_EQ(ReadTextFile(dir.File("1.html")), ReadTextFile(dir.File("2.html")));
+  EXPECT_EQ(ReadTextFile(dir.File("1.glb")), ReadTextFile(dir.File("2.glb")));
+  EXPECT_FALSE(ReadTextFile(dir.File("1.glb")).empty());
+}
+
 std::uint32_t Uint32At(const std::string& bytes, std::size_t at) {
   std::uint32_t value = 0;
   for (int i = 3; i >= 0; --i) value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
