@@ -149,7 +149,14 @@ def check_hover(browser):
         browser.mouse_move(origin[0] + x, origin[1] + y)
         browser.pump(0.3)
         names.append(browser.evaluate("cfplanViewer.tooltip()"))
-    check(all(re.match(r"^[AB]\.[vef]\d+ ", n) for n in names if n) and any(names),
+    counts = browser.evaluate("cfplanViewer.stats().elements")
+    kinds = {"v": "vertices", "e": "edges", "f": "faces"}
+
+    def exists(name):  # e.g. "B.f4  (face of l_shape.obj)": an element the part has
+        m = re.match(r"^([AB])\.([vef])(\d+) ", name)
+        return bool(m) and int(m.group(3)) < counts[m.group(1)][kinds[m.group(2)]]
+
+    check(all(exists(n) for n in names if n) and any(names),
           f"hover: element names under the mouse {names}")
 
 

@@ -18,45 +18,38 @@
       const pixel = pixelSize(camera, rect.height, parts);
       raycaster.params.Line.threshold = 3 * pixel;
       raycaster.params.Points.threshold = 5 * pixel;
+      const slack = 6 * pixel;
       let best = null;
       for (const part of parts) {
         if (!part.group.visible) continue;
-        const face = raycaster.intersectObject(part.mesh, false)[0];
-        const faceDistance = face ? face.distance : Infinity;
-        const candidates = [];
-        if (face) {
-          const f = part.mesh.geometry.userData.triangleFace[face.faceIndex];
-          candidates.push({ kind: 'face', index: f, distance: face.distance, rank: 2 });
-        }
-        const slack = 2 * raycaster.params.Line.threshold;
-        for (const hit of raycaster.intersectObject(part.edges, false)) {
-          if (hit.distance > faceDistance + slack) continue;
-          candidates.push({ kind: 'edge', index: Math.floor(hit.index / 2), distance: hit.distance,
-            rank: 1, off: hit.point.distanceTo(closestOnRay(raycaster.ray, hit.point)) });
-        }
-        for (const hit of raycaster.intersectObject(part.points, false)) {
-          if (hit.distance > faceDistance + slack) continue;
-          candidates.push({ kind: 'vertex', index: hit.index, distance: hit.distance, rank: 0,
-            off: hit.distanceToRay });
-        }
-        candidates.sort((a, b) => a.rank - b.rank || (a.off || 0) - (b.off || 0));
-        const pick = candidates[0];
-        if (pick && (!best || pickDistance(pick) < pickDistance(best) - slack ||
-            (Math.abs(pickDistance(pick) - pickDistance(best)) <= slack && pick.rank < best.rank))) {
-          best = Object.assign({ part: part.name }, pick);
-        }
+        const pick = pickOnPart(part, slack);
+        const nearer = pick && (!best || pick.distance < best.distance - slack ||
+          (pick.distance <= best.distance + slack && pick.rank < best.rank));
+        if (nearer) best = pick;
       }
-      if (!best) return null;
-      best.name = V.elementName(best.part, best.kind, best.index);
+      if (best) best.name = V.elementName(best.part, best.kind, best.index);
       return best;
     }
 
-    function pickDistance(pick) {
-      return pick.distance;
-    }
-
-    function closestOnRay(ray, point) {
-      return ray.closestPointToPoint(point, new THREE.Vector3());
+    // The vertex, else the edge, else the face of `part` under the ray; a vertex or an edge
+    // behind the face the ray meets first does not count.
+    function pickOnPart(part, slack) {
+      const face = raycaster.intersectObject(part.mesh, false)[0];
+      const limit = face ? face.distance + slack : Infinity;
+      const ray = raycaster.ray;
+      const offRay = (hit) => hit.point.distanceTo(ray.closestPointToPoint(hit.point, new THREE.Vector3()));
+      const closest = (hits) => hits.filter((h) => h.distance <= limit)
+        .sort((a, b) => offRay(a) - offRay(b))[0];
+      const vertex = closest(raycaster.intersectObject(part.points, false));
+      if (vertex) return { part: part.name, kind: 'vertex', index: vertex.index, distance: vertex.distance, rank: 0 };
+      const edge = closest(raycaster.intersectObject(part.edges, false));
+      if (edge) {
+        return { part: part.name, kind: 'edge', index: Math.floor(edge.index / 2), distance: edge.distance,
+          rank: 1 };
+      }
+      if (!face) return null;
+      const f = part.mesh.geometry.userData.triangleFace[face.faceIndex];
+      return { part: part.name, kind: 'face', index: f, distance: face.distance, rank: 2 };
     }
 
     return { pickAt };
