@@ -2,7 +2,8 @@
 # Builds cfplan, identifies the contact formation of the bundled cube-on-L scenario at two poses,
 # samples contact configurations of it (one and two PCs) and of the AGH square peg on its hole's
 # wall (JSON + VRML in build/demo/), builds the contact-state graph from the scenario's goal CF
-# (JSON, DOT, GraphML in build/demo/), and inspects the cube model.
+# (JSON, DOT, GraphML in build/demo/), plans, shows plan, graph and samples in one HTML page
+# (cfplan view, with a glTF file) and inspects the cube model.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -50,6 +51,12 @@ echo
 echo "== cfplan plan data/scenarios/agh_4gon.yaml   (square peg from the hole's wall to seated)"
 "$cfplan" plan data/scenarios/agh_4gon.yaml --seed 1 --out build/demo/agh_plan.json \
   --vrml build/demo/agh_plan.wrl
+echo
+echo "== cfplan view data/scenarios/cube_on_l.yaml   (the plan, graph and samples above in one HTML page, and glTF)"
+"$cfplan" view data/scenarios/cube_on_l.yaml --plan build/demo/cube_on_l_plan.json \
+  --graph build/demo/cube_on_l_graph.json --samples build/demo/cube_floor.json \
+  --out build/demo/cube_on_l_view.html --gltf build/demo/cube_on_l_plan.glb
+echo "   (open build/demo/cube_on_l_view.html in a browser; the .glb in Blender)"
 echo
 echo "== cfplan inspect data/models/paper/cube.obj"
 "$cfplan" inspect data/models/paper/cube.obj
