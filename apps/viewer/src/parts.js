@@ -129,8 +129,10 @@
 
   // Ghosts of A at the sample poses: one InstancedMesh sharing A's face geometry.
   function buildGhosts(partA, poses) {
+    // Fainter the more there are, so that a thousand overlapping ghosts do not saturate.
+    const opacity = Math.max(0.04, Math.min(0.2, 2.5 / Math.sqrt(Math.max(1, poses.length))));
     const material = new THREE.MeshStandardMaterial({
-      color: 0x3f86eb, transparent: true, opacity: 0.18, depthWrite: false, flatShading: true });
+      color: 0x3f86eb, transparent: true, opacity, depthWrite: false, flatShading: true });
     const ghosts = new THREE.InstancedMesh(partA.mesh.geometry, material, Math.max(1, poses.length));
     ghosts.count = poses.length;
     poses.forEach((pose, i) => ghosts.setMatrixAt(i, V.poseMatrix(pose)));
