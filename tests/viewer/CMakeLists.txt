@@ -9,20 +9,21 @@ if(NOT DEFINED Python3_EXECUTABLE)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()
 set(viewer_work ${CMAKE_CURRENT_BINARY_DIR})
+# The instrumented build checks the same paths on 30/40-CF graphs (the full ones take minutes).
+if(CFPLAN_SANITIZE)
+  set(browser_arguments --max-nodes 30)
+  set(size_arguments --max-nodes 40)
+endif()
 # The screenshot this test takes is the one committed as apps/viewer/screenshot.png.
 add_test(NAME viewer_browser
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
           --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data
-          --work ${viewer_work}/browser)
-set_tests_properties(viewer_browser PROPERTIES LABELS viewer TIMEOUT 300 COST 500
+          --work ${viewer_work}/browser ${browser_arguments})
+set_tests_properties(viewer_browser PROPERTIES LABELS viewer TIMEOUT 600 COST 500
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
-# COST: the two longest tests start first, beside the rest.
-# Sizes with the default (full) graphs in the optimised build; the instrumented build checks the
-# same path on 40-CF graphs.
-if(CFPLAN_SANITIZE)
-  set(size_arguments --max-nodes 40)
-endif()
+# Sizes with the default (full) graphs in the optimised build. (COST: the two longest tests of
+# the suite start first and run beside the rest.)
 add_test(NAME viewer_sizes
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/size_test.py
           --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data

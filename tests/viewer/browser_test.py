@@ -9,6 +9,7 @@ under the mouse, no JavaScript error; a screenshot that is not blank; and the gl
 by three.js's GLTFLoader in the same page (nodes, meshes, animation keyframes).
 
     python3 browser_test.py --cfplan build/apps/cfplan --data data --work DIR [--screenshot PNG]
+        [--max-nodes N]
 """
 
 import argparse
@@ -54,10 +55,11 @@ def glb_json(path):
     return json.loads(data[20:20 + chunk_length])
 
 
-def make_inputs(cfplan, scenario, work):
+def make_inputs(cfplan, scenario, work, max_nodes):
     plan, graph, samples = work / "plan.json", work / "graph.json", work / "samples.json"
+    limit = [] if max_nodes is None else ["--max-nodes", max_nodes]
     run(cfplan, "plan", scenario, "--seed", 1, "--quiet", "--out", plan)
-    run(cfplan, "graph", scenario, "--seed", 1, "--quiet", "--out", graph)
+    run(cfplan, "graph", scenario, "--seed", 1, "--quiet", *limit, "--out", graph)
     run(cfplan, "sample", scenario, "-n", 40, "--seed", 1, "--quiet", "--out", samples)
     view, glb = work / "view.html", work / "scene.glb"
     run(cfplan, "view", scenario, "--plan", plan, "--graph", graph, "--samples", samples,
@@ -197,13 +199,14 @@ def main():
     parser.add_argument("--scenario", default="cube_on_l")
     parser.add_argument("--screenshot", help="also copy the screenshot here")
     parser.add_argument("--chromium", default="chromium")
+    parser.add_argument("--max-nodes", type=int, help="graph size (default: cfplan graph's)")
     args = parser.parse_args()
     if shutil.which(args.chromium) is None:
         sys.exit(f"{args.chromium} not found: install Debian's chromium package (scripts/setup.sh)")
     work = pathlib.Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
     scenario = pathlib.Path(args.data) / "scenarios" / f"{args.scenario}.yaml"
-    plan, graph, samples, view, glb = make_inputs(args.cfplan, scenario, work)
+    plan, graph, samples, view, glb = make_inputs(args.cfplan, scenario, work, args.max_nodes)
 
     browser = Browser(args.chromium)
     try:
