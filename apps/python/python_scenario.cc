@@ -135,7 +135,7 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
   request.k = a.k;
   request.max_tries_per_sample = a.max_tries;
   request.globally_valid = a.globally_valid;
-  request.verify_direct = a.verify;
+  request.verify_direct = !a.unchecked;
   request.method = a.projection ? SampleMethod::kProjection : SampleMethod::kAuto;
   SampleResult result;
   {

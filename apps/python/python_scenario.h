@@ -33,7 +33,7 @@ struct SampleArguments {
   int max_tries = 1000;
   bool projection = false;
   bool globally_valid = false;
-  bool verify = false;
+  bool unchecked = false;
 };
 
 /// Options of Scenario.graph, as `cfplan graph` takes them.
