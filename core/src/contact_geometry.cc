@@ -122,13 +122,9 @@ bool TouchContext::EdgeFace(int eA, int fB, ContactRegion* region) const {
   const Eigen::Vector3d& p1 = p_BvA_[edge.v1];
   const double d0 = SignedDistanceToPlane(face.n_P, face.offset, p0);
   const double d1 = SignedDistanceToPlane(face.n_P, face.offset, p1);
-  if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
   const FacePlanePolygon& fp = PolygonOfB(fB);
-  const auto intervals = ClipSegmentToPolygonInterior(fp.polygon, Project(fp.basis, p0),
-                                                      Project(fp.basis, p1), tol_);
-  double fraction = 0.0;
-  for (const auto& iv : intervals) fraction += iv[1] - iv[0];
-  if (fraction * (p1 - p0).norm() <= tol_) return false;
+  const auto intervals = SegmentOverFace(fp, Project(fp.basis, p0), Project(fp.basis, p1), d0, d1);
+  if (intervals.empty()) return false;
   if (region != nullptr) {
     auto on_plane = [&](double s) {
       const Eigen::Vector3d x = p0 + s * (p1 - p0);
@@ -147,13 +143,10 @@ bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
   const Eigen::Vector3d& q1 = B_.vertex(edge.v1).p_P;
   const double d0 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q0);
   const double d1 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q1);
-  if (std::abs(d0) > tol_ || std::abs(d1) > tol_) return false;
   const FacePlanePolygon& fp = PolygonOfA(fA);
-  const auto intervals = ClipSegmentToPolygonInterior(
-      fp.polygon, Project(fp.basis, X_AB_ * q0), Project(fp.basis, X_AB_ * q1), tol_);
-  double fraction = 0.0;
-  for (const auto& iv : intervals) fraction += iv[1] - iv[0];
-  if (fraction * (q1 - q0).norm() <= tol_) return false;
+  const auto intervals = SegmentOverFace(fp, Project(fp.basis, X_AB_ * q0),
+                                         Project(fp.basis, X_AB_ * q1), d0, d1);
+  if (intervals.empty()) return false;
   if (region != nullptr) {
     region->n_B = -n_BfA_[fA];
     region->points_B = {q0 + intervals.front()[0] * (q1 - q0),
@@ -163,21 +156,49 @@ bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
   return true;
 }
 
+std::vector<std::array<double, 2>> TouchContext::SegmentOverFace(const FacePlanePolygon& fp,
+                                                                 const Eigen::Vector2d& a,
+                                                                 const Eigen::Vector2d& b,
+                                                                 double d0, double d1) const {
+  // One rule for the whole region (DESIGN.md, "PC holds"): the segment touches the face along
+  // the part of it that lies over the face, when every point of that part is within tol of the
+  // face's plane (the distance is linear along the segment: its ends decide) and the part is
+  // longer than tol. An edge tilted so little that its part over the face stays within tol is
+  // e-f, wherever its ends are.
+  if ((d0 > tol_ && d1 > tol_) || (d0 < -tol_ && d1 < -tol_)) return {};
+  auto intervals = ClipSegmentToPolygonInterior(fp.polygon, a, b, tol_);
+  if (intervals.empty()) return {};
+  const double s0 = intervals.front()[0], s1 = intervals.back()[1];
+  const double e0 = d0 + s0 * (d1 - d0), e1 = d0 + s1 * (d1 - d0);
+  if (std::abs(e0) > tol_ || std::abs(e1) > tol_) return {};
+  const double length = std::sqrt((b - a).squaredNorm() + (d1 - d0) * (d1 - d0));
+  double fraction = 0.0;
+  for (const auto& iv : intervals) fraction += iv[1] - iv[0];
+  if (fraction * length <= tol_) return {};
+  return intervals;
+}
+
 bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   const Face& faceA = A_.face(FaceIndex(fA));
   const Face& faceB = B_.face(FaceIndex(fB));
   const Eigen::Vector3d& n = faceB.n_P;
-  // Antiparallel planes, and A's face within tol of B's plane (all its corners).
-  if (n_BfA_[fA].dot(n) >= 0.0) return false;
-  for (const auto& loop : faceA.loops) {
-    for (VertexIndex v : loop) {
-      if (std::abs(SignedDistanceToPlane(n, faceB.offset, p_BvA_[v])) > tol_) return false;
-    }
-  }
+  // Antiparallel planes; the overlap (of the faces seen along B's normal) within tol of B's
+  // plane everywhere (the height of A's plane is affine: the overlap's corners decide), so that a
+  // face tilted within the tolerance over a smaller face is f-f wherever its own corners are.
+  const Eigen::Vector3d& nA = n_BfA_[fA];
+  const double cosine = nA.dot(n);
+  if (cosine >= 0.0) return false;
   // Overlap area by clipping triangle pairs (the triangulations tile each face exactly, so the
   // sum is the overlap area; convex clipping is robust to coincident edges).
   const FacePlanePolygon& fpB = PolygonOfB(fB);
   const auto& basis = fpB.basis;
+  auto basis_of_B = [&](const Eigen::Vector2d& q) {
+    return Eigen::Vector3d(basis[0] * q.x() + basis[1] * q.y() + n * faceB.offset);
+  };
+  auto height_of_A = [&](const Eigen::Vector2d& q) {
+    const Eigen::Vector3d x = basis_of_B(q);
+    return (offset_BfA_[fA] - nA.dot(x)) / cosine;
+  };
   auto triangle = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                       const Eigen::Vector3d& p2) {
     std::array<Eigen::Vector2d, 3> t = {Project(basis, p0), Project(basis, p1),
@@ -193,17 +214,19 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   };
   double area = 0.0;
   std::vector<Eigen::Vector2d> piece_points;
-  std::vector<Eigen::Vector2d>* pieces = region != nullptr ? &piece_points : nullptr;
   for (const auto& tb : faceB.triangles) {
     const auto b = triangle(B_.vertex(tb[0]).p_P, B_.vertex(tb[1]).p_P, B_.vertex(tb[2]).p_P);
     const Eigen::AlignedBox2d box_b = box_of(b);
     for (const auto& ta : faceA.triangles) {
       const auto a = triangle(p_BvA_[ta[0]], p_BvA_[ta[1]], p_BvA_[ta[2]]);
       if (!box_of(a).intersects(box_b)) continue;
-      area += TriangleOverlapArea(a, b, pieces);
+      area += TriangleOverlapArea(a, b, &piece_points);
     }
   }
   if (area <= area_tol_) return false;
+  for (const Eigen::Vector2d& q : piece_points) {
+    if (std::abs(height_of_A(q)) > tol_) return false;
+  }
   if (region != nullptr) {
     // A's face loops, seen in B's face basis, run clockwise: reverse them.
     Polygon2d polygonA;

@@ -45,7 +45,9 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
   struct Scratch {
     std::vector<int> near_A, near_B;
     std::vector<Eigen::AlignedBox3d> edge_boxes_A, edge_boxes_B;
-    std::vector<char> on_plane_of_B, plane_of_B_hit, on_plane_of_A, plane_of_A_hit;
+    std::vector<signed char> side_of_B, side_of_A;
+    std::vector<char> plane_of_B_hit, plane_of_A_hit;
+    std::vector<Eigen::AlignedBox3d> face_boxes_A;
   };
   thread_local Scratch scratch;
   // Vertices that can touch anything of the other part at all.
@@ -70,34 +72,53 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     edge_boxes_B.emplace_back(box.min().array() - tol, box.max().array() + tol);
   }
 
-  // on_plane_of_B[fb * nA + i]: A's vertex i lies within tol of the plane of B's face fb; and
-  // the same for B's vertices and A's faces.
+  // side_of_B[fb * nA + i]: where A's vertex i lies relative to the plane of B's face fb: 0
+  // within tol of it, +1 above, -1 below; and the same for B's vertices and A's faces. A plane
+  // is `hit` when some vertex lies on it or vertices lie on both sides (an element tilted within
+  // the tolerance over a face can have its ends beyond the tolerance on either side).
   const int nA = A.num_vertices();
   const int nB = B.num_vertices();
-  std::vector<char>& on_plane_of_B = scratch.on_plane_of_B;
+  auto side = [tol](double d) -> signed char { return d > tol ? 1 : (d < -tol ? -1 : 0); };
+  std::vector<signed char>& side_of_B = scratch.side_of_B;
   std::vector<char>& plane_of_B_hit = scratch.plane_of_B_hit;
-  on_plane_of_B.resize(static_cast<std::size_t>(B.num_faces()) * nA);
+  side_of_B.resize(static_cast<std::size_t>(B.num_faces()) * nA);
   plane_of_B_hit.assign(B.num_faces(), 0);
   for (int fb = 0; fb < B.num_faces(); ++fb) {
     const Face& face = B.face(FaceIndex(fb));
+    int seen = 0;  // bit 0: below, bit 1: on, bit 2: above
     for (int i = 0; i < nA; ++i) {
-      const bool on = std::abs(face.n_P.dot(context.p_BvA(i)) - face.offset) <= tol;
-      on_plane_of_B[fb * nA + i] = on;
-      plane_of_B_hit[fb] |= on;
+      const signed char k = side(face.n_P.dot(context.p_BvA(i)) - face.offset);
+      side_of_B[fb * nA + i] = k;
+      seen |= 1 << (k + 1);
     }
+    plane_of_B_hit[fb] = (seen & 2) != 0 || seen == 5;
   }
-  std::vector<char>& on_plane_of_A = scratch.on_plane_of_A;
+  std::vector<signed char>& side_of_A = scratch.side_of_A;
   std::vector<char>& plane_of_A_hit = scratch.plane_of_A_hit;
-  on_plane_of_A.resize(static_cast<std::size_t>(A.num_faces()) * nB);
+  side_of_A.resize(static_cast<std::size_t>(A.num_faces()) * nB);
   plane_of_A_hit.assign(A.num_faces(), 0);
   for (int fa = 0; fa < A.num_faces(); ++fa) {
+    int seen = 0;
     for (int j = 0; j < nB; ++j) {
-      const bool on = std::abs(context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) -
-                               context.offset_BfA(fa)) <= tol;
-      on_plane_of_A[fa * nB + j] = on;
-      plane_of_A_hit[fa] |= on;
+      const signed char k = side(context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) -
+                                 context.offset_BfA(fa));
+      side_of_A[fa * nB + j] = k;
+      seen |= 1 << (k + 1);
     }
+    plane_of_A_hit[fa] = (seen & 2) != 0 || seen == 5;
   }
+  // An edge can lie over a face within tol unless both its ends are beyond tol on one side.
+  auto may_touch = [](signed char s0, signed char s1) { return s0 * s1 != 1; };
+  std::vector<Eigen::AlignedBox3d>& face_boxes_A = scratch.face_boxes_A;
+  face_boxes_A.clear();
+  for (const Face& f : A.faces()) {
+    Eigen::AlignedBox3d box;
+    for (VertexIndex v : f.loops.front()) box.extend(context.p_BvA(v));
+    box.min().array() -= tol;
+    box.max().array() += tol;
+    face_boxes_A.push_back(box);
+  }
+  const std::vector<Eigen::AlignedBox3d>& face_boxes_B = context.pair().collision_data().fixed.face_boxes;
 
   auto dominated = [&](ElementRef a, ElementRef b) {
     for (const Contact& c : touching) {
@@ -109,19 +130,20 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     touching.push_back(Contact{a, b, type});
   };
 
-  // f-f.
+  // f-f: antiparallel faces whose boxes meet, A's face not wholly beyond tol on one side.
   for (int fb = 0; fb < B.num_faces(); ++fb) {
     if (!plane_of_B_hit[fb]) continue;
     const Face& face = B.face(FaceIndex(fb));
     for (int fa = 0; fa < A.num_faces(); ++fa) {
-      if (context.n_BfA(fa).dot(face.n_P) >= 0.0) continue;
-      bool all = true;
-      for (const auto& loop : A.face(FaceIndex(fa)).loops) {
-        for (VertexIndex v : loop) all = all && on_plane_of_B[fb * nA + v];
+      if (context.n_BfA(fa).dot(face.n_P) >= 0.0 || !face_boxes_A[fa].intersects(face_boxes_B[fb])) {
+        continue;
       }
-      if (all && context.FaceFace(fa, fb, nullptr)) {
-        add(ElementRef::Face(fa), ElementRef::Face(fb), ContactType::kFaceFace);
+      int seen = 0;
+      for (VertexIndex v : A.face(FaceIndex(fa)).loops.front()) {
+        seen |= 1 << (side_of_B[fb * nA + v] + 1);
       }
+      if ((seen == 1 || seen == 4) || !context.FaceFace(fa, fb, nullptr)) continue;
+      add(ElementRef::Face(fa), ElementRef::Face(fb), ContactType::kFaceFace);
     }
   }
 
@@ -130,7 +152,10 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     if (!plane_of_B_hit[fb]) continue;
     for (int ea = 0; ea < A.num_edges(); ++ea) {
       const Edge& e = A.edge(EdgeIndex(ea));
-      if (!on_plane_of_B[fb * nA + e.v0] || !on_plane_of_B[fb * nA + e.v1]) continue;
+      if (!may_touch(side_of_B[fb * nA + e.v0], side_of_B[fb * nA + e.v1]) ||
+          !edge_boxes_A[ea].intersects(face_boxes_B[fb])) {
+        continue;
+      }
       const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Face(fb);
       if (!dominated(a, b) && context.EdgeFace(ea, fb, nullptr)) {
         add(a, b, ContactType::kEdgeFace);
@@ -141,7 +166,10 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     if (!plane_of_A_hit[fa]) continue;
     for (int eb = 0; eb < B.num_edges(); ++eb) {
       const Edge& e = B.edge(EdgeIndex(eb));
-      if (!on_plane_of_A[fa * nB + e.v0] || !on_plane_of_A[fa * nB + e.v1]) continue;
+      if (!may_touch(side_of_A[fa * nB + e.v0], side_of_A[fa * nB + e.v1]) ||
+          !edge_boxes_B[eb].intersects(face_boxes_A[fa])) {
+        continue;
+      }
       const ElementRef a = ElementRef::Face(fa), b = ElementRef::Edge(eb);
       if (!dominated(a, b) && context.FaceEdge(fa, eb, nullptr)) {
         add(a, b, ContactType::kFaceEdge);
@@ -153,7 +181,7 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
   for (int fb = 0; fb < B.num_faces(); ++fb) {
     if (!plane_of_B_hit[fb]) continue;
     for (int i : near_A) {
-      if (!on_plane_of_B[fb * nA + i]) continue;
+      if (side_of_B[fb * nA + i] != 0) continue;
       const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Face(fb);
       if (!dominated(a, b) && context.VertexFace(i, fb, nullptr)) {
         add(a, b, ContactType::kVertexFace);
@@ -163,7 +191,7 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
   for (int fa = 0; fa < A.num_faces(); ++fa) {
     if (!plane_of_A_hit[fa]) continue;
     for (int j : near_B) {
-      if (!on_plane_of_A[fa * nB + j]) continue;
+      if (side_of_A[fa * nB + j] != 0) continue;
       const ElementRef a = ElementRef::Face(fa), b = ElementRef::Vertex(j);
       if (!dominated(a, b) && context.FaceVertex(fa, j, nullptr)) {
         add(a, b, ContactType::kFaceVertex);

@@ -53,6 +53,13 @@ class TouchContext {
   std::optional<ContactType> EdgeEdge(int eA, int eB, ContactRegion* region) const;
 
  private:
+  // The parameter intervals of the segment a-b (projected into the face's plane; its ends at
+  // signed distances d0, d1 from the plane) lying over the face, when the whole part over the
+  // face is within tol of the plane and longer than tol; empty otherwise.
+  std::vector<std::array<double, 2>> SegmentOverFace(const FacePlanePolygon& fp,
+                                                     const Eigen::Vector2d& a,
+                                                     const Eigen::Vector2d& b, double d0,
+                                                     double d1) const;
   // Faces in their planes (basis in the face's own part), precomputed by the pair.
   const FacePlanePolygon& PolygonOfB(int f) const;
   const FacePlanePolygon& PolygonOfA(int f) const;  // in A's frame

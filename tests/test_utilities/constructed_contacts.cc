@@ -94,6 +94,7 @@ struct Base {
   std::vector<std::vector<PrincipalContact>> pcs;          // per touched patch
   std::vector<std::vector<std::pair<Vec3, Vec3>>> points;  // per touched patch: (p, n) rows
   std::vector<Vec3> normals;                               // per touched patch
+  std::vector<std::vector<Vec3>> overlaps;                 // per touched patch (line, plane)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -175,7 +176,8 @@ bool CornersClearOf(const Vec2& a, const Vec2& b, const PatchIn2d& patch) {
 struct Touch {
   std::optional<ContactType> type;
   bool generic = true;
-  std::vector<Vec2> region;  // points of the contact region (rank rows)
+  std::vector<Vec2> region;   // points of the contact element (rank rows)
+  std::vector<Vec2> overlap;  // corners of the region where the elements overlap (line, plane)
 };
 
 Touch TouchFace(const std::vector<Vec2>& a, const PatchIn2d& patch) {
@@ -197,8 +199,14 @@ Touch TouchFace(const std::vector<Vec2>& a, const PatchIn2d& patch) {
     for (std::size_t h = 1; h < patch.loops.size(); ++h) {
       length -= SegmentLengthInside(a[0], a[1], patch.loops[h]);
     }
-    if (length > kMargin) t.type = ContactType::kEdgeFace;
-    else if (length > 0.0) t.generic = false;
+    if (length > kMargin) {
+      t.type = ContactType::kEdgeFace;
+      if (const auto in = ClipSegment(a[0], a[1], outer)) {
+        t.overlap = {a[0] + in->first * (a[1] - a[0]), a[0] + in->second * (a[1] - a[0])};
+      }
+    } else if (length > 0.0) {
+      t.generic = false;
+    }
   } else {
     const ConvexPolygon2 in_outer = ClipConvex(a, outer);
     double area = in_outer.size() >= 3 ? Area(in_outer) : 0.0;
@@ -206,8 +214,12 @@ Touch TouchFace(const std::vector<Vec2>& a, const PatchIn2d& patch) {
       const ConvexPolygon2 in_hole = ClipConvex(in_outer, patch.loops[h]);
       if (in_hole.size() >= 3) area -= Area(in_hole);
     }
-    if (area > kMargin * kMargin) t.type = ContactType::kFaceFace;
-    else if (area > 0.0) t.generic = false;
+    if (area > kMargin * kMargin) {
+      t.type = ContactType::kFaceFace;
+      t.overlap = in_outer;
+    } else if (area > 0.0) {
+      t.generic = false;
+    }
   }
   t.region = a;
   return t;
@@ -217,7 +229,7 @@ Touch TouchEdge(const std::vector<Vec2>& a, const Vec2& c, const Vec2& d) {
   Touch t;
   if (a.size() == 2) {
     const auto cross = LineCrossing(a[0], a[1], c, d);
-    if (!cross) return {std::nullopt, false, {}};
+    if (!cross) return {std::nullopt, false, {}, {}};
     const double la = (a[1] - a[0]).norm(), lb = (d - c).norm();
     const double s = cross->first * la, u = cross->second * lb;
     const bool crosses = cross->first >= 0 && cross->first <= 1 && cross->second >= 0 &&
@@ -231,7 +243,7 @@ Touch TouchEdge(const std::vector<Vec2>& a, const Vec2& c, const Vec2& d) {
     }
     return t;
   }
-  if (a.size() < 3) return {std::nullopt, false, {}};
+  if (a.size() < 3) return {std::nullopt, false, {}, {}};
   const ConvexPolygon2 polygon = CounterClockwise(a);
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2& p = polygon[i];
@@ -244,6 +256,7 @@ Touch TouchEdge(const std::vector<Vec2>& a, const Vec2& c, const Vec2& d) {
   if (interval && (interval->second - interval->first) * (d - c).norm() > kMargin) {
     t.type = ContactType::kFaceEdge;
     t.region = {c + interval->first * (d - c), c + interval->second * (d - c)};
+    t.overlap = t.region;
   } else if (interval) {
     t.generic = false;
   }
@@ -252,7 +265,7 @@ Touch TouchEdge(const std::vector<Vec2>& a, const Vec2& c, const Vec2& d) {
 
 Touch TouchVertex(const std::vector<Vec2>& a, const Vec2& c) {
   Touch t;
-  if (a.size() < 3) return {std::nullopt, false, {}};
+  if (a.size() < 3) return {std::nullopt, false, {}, {}};
   const ConvexPolygon2 polygon = CounterClockwise(a);
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     t.generic = t.generic && DistanceToSegment(c, polygon[i], polygon[(i + 1) % polygon.size()]) >= kMargin;
@@ -416,6 +429,38 @@ std::optional<Vec3> TargetPoint(const SurfacePatch& patch, Where target, double 
   return std::nullopt;
 }
 
+// The base pose turned about an axis in the contact plane through the middle of the single
+// PC's overlap, by the angle that lifts the overlap's farthest corner by `deviation` (and sinks the
+// opposite one): a line PC about the axis across its segment, a plane PC about a random axis.
+std::optional<Eigen::Isometry3d> TiltedWithin(const Base& base, double deviation,
+                                              RandomGenerator& rng) {
+  const std::vector<Vec3>& overlap = base.overlaps[0];
+  const Vec3& n = base.normals[0];
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : overlap) centre += p;
+  centre /= static_cast<double>(overlap.size());
+  Vec3 axis;
+  if (overlap.size() == 2) {
+    axis = n.cross(overlap[1] - overlap[0]).normalized();
+    centre = 0.5 * (overlap[0] + overlap[1]);
+  } else {
+    const double angle = rng.Uniform(0.0, kTwoPi);
+    const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+    axis = std::cos(angle) * u + std::sin(angle) * v;
+  }
+  double reach = 0.0;
+  for (const Vec3& p : overlap) {
+    const Vec3 r = p - centre;
+    reach = std::max(reach, (r - axis * axis.dot(r)).norm());
+  }
+  if (!(reach > kMargin)) return std::nullopt;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(deviation / reach, axis).toRotationMatrix();
+  Eigen::Isometry3d X = base.X_BA;
+  X.linear() = R * base.X_BA.linear();
+  X.translation() = centre + R * (base.X_BA.translation() - centre);
+  return X;
+}
+
 std::vector<Where> TargetsOf(const SurfacePatch& patch) {
   std::vector<Where> out;
   if (patch.kind == ElementKind::kFace) {
@@ -550,6 +595,9 @@ std::optional<Base> ConstructedCaseGenerator::Impl::Place(const Family& family, 
     std::vector<std::pair<Vec3, Vec3>> rows;
     for (const Vec2& r : touch.region) rows.emplace_back(patch.frame.To3d(r), patch.frame.n);
     base.points.push_back(rows);
+    std::vector<Vec3> overlap;
+    for (const Vec2& r : touch.overlap) overlap.push_back(patch.frame.To3d(r));
+    base.overlaps.push_back(overlap);
     if (base.pcs.back()[0].type() != *touch.type) return std::nullopt;
   }
   if (base.pcs.size() != family.touch.size()) return std::nullopt;
@@ -562,6 +610,7 @@ std::optional<Base> ConstructedCaseGenerator::Impl::Place(const Family& family, 
     sorted.pcs[order[i]] = base.pcs[i];
     sorted.points[order[i]] = base.points[i];
     sorted.normals[order[i]] = base.normals[i];
+    sorted.overlaps[order[i]] = base.overlaps[i];
   }
   return sorted;
 }
@@ -1013,6 +1062,20 @@ std::vector<ConstructedCase> ConstructedCaseGenerator::Generate(int per_family,
                                       WhereName(LabelOf(primary, target))
                                 : cf.TypeSummary() + "/" + family.where_label;
         const int dof = 6 - RankOfRows(rows, scale);
+        // A line or plane PC alone, tilted so that its overlap's far corners sit at 0.8
+        // tolerances on either side of the plane: the whole overlap is within the tolerance, so
+        // it is still that PC (whatever A's own corners beyond the overlap do).
+        if (base->pcs.size() == 1 && base->overlaps[0].size() >= 2) {
+          if (const std::optional<Eigen::Isometry3d> X = TiltedWithin(*base, 0.8 * tol, rng)) {
+            ConstructedCase c;
+            c.family = label + " tilted";
+            c.pair = family.pair;
+            c.X_BA = *X;
+            c.cf = cf;
+            c.dof = dof;
+            cases.push_back(c);
+          }
+        }
         // Each touched patch in turn is the primary of the displaced copies.
         const std::size_t primaries = base->pcs.size();
         for (std::size_t k = 0; k < primaries; ++k) {
