@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
 
@@ -12,18 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// f(t) = a cos t + b sin t + c.
-struct Trig {
-  double a = 0.0, b = 0.0, c = 0.0;
-  // Adds n . R(t) x + k, R(t) the rotation by t about unit r (Rodrigues).
-  void Add(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& r,
-           double k) {
-    const double rx = r.dot(x), rn = r.dot(n);
-    a += n.dot(x) - rx * rn;
-    b += n.dot(r.cross(x));
-    c += rx * rn + k;
-  }
-};
+// The event equations under a rotation: f(t) = a cos t + b sin t + c (contact_constraints.h).
+using Trig = TrigTerms;
 
 // A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
 // applied algebraically; only the two roots that bound the interval are turned into angles.
@@ -383,7 +374,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.face(f) || !band_vA[v].Meets(band_fB[f], etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       Trig g;
-      g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
+      g.AddDotRotated(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d q = c_B + root.Rotate(r, x);
         return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, v, f, q);
@@ -401,7 +392,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.vertex(v) || !band_fA[f].Meets(band_vB[v], etol)) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
       Trig g;
-      g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
+      g.AddDotRotated(p - c_B, nA, r, -nA.dot(g0 - c_B));
       acc.AddRoots(g, [&](const RootDirection& root) {
         // Rotating A by t about the axis moves B's vertex by -t relative to A.
         const RootDirection back{root.cos_t, -root.sin_t};
@@ -424,8 +415,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
       const Eigen::Vector3d& w = edge_b.direction_P;
       Trig g;
-      g.Add(w.cross(c_B - p0), u, r, 0.0);
-      g.Add(w, (q0 - c_B).cross(u), r, 0.0);
+      g.AddDotRotated(w.cross(c_B - p0), u, r, 0.0);
+      g.AddDotRotated(w, (q0 - c_B).cross(u), r, 0.0);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d a0 = c_B + root.Rotate(r, q0 - c_B);
         const Eigen::Vector3d a1 = c_B + root.Rotate(r, q1 - c_B);
@@ -455,7 +446,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     const Eigen::Vector3d x = x_B - c_B;
     const Eigen::Vector3d n_e = r.cross((p1 - p0).normalized());
     Trig g;
-    g.Add(n_e, x, r, n_e.dot(c_B - p0));
+    g.AddDotRotated(n_e, x, r, n_e.dot(c_B - p0));
     acc.AddRoots(g, [&](const RootDirection& root) {
       return PointInsideSegment(c_B + root.Rotate(r, x), p0, p1, etol);
     });
@@ -466,7 +457,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     if (std::abs(r.dot(p - q0)) > etol) return;
     const Eigen::Vector3d m = r.cross((q1 - q0).normalized());
     Trig g;
-    g.Add(p - c_B, m, r, -m.dot(q0 - c_B));
+    g.AddDotRotated(p - c_B, m, r, -m.dot(q0 - c_B));
     acc.AddRoots(g, [&](const RootDirection& root) {
       return PointInsideSegment(p, c_B + root.Rotate(r, q0 - c_B), c_B + root.Rotate(r, q1 - c_B),
                                 etol);
@@ -518,12 +509,12 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     // Scaled by the edges' lengths: the conditions as distances, comparable with tol.
     for (FaceIndex fb : {edge_b.left, edge_b.right}) {
       Trig g;
-      g.Add(edge_a.length * B.face(fb).n_P, u, r, 0.0);
+      g.AddDotRotated(edge_a.length * B.face(fb).n_P, u, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
     for (FaceIndex fa : {edge_a.left, edge_a.right}) {
       Trig g;
-      g.Add(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
+      g.AddDotRotated(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
   }

@@ -14,7 +14,8 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/projection.h"
 
 namespace cfplan {
 namespace {

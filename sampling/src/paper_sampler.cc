@@ -9,7 +9,8 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/sampling/sampling_tolerances.h"
 
 namespace cfplan::sampling_internal {
@@ -42,33 +43,6 @@ Eigen::Isometry3d Translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& 
   return Y;
 }
 
-// Unit normal of the contact plane of `pc` at X_BA, pointing out of B.
-Eigen::Vector3d ContactNormal(const ContactPair& pair, const PrincipalContact& pc,
-                              const Eigen::Isometry3d& X_BA) {
-  const Polyhedron& A = pair.moving();
-  const Polyhedron& B = pair.fixed();
-  switch (pc.type()) {
-    case ContactType::kVertexFace:
-    case ContactType::kEdgeFace:
-    case ContactType::kFaceFace:
-      return B.face(FaceIndex(pc.b.index)).n_P;
-    case ContactType::kFaceVertex:
-    case ContactType::kFaceEdge:
-      return -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
-    case ContactType::kEdgeEdgeCross: {
-      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
-      Eigen::Vector3d n =
-          (X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P).cross(eb.direction_P);
-      if (n.norm() <= 0.0) return eb.n_P;
-      n.normalize();
-      return n.dot(eb.n_P) < 0.0 ? -n : n;
-    }
-    default:
-      CFPLAN_DEMAND(false, "degenerate PC in sampler");
-  }
-  return Eigen::Vector3d::UnitZ();
-}
-
 int RotationalDofs(const PrincipalContact& pc) {
   switch (pc.contact_class()) {
     case ContactClass::kPlane: return 1;
@@ -78,74 +52,21 @@ int RotationalDofs(const PrincipalContact& pc) {
   return 0;
 }
 
-// f(t) = a cos t + b sin t + c.
-struct TrigEquation {
-  double a = 0.0, b = 0.0, c = 0.0;
-};
-
 // The constraint of `pc` as f(t) = a cos t + b sin t + c under rotation by t about (r, c_B)
-// from X_BA: a signed distance that vanishes when the PC's contact is restored (point and line
-// PCs; for a line PC one point of the line, valid when the line is parallel to the axis).
-// nullopt for plane PCs, which a guarded rotation never restores.
-std::optional<TrigEquation> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
-                                              const Eigen::Isometry3d& X_BA,
-                                              const Eigen::Vector3d& r,
-                                              const Eigen::Vector3d& c_B) {
-  const Polyhedron& A = pair.moving();
-  const Polyhedron& B = pair.fixed();
-  double a = 0.0, b = 0.0, c = 0.0;
-  auto add = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& x, double k) {
-    const double rx = r.dot(x), rn = r.dot(n);
-    a += n.dot(x) - rx * rn;
-    b += n.dot(r.cross(x));
-    c += rx * rn + k;
-  };
-  auto point_on_plane = [&](const Eigen::Vector3d& q_B, const Face& face) {
-    add(face.n_P, q_B - c_B, face.n_P.dot(c_B) - face.offset);
-  };
-  auto b_point_on_a_face = [&](const Eigen::Vector3d& p_B, int f) {
-    const Face& face = A.face(FaceIndex(f));
-    const Eigen::Vector3d nA = X_BA.linear() * face.n_P;
-    const Eigen::Vector3d g0 = X_BA * A.vertex(face.loops[0][0]).p_P;
-    add(p_B - c_B, nA, -nA.dot(g0 - c_B));
-  };
-  switch (pc.type()) {
-    case ContactType::kVertexFace:
-      point_on_plane(X_BA * A.vertex(VertexIndex(pc.a.index)).p_P, B.face(FaceIndex(pc.b.index)));
-      break;
-    case ContactType::kEdgeFace: {
-      const Edge& e = A.edge(EdgeIndex(pc.a.index));
-      const Eigen::Vector3d mid = 0.5 * (A.vertex(e.v0).p_P + A.vertex(e.v1).p_P);
-      point_on_plane(X_BA * mid, B.face(FaceIndex(pc.b.index)));
-      break;
-    }
-    case ContactType::kFaceVertex:
-      b_point_on_a_face(B.vertex(VertexIndex(pc.b.index)).p_P, pc.a.index);
-      break;
-    case ContactType::kFaceEdge: {
-      const Edge& e = B.edge(EdgeIndex(pc.b.index));
-      b_point_on_a_face(0.5 * (B.vertex(e.v0).p_P + B.vertex(e.v1).p_P), pc.a.index);
-      break;
-    }
-    case ContactType::kEdgeEdgeCross: {
-      const Edge& ea = A.edge(EdgeIndex(pc.a.index));
-      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
-      const Eigen::Vector3d q0 = X_BA * A.vertex(ea.v0).p_P;
-      const Eigen::Vector3d u = X_BA.linear() * ea.direction_P;
-      const Eigen::Vector3d& p0 = B.vertex(eb.v0).p_P;
-      const Eigen::Vector3d& w = eb.direction_P;
-      add(w.cross(c_B - p0), u, 0.0);
-      add(w, (q0 - c_B).cross(u), 0.0);
-      break;
-    }
-    default:
-      return std::nullopt;  // plane PCs are never restored by a guarded rotation
-  }
-  return TrigEquation{a, b, c};
+// from X_BA (contact_constraints.h): a signed distance that vanishes when the PC's contact is
+// restored (point and line PCs; for a line PC its first constraint, an end of the line, which
+// stands for the whole line when the line is parallel to the axis). nullopt for plane PCs, which
+// a guarded rotation never restores.
+std::optional<TrigTerms> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
+                                           const Eigen::Isometry3d& X_BA,
+                                           const Eigen::Vector3d& r,
+                                           const Eigen::Vector3d& c_B) {
+  if (pc.contact_class() == ContactClass::kPlane) return std::nullopt;
+  return ConstraintRotationTerms(pair, ConstraintsOf(pair, pc).front(), X_BA, r, c_B);
 }
 
 // The root of f nearest to 0 (the guarded rotation's angle); nullopt when f has no root.
-std::optional<double> SmallestRestoringAngle(const TrigEquation& f) {
+std::optional<double> SmallestRestoringAngle(const TrigTerms& f) {
   const double R = std::hypot(f.a, f.b);
   if (R <= 0.0 || std::abs(f.c) > R) return std::nullopt;
   const double phi = std::atan2(f.b, f.a);
@@ -185,8 +106,8 @@ std::vector<Segment> RestorableTranslations(const ContactPair& pair, const Princ
                                             const Eigen::Isometry3d& X_BA,
                                             const Eigen::Vector3d& v_B, const Eigen::Vector3d& r,
                                             const Eigen::Vector3d& c_B, const Interval& iv) {
-  const std::optional<TrigEquation> f0 = RestoringEquation(pair, pc, X_BA, r, c_B);
-  const std::optional<TrigEquation> f1 =
+  const std::optional<TrigTerms> f0 = RestoringEquation(pair, pc, X_BA, r, c_B);
+  const std::optional<TrigTerms> f1 =
       RestoringEquation(pair, pc, Translated(X_BA, v_B), r, c_B + v_B);
   if (!f0 || !f1) return {};
   const double da = f1->a - f0->a, db = f1->b - f0->b, dc = f1->c - f0->c;
@@ -580,7 +501,7 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
         [&](double d) -> std::optional<Eigen::Isometry3d> {
           const Eigen::Isometry3d Xt = Translated(X, d * v);
           const Eigen::Vector3d c = g1.p_B + d * v;
-          const std::optional<TrigEquation> f = RestoringEquation(s.pair, pc2, Xt, r, c);
+          const std::optional<TrigTerms> f = RestoringEquation(s.pair, pc2, Xt, r, c);
           const std::optional<double> theta = f ? SmallestRestoringAngle(*f) : std::nullopt;
           if (!theta) return std::nullopt;
           return Orthonormalized(RotateAbout(Xt, r, c, *theta));
@@ -630,109 +551,6 @@ std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3
 // ---------------------------------------------------------------------------------------------
 // Projection (beyond the paper)
 
-Eigen::VectorXd ConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
-                                    const Eigen::Isometry3d& X_BA) {
-  const Polyhedron& A = pair.moving();
-  const Polyhedron& B = pair.fixed();
-  const Eigen::Isometry3d X_AB = X_BA.inverse();
-  std::vector<double> r;
-  auto a_point_on_b_face = [&](const Eigen::Vector3d& p_A, int f) {
-    const Face& face = B.face(FaceIndex(f));
-    r.push_back(face.n_P.dot(X_BA * p_A) - face.offset);
-  };
-  auto b_point_on_a_face = [&](const Eigen::Vector3d& p_B, int f) {
-    const Face& face = A.face(FaceIndex(f));
-    r.push_back(face.n_P.dot(X_AB * p_B) - face.offset);
-  };
-  for (const PrincipalContact& pc : cf.pcs()) {
-    switch (pc.type()) {
-      case ContactType::kVertexFace:
-        a_point_on_b_face(A.vertex(VertexIndex(pc.a.index)).p_P, pc.b.index);
-        break;
-      case ContactType::kFaceVertex:
-        b_point_on_a_face(B.vertex(VertexIndex(pc.b.index)).p_P, pc.a.index);
-        break;
-      case ContactType::kEdgeFace: {
-        const Edge& e = A.edge(EdgeIndex(pc.a.index));
-        a_point_on_b_face(A.vertex(e.v0).p_P, pc.b.index);
-        a_point_on_b_face(A.vertex(e.v1).p_P, pc.b.index);
-        break;
-      }
-      case ContactType::kFaceEdge: {
-        const Edge& e = B.edge(EdgeIndex(pc.b.index));
-        b_point_on_a_face(B.vertex(e.v0).p_P, pc.a.index);
-        b_point_on_a_face(B.vertex(e.v1).p_P, pc.a.index);
-        break;
-      }
-      case ContactType::kFaceFace: {
-        // Three vertices of A's face spanning it, on B's plane.
-        const Face& fa = A.face(FaceIndex(pc.a.index));
-        const auto& tri = fa.triangles.front();
-        for (VertexIndex v : tri) a_point_on_b_face(A.vertex(v).p_P, pc.b.index);
-        break;
-      }
-      case ContactType::kEdgeEdgeCross: {
-        const Edge& ea = A.edge(EdgeIndex(pc.a.index));
-        const Edge& eb = B.edge(EdgeIndex(pc.b.index));
-        const Eigen::Vector3d q0 = X_BA * A.vertex(ea.v0).p_P;
-        const Eigen::Vector3d u = X_BA.linear() * ea.direction_P;
-        Eigen::Vector3d n = u.cross(eb.direction_P);
-        const double nn = n.norm();
-        r.push_back(nn > 0.0 ? (q0 - B.vertex(eb.v0).p_P).dot(n / nn) : 0.0);
-        break;
-      }
-      default:
-        CFPLAN_DEMAND(false, "degenerate PC in projection");
-    }
-  }
-  return Eigen::Map<Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
-}
-
-namespace {
-
-// X perturbed by the twist (dt, dw·) about the point o: rotation by |w|/scale about w.
-Eigen::Isometry3d Perturbed(const Eigen::Isometry3d& X, const Eigen::Matrix<double, 6, 1>& xi,
-                            const Eigen::Vector3d& o, double scale) {
-  const Eigen::Vector3d w = xi.tail<3>() / scale;
-  const double angle = w.norm();
-  const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                                        : Eigen::Matrix3d::Identity();
-  Eigen::Isometry3d Y = Eigen::Isometry3d::Identity();
-  Y.linear() = R * X.linear();
-  Y.translation() = o + xi.head<3>() + R * (X.translation() - o);
-  return Y;
-}
-
-}  // namespace
-
-std::optional<Eigen::Isometry3d> ProjectOntoCf(const ContactPair& pair, const ContactFormation& cf,
-                                               const Eigen::Isometry3d& X_BA) {
-  constexpr int kMaxIterations = 30;
-  const double scale = pair.moving().diagonal();
-  const double stop = kProjectionResidualFactor * pair.tolerances().length;
-  const double h = 1e-7 * scale;
-  Eigen::Isometry3d X = X_BA;
-  for (int it = 0; it < kMaxIterations; ++it) {
-    const Eigen::VectorXd r = ConstraintResiduals(pair, cf, X);
-    if (r.lpNorm<Eigen::Infinity>() <= stop) return Orthonormalized(X);
-    const Eigen::Vector3d o = X * pair.moving().bounding_box().center();
-    Eigen::MatrixXd J(r.size(), 6);
-    for (int j = 0; j < 6; ++j) {
-      Eigen::Matrix<double, 6, 1> xi = Eigen::Matrix<double, 6, 1>::Zero();
-      xi[j] = h;
-      const Eigen::VectorXd rp = ConstraintResiduals(pair, cf, Perturbed(X, xi, o, scale));
-      xi[j] = -h;
-      const Eigen::VectorXd rm = ConstraintResiduals(pair, cf, Perturbed(X, xi, o, scale));
-      J.col(j) = (rp - rm) / (2.0 * h);
-    }
-    const Eigen::Matrix<double, 6, 1> step =
-        J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-r);
-    X = Orthonormalized(Perturbed(X, step, o, scale));
-  }
-  if (ConstraintResiduals(pair, cf, X).lpNorm<Eigen::Infinity>() <= stop) return X;
-  return std::nullopt;
-}
-
 std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry3d& X_prev,
                                           const ContactFormation& cf) {
   const double scale = s.pair.moving().diagonal();
@@ -740,7 +558,8 @@ std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry
   for (int i = 0; i < 3; ++i) xi[i] = s.projection_translation * s.rng.Normal();
   for (int i = 3; i < 6; ++i) xi[i] = s.projection_rotation * scale * s.rng.Normal();
   const Eigen::Vector3d o = X_prev * s.pair.moving().bounding_box().center();
-  const std::optional<Eigen::Isometry3d> X = ProjectOntoCf(s.pair, cf, Perturbed(X_prev, xi, o, scale));
+  const std::optional<Eigen::Isometry3d> X =
+      ProjectOntoContactFormation(s.pair, cf, ApplyTwist(X_prev, xi, o, scale));
   // Adapt the step: shrink after a failure, grow back after a success.
   const double max_t = 4.0 * kProjectionInitialTranslation * scale;
   const double max_r = 4.0 * kProjectionInitialRotation;
@@ -757,18 +576,3 @@ std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry
 }
 
 }  // namespace cfplan::sampling_internal
-
-namespace cfplan {
-
-Eigen::VectorXd ContactConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
-                                           const Eigen::Isometry3d& X_BA) {
-  return sampling_internal::ConstraintResiduals(pair, cf, X_BA);
-}
-
-std::optional<Eigen::Isometry3d> ProjectOntoContactFormation(const ContactPair& pair,
-                                                             const ContactFormation& cf,
-                                                             const Eigen::Isometry3d& X_BA) {
-  return sampling_internal::ProjectOntoCf(pair, cf, X_BA);
-}
-
-}  // namespace cfplan

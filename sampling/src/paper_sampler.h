@@ -115,11 +115,5 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
 // Beyond the paper: random perturbation of X_prev projected onto the CF's constraint manifold.
 std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry3d& X_prev,
                                           const ContactFormation& cf);
-// Gauss-Newton projection of X onto the constraints of `cf`; nullopt when it does not converge.
-std::optional<Eigen::Isometry3d> ProjectOntoCf(const ContactPair& pair, const ContactFormation& cf,
-                                               const Eigen::Isometry3d& X_BA);
-// Stacked constraint residuals of `cf` at X_BA [model units].
-Eigen::VectorXd ConstraintResiduals(const ContactPair& pair, const ContactFormation& cf,
-                                    const Eigen::Isometry3d& X_BA);
 
 }  // namespace cfplan::sampling_internal

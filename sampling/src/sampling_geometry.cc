@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
@@ -171,24 +172,21 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   PcGeometry g;
   g.witness_found = true;
+  g.n_B = ContactNormal(pair, pc, X_BA);
   switch (pc.type()) {
     case ContactType::kVertexFace:
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P;
       break;
     case ContactType::kFaceVertex:
-      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
       g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P;
       break;
     case ContactType::kFaceFace: {
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
       g.witness_found = w.has_value();
       g.p_B = w.value_or(X_BA * A.vertex(A.face(FaceIndex(pc.a.index)).loops[0][0]).p_P);
       break;
     }
     case ContactType::kEdgeFace: {
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       g.has_line = true;
       g.line_B = X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P;
       auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
@@ -197,7 +195,6 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
       break;
     }
     case ContactType::kFaceEdge: {
-      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
       g.has_line = true;
       g.line_B = B.edge(EdgeIndex(pc.b.index)).direction_P;
       auto w = RandomWitness(B, tables_B, pc.b, I, tables_A, pc.a.index, X_BA, tol, rng);
@@ -212,17 +209,13 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
       const Eigen::Vector3d da = X_BA.linear() * ea.direction_P;
       const Eigen::Vector3d b0 = B.vertex(eb.v0).p_P;
       const Eigen::Vector3d db = eb.direction_P;
-      Eigen::Vector3d n = da.cross(db);
+      const Eigen::Vector3d n = da.cross(db);
       const double nn = n.norm();
       if (nn < pair.tolerances().angle) {
         g.witness_found = false;
-        g.n_B = eb.n_P;
         g.p_B = b0;
         break;
       }
-      n /= nn;
-      if (n.dot(eb.n_P) < 0.0) n = -n;
-      g.n_B = n;
       // Closest points of the two lines.
       const Eigen::Vector3d w0 = a0 - b0;
       const double b = da.dot(db), d = da.dot(w0), e = db.dot(w0);

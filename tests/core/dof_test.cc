@@ -335,11 +335,12 @@ TEST_F(OnL, JacobianRowsArePointConstraints) {
   expected << n.transpose(), p.cross(n).transpose() / pair.tolerances().scale;
   EXPECT_TRUE(testing::MatricesNear(J, expected, 1e-9));
 
-  // A plane PC gives one row per overlap-polygon vertex (4 for the cube's square face).
+  // A plane PC gives three rows, for three spanning corners of A's face on B's plane
+  // (contact_constraints.h).
   const ElementRef bottom = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -10));
   const auto J_plane = ConstraintJacobian(pair, ContactFormation({Pc(bottom, FloorTop())}),
                                           MakePose(Matrix3d::Identity(), Vector3d(50, 40, 30)));
-  EXPECT_EQ(J_plane.rows(), 4);
+  EXPECT_EQ(J_plane.rows(), 3);
   // Each row annihilates the twists that keep the contact: a translation along x, a rotation
   // about the floor normal through B's origin.
   Eigen::Matrix<double, 6, 1> slide, spin;

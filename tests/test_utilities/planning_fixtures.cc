@@ -6,7 +6,8 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/projection.h"
 
 namespace cfplan::testing {
 

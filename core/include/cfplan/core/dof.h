@@ -37,10 +37,10 @@ struct DegreesOfFreedom {
   }
 };
 
-/// Stacked contact-constraint rows of `cf` at X_BA: one row [n^T, (p x n)^T] per point
-/// constraint (point PC: its contact point; line PC: the two ends of the contact segment; plane
-/// PC: the overlap polygon's vertices), in B's frame, acting on a twist (v, w) of A expressed in B
-/// at B's origin. Moment columns are divided by the pair's scale so that rank tests are unitless.
+/// Stacked contact-constraint rows of `cf` at X_BA (ContactConstraintJacobian of the one contact
+/// model, contact_constraints.h: one row [n^T, (p x n)^T] per scalar constraint), in B's frame,
+/// acting on a twist (v, w) of A expressed in B at B's origin. Moment columns are divided by the
+/// pair's scale so that rank tests are unitless.
 /// @throws InputError when a PC of `cf` does not touch at X_BA.
 Eigen::Matrix<double, Eigen::Dynamic, 6> ConstraintJacobian(const ContactPair& pair,
                                                             const ContactFormation& cf,

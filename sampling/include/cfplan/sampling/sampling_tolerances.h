@@ -15,10 +15,6 @@ inline constexpr double kParallelContactPlaneSine = 1e-6;
 /// but lose digits near tangency, and counting a near miss only shrinks the sampled range.
 inline constexpr double kEventOnElementFactor = 1e3;
 
-/// Projection sampler: the constraint residual [model units] at which Gauss-Newton stops,
-/// relative to the contact tolerance.
-inline constexpr double kProjectionResidualFactor = 1e-2;
-
 /// Projection sampler: initial random perturbation, translation relative to A's bounding-box
 /// diagonal and rotation [rad].
 inline constexpr double kProjectionInitialTranslation = 0.05;

@@ -9,7 +9,8 @@
 #include "cfplan/core/identification.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/projection.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/sampling_fixtures.h"
 
