@@ -21,20 +21,6 @@ double DistanceToLine(const Eigen::Vector3d& x, const Eigen::Vector3d& origin,
   return (r - unit_direction * unit_direction.dot(r)).norm();
 }
 
-// A point strictly inside a segment: at distance <= tol from it and more than tol (in length)
-// from both ends.
-bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
-                        const Eigen::Vector3d& q1, double tol) {
-  const Eigen::Vector3d d = q1 - q0;
-  const double length = d.norm();
-  if (length <= 2.0 * tol) return false;
-  const Eigen::Vector3d u = d / length;
-  const Eigen::Vector3d r = p - q0;
-  const double s = u.dot(r);
-  if (s <= tol || s >= length - tol) return false;
-  return (r - s * u).norm() <= tol;
-}
-
 }  // namespace
 
 TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
@@ -330,41 +316,6 @@ std::optional<ContactType> TouchContext::Classify(ElementRef a, ElementRef b,
   }
   CFPLAN_DEMAND(false, "unknown element kind");
   return std::nullopt;
-}
-
-bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y) {
-  if (x == y) return true;
-  if (y.kind == ElementKind::kEdge && x.kind == ElementKind::kVertex) {
-    const Edge& e = P.edge(EdgeIndex(y.index));
-    return e.v0.value() == x.index || e.v1.value() == x.index;
-  }
-  if (y.kind == ElementKind::kFace) {
-    if (x.kind == ElementKind::kEdge) {
-      const Edge& e = P.edge(EdgeIndex(x.index));
-      return e.left.value() == y.index || e.right.value() == y.index;
-    }
-    if (x.kind == ElementKind::kVertex) {
-      const auto& faces = P.vertex(VertexIndex(x.index)).faces;
-      return std::find(faces.begin(), faces.end(), FaceIndex(y.index)) != faces.end();
-    }
-  }
-  return false;
-}
-
-std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x) {
-  std::vector<ElementRef> out = {x};
-  if (x.kind == ElementKind::kVertex) {
-    const Vertex& v = P.vertex(VertexIndex(x.index));
-    for (EdgeIndex e : v.edges) out.push_back(ElementRef::Edge(e.value()));
-    for (FaceIndex f : v.faces) out.push_back(ElementRef::Face(f.value()));
-  } else if (x.kind == ElementKind::kEdge) {
-    const Edge& e = P.edge(EdgeIndex(x.index));
-    out.push_back(ElementRef::Face(e.left.value()));
-    out.push_back(ElementRef::Face(e.right.value()));
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
 }
 
 }  // namespace internal

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/error.h"
 #include "collision_data.h"
 
@@ -21,19 +22,6 @@ bool IsLoopEdge(const Face& face, VertexIndex u, VertexIndex v) {
     }
   }
   return false;
-}
-
-// The faces incident to any vertex of `closure`, plus `face` when it is one; sorted, unique.
-std::vector<FaceIndex> StarOf(const Polyhedron& P, const std::vector<VertexIndex>& closure,
-                              const FaceIndex* face) {
-  std::vector<FaceIndex> faces;
-  if (face) faces.push_back(*face);
-  for (VertexIndex v : closure) {
-    faces.insert(faces.end(), P.vertex(v).faces.begin(), P.vertex(v).faces.end());
-  }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  return faces;
 }
 
 // Triangle sides' polyhedron edges and the pseudonormals of vertices and sides.
@@ -112,18 +100,16 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     for (const auto& loop : P.face(FaceIndex(f)).loops) {
       for (VertexIndex v : loop) box.extend(P.vertex(v).p_P);
     }
-    const FaceIndex face(f);
-    std::vector<VertexIndex> closure;
-    for (const auto& loop : P.face(face).loops) closure.insert(closure.end(), loop.begin(), loop.end());
-    mesh.face_stars.push_back(StarOf(P, closure, &face));
+    mesh.face_stars.push_back(StarFaces(P, ElementRef::Face(f)));
   }
   for (const Edge& e : P.edges()) {
     mesh.edge_boxes.emplace_back(P.vertex(e.v0).p_P.cwiseMin(P.vertex(e.v1).p_P),
                                  P.vertex(e.v0).p_P.cwiseMax(P.vertex(e.v1).p_P));
-    mesh.edge_stars.push_back(StarOf(P, {e.v0, e.v1}, nullptr));
+    mesh.edge_stars.push_back(
+        StarFaces(P, ElementRef::Edge(static_cast<int>(mesh.edge_stars.size()))));
   }
   for (int v = 0; v < P.num_vertices(); ++v) {
-    mesh.vertex_stars.push_back(StarOf(P, {VertexIndex(v)}, nullptr));
+    mesh.vertex_stars.push_back(StarFaces(P, ElementRef::Vertex(v)));
   }
   mesh.bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   mesh.bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));

@@ -122,7 +122,7 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
 
   auto dominated = [&](ElementRef a, ElementRef b) {
     for (const Contact& c : touching) {
-      if (internal::InClosure(A, a, c.a) && internal::InClosure(B, b, c.b)) return true;
+      if (InClosure(A, a, c.a) && InClosure(B, b, c.b)) return true;
     }
     return false;
   };
@@ -267,8 +267,8 @@ bool PrincipalContactHolds(const ContactPair& pair, const PrincipalContact& pc,
   const std::optional<ContactType> found = context.Classify(pc.a, pc.b, nullptr);
   if (!found || *found != type) return false;
   // Only pairs of cofaces of uA and uB can dominate pc.
-  for (ElementRef a : internal::Cofaces(context.A(), pc.a)) {
-    for (ElementRef b : internal::Cofaces(context.B(), pc.b)) {
+  for (ElementRef a : Cofaces(context.A(), pc.a)) {
+    for (ElementRef b : Cofaces(context.B(), pc.b)) {
       if (a == pc.a && b == pc.b) continue;
       if (context.Classify(a, b, nullptr)) return false;
     }

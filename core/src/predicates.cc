@@ -280,6 +280,18 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
   return hull;
 }
 
+bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, double tol) {
+  const Eigen::Vector3d d = b - a;
+  const double length = d.norm();
+  if (length <= 2.0 * tol) return false;
+  const Eigen::Vector3d u = d / length;
+  const Eigen::Vector3d r = p - a;
+  const double s = u.dot(r);
+  if (s <= tol || s >= length - tol) return false;
+  return (r - s * u).norm() <= tol;
+}
+
 SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                              const Eigen::Vector3d& q0,
                                              const Eigen::Vector3d& q1) {

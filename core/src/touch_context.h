@@ -11,6 +11,7 @@
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/contact_pair.h"
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/predicates.h"
 #include "collision_data.h"
 
@@ -78,12 +79,5 @@ class TouchContext {
   const std::vector<FacePlanePolygon>& polygons_A_;
   const std::vector<FacePlanePolygon>& polygons_B_;
 };
-
-/// True when element x lies in the closure of element y of the same polyhedron (x == y, or x is
-/// a boundary element of y).
-bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y);
-
-/// The elements whose closure contains `x` (x itself, then its incident edges and faces), sorted.
-std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x);
 
 }  // namespace cfplan::internal

@@ -1,5 +1,7 @@
 #include "cfplan/core/triangle_contact.h"
 
+#include "cfplan/core/predicates.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -246,37 +248,7 @@ double PointTriangleDistance(const Vec3& p, const Points& t) {
 }
 
 double SegmentSegmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  // Closest points of two segments (after Ericson, §5.1.9); every parameter is clamped and
-  // recomputed, so (near-)parallel and zero-length segments are handled.
-  const Vec3 d1 = p1 - p0;
-  const Vec3 d2 = q1 - q0;
-  const Vec3 r = p0 - q0;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a == 0.0 && e == 0.0) return r.norm();
-  if (a == 0.0) {
-    t = Clamp01(f / e);
-  } else {
-    const double c = d1.dot(r);
-    if (e == 0.0) {
-      s = Clamp01(-c / a);
-    } else {
-      const double b = d1.dot(d2);
-      const double denominator = a * e - b * b;
-      s = denominator > 0.0 ? Clamp01((b * f - c * e) / denominator) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = Clamp01(-c / a);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = Clamp01((b - c) / a);
-      }
-    }
-  }
-  return (p0 + s * d1 - (q0 + t * d2)).norm();
+  return ClosestPointsOfSegments(p0, p1, q0, q1).distance;
 }
 
 double TriangleDistance(const Points& a, const Points& b) {

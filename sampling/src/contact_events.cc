@@ -223,22 +223,7 @@ class Exclusions {
   std::vector<char> vertex_, edge_, face_;
 };
 
-double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                            const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
 
-// True when p lies within tol of the segment [a, b] and farther than tol from both ends.
-bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b, double tol) {
-  const Eigen::Vector3d ab = b - a;
-  const double length = ab.norm();
-  const double s = (p - a).dot(ab) / length;
-  return s > tol && s < length - tol && PointSegmentDistance(p, a, b) <= tol;
-}
 
 // True when p_P (in P's frame) lies on element e of P, boundary included.
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
@@ -248,7 +233,7 @@ bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const Elemen
       return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
-      return PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
+      return DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
     }
     case ElementKind::kFace: {
       const Face& face = P.face(FaceIndex(e.index));
@@ -264,7 +249,7 @@ bool OnConvexEdgeOf(const Polyhedron& P, const Closure& closure, int y, const Ei
   for (int e : closure.edges) {
     const Edge& edge = P.edge(EdgeIndex(e));
     if (!edge.convex || (edge.left.value() != y && edge.right.value() != y)) continue;
-    if (PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
+    if (DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
   }
   return false;
 }

@@ -103,40 +103,6 @@ Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables
   return Eigen::Vector3d::Zero();
 }
 
-bool Closure::HasVertex(int v) const {
-  return std::find(vertices.begin(), vertices.end(), v) != vertices.end();
-}
-bool Closure::HasEdge(int e) const {
-  return std::find(edges.begin(), edges.end(), e) != edges.end();
-}
-bool Closure::HasFace(int f) const {
-  return std::find(faces.begin(), faces.end(), f) != faces.end();
-}
-
-Closure ClosureOf(const Polyhedron& P, const ElementRef& e) {
-  Closure c;
-  switch (e.kind) {
-    case ElementKind::kVertex:
-      c.vertices.push_back(e.index);
-      break;
-    case ElementKind::kEdge: {
-      const Edge& edge = P.edge(EdgeIndex(e.index));
-      c.edges.push_back(e.index);
-      c.vertices = {edge.v0.value(), edge.v1.value()};
-      break;
-    }
-    case ElementKind::kFace: {
-      const Face& face = P.face(FaceIndex(e.index));
-      c.faces.push_back(e.index);
-      for (EdgeIndex ei : face.edges) c.edges.push_back(ei.value());
-      for (const auto& loop : face.loops)
-        for (VertexIndex v : loop) c.vertices.push_back(v.value());
-      break;
-    }
-  }
-  return c;
-}
-
 namespace {
 
 Eigen::Vector3d EdgePoint(const Polyhedron& P, int e, double s) {

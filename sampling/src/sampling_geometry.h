@@ -9,6 +9,7 @@
 
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_pair.h"
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/random.h"
 
 namespace cfplan::sampling_internal {
@@ -42,14 +43,8 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
 Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables& tables,
                                      const ElementRef& e, RandomGenerator& rng);
 
-// Closure of an element: the element and its boundary elements.
-struct Closure {
-  std::vector<int> vertices, edges, faces;
-  bool HasVertex(int v) const;
-  bool HasEdge(int e) const;
-  bool HasFace(int f) const;
-};
-Closure ClosureOf(const Polyhedron& P, const ElementRef& e);
+// Closures: cfplan/core/element_topology.h.
+using Closure = ElementClosure;
 
 // The geometry of a PC at a pose, in B.
 struct PcGeometry {

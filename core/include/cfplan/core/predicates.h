@@ -110,6 +110,11 @@ SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Ei
                                              const Eigen::Vector3d& q0,
                                              const Eigen::Vector3d& q1);
 
+/// True when p lies within tol of the segment [a, b] and farther than tol (along it) from both
+/// ends: a point strictly inside an edge, under the tolerance policy of this header.
+bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b, double tol);
+
 /// True when the directions u and v (non-zero, any length) are parallel or antiparallel within
 /// `angle_tol` [rad].
 bool AreParallel(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double angle_tol);
