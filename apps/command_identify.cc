@@ -1,9 +1,13 @@
-// `cfplan identify SCENARIO [--pose P]`: the CF at a pose, its PCs, dofs, degenerate contacts and
-// whether the pose is locally and globally valid.
+// `cfplan identify SCENARIO [--pose P] [--snap D]`: the CF at a pose, its PCs, dofs, degenerate
+// contacts, whether the pose is locally and globally valid, and the penetration when A and B
+// overlap; with --snap, the pose first moved onto the CF it almost has.
 
+#include <optional>
 #include <sstream>
 
 #include "cfplan/core/identification.h"
+#include "cfplan/core/penetration.h"
+#include "cfplan/core/snap.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
 #include "cli_common.h"
@@ -12,20 +16,74 @@
 namespace cfplan::app {
 namespace {
 
+std::string ElementName(const char* part, ElementRef e) {
+  return e.index < 0 ? std::string(part) : std::string(part) + "." + e.ToString();
+}
+
+nlohmann::json PenetrationJson(const ContactPair& pair, const std::optional<Penetration>& p) {
+  if (!p) return nullptr;
+  return {{"depth", p->depth},
+          {"depth_in_contact_tolerances", p->depth / pair.tolerances().length},
+          {"a", ElementName("A", p->a)},
+          {"b", ElementName("B", p->b)},
+          {"point", {p->p_B.x(), p->p_B.y(), p->p_B.z()}}};
+}
+
+std::string PenetrationText(const ContactPair& pair, const std::optional<Penetration>& p) {
+  if (!p) return "none";
+  std::ostringstream out;
+  out << ElementName("A", p->a) << " and " << ElementName("B", p->b) << " overlap by " << p->depth
+      << " (" << p->depth / pair.tolerances().length << " contact tolerances) at ("
+      << p->p_B.x() << ", " << p->p_B.y() << ", " << p->p_B.z() << ")";
+  return out.str();
+}
+
+nlohmann::json SnapJson(double distance, const Eigen::Isometry3d& X_given,
+                        const std::optional<SnapResult>& snapped, const std::string& failure) {
+  nlohmann::json snap = {{"distance", distance}, {"from", PoseJson(X_given)},
+                         {"snapped", snapped.has_value()}};
+  if (snapped) {
+    snap["moved"] = snapped->moved;
+    snap["cf"] = snapped->cf.ToString();
+  } else {
+    snap["reason"] = failure;
+  }
+  return snap;
+}
+
+std::string SnapText(const std::optional<SnapResult>& snapped, const std::string& failure) {
+  std::ostringstream out;
+  if (snapped) {
+    out << "snapped onto CF '" << snapped->cf.ToString() << "': moved by " << snapped->moved
+        << " (largest displacement of a vertex of A)\n";
+  } else {
+    out << "not snapped: " << failure << "\n";
+  }
+  return out.str();
+}
+
 class IdentifyCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
     app.add_option("--pose", pose_text_,
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
+    app.add_option("--snap", snap_,
+                   "Move the pose onto the CF that holds within this distance [model units] "
+                   "first, and print how far it moved");
     AddOutputOptions(app, &output_);
   }
 
   int Run(const CommonOptions&) override {
     const Scenario scenario = LoadScenario(scenario_path_);
-    const Eigen::Isometry3d X_BA = PoseOrStart(pose_text_, scenario);
+    const Eigen::Isometry3d X_given = PoseOrStart(pose_text_, scenario);
     const ContactPair pair = ScenarioContactPair(scenario);
+    std::string snap_failure;
+    std::optional<SnapResult> snapped;
+    if (snap_) snapped = SnapToContact(pair, X_given, *snap_, &snap_failure);
+    const Eigen::Isometry3d X_BA = snapped ? snapped->X_BA : X_given;
     const Identification identified = Identify(pair, X_BA);
+    const std::optional<Penetration> penetration = FindPenetration(pair, X_BA);
     const ValidityReport report = CheckConfiguration(pair, identified.cf, X_BA, true);
     const DegreesOfFreedom dof = DofOf(pair, identified.cf, X_BA);
 
@@ -44,8 +102,11 @@ class IdentifyCommand final : public Command {
     document["degenerate"] = degenerate;
     document["locally_valid"] = report.locally_valid;
     document["globally_valid"] = report.globally_valid;
+    document["penetration"] = PenetrationJson(pair, penetration);
+    if (snap_) document["snap"] = SnapJson(*snap_, X_given, snapped, snap_failure);
 
     std::ostringstream text;
+    if (snap_) text << SnapText(snapped, snap_failure);
     text << "pose: " << PoseText(X_BA) << "\n"
          << "cf: " << (identified.cf.empty() ? "(none: no contact)" : identified.cf.ToString())
          << "\n";
@@ -58,7 +119,8 @@ class IdentifyCommand final : public Command {
       text << "  " << ContactTypeName(c.type) << "  " << c.ToString() << "\n";
     }
     text << "locally valid: " << (report.locally_valid ? "yes" : "no") << "\n"
-         << "globally valid: " << (report.globally_valid ? "yes" : "no") << "\n";
+         << "globally valid: " << (report.globally_valid ? "yes" : "no") << "\n"
+         << "penetration: " << PenetrationText(pair, penetration) << "\n";
     Emit(output_, document, text.str());
     return kExitSuccess;
   }
@@ -66,6 +128,7 @@ class IdentifyCommand final : public Command {
  private:
   std::string scenario_path_;
   std::string pose_text_;
+  std::optional<double> snap_;
   OutputOptions output_;
 };
 

@@ -1,5 +1,6 @@
 // The generator of constructed contact cases, judged by identification, penetration and dofs.
 
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -47,7 +48,7 @@ std::string Disagreement(const ConstructedCaseGenerator& g, const ConstructedCas
 
 TEST(ConstructedContacts, EveryCaseAgreesWithIdentificationPenetrationAndDofs) {
   const ConstructedCaseGenerator generator;
-  const std::vector<ConstructedCase> cases = generator.Generate(20, 1);
+  const std::vector<ConstructedCase> cases = generator.Generate(11, 1);
   std::map<std::string, int> count, failed;
   std::map<std::string, std::string> example;
   int disagreements = 0;
@@ -62,6 +63,39 @@ TEST(ConstructedContacts, EveryCaseAgreesWithIdentificationPenetrationAndDofs) {
     }
   }
   for (const auto& [family, n] : count) std::cout << "  " << family << ": " << n << "\n";
+  // Every PC type with B's element in every neighbourhood it can have without penetrating (a
+  // face or an edge of A cannot rest on a concave edge of B, nor on a vertex of B where concave
+  // edges meet), the tilted copies, and the corner families of two and three PCs.
+  EXPECT_GE(cases.size(), 100000u);
+  std::vector<std::string> required;
+  for (const char* type : {"f-f", "e-f", "v-f"}) {
+    for (const char* where : {"interior", "outer boundary", "hole rim", "concave edge",
+                              "concave-convex vertex", "concave corner"}) {
+      required.push_back(std::string(type) + "/" + where);
+    }
+  }
+  for (const char* type : {"f-e", "e-e-c"}) {
+    for (const char* where : {"outer boundary", "hole rim", "concave-convex vertex"}) {
+      required.push_back(std::string(type) + "/" + where);
+    }
+  }
+  required.push_back("f-v/convex corner");
+  for (const char* where : {"interior", "outer boundary", "hole rim", "concave edge"}) {
+    for (const char* type : {"f-f", "e-f", "f-e"}) {
+      if (std::string(type) == "f-e" && std::string(where) != "outer boundary" &&
+          std::string(where) != "hole rim") {
+        continue;
+      }
+      required.push_back(std::string(type) + "/" + where + " tilted");
+    }
+  }
+  for (const char* family : {"f-f+f-f/concave edge", "e-f+f-f/concave edge",
+                             "f-f+v-f/concave edge", "v-f+v-f/concave edge",
+                             "e-f+v-f/concave edge", "f-f+f-f+f-f/concave corner",
+                             "e-f+e-f+f-f/concave corner", "v-f+v-f+v-f/concave corner"}) {
+    required.push_back(family);
+  }
+  for (const std::string& family : required) EXPECT_GE(count[family], 40) << family;
   for (const auto& [key, n] : failed) std::cout << "FAIL " << key << " x" << n << ": " << example[key] << "\n";
   std::cout << cases.size() << " cases, " << disagreements << " disagreements\n";
   EXPECT_EQ(disagreements, 0);

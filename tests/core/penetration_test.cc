@@ -306,3 +306,40 @@ TEST(Penetration, PegsInAndOnAHoleBlock) {
 
 }  // namespace
 }  // namespace cfplan
+
+namespace cfplan {
+namespace {
+
+// The depth and elements a penetration is reported with (identify prints them).
+TEST_F(CubeOnL, PenetrationIsReportedWithItsDepthAndElements) {
+  EXPECT_FALSE(FindPenetration(pair_, Resting()).has_value());
+  EXPECT_FALSE(FindLocalPenetration(pair_, FaceOnFloor(), Resting()).has_value());
+  for (const double k : {2.0, 10.0, 1000.0}) {
+    SCOPED_TRACE(k);
+    const Eigen::Isometry3d X = Resting(-k * tol());
+    const std::optional<Penetration> global = FindPenetration(pair_, X);
+    const std::optional<Penetration> local = FindLocalPenetration(pair_, FaceOnFloor(), X, true);
+    ASSERT_TRUE(global.has_value());
+    ASSERT_TRUE(local.has_value());
+    // The bottom face sunk by k tolerances: that deep, through the floor's top face.
+    EXPECT_NEAR(global->depth, k * tol(), 1e-6 * k * tol());
+    EXPECT_NEAR(local->depth, k * tol(), 1e-6 * k * tol());
+    EXPECT_EQ(global->b, FloorTop());
+    EXPECT_NEAR(global->p_B.z(), 20.0 - k * tol(), 1e-9);
+  }
+  // Half a tolerance in: touching, not penetrating.
+  EXPECT_FALSE(FindPenetration(pair_, Resting(-0.5 * tol())).has_value());
+}
+
+TEST_F(CubeOnL, ContainmentIsReportedAsPenetration) {
+  // A small box wholly inside the L's floor slab: no surfaces cross.
+  const ContactPair pair(testing::MakeBox(Vector3d(2, 2, 2)), testing::LoadModel("paper/l_shape.obj"));
+  const std::optional<Penetration> p =
+      FindPenetration(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 10)));
+  ASSERT_TRUE(p.has_value());
+  EXPECT_GT(p->depth, 8.0);  // the sample point's distance to the slab's surface
+  EXPECT_LT(p->a.index, 0);  // A as a whole
+}
+
+}  // namespace
+}  // namespace cfplan

@@ -951,6 +951,11 @@ ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Im
                               V(3.1, 2.15, 4.55), V(-3.1, 2.15, 4.55)}));
   g.shapes.push_back(ConvexShape::FromPoints(
       "tetrahedron", {V(0, 0, 0), V(7.3, 0.4, 0.2), V(1.1, 6.7, -0.3), V(2.2, 1.9, 5.9)}));
+  // A parallelepiped whose top overhangs its bottom: standing on its bottom face, a top corner
+  // or edge is what reaches a wall.
+  g.shapes.push_back(ConvexShape::FromPoints(
+      "sheared block", {V(0, 0, 0), V(4.1, 0, 0), V(4.1, 3.3, 0), V(0, 3.3, 0), V(2.7, 0.4, 5.2),
+                        V(6.8, 0.4, 5.2), V(6.8, 3.7, 5.2), V(2.7, 3.7, 5.2)}));
   g.shapes.push_back(ConvexShape::FromPoints(
       "triangular prism", {V(0, 0, 0), V(5.3, 1.2, 0), V(1.4, 4.6, 0), V(0, 0, 6.8), V(5.3, 1.2, 6.8),
                            V(1.4, 4.6, 6.8)}));
