@@ -16,3 +16,6 @@ endif()
 if(CFPLAN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# `cfplan bench plan` runs OMPL's RRTConnect beside cfplan (apps/bench_plan.cc).
+target_link_libraries(cfplan PRIVATE ompl::ompl)

@@ -1,7 +1,8 @@
-// `cfplan plan SCENARIO [--start-pose P] [--goal-pose P] [--seed S] [--max-nodes N]
+// `cfplan plan SCENARIO [--start-pose P] [--goal-pose P] [--seed S] [--compliant] [--max-nodes N]
 //  [--roadmap-samples M] [--resolution R] [--local] --out plan.json [--vrml plan.wrl]`: a contact
 // motion from the start to the goal configuration (DESIGN.md, "Planning"): the contact-state
-// graph grown from the goal and start CFs, then the two-level planner.
+// graph grown from the goal and start CFs, then the two-level planner. plan.json's fields are
+// described in apps/README.md.
 
 #include <chrono>
 #include <cstdio>
@@ -27,7 +28,7 @@ nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph, int graph
           {"graph_edges", graph.graph.num_edges()},
           {"graph_truncated", graph.truncated},
           {"attempts", s.attempts},
-          {"edges_removed", s.edges_removed},
+          {"edges_penalised", s.edges_penalised},
           {"segments_planned", s.segments_planned},
           {"segments_failed", s.segments_failed},
           {"transitions_tried", s.transitions_tried},
@@ -35,6 +36,66 @@ nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph, int graph
           {"roadmap_nodes", s.roadmap_nodes},
           {"local_paths_checked", s.local_paths_checked},
           {"configurations_checked", s.configurations_checked}};
+}
+
+// Rows of a matrix as lists of 6 numbers.
+nlohmann::json RowsJson(const Eigen::Matrix<double, Eigen::Dynamic, 6>& rows) {
+  nlohmann::json list = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < 6; ++j) row.push_back(rows(i, j));
+    list.push_back(row);
+  }
+  return list;
+}
+
+nlohmann::json SegmentJson(const PlanSegment& segment) {
+  nlohmann::json json = {{"kind", SegmentKindName(segment.kind)},
+                         {"cf", segment.cf.ToString()},
+                         {"first", segment.first},
+                         {"last", segment.last}};
+  if (segment.kind == SegmentKind::kCompliant) {
+    const HybridControlDirections& d = segment.directions;
+    json["dof"] = DofJson(d.dof);
+    json["reference_point"] = {d.o_B.x(), d.o_B.y(), d.o_B.z()};
+    json["constrained"] = RowsJson(d.constrained);
+    json["constrained_rank"] = d.rank;
+    json["free"] = RowsJson(d.free);
+  }
+  return json;
+}
+
+// The plan's part of plan.json: sequence, waypoints, segments, motions without contact, path.
+void AddPlanJson(const PlanResult& plan, nlohmann::json* document) {
+  nlohmann::json cf_sequence = nlohmann::json::array();
+  for (const ContactFormation& cf : plan.cf_sequence) cf_sequence.push_back(cf.ToString());
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+    waypoints.push_back({{"cf", plan.waypoints[i].cf.ToString()},
+                         {"pose", PoseJson(plan.waypoints[i].X_BA)},
+                         {"path_index", plan.waypoint_indices[i]}});
+  }
+  nlohmann::json segments = nlohmann::json::array();
+  nlohmann::json without_contact = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.segments.size(); ++i) {
+    const PlanSegment& segment = plan.segments[i];
+    segments.push_back(SegmentJson(segment));
+    if (segment.kind != SegmentKind::kCompliant) {
+      without_contact.push_back({{"kind", SegmentKindName(segment.kind)},
+                                 {"segment", i},
+                                 {"first", segment.first},
+                                 {"last", segment.last}});
+    }
+  }
+  nlohmann::json path = nlohmann::json::array();
+  for (const PlanWaypoint& w : plan.path) {
+    path.push_back({{"cf", w.cf.ToString()}, {"pose", PoseJson(w.X_BA)}});
+  }
+  (*document)["cf_sequence"] = cf_sequence;
+  (*document)["waypoints"] = waypoints;
+  (*document)["segments"] = segments;
+  (*document)["motions_without_contact"] = without_contact;
+  (*document)["path"] = path;
 }
 
 class PlanCommand final : public Command {
@@ -47,6 +108,18 @@ class PlanCommand final : public Command {
     app.add_option("--goal-pose", goal_text_,
                    "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
                    "free motion) (default: the scenario's goal.pose)");
+    app.add_flag("--compliant", compliant_,
+                 "Stay in contact: no free motion but one guarded approach from a start without "
+                 "contact and one guarded move to a goal without contact (default: the "
+                 "scenario's 'compliant' key, else off)");
+    app.add_option("--pc-change-cost", pc_change_cost_,
+                   "CF-sequence cost of one PC change, x A's bounding radius")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--failure-penalty", failure_penalty_,
+                   "CF-sequence penalty of an edge per failed segment, x A's bounding radius")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--max-nodes", max_nodes_,
                    "Largest contact-state graph (CFs); graphs of 16, 64, ... CFs are tried first")
         ->capture_default_str()
@@ -87,6 +160,9 @@ class PlanCommand final : public Command {
         scenario, pair, "goal", given(goal_text_, "--goal-pose"), "--goal-pose");
 
     PlannerOptions options;
+    options.compliant = compliant_ || scenario.compliant;
+    options.cost.pc_change_cost = pc_change_cost_;
+    options.cost.failure_penalty = failure_penalty_;
     options.max_attempts = max_attempts_;
     options.time_budget_seconds = time_budget_;
     options.roadmap.max_samples = roadmap_samples_;
@@ -115,46 +191,43 @@ class PlanCommand final : public Command {
                    plan.message.c_str());
       return kExitNoSolution;
     }
-    nlohmann::json cf_sequence = nlohmann::json::array();
-    for (const ContactFormation& cf : plan.cf_sequence) cf_sequence.push_back(cf.ToString());
-    nlohmann::json waypoints = nlohmann::json::array();
     std::vector<Eigen::Isometry3d> poses;
-    for (const PlanWaypoint& w : plan.waypoints) {
-      waypoints.push_back({{"cf", w.cf.ToString()}, {"pose", PoseJson(w.X_BA)}});
-      poses.push_back(w.X_BA);
-    }
+    for (const PlanWaypoint& w : plan.path) poses.push_back(w.X_BA);
     const PathResolution& resolution = options.roadmap.path.resolution;
-    const nlohmann::json document = {
+    nlohmann::json document = {
         {"scenario", scenario.path},
         {"seed", common.seed},
         {"status", PlanStatusName(plan.status)},
-        {"start", {{"cf", plan.waypoints.front().cf.ToString()}, {"pose", PoseJson(X_start)}}},
-        {"goal", {{"cf", plan.waypoints.back().cf.ToString()}, {"pose", PoseJson(X_goal)}}},
+        {"compliant", options.compliant},
+        {"start", {{"cf", plan.path.front().cf.ToString()}, {"pose", PoseJson(X_start)}}},
+        {"goal", {{"cf", plan.path.back().cf.ToString()}, {"pose", PoseJson(X_goal)}}},
         {"resolution",
          {{"max_translation_step", resolution.max_translation_step},
           {"max_rotation_step", resolution.max_rotation_step}}},
         {"global", !local_},
-        {"cf_sequence", cf_sequence},
-        {"waypoints", waypoints},
         {"stats", StatsJson(plan.stats, graph, grown.graphs)}};
+    AddPlanJson(plan, &document);
     WriteFileAtomically(out_path_, document.dump(2) + "\n");
     if (!vrml_path_.empty()) WriteFileAtomically(vrml_path_, SamplesVrml(pair, poses, vrml_max_));
 
     std::ostringstream text;
-    const std::string goal_cf = plan.waypoints.back().cf.ToString();
-    const std::string start_cf = plan.waypoints.front().cf.ToString();
+    const std::string goal_cf = plan.path.back().cf.ToString();
+    const std::string start_cf = plan.path.front().cf.ToString();
     text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
          << PoseText(X_start) << "\n"
          << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
          << "\n"
          << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
          << " edges (graph " << grown.graphs << " of growing size)\n"
-         << "plan: " << plan.cf_sequence.size() << " CFs, " << plan.waypoints.size()
-         << " waypoints in " << seconds << " s including the graphs (" << plan.stats.attempts
+         << "plan" << (options.compliant ? " (compliant)" : "") << ": " << plan.cf_sequence.size()
+         << " CFs, " << plan.waypoints.size() << " waypoints, " << plan.path.size()
+         << " poses in " << seconds << " s including the graphs (" << plan.stats.attempts
          << " CF sequences searched in the graph, " << plan.stats.roadmap_nodes << " roadmap nodes, "
          << plan.stats.local_paths_checked << " local paths checked)\n";
-    for (const ContactFormation& cf : plan.cf_sequence) {
-      text << "  " << (cf.empty() ? "free" : cf.TypeSummary()) << "  " << cf.ToString() << "\n";
+    for (const PlanSegment& segment : plan.segments) {
+      text << "  " << (segment.cf.empty() ? SegmentKindName(segment.kind) : segment.cf.TypeSummary())
+           << "  " << segment.cf.ToString() << " (poses " << segment.first << "-" << segment.last
+           << ")\n";
     }
     text << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
     if (!common.quiet) std::fputs(text.str().c_str(), stdout);
@@ -165,6 +238,9 @@ class PlanCommand final : public Command {
   std::string scenario_path_;
   std::string start_text_;
   std::string goal_text_;
+  bool compliant_ = false;
+  double pc_change_cost_ = CfSequenceCost{}.pc_change_cost;
+  double failure_penalty_ = CfSequenceCost{}.failure_penalty;
   int max_nodes_ = 1000;
   int roadmap_samples_ = RoadmapOptions{}.max_samples;
   double resolution_ = 0.0;

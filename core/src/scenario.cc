@@ -38,7 +38,7 @@ class ScenarioReader {
     CFPLAN_THROW_UNLESS(root.IsMap(), Where(file_, root),
                         ": a scenario must be a mapping with keys 'moving' and 'fixed'");
     CheckKeys(root, "", {"name", "description", "units", "moving", "fixed", "start", "goal",
-                         "tolerance"});
+                         "compliant", "tolerance"});
     Scenario scenario;
     scenario.path = fs::absolute(fs::path(file_)).lexically_normal().string();
     scenario.name = root["name"] ? String(root["name"], "name") : fs::path(file_).stem().string();
@@ -54,6 +54,7 @@ class ScenarioReader {
     scenario.fixed = Part(Required(root, "fixed", ""), "fixed");
     if (root["start"]) scenario.start = State(root["start"], "start");
     if (root["goal"]) scenario.goal = State(root["goal"], "goal");
+    if (root["compliant"]) scenario.compliant = Bool(root["compliant"], "compliant");
     if (const YAML::Node tolerance = root["tolerance"]) {
       CFPLAN_THROW_UNLESS(tolerance.IsMap(), Where(file_, tolerance),
                           ": tolerance: expected a mapping with keys contact, import, angle");
@@ -112,6 +113,13 @@ class ScenarioReader {
     CFPLAN_THROW_UNLESS(std::isfinite(value), Where(file_, node), ": ", key, ": '",
                         node.Scalar(), "' is not a finite number");
     return value;
+  }
+
+  bool Bool(const YAML::Node& node, const std::string& key) const {
+    const bool known = node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false");
+    CFPLAN_THROW_UNLESS(known, Where(file_, node), ": ", key, ": expected true or false",
+                        node.IsScalar() ? ", got '" + node.Scalar() + "'" : "");
+    return node.Scalar() == "true";
   }
 
   double Positive(const YAML::Node& node, const std::string& key) const {

@@ -200,6 +200,7 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
     result.found = true;
     result.nodes = *nodes;
     result.waypoints.push_back(entry.X_BA);
+    result.node_waypoints.push_back(0);
     for (std::size_t n = 1; n < nodes->size(); ++n) {
       const int a = (*nodes)[n - 1];
       const int b = (*nodes)[n];
@@ -209,6 +210,7 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
       } else {
         result.waypoints.insert(result.waypoints.end(), w.rbegin() + 1, w.rend());
       }
+      result.node_waypoints.push_back(static_cast<int>(result.waypoints.size()) - 1);
     }
     Logger().debug("roadmap {}: connected through {} nodes, {} waypoints ({} nodes, {} edges "
                    "checked, {} invalid)",

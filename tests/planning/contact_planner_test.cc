@@ -65,13 +65,13 @@ void ExpectCompliantPlanWithFreeMotion(const ContactPair& pair, const PlanResult
                                        const Eigen::Isometry3d& X_goal,
                                        const PathResolution& r) {
   ASSERT_TRUE(plan.ok()) << PlanStatusName(plan.status) << ": " << plan.message;
-  ASSERT_FALSE(plan.waypoints.empty());
-  EXPECT_TRUE(plan.waypoints.front().X_BA.isApprox(X_start, 1e-12));
-  EXPECT_TRUE(plan.waypoints.back().X_BA.isApprox(X_goal, 1e-12));
-  EXPECT_EQ(plan.waypoints.front().cf, Identify(pair, X_start).cf);
-  EXPECT_EQ(plan.waypoints.back().cf, Identify(pair, X_goal).cf);
+  ASSERT_FALSE(plan.path.empty());
+  EXPECT_TRUE(plan.path.front().X_BA.isApprox(X_start, 1e-12));
+  EXPECT_TRUE(plan.path.back().X_BA.isApprox(X_goal, 1e-12));
+  EXPECT_EQ(plan.path.front().cf, Identify(pair, X_start).cf);
+  EXPECT_EQ(plan.path.back().cf, Identify(pair, X_goal).cf);
   std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.waypoints) claimed.push_back({w.cf, w.X_BA});
+  for (const PlanWaypoint& w : plan.path) claimed.push_back({w.cf, w.X_BA});
   EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
 }
 
@@ -90,7 +90,7 @@ void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
   }
   // Each waypoint's CF is one of the sequence's, visited in order.
   std::size_t at = 0;
-  for (const PlanWaypoint& w : plan.waypoints) {
+  for (const PlanWaypoint& w : plan.path) {
     while (at < plan.cf_sequence.size() && plan.cf_sequence[at] != w.cf) ++at;
     ASSERT_LT(at, plan.cf_sequence.size()) << "waypoint CF " << w.cf.ToString()
                                            << " out of the sequence's order";
@@ -176,7 +176,7 @@ TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
   EXPECT_TRUE(plan.cf_sequence.back().empty());
   // The motion rises above the plate before it enters the hole.
   double highest = -1e9;
-  for (const PlanWaypoint& w : plan.waypoints) highest = std::max(highest, w.X_BA.translation().z());
+  for (const PlanWaypoint& w : plan.path) highest = std::max(highest, w.X_BA.translation().z());
   EXPECT_GT(highest, 75.0);
 }
 
@@ -212,11 +212,11 @@ TEST(PlanContactMotion, SameSeedSamePlan) {
     plans.push_back(PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner()));
   }
   ASSERT_TRUE(plans[0].ok()) << plans[0].message;
-  ASSERT_EQ(plans[0].waypoints.size(), plans[1].waypoints.size());
+  ASSERT_EQ(plans[0].path.size(), plans[1].path.size());
   EXPECT_EQ(plans[0].node_sequence, plans[1].node_sequence);
-  for (std::size_t i = 0; i < plans[0].waypoints.size(); ++i) {
-    EXPECT_EQ(plans[0].waypoints[i].X_BA.matrix(), plans[1].waypoints[i].X_BA.matrix());
-    EXPECT_EQ(plans[0].waypoints[i].cf, plans[1].waypoints[i].cf);
+  for (std::size_t i = 0; i < plans[0].path.size(); ++i) {
+    EXPECT_EQ(plans[0].path[i].X_BA.matrix(), plans[1].path[i].X_BA.matrix());
+    EXPECT_EQ(plans[0].path[i].cf, plans[1].path[i].cf);
   }
 }
 
@@ -244,7 +244,7 @@ TEST(PlanContactMotion, AFailedSegmentRemovesItsEdgeAndTheSearchGoesOn) {
   RandomGenerator rng(4);
   const PlanResult plan = PlanContactMotion(pair, graph, X_start, X_goal, rng, SmallPlanner());
   ExpectSoundPlan(pair, graph, plan, X_start, X_goal, DefaultPathResolution(pair));
-  EXPECT_EQ(plan.stats.edges_removed, 1);
+  EXPECT_EQ(plan.stats.edges_penalised, 1);
   EXPECT_EQ(plan.stats.attempts, 2);
   EXPECT_EQ(plan.node_sequence, (std::vector<int>{s, m, g}));
 }
@@ -263,7 +263,7 @@ TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
   EXPECT_EQ(plan.status, PlanStatus::kStartNotInGraph);
   EXPECT_NE(plan.message.find(Identify(pair, X_start).cf.ToString()), std::string::npos)
       << plan.message;
-  EXPECT_TRUE(plan.waypoints.empty());
+  EXPECT_TRUE(plan.path.empty());
   // Start and goal both in the graph but not joined: no CF sequence.
   ContactStateGraph two;
   two.AddNode({Identify(pair, X_goal).cf, {}, X_goal, true});

@@ -11,6 +11,7 @@
 /// fixed:  {mesh: ../models/paper/l_shape.obj}                                # part B
 /// start: {pose: [x,y,z, qw,qx,qy,qz], cf: "A.f0-B.f1"}   # pose is ^B T_A; both optional
 /// goal:  {pose: [...], cf: "..."}
+/// compliant: true                                   # optional: plans stay in contact
 /// tolerance: {contact: 1e-9, import: 1e-5, angle: 1e-9}  # relative to the bbox diagonal; rad
 /// ```
 /// Mesh paths are relative to the scenario file. Unknown keys and bad values are errors that name
@@ -64,6 +65,9 @@ struct Scenario {
   ScenarioState start;
   /// Goal state.
   ScenarioState goal;
+  /// `compliant`: plan compliant motions (every segment in contact but one guarded approach and
+  /// one guarded move; `cfplan plan --compliant`), false when absent.
+  bool compliant = false;
   /// `tolerance.contact`: contact tolerance relative to the larger bounding-box diagonal, > 0.
   double relative_contact_tolerance = kDefaultRelativeContactTolerance;
   /// `tolerance.import`: import tolerance relative to each mesh's bounding-box diagonal, > 0.

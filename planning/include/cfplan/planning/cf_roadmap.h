@@ -69,6 +69,8 @@ struct RoadmapQueryResult {
   std::vector<Eigen::Isometry3d> waypoints;
   /// Roadmap nodes along the path (entry first), when found.
   std::vector<int> nodes;
+  /// Index in `waypoints` of each of `nodes` (0 for the entry, the last index for the exit).
+  std::vector<int> node_waypoints;
   /// Why not, when not found.
   std::string message;
 };

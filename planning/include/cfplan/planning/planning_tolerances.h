@@ -20,3 +20,29 @@ inline constexpr int kDefaultMaxSubdivisionDepth = 6;
 inline constexpr double kEndpointResidualFactor = 1e3;
 
 }  // namespace cfplan
+
+namespace cfplan {
+
+/// Two candidate directions of a guarded or escape motion whose unit vectors have a cosine
+/// above this are the same direction (the second is not tried).
+inline constexpr double kDirectionDuplicateCosine = 1.0 - 1e-9;
+
+/// Longest guarded or escape translation, as a multiple of A's and B's bounding-box diagonals
+/// together (dimensionless): beyond it, nothing can be met.
+inline constexpr double kGuardedReachFactor = 1.0;
+
+/// Default cost of one PC change (one edge of the contact-state graph) in a CF sequence,
+/// relative to A's bounding radius (dimensionless): how much longer a sequence's seed-to-seed
+/// distance may be to save one contact change.
+inline constexpr double kDefaultRelativePcChangeCost = 0.5;
+
+/// Default penalty added to an edge of the contact-state graph each time a segment across it
+/// failed, relative to A's bounding radius (dimensionless).
+inline constexpr double kDefaultRelativeFailurePenalty = 2.0;
+
+/// The free directions of a CF (the null space of its contact-constraint rows) are computed
+/// with the rotation columns scaled by A's bounding radius; singular values below this times
+/// the largest count as zero (as kDefaultRankTolerance for dofs).
+inline constexpr double kHybridRankTolerance = 1e-9;
+
+}  // namespace cfplan

@@ -1,0 +1,66 @@
+#pragma once
+// Private to cfplan_planning: the two levels between two configurations in contact — CF
+// sequences from CfSequenceSearch, and for each a transition configuration per pair of
+// consecutive CFs and a roadmap path inside each CF (DESIGN.md, "Planning").
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cfplan/core/contact_pair.h"
+#include "cfplan/core/random.h"
+#include "cfplan/graph/contact_state_graph.h"
+#include "cfplan/planning/contact_planner.h"
+#include "plan_pieces.h"
+
+namespace cfplan::planning_internal {
+
+// A plan between two configurations in contact, or why not.
+struct ContactPlan {
+  PlanStatus status = PlanStatus::kOk;
+  std::string message;
+  std::vector<int> node_sequence;
+  PlanPieces pieces;
+  bool ok() const { return status == PlanStatus::kOk; }
+};
+
+class SequencePlanner {
+ public:
+  SequencePlanner(const ContactPair& pair, const ContactStateGraph& graph,
+                  const PlannerOptions& options, QueryRoadmaps* roadmaps, RandomGenerator& rng,
+                  const Deadline& deadline, PlanStats* stats);
+
+  // From X_start (a valid configuration of start_cf) to X_goal (of goal_cf), both in contact:
+  // CF sequences by A*, each executed; a failed segment penalises its edge.
+  ContactPlan Run(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
+                  const Eigen::Isometry3d& X_goal, const ContactFormation& goal_cf);
+
+  // True when X is a valid configuration of cf (globally when the options say so).
+  bool Valid(const ContactFormation& cf, const Eigen::Isometry3d& X) const;
+
+ private:
+  const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
+  bool LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
+                  const ContactFormation& less);
+  std::vector<Eigen::Isometry3d> TransitionPool(int more, const RoadmapEnd& current);
+  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current);
+  bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+               const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
+               std::string* why);
+
+  const ContactPair& pair_;
+  const ContactStateGraph& graph_;
+  const PlannerOptions& options_;
+  QueryRoadmaps* roadmaps_;
+  RandomGenerator& rng_;
+  const Deadline& deadline_;
+  PlanStats* stats_;
+  PoseMetric metric_;
+  std::map<std::pair<int, int>, int> parent_of_;  // the more constrained end of each graph edge
+  Eigen::Isometry3d goal_X_ = Eigen::Isometry3d::Identity();
+  ContactFormation goal_cf_;
+  int goal_node_ = -1;
+};
+
+}  // namespace cfplan::planning_internal
