@@ -14,26 +14,26 @@ namespace {
 
 using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
                                     boost::no_property, boost::property<boost::edge_weight_t, double>>;
-using Vertex = Graph::vertex_descriptor;
+using GraphVertex = Graph::vertex_descriptor;
 
 // Thrown by the visitor to end the search when the goal is examined (Boost.Graph's idiom).
 struct GoalReached {};
 
 class StopAtGoal : public boost::default_astar_visitor {
  public:
-  explicit StopAtGoal(Vertex goal) : goal_(goal) {}
-  void examine_vertex(Vertex u, const Graph&) const {
+  explicit StopAtGoal(GraphVertex goal) : goal_(goal) {}
+  void examine_vertex(GraphVertex u, const Graph&) const {
     if (u == goal_) throw GoalReached{};
   }
 
  private:
-  Vertex goal_;
+  GraphVertex goal_;
 };
 
 class DistanceToGoal : public boost::astar_heuristic<Graph, double> {
  public:
   explicit DistanceToGoal(std::vector<double> h) : h_(std::move(h)) {}
-  double operator()(Vertex u) const { return h_[u]; }
+  double operator()(GraphVertex u) const { return h_[u]; }
 
  private:
   std::vector<double> h_;
@@ -92,14 +92,14 @@ std::optional<std::vector<int>> CfSequenceSearch::Find(int from, int to) const {
   for (int v = 0; v < n; ++v) {
     h[v] = cost_.distance_weight * metric_.Distance(configurations_[v], configurations_[to]);
   }
-  std::vector<Vertex> predecessor(n);
+  std::vector<GraphVertex> predecessor(n);
   for (int v = 0; v < n; ++v) predecessor[v] = v;
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
   try {
-    boost::astar_search(g, static_cast<Vertex>(from), DistanceToGoal(std::move(h)),
+    boost::astar_search(g, static_cast<GraphVertex>(from), DistanceToGoal(std::move(h)),
                         boost::predecessor_map(predecessor.data())
                             .distance_map(distance.data())
-                            .visitor(StopAtGoal(static_cast<Vertex>(to))));
+                            .visitor(StopAtGoal(static_cast<GraphVertex>(to))));
   } catch (const GoalReached&) {
     std::vector<int> path{to};
     while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));

@@ -61,13 +61,16 @@ void FinishPlan(const ContactPair& pair, PlanPieces pieces, PlanResult* result) 
     result->waypoint_indices.push_back(key);
   }
   result->cf_sequence.clear();
+  if (!pieces.path.empty()) result->cf_sequence.push_back(pieces.path.front().cf);
   for (const PlanSegment& segment : pieces.segments) {
     if (result->cf_sequence.empty() || result->cf_sequence.back() != segment.cf) {
       result->cf_sequence.push_back(segment.cf);
     }
   }
-  if (pieces.segments.empty() && !pieces.path.empty()) {
-    result->cf_sequence.push_back(pieces.path.front().cf);  // start == goal
+  // The last pose's CF (the goal's, or a transition's) closes the sequence.
+  if (!pieces.path.empty() &&
+      (result->cf_sequence.empty() || result->cf_sequence.back() != pieces.path.back().cf)) {
+    result->cf_sequence.push_back(pieces.path.back().cf);
   }
   result->path = std::move(pieces.path);
   result->segments = std::move(pieces.segments);

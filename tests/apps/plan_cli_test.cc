@@ -2,6 +2,8 @@
 // file is judged independently (every waypoint identified, steps within the resolution it states),
 // is byte-identical for equal seeds, and nothing is written for bad input or no solution.
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -14,7 +16,6 @@
 namespace cfplan {
 namespace {
 
-using testing::ClaimedWaypoint;
 using testing::CubeOnLScenarioPath;
 using testing::ReadTextFile;
 using testing::RunCfplan;
@@ -23,8 +24,8 @@ using testing::TemporaryDirectory;
 TEST(CfplanPlan, WritesACompliantPlanFromStartToGoal) {
   TemporaryDirectory dir;
   const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed", "4",
-                              "--out", dir.File("p.json"), "--vrml", dir.File("p.wrl"),
-                              "--quiet"});
+                              "--compliant", "--out", dir.File("p.json"), "--vrml",
+                              dir.File("p.wrl"), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;  // --quiet
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
@@ -32,33 +33,24 @@ TEST(CfplanPlan, WritesACompliantPlanFromStartToGoal) {
   const ContactPair pair = ScenarioContactPair(scenario);
   EXPECT_EQ(doc["seed"], 4);
   EXPECT_EQ(doc["status"], "ok");
-  const auto& waypoints = doc["waypoints"];
-  ASSERT_GE(waypoints.size(), 2u);
-  std::vector<ClaimedWaypoint> claimed;
-  for (const auto& w : waypoints) {
-    claimed.push_back({ContactFormation::Parse(w["cf"].get<std::string>(), &pair.moving(),
-                                               &pair.fixed()),
-                       PoseFromArray(w["pose"].get<PoseArray>())});
-  }
-  EXPECT_TRUE(claimed.front().X_BA.isApprox(*scenario.start.X_BA, 1e-12));
-  EXPECT_TRUE(claimed.back().X_BA.isApprox(*scenario.goal.X_BA, 1e-12));
-  EXPECT_EQ(claimed.back().cf, Identify(pair, *scenario.goal.X_BA).cf);
-  // The CF sequence starts and ends with the start's and goal's CFs; every waypoint's CF is in it.
+  const testing::ClaimedPlan claims = testing::ClaimsOf(pair, doc);
+  EXPECT_TRUE(testing::PlanIsSound(pair, claims, *scenario.start.X_BA, *scenario.goal.X_BA,
+                                   doc["resolution"]["max_translation_step"].get<double>(),
+                                   doc["resolution"]["max_rotation_step"].get<double>(),
+                                   doc["global"].get<bool>(), doc["compliant"].get<bool>()));
+  // The CF sequence starts and ends with the start's and goal's CFs; every pose's CF is in it.
   const auto& sequence = doc["cf_sequence"];
   ASSERT_GE(sequence.size(), 2u);
   EXPECT_EQ(sequence.front(), Identify(pair, *scenario.start.X_BA).cf.ToString());
-  EXPECT_EQ(sequence.back(), waypoints.back()["cf"]);
-  for (const auto& w : waypoints) {
+  EXPECT_EQ(sequence.back(), Identify(pair, *scenario.goal.X_BA).cf.ToString());
+  for (const auto& w : doc["path"]) {
     EXPECT_NE(std::find(sequence.begin(), sequence.end(), w["cf"]), sequence.end()) << w.dump();
   }
-  EXPECT_TRUE(testing::PathIsCompliant(pair, claimed,
-                                       doc["resolution"]["max_translation_step"].get<double>(),
-                                       doc["resolution"]["max_rotation_step"].get<double>(),
-                                       doc["global"].get<bool>()));
+  EXPECT_TRUE(doc["motions_without_contact"].empty());
   EXPECT_NE(ReadTextFile(dir.File("p.wrl")).find("#VRML V2.0"), std::string::npos);
   // Same seed, byte-identical plan.
   const auto again = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed",
-                                "4", "--out", dir.File("q.json"), "--quiet"});
+                                "4", "--compliant", "--out", dir.File("q.json"), "--quiet"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(ReadTextFile(dir.File("p.json")), ReadTextFile(dir.File("q.json")));
 }
@@ -85,6 +77,50 @@ TEST(CfplanPlan, FreeStartIsPlannedFromAFreeMotion) {
   const ContactPair pair = testing::CubeOnLPair();
   const Eigen::Isometry3d X_last = PoseFromArray(doc["waypoints"].back()["pose"].get<PoseArray>());
   EXPECT_EQ(Identify(pair, X_last).cf.ToString(), doc["waypoints"].back()["cf"].get<std::string>());
+}
+
+TEST(CfplanPlan, CompliantFreeStartNamesItsGuardedApproach) {
+  TemporaryDirectory dir;
+  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,45,1,0,0,0",
+                              "--compliant", "--max-nodes", "12", "--out", dir.File("p.json"),
+                              "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
+  const ContactPair pair = testing::CubeOnLPair();
+  const Eigen::Isometry3d X_start = ParsePose("50,40,45,1,0,0,0");
+  const Eigen::Isometry3d X_goal = PoseFromArray(doc["goal"]["pose"].get<PoseArray>());
+  EXPECT_TRUE(doc["compliant"].get<bool>());
+  EXPECT_TRUE(testing::PlanIsSound(pair, testing::ClaimsOf(pair, doc), X_start, X_goal,
+                                   doc["resolution"]["max_translation_step"].get<double>(),
+                                   doc["resolution"]["max_rotation_step"].get<double>(), true,
+                                   true));
+  ASSERT_EQ(doc["motions_without_contact"].size(), 1u);
+  EXPECT_EQ(doc["motions_without_contact"][0]["kind"], "guarded-approach");
+  EXPECT_EQ(doc["motions_without_contact"][0]["segment"], 0);
+  EXPECT_EQ(doc["segments"][0]["kind"], "guarded-approach");
+}
+
+TEST(CfplanPlan, CompliantScenarioKeyIsReadAndABadValueNamesTheKey) {
+  TemporaryDirectory dir;
+  const std::string models = std::string(CFPLAN_DATA_DIR) + "/models/paper/";
+  const std::string body = "moving: {mesh: " + models + "cube.obj}\n" + "fixed: {mesh: " +
+                           models + "l_shape.obj}\n" +
+                           "start: {pose: [50, 40, 45, 1, 0, 0, 0]}\n" +
+                           "goal: {pose: [30, 40, 30, 1, 0, 0, 0]}\n";
+  testing::WriteTextFile(dir.File("s.yaml"), body + "compliant: true\n");
+  const auto run = RunCfplan({"plan", dir.File("s.yaml"), "--max-nodes", "12", "--out",
+                              dir.File("p.json"), "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
+  EXPECT_TRUE(doc["compliant"].get<bool>());
+  EXPECT_EQ(doc["segments"][0]["kind"], "guarded-approach");
+  testing::WriteTextFile(dir.File("t.yaml"), body + "compliant: sometimes\n");
+  const auto bad = RunCfplan({"plan", dir.File("t.yaml"), "--out", dir.File("q.json")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("t.yaml:5:12: compliant: expected true or false, got 'sometimes'"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("q.json")));
 }
 
 TEST(CfplanPlan, InvalidStartIsBadInputAndWritesNothing) {

@@ -63,16 +63,11 @@ SmallGraphPlan PlanOverSmallGraph(const ContactPair& pair, const Eigen::Isometry
 void ExpectCompliantPlanWithFreeMotion(const ContactPair& pair, const PlanResult& plan,
                                        const Eigen::Isometry3d& X_start,
                                        const Eigen::Isometry3d& X_goal,
-                                       const PathResolution& r) {
+                                       const PathResolution& r, bool compliant = false) {
   ASSERT_TRUE(plan.ok()) << PlanStatusName(plan.status) << ": " << plan.message;
   ASSERT_FALSE(plan.path.empty());
-  EXPECT_TRUE(plan.path.front().X_BA.isApprox(X_start, 1e-12));
-  EXPECT_TRUE(plan.path.back().X_BA.isApprox(X_goal, 1e-12));
-  EXPECT_EQ(plan.path.front().cf, Identify(pair, X_start).cf);
-  EXPECT_EQ(plan.path.back().cf, Identify(pair, X_goal).cf);
-  std::vector<ClaimedWaypoint> claimed;
-  for (const PlanWaypoint& w : plan.path) claimed.push_back({w.cf, w.X_BA});
-  EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+  EXPECT_TRUE(testing::PlanIsSound(pair, testing::ClaimsOf(plan), X_start, X_goal,
+                                   r.max_translation_step, r.max_rotation_step, true, compliant));
 }
 
 void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
@@ -220,11 +215,12 @@ TEST(PlanContactMotion, SameSeedSamePlan) {
   }
 }
 
-TEST(PlanContactMotion, AFailedSegmentRemovesItsEdgeAndTheSearchGoesOn) {
+TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   // A hand-made graph: the floor f-f (start), the floor f-f + a vertical edge on the wall, and the
   // corner (goal). A wrong edge claims the floor CF is the more constrained end of a direct
   // floor-corner edge: no floor configuration leaves into the corner CF, so that segment fails,
-  // the edge is removed, and the longer sequence through the edge-on-wall CF is planned.
+  // the edge is penalised (not removed), and the longer sequence through the edge-on-wall CF,
+  // now cheaper, is planned.
   const ContactPair pair = CubeOnLPair();
   const Eigen::Isometry3d X_start = PoseAt(50, 40, 30);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
@@ -313,6 +309,95 @@ TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), 1u);
+}
+
+PlannerOptions Compliant() {
+  PlannerOptions options = SmallPlanner();
+  options.compliant = true;
+  return options;
+}
+
+TEST(PlanContactMotion, CompliantCubeSlidesIntoTheCornerForEverySeed) {
+  const Scenario scenario = LoadScenario(testing::CubeOnLScenarioPath());
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const Eigen::Isometry3d X_start = *scenario.start.X_BA;
+  const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    RandomGenerator rng(seed);
+    GraphOptions graph_options;
+    graph_options.max_nodes = kMaxGraphNodes;
+    const GraphResult graph =
+        GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options, /*compliant=*/true);
+    const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, Compliant());
+    ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair), true);
+    EXPECT_EQ(plan.cf_sequence.front(), Identify(pair, X_start).cf);
+    EXPECT_EQ(plan.cf_sequence.back(), Identify(pair, X_goal).cf);
+  }
+}
+
+TEST(PlanContactMotion, CompliantPlanFromAboveAndToAboveUsesOneGuardedApproachAndOneGuardedMove) {
+  // The cube held 15 above the floor, and a goal 10 above the floor clear of the wall: a
+  // compliant plan comes down by one guarded translation, slides in contact, and leaves by one
+  // guarded translation to the goal; nothing else leaves contact.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_start = PoseAt(50, 40, 45);
+  const Eigen::Isometry3d X_goal = PoseAt(35, 30, 40);
+  ASSERT_TRUE(Identify(pair, X_start).cf.empty());
+  ASSERT_TRUE(Identify(pair, X_goal).cf.empty());
+  RandomGenerator rng(1);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph =
+      GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options, /*compliant=*/true);
+  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, Compliant());
+  ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair), true);
+  ASSERT_GE(plan.segments.size(), 3u);
+  EXPECT_EQ(plan.segments.front().kind, SegmentKind::kGuardedApproach);
+  EXPECT_EQ(plan.segments.back().kind, SegmentKind::kGuardedMove);
+  for (std::size_t i = 1; i + 1 < plan.segments.size(); ++i) {
+    EXPECT_EQ(plan.segments[i].kind, SegmentKind::kCompliant);
+  }
+  // The same query without --compliant flies: its free motion is one straight segment, no contact.
+  RandomGenerator rng2(1);
+  const PlanResult free = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng2, SmallPlanner());
+  ExpectCompliantPlanWithFreeMotion(pair, free, X_start, X_goal, DefaultPathResolution(pair));
+  EXPECT_EQ(free.segments.size(), 1u);
+  EXPECT_EQ(free.segments.front().kind, SegmentKind::kFree);
+}
+
+TEST(ContactPlanner, KeepsItsRoadmapsAcrossQueries) {
+  // Two queries that need the floor CF's roadmap (turned next to the wall): the second one reuses
+  // the roadmap the first one built, and both plans are sound.
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
+  const Eigen::Isometry3d X_first = PoseAt(36, 10, 30, M_PI / 4);
+  const Eigen::Isometry3d X_second = PoseAt(37, 12, 30, M_PI / 4 + 0.05);
+  RandomGenerator rng(3);
+  GraphOptions graph_options;
+  graph_options.max_nodes = kMaxGraphNodes;
+  const GraphResult graph = GeneratePlanningGraph(pair, X_first, X_goal, rng, graph_options);
+  ContactPlanner planner(pair, SmallPlanner());
+  const PlanResult first = planner.Plan(graph.graph, X_first, X_goal, rng);
+  ExpectCompliantPlanWithFreeMotion(pair, first, X_first, X_goal, DefaultPathResolution(pair));
+  EXPECT_EQ(first.stats.roadmaps_reused, 0);
+  const int roadmaps = planner.num_roadmaps();
+  const int nodes = planner.num_roadmap_nodes();
+  ASSERT_GE(roadmaps, 1);
+  const PlanResult second = planner.Plan(graph.graph, X_second, X_goal, rng);
+  ExpectCompliantPlanWithFreeMotion(pair, second, X_second, X_goal, DefaultPathResolution(pair));
+  EXPECT_GE(second.stats.roadmaps_reused, 1);
+  EXPECT_GE(planner.num_roadmap_nodes(), nodes);
+  EXPECT_EQ(planner.num_roadmaps(), roadmaps);  // no new roadmap for the floor CF
+}
+
+TEST(ContactPlanner, BadOptionsAreInputErrors) {
+  const ContactPair pair = CubeOnLPair();
+  PlannerOptions options;
+  options.max_attempts = 0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(ContactPlanner(pair, options), "max_attempts 0");
+  options = PlannerOptions{};
+  options.cost.failure_penalty = -2.0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(ContactPlanner(pair, options), "failure_penalty -2");
 }
 
 }  // namespace
