@@ -1,158 +1,221 @@
-// `cfplan graph SCENARIO [--goal-pose P] [--goal-cf CF] [--max-nodes N] [--seed S] [--json]
-//  [--out graph.json] [--dot graph.dot] [--graphml graph.graphml]`: the contact-state graph
-// grown from a goal CF by divide and merge (DESIGN.md), as JSON, GraphViz DOT and GraphML.
+// `cfplan graph SCENARIO [--goal-pose P] [--goal-cf CF] [--lmc-walks N] [--max-nodes N]
+//  [--max-depth D] [--time-limit S] [--region-box B] [--region-distance D] [-j N] [--seed S]
+//  [--stats] [--json] [--out graph.json] [--dot graph.dot] [--graphml graph.graphml]`, and
+// `cfplan graph --load graph.json [--stats] [--json]`: the contact-state graph of the scenario's
+// task, grown by divide and merge (DESIGN.md) from its goal, start and roots (BuildTaskGraph),
+// as JSON, GraphViz DOT and GraphML; or the counts of a graph written before.
 
-#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
-#include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
-#include "cfplan/graph/contact_state_graph.h"
-#include "cfplan/graph/graph_goals.h"
-#include "cfplan/graph/lmc_discovery.h"
+#include "cfplan/graph/graph_stats.h"
+#include "cfplan/graph/task_graph.h"
 #include "cli_common.h"
 #include "command_registry.h"
+#include "graph_document.h"
 #include "progress_bar.h"
 
 namespace cfplan::app {
 namespace {
 
-nlohmann::json GraphJson(const GraphResult& result) {
-  nlohmann::json nodes = nlohmann::json::array();
-  for (int i = 0; i < result.graph.num_nodes(); ++i) {
-    const CfNode& n = result.graph.nodes()[i];
-    nodes.push_back({{"id", i},
-                     {"cf", n.cf.ToString()},
-                     {"types", n.cf.TypeSummary()},
-                     {"dof", DofJson(n.dof)},
-                     {"seed", PoseJson(n.seed_X_BA)},
-                     {"goal", n.goal}});
+// "x0,y0,z0,x1,y1,z1" as a box (min corner, max corner).
+Eigen::AlignedBox3d ParseBox(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      CFPLAN_THROW_UNLESS(used == item.size() && std::isfinite(values.back()), "");
+    } catch (const std::exception&) {
+      throw InputError("--region-box: '" + item + "' is not a number");
+    }
   }
-  nlohmann::json edges = nlohmann::json::array();
-  for (const CfEdge& e : result.graph.edges()) {
-    edges.push_back({{"parent", e.parent},
-                     {"child", e.child},
-                     {"kind", RelaxationKindName(e.kind)},
-                     {"from", e.from.ToString()},
-                     {"to", e.kind == RelaxationKind::kReplacePc ? e.to.ToString() : ""}});
-  }
-  return {{"nodes", nodes},
-          {"edges", edges},
-          {"candidates", result.candidates},
-          {"unseeded", result.unseeded},
-          {"truncated", result.truncated}};
+  CFPLAN_THROW_UNLESS(values.size() == 6, "--region-box: expected 6 numbers x0,y0,z0,x1,y1,z1, got ",
+                      values.size());
+  const Eigen::Vector3d lo(values[0], values[1], values[2]), hi(values[3], values[4], values[5]);
+  CFPLAN_THROW_UNLESS((lo.array() <= hi.array()).all(), "--region-box: the minimum corner ",
+                      lo.transpose(), " exceeds the maximum corner ", hi.transpose());
+  return Eigen::AlignedBox3d(lo, hi);
 }
 
 class GraphCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
-    app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
+    app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML); not with --load");
     app.add_option("--goal-pose", pose_text_,
-                   "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
-                   "goal.pose)");
+                   "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (default: the "
+                   "scenario's goal.pose)");
     app.add_option("--goal-cf", cf_text_,
-                   "Goal CF (default: the scenario's goal.cf, else the CF identified at the goal "
-                   "pose)");
+                   "Goal CF, which must hold at the goal pose (default: the scenario's goal.cf, "
+                   "else the CF identified there)");
     app.add_option("--lmc-walks", lmc_walks_,
-                   "Guarded-motion walks from the goal pose whose CFs become further goals "
-                   "(default: 16 when the goal pose has no contact, else 0)")
+                   "Guarded-motion walks from each pose of the task (goal, start, roots), whose "
+                   "CFs become roots (default: 16 from a pose without contact, 4 in contact)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--max-nodes", max_nodes_, "Stop growing the graph at this many CFs")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--max-depth", max_depth_,
+                   "Expand CFs only up to this breadth-first depth (roots: 0)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--time-limit", time_limit_,
+                   "Wall-clock budget [s] (a graph it cuts depends on the machine)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--region-box", box_text_,
+                   "Region of interest: A's origin in the box x0,y0,z0,x1,y1,z1 (B's frame)");
+    app.add_option("--region-distance", region_distance_,
+                   "Region of interest: A's origin within this distance of its start or goal "
+                   "position")
+        ->check(CLI::PositiveNumber);
+    app.add_option("-j,--threads", threads_,
+                   "Worker threads (default: every core); the graph is the same for every count")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--stats", stats_,
+                 "Print counts by dof and PC type, unseeded candidates by reason and the "
+                 "smallest seed margin");
+    app.add_option("--load", load_path_, "Read a graph written by --out instead of growing one");
     app.add_option("--dot", dot_path_, "GraphViz DOT output file (written atomically)");
     app.add_option("--graphml", graphml_path_, "GraphML output file (written atomically)");
     AddOutputOptions(app, &output_);
   }
 
   int Run(const CommonOptions& common) override {
+    if (!load_path_.empty()) return RunLoad();
+    CFPLAN_THROW_UNLESS(!scenario_path_.empty(), "graph: give a SCENARIO file (or --load)");
     const Scenario scenario = LoadScenario(scenario_path_);
     const ContactPair pair = ScenarioContactPair(scenario);
-    GoalCf goal;
-    if (!pose_text_.empty()) {
-      goal.seed_X_BA = ParsePose(pose_text_, "--goal-pose");
-    } else {
-      CFPLAN_THROW_UNLESS(scenario.goal.X_BA.has_value(), scenario.path,
-                          ": no --goal-pose given and the scenario has no goal.pose");
-      goal.seed_X_BA = *scenario.goal.X_BA;
-    }
-    if (!cf_text_.empty()) {
-      try {
-        goal.cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
-      } catch (const InputError& e) {
-        throw InputError(std::string("--goal-cf: ") + e.what());
-      }
-    } else if (pose_text_.empty() && scenario.goal.cf) {
-      goal.cf = *scenario.goal.cf;
-    } else {
-      goal.cf = Identify(pair, goal.seed_X_BA).cf;
-    }
+    const GraphTask task = Task(scenario, pair);
+    TaskGraphOptions options;
+    options.walks = lmc_walks_;
+    options.graph.max_nodes = max_nodes_;
+    options.graph.max_depth = max_depth_;
+    options.graph.time_limit_seconds = time_limit_;
+    options.graph.threads = threads_;
+    if (!box_text_.empty()) options.graph.region.box = ParseBox(box_text_);
+    options.graph.region.distance = region_distance_;
     RandomGenerator rng(common.seed);
-    // Goals: the goal CF, and the CFs that guarded motions from the goal reach (always when the
-    // goal pose has no contact, e.g. a peg seated in its hole with clearance).
-    GraphGoalsOptions goal_options;
-    goal_options.lmc_walks = lmc_walks_;
-    const GraphGoals found = FindGraphGoals(pair, goal, rng, goal_options);
-    const std::vector<GoalCf>& goals = found.goals;
-    const int walks = found.walks;
-    nlohmann::json lmc_json = nullptr;
-    if (walks > 0) {
-      lmc_json = {{"walks", walks}, {"motions", found.lmc.motions}, {"kept", found.lmc.kept},
-                  {"cfs", nlohmann::json::array()}};
-      for (const GoalCf& g : found.lmc.cfs) {
-        lmc_json["cfs"].push_back({{"cf", g.cf.ToString()}, {"pose", PoseJson(g.seed_X_BA)}});
-      }
-    }
-    GraphOptions options;
-    options.max_nodes = max_nodes_;
-    const GraphResult result = [&] {
+    const TaskGraph built = [&] {
       // The bar is cleared (destroyed) before any output is written.
-      ProgressBar progress("graph: CFs examined", static_cast<int>(goals.size()), common.quiet);
-      GraphOptions with_progress = options;
-      with_progress.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
-      return GenerateContactStateGraph(pair, goals, rng, with_progress);
+      ProgressBar progress("graph: CFs examined", 1, common.quiet);
+      options.graph.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
+      return BuildTaskGraph(pair, task, rng, options);
     }();
+    const GraphResult& result = built.result;
 
-    nlohmann::json document = GraphJson(result);
+    nlohmann::json document = GraphResultJson(result);
+    const nlohmann::json roots = TaskRootsJson(built);
     document["scenario"] = scenario.path;
     document["seed"] = common.seed;
-    document["goal"] = {{"cf", goal.cf.ToString()}, {"pose", PoseJson(goal.seed_X_BA)}};
-    document["lmc"] = lmc_json;
+    document["contact_tolerance"] = pair.tolerances().length;
+    // Task() guarantees a goal: the first pose walked from.
+    document["goal"] = {{"cf", built.walks.front().cf.ToString()},
+                        {"pose", PoseJson(task.goal->X_BA)}};
+    document["roots"] = roots["roots"];
+    document["walks"] = roots["walks"];
+    document["lmc"] = nullptr;  // the goal's walks, as earlier versions wrote them
+    if (built.walks.front().walks > 0) {
+      const nlohmann::json& w = roots["walks"][0];
+      document["lmc"] = {{"walks", w["walks"]}, {"motions", w["motions"]}, {"kept", w["kept"]},
+                         {"cfs", w["cfs"]}};
+    }
+    document["bounds"] = {{"max_nodes", max_nodes_},
+                          {"max_depth", max_depth_ >= 0 ? nlohmann::json(max_depth_) : nullptr},
+                          {"time_limit", time_limit_ > 0.0 ? nlohmann::json(time_limit_) : nullptr},
+                          {"region_box", box_text_.empty() ? nullptr : nlohmann::json(box_text_)},
+                          {"region_distance", region_distance_ > 0.0
+                                                  ? nlohmann::json(region_distance_)
+                                                  : nullptr}};
+    const GraphStats stats = SummariseGraph(result, 100.0 * pair.tolerances().length);
+    document["stats"] = GraphStatsJson(stats, result);
     if (!dot_path_.empty()) WriteFileAtomically(dot_path_, ContactStateGraphToDot(result.graph));
     if (!graphml_path_.empty()) {
       WriteFileAtomically(graphml_path_, ContactStateGraphToGraphMl(result.graph));
     }
-    std::ostringstream text;
-    text << "goal: " << (goal.cf.empty() ? "(no contact)" : goal.cf.ToString()) << " at "
-         << PoseText(goal.seed_X_BA) << "\n";
-    if (walks > 0) {
-      text << "guarded motions from the goal: " << lmc_json["cfs"].size() << " CFs reached ("
-           << lmc_json["kept"].get<int>() << " of " << lmc_json["motions"].get<int>()
-           << " motions kept, " << walks << " walks)\n";
+    Emit(output_, document, Summary(built, stats, pair.tolerances().length));
+    return kExitSuccess;
+  }
+
+ private:
+  // The scenario's task, with the goal given on the command line when it is.
+  GraphTask Task(const Scenario& scenario, const ContactPair& pair) const {
+    GraphTask task = ScenarioGraphTask(scenario);
+    if (!pose_text_.empty()) {
+      task.goal = TaskPose{ParsePose(pose_text_, "--goal-pose"), std::nullopt};
     }
-    text
-         << "graph: " << result.graph.num_nodes() << " CFs, " << result.graph.num_edges()
-         << " edges (" << result.candidates << " neighbour candidates, " << result.unseeded
-         << " without a seed" << (result.truncated ? ", cut at --max-nodes" : "") << ")\n";
+    CFPLAN_THROW_UNLESS(task.goal.has_value(), scenario.path,
+                        ": no --goal-pose given and the scenario has no goal.pose");
+    if (!cf_text_.empty()) {
+      try {
+        task.goal->cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
+      } catch (const InputError& e) {
+        throw InputError(std::string("--goal-cf: ") + e.what());
+      }
+    } else if (!pose_text_.empty()) {
+      task.goal->cf.reset();
+    }
+    return task;
+  }
+
+  std::string Summary(const TaskGraph& built, const GraphStats& stats, double tol) const {
+    const GraphResult& result = built.result;
+    std::ostringstream text;
+    for (const PoseWalks& w : built.walks) {
+      text << w.label << ": " << (w.cf.empty() ? "(no contact)" : w.cf.ToString()) << " at "
+           << PoseText(w.X_BA);
+      if (w.walks > 0) {
+        text << "; guarded motions from it reached " << w.lmc.cfs.size() << " CFs ("
+             << w.lmc.kept << " of " << w.lmc.motions << " motions kept, " << w.walks
+             << " walks)";
+      }
+      text << "\n";
+    }
+    text << "graph: " << result.graph.num_nodes() << " CFs, " << result.graph.num_edges()
+         << " edges from " << built.roots.size() << " roots (" << result.candidates
+         << " relaxation candidates, " << result.unseeded << " without a seed; "
+         << result.counters.tighten_steps << " tightenings from "
+         << result.counters.guarded_motions << " guarded motions)"
+         << (result.truncated ? std::string(", cut by ") + GraphBoundName(result.cut_by) : "")
+         << "\n";
+    if (stats_) text << GraphStatsText(stats, result, tol);
     for (int i = 0; i < result.graph.num_nodes(); ++i) {
       const CfNode& n = result.graph.nodes()[i];
       text << "  " << i << "  " << n.cf.TypeSummary() << "  " << n.cf.ToString() << "  dof "
            << DofText(n.dof) << (n.goal ? "  (goal)" : "") << "\n";
     }
-    Emit(output_, document, text.str());
+    return text.str();
+  }
+
+  int RunLoad() {
+    CFPLAN_THROW_UNLESS(scenario_path_.empty(), "graph: --load reads a graph; give no SCENARIO");
+    const LoadedGraph loaded = LoadGraphDocument(load_path_);
+    const GraphStats stats =
+        SummariseGraph(loaded.result, 100.0 * loaded.contact_tolerance);
+    nlohmann::json document = {{"graph", load_path_},
+                               {"stats", GraphStatsJson(stats, loaded.result)}};
+    Emit(output_, document,
+         load_path_ + ":\n" + GraphStatsText(stats, loaded.result, loaded.contact_tolerance));
     return kExitSuccess;
   }
 
- private:
   std::string scenario_path_;
   std::string pose_text_;
   std::string cf_text_;
   int max_nodes_ = 1000;
+  int max_depth_ = -1;
+  double time_limit_ = 0.0;
+  std::string box_text_;
+  double region_distance_ = 0.0;
+  int threads_ = 0;
   int lmc_walks_ = -1;  // -1: automatic
+  bool stats_ = false;
+  std::string load_path_;
   std::string dot_path_;
   std::string graphml_path_;
   OutputOptions output_;
@@ -162,4 +225,5 @@ class GraphCommand final : public Command {
 }  // namespace cfplan::app
 
 CFPLAN_REGISTER_COMMAND(cfplan::app::GraphCommand, "graph",
-                        "Contact-state graph from a goal CF (divide and merge), as JSON, DOT, GraphML")
+                        "Contact-state graph of the scenario's task (relax and tighten), as JSON, "
+                        "DOT, GraphML; --load --stats: counts of a written graph")

@@ -13,6 +13,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)
+# std::thread for the graph generator's worker threads.
+find_package(Threads REQUIRED)
 
 # OMPL 1.5.2's package config defines no imported target: wrap it once.
 if(NOT TARGET ompl::ompl)

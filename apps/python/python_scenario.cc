@@ -11,7 +11,7 @@
 #include "cfplan/core/random.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/contact_state_graph.h"
-#include "cfplan/graph/graph_goals.h"
+#include "cfplan/graph/task_graph.h"
 #include "cfplan/planning/contact_planner.h"
 #include "cfplan/planning/scenario_plan_pose.h"
 #include "cfplan/sampling/contact_sampler.h"
@@ -151,27 +151,23 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
 }
 
 py::dict PyScenario::Graph(const GraphArguments& a) const {
-  GoalCf goal;
-  goal.seed_X_BA = PoseOrState(a.goal_pose, scenario_, scenario_.goal, "goal", "goal_pose");
-  if (a.goal_cf) {
-    goal.cf = CfArgument(*a.goal_cf, pair_, "goal_cf");
-  } else if (a.goal_pose.is_none() && scenario_.goal.cf) {
-    goal.cf = *scenario_.goal.cf;
-  } else {
-    goal.cf = cfplan::Identify(pair_, goal.seed_X_BA).cf;
+  // The task of `cfplan graph`: the scenario's goal (or the one given), start and roots.
+  GraphTask task = ScenarioGraphTask(scenario_);
+  if (!a.goal_pose.is_none() || !task.goal) {
+    task.goal = TaskPose{PoseOrState(a.goal_pose, scenario_, scenario_.goal, "goal", "goal_pose"),
+                         std::nullopt};
   }
-  GraphGoalsOptions goal_options;
-  goal_options.lmc_walks = a.lmc_walks;
-  GraphOptions options;
-  options.max_nodes = a.max_nodes;
-  GraphGoals goals;
-  GraphResult result;
+  if (a.goal_cf) task.goal->cf = CfArgument(*a.goal_cf, pair_, "goal_cf");
+  TaskGraphOptions options;
+  options.walks = a.lmc_walks;
+  options.graph.max_nodes = a.max_nodes;
+  TaskGraph built;
   {
     py::gil_scoped_release release;
     RandomGenerator rng(a.seed);
-    goals = FindGraphGoals(pair_, goal, rng, goal_options);
-    result = GenerateContactStateGraph(pair_, goals.goals, rng, options);
+    built = BuildTaskGraph(pair_, task, rng, options);
   }
+  const GraphResult& result = built.result;
   py::list nodes, edges, goal_list;
   for (int i = 0; i < result.graph.num_nodes(); ++i) {
     const CfNode& n = result.graph.nodes()[i];
@@ -182,18 +178,22 @@ py::dict PyScenario::Graph(const GraphArguments& a) const {
     node["dof"] = DofDict(n.dof);
     node["seed"] = PoseValue(n.seed_X_BA);
     node["goal"] = n.goal;
+    node["depth"] = n.depth;
+    node["margin"] = n.margin;
     nodes.append(node);
   }
   for (const CfEdge& e : result.graph.edges()) {
     py::dict edge;
     edge["parent"] = e.parent;
     edge["child"] = e.child;
-    edge["kind"] = RelaxationKindName(e.kind);
-    edge["from"] = e.from.ToString();
-    edge["to"] = e.kind == RelaxationKind::kReplacePc ? e.to.ToString() : "";
+    edge["kind"] = StepKindName(e.kind);
+    edge["from"] = e.kind == StepKind::kAdd ? "" : e.from.ToString();
+    edge["to"] = e.kind == StepKind::kDrop ? "" : e.to.ToString();
     edges.append(edge);
   }
-  for (const GoalCf& g : goals.goals) goal_list.append(g.cf.ToString());
+  for (const GraphRoot& r : built.roots) {
+    if (r.roles & kGoalRoot) goal_list.append(r.cf.ToString());
+  }
   py::dict d;
   d["nodes"] = nodes;
   d["edges"] = edges;

@@ -38,7 +38,7 @@ class ScenarioReader {
     CFPLAN_THROW_UNLESS(root.IsMap(), Where(file_, root),
                         ": a scenario must be a mapping with keys 'moving' and 'fixed'");
     CheckKeys(root, "", {"name", "description", "units", "moving", "fixed", "start", "goal",
-                         "tolerance"});
+                         "roots", "tolerance"});
     Scenario scenario;
     scenario.path = fs::absolute(fs::path(file_)).lexically_normal().string();
     scenario.name = root["name"] ? String(root["name"], "name") : fs::path(file_).stem().string();
@@ -54,6 +54,7 @@ class ScenarioReader {
     scenario.fixed = Part(Required(root, "fixed", ""), "fixed");
     if (root["start"]) scenario.start = State(root["start"], "start");
     if (root["goal"]) scenario.goal = State(root["goal"], "goal");
+    if (const YAML::Node roots = root["roots"]) scenario.roots = Roots(roots);
     if (const YAML::Node tolerance = root["tolerance"]) {
       CFPLAN_THROW_UNLESS(tolerance.IsMap(), Where(file_, tolerance),
                           ": tolerance: expected a mapping with keys contact, import, angle");
@@ -166,6 +167,21 @@ class ScenarioReader {
     return state;
   }
 
+  // `roots`: a list of states, each with a pose.
+  std::vector<ScenarioState> Roots(const YAML::Node& node) const {
+    CFPLAN_THROW_UNLESS(node.IsSequence(), Where(file_, node),
+                        ": roots: expected a list of mappings with key 'pose'");
+    std::vector<ScenarioState> roots;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string key = internal::StrCat("roots[", i, "]");
+      ScenarioState state = State(node[i], key);
+      CFPLAN_THROW_UNLESS(state.X_BA.has_value(), Where(file_, node[i]), ": missing key '", key,
+                          ".pose'");
+      roots.push_back(std::move(state));
+    }
+    return roots;
+  }
+
   std::string file_;
   fs::path directory_;
 };
@@ -233,6 +249,9 @@ ContactPair ScenarioContactPair(const Scenario& scenario) {
   Polyhedron B = LoadPart(scenario.fixed, scenario.relative_import_tolerance);
   CheckCfIndices(scenario, scenario.start, "start", A, B);
   CheckCfIndices(scenario, scenario.goal, "goal", A, B);
+  for (std::size_t i = 0; i < scenario.roots.size(); ++i) {
+    CheckCfIndices(scenario, scenario.roots[i], internal::StrCat("roots[", i, "]").c_str(), A, B);
+  }
   ContactPairParams params;
   params.relative_contact_tolerance = scenario.relative_contact_tolerance;
   params.angular_tolerance = scenario.angular_tolerance;

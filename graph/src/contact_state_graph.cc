@@ -13,9 +13,59 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/pose.h"
-#include "cfplan/core/validity.h"
 
 namespace cfplan {
+
+const char* StepKindName(StepKind kind) {
+  switch (kind) {
+    case StepKind::kDrop: return "drop";
+    case StepKind::kReplace: return "replace";
+    case StepKind::kAdd: return "add";
+    case StepKind::kRaise: return "raise";
+  }
+  return "?";
+}
+
+bool IsTightening(StepKind kind) { return kind == StepKind::kAdd || kind == StepKind::kRaise; }
+
+const char* GraphBoundName(GraphBound bound) {
+  switch (bound) {
+    case GraphBound::kNone: return "none";
+    case GraphBound::kMaxNodes: return "max-nodes";
+    case GraphBound::kMaxDepth: return "max-depth";
+    case GraphBound::kTimeLimit: return "time-limit";
+  }
+  return "?";
+}
+
+const char* UnseededReasonName(UnseededReason reason) {
+  switch (reason) {
+    case UnseededReason::kOutsideRegion: return "outside-region";
+    case UnseededReason::kImpossibleByConstruction: return "impossible-by-construction";
+    case UnseededReason::kBudgetSpent: return "budget-spent";
+    case UnseededReason::kNoMargin: return "no-margin";
+  }
+  return "?";
+}
+
+bool RegionOfInterest::Contains(const Eigen::Isometry3d& X_BA) const {
+  const Eigen::Vector3d p = X_BA.translation();
+  if (box && !box->contains(p)) return false;
+  if (!(distance > 0.0)) return true;
+  for (const Eigen::Vector3d& c : centres) {
+    if ((p - c).norm() <= distance) return true;
+  }
+  return false;
+}
+
+bool RegionOfInterest::Reaches(const Eigen::AlignedBox3d& box_B, double reach) const {
+  if (box && box->exteriorDistance(box_B) > reach) return false;
+  if (!(distance > 0.0)) return true;
+  for (const Eigen::Vector3d& c : centres) {
+    if (box_B.exteriorDistance(c) <= distance + reach) return true;
+  }
+  return false;
+}
 
 std::optional<int> ContactStateGraph::Find(const ContactFormation& cf) const {
   const auto it = index_.find(cf);
@@ -31,19 +81,24 @@ int ContactStateGraph::AddNode(CfNode node) {
 }
 
 bool ContactStateGraph::Joined(int i, int j) const {
-  for (const CfEdge& e : edges_) {
-    if ((e.parent == i && e.child == j) || (e.parent == j && e.child == i)) return true;
-  }
-  return false;
+  return joined_.count({std::min(i, j), std::max(i, j)}) > 0;
 }
 
 bool ContactStateGraph::AddEdge(const CfEdge& edge) {
   CFPLAN_DEMAND(edge.parent >= 0 && edge.parent < num_nodes() && edge.child >= 0 &&
                     edge.child < num_nodes() && edge.parent != edge.child,
                 "edge between invalid nodes");
-  if (Joined(edge.parent, edge.child)) return false;
+  if (!joined_.insert({std::min(edge.parent, edge.child), std::max(edge.parent, edge.child)}).second) {
+    return false;
+  }
   edges_.push_back(edge);
   return true;
+}
+
+void ContactStateGraph::AddRoles(int i, unsigned roles) {
+  CFPLAN_DEMAND(i >= 0 && i < num_nodes(), "no node ", i);
+  nodes_[i].roles |= roles;
+  nodes_[i].goal = (nodes_[i].roles & kGoalRoot) != 0;
 }
 
 std::vector<int> ContactStateGraph::Neighbours(int i) const {
@@ -54,70 +109,6 @@ std::vector<int> ContactStateGraph::Neighbours(int i) const {
   }
   std::sort(out.begin(), out.end());
   return out;
-}
-
-GraphResult GenerateContactStateGraph(const ContactPair& pair, const std::vector<GoalCf>& goals,
-                                      RandomGenerator& rng, const GraphOptions& options) {
-  CFPLAN_THROW_UNLESS(options.max_nodes >= 1, "max_nodes ", options.max_nodes, " must be >= 1");
-  GraphResult result;
-  ContactStateGraph& graph = result.graph;
-  std::deque<int> queue;
-  // Merge: goals (and later every neighbour) with the same canonical CF are one node.
-  for (const GoalCf& goal : goals) {
-    CFPLAN_THROW_UNLESS(!goal.cf.empty(), "a goal CF must have at least one PC");
-    const ValidityReport report = CheckConfiguration(pair, goal.cf, goal.seed_X_BA);
-    CFPLAN_THROW_UNLESS(report.valid, "goal seed does not satisfy CF '", goal.cf.ToString(),
-                        "': identified '", report.identified.cf.ToString(), "'");
-    if (graph.Find(goal.cf)) continue;  // a repeated goal
-    if (graph.num_nodes() >= options.max_nodes) {
-      result.truncated = true;
-      break;
-    }
-    queue.push_back(graph.AddNode(
-        {goal.cf, ComputeDof(pair, goal.cf, goal.seed_X_BA), goal.seed_X_BA, true}));
-  }
-  // Divide: breadth-first over less-constrained neighbours.
-  int processed = 0;
-  while (!queue.empty()) {
-    const int parent = queue.front();
-    queue.pop_front();
-    const CfNode node = graph.nodes()[parent];
-    const std::vector<Relaxation> relaxations =
-        LessConstrainedNeighbours(pair.moving(), pair.fixed(), node.cf);
-    std::vector<Eigen::Isometry3d> starts;  // sampled on the first unseen neighbour only
-    for (const Relaxation& r : relaxations) {
-      ++result.candidates;
-      CfEdge edge{parent, -1, r.kind, r.from, r.to};
-      const std::optional<int> known = graph.Find(r.cf);
-      if (known && graph.Joined(parent, *known)) continue;
-      if (!known && graph.num_nodes() >= options.max_nodes) {
-        result.truncated = true;
-        continue;
-      }
-      // A neighbour, known or new, is joined only when realisable near this parent.
-      if (starts.empty()) {
-        starts = SeedSearchStarts(pair, node.cf, node.seed_X_BA, rng, options.seed_search);
-      }
-      const SeedSearchResult seed = FindSeedNear(pair, starts, r.cf, rng, options.seed_search);
-      if (!seed.seed) {
-        ++result.unseeded;
-        continue;
-      }
-      if (known) {
-        edge.child = *known;
-      } else {
-        edge.child = graph.AddNode({r.cf, ComputeDof(pair, r.cf, *seed.seed), *seed.seed, false});
-        queue.push_back(edge.child);
-      }
-      graph.AddEdge(edge);
-    }
-    ++processed;
-    if (options.on_progress) options.on_progress(processed, graph.num_nodes());
-  }
-  Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed{}",
-                 graph.num_nodes(), graph.num_edges(), result.candidates, result.unseeded,
-                 result.truncated ? " (truncated)" : "");
-  return result;
 }
 
 namespace {
@@ -149,9 +140,9 @@ ExportGraph ToBoost(const ContactStateGraph& graph, const std::string& line_brea
   for (const CfEdge& e : graph.edges()) {
     const auto [edge, added] = boost::add_edge(e.parent, e.child, g);
     (void)added;
-    g[edge].label = RelaxationKindName(e.kind);
-    g[edge].from = e.from.ToString();
-    g[edge].to = e.kind == RelaxationKind::kReplacePc ? e.to.ToString() : "";
+    g[edge].label = StepKindName(e.kind);
+    g[edge].from = e.kind == StepKind::kAdd ? "" : e.from.ToString();
+    g[edge].to = e.kind == StepKind::kDrop ? "" : e.to.ToString();
   }
   dp->property("label", boost::get(&VertexLabel::label, g));
   dp->property("cf", boost::get(&VertexLabel::cf, g));

@@ -16,6 +16,7 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/seed_search.h"
+#include "cfplan/graph/task_graph.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "cfplan/sampling/guarded_motion.h"
 #include "weighted_graph.h"
@@ -537,13 +538,16 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
 GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options) {
-  const ContactFormation goal_cf = StateCf(pair, X_goal, "goal", false, /*allow_free=*/true);
-  const ContactFormation start_cf = StateCf(pair, X_start, "start", false, /*allow_free=*/true);
-  std::vector<GoalCf> roots;
-  if (!goal_cf.empty()) roots.push_back({goal_cf, X_goal});
-  if (!start_cf.empty() && start_cf != goal_cf) roots.push_back({start_cf, X_start});
-  if (roots.empty()) return GraphResult{};  // both free: no contact state to plan through
-  return GenerateContactStateGraph(pair, roots, rng, options);
+  // The poses are checked as the planner checks them (the graph policy then checks them too).
+  StateCf(pair, X_goal, "goal", false, /*allow_free=*/true);
+  StateCf(pair, X_start, "start", false, /*allow_free=*/true);
+  GraphTask task;
+  task.goal = TaskPose{X_goal, std::nullopt};
+  task.start = TaskPose{X_start, std::nullopt};
+  TaskGraphOptions task_options;
+  task_options.allow_free_goal = true;  // a goal without contact is reached by a free motion
+  task_options.graph = options;
+  return BuildTaskGraph(pair, task, rng, task_options).result;
 }
 
 GrowingGraphPlan PlanWithGrowingGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,

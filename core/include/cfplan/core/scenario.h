@@ -11,6 +11,7 @@
 /// fixed:  {mesh: ../models/paper/l_shape.obj}                                # part B
 /// start: {pose: [x,y,z, qw,qx,qy,qz], cf: "A.f0-B.f1"}   # pose is ^B T_A; both optional
 /// goal:  {pose: [...], cf: "..."}
+/// roots: [{pose: [...]}, {pose: [...], cf: "..."}]   # optional: further contact-state graph roots
 /// tolerance: {contact: 1e-9, import: 1e-5, angle: 1e-9}  # relative to the bbox diagonal; rad
 /// ```
 /// Mesh paths are relative to the scenario file. Unknown keys and bad values are errors that name
@@ -18,6 +19,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -64,6 +66,9 @@ struct Scenario {
   ScenarioState start;
   /// Goal state.
   ScenarioState goal;
+  /// `roots`: further poses the contact-state graph grows from (each with a pose, and a CF
+  /// when given), in file order.
+  std::vector<ScenarioState> roots;
   /// `tolerance.contact`: contact tolerance relative to the larger bounding-box diagonal, > 0.
   double relative_contact_tolerance = kDefaultRelativeContactTolerance;
   /// `tolerance.import`: import tolerance relative to each mesh's bounding-box diagonal, > 0.

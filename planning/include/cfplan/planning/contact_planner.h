@@ -103,9 +103,11 @@ PlanResult PlanContactMotion(const ContactPair& pair, const ContactStateGraph& g
                              const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal,
                              RandomGenerator& rng, const PlannerOptions& options = {});
 
-/// The contact-state graph for planning from X_start to X_goal: GenerateContactStateGraph from
-/// the goal CF (unless the goal has no contact) and the start CF, so that both are nodes.
-/// @throws InputError as PlanContactMotion for the poses, and as GenerateContactStateGraph.
+/// The contact-state graph for planning from X_start to X_goal, by the graph policy of
+/// `cfplan graph` (BuildTaskGraph, graph/task_graph.h): roots at the goal CF (unless the goal has
+/// no contact) and the start CF, so that both are nodes, and at the CFs guarded motions from
+/// both poses reach; a goal without contact may stay without goal roots.
+/// @throws InputError as PlanContactMotion for the poses, and as BuildTaskGraph.
 GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry3d& X_start,
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options = {});

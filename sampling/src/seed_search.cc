@@ -1,4 +1,4 @@
-#include "cfplan/graph/seed_search.h"
+#include "cfplan/sampling/seed_search.h"
 
 #include <cmath>
 #include <vector>
@@ -104,6 +104,21 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
                                    const SeedSearchOptions& options) {
   return FindSeedNear(pair, SeedSearchStarts(pair, parent, parent_seed, rng, options), target,
                       rng, options);
+}
+
+}  // namespace cfplan
+
+namespace cfplan {
+
+const char* ConstructionOutcomeName(ConstructionOutcome outcome) {
+  switch (outcome) {
+    case ConstructionOutcome::kRealised: return "realised";
+    case ConstructionOutcome::kNotOneStep: return "not-one-step";
+    case ConstructionOutcome::kNoMotion: return "no-motion";
+    case ConstructionOutcome::kBlocked: return "blocked";
+    case ConstructionOutcome::kRejected: return "rejected";
+  }
+  return "?";
 }
 
 }  // namespace cfplan

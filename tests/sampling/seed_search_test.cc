@@ -1,4 +1,4 @@
-#include "cfplan/graph/seed_search.h"
+#include "cfplan/sampling/seed_search.h"
 
 #include <gtest/gtest.h>
 
