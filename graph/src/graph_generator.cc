@@ -144,7 +144,7 @@ class Generator {
       const double length = v.norm();
       if (length <= tol) return std::nullopt;
       const RigidMotion motion = RigidMotion::Translation(v);
-      const double hi = motions_.FreeRange(cf, Y, motion, length).hi;
+      const double hi = motions_.FreeRange(cf, Y, motion, length, /*pass_convex_rims=*/true).hi;
       const double amount = hi >= length ? length : 0.5 * hi;
       if (amount <= tol) return std::nullopt;
       const std::optional<Eigen::Isometry3d> P =
@@ -254,6 +254,9 @@ class Generator {
       request.seed_X_BA = node.seed_X_BA;
       request.count = options_.parent_samples;
       request.globally_valid = true;
+      // A few starts are enough: a CF whose samples are hard to draw gets fewer of them.
+      request.max_tries_per_sample = options_.parent_sample_tries;
+      request.method = SampleMethod::kProjection;
       for (const Eigen::Isometry3d& X : SampleContacts(pair_, request, rng).samples) {
         if (options_.region.Contains(X)) e.starts.push_back(X);
       }
@@ -317,21 +320,28 @@ class Generator {
     const CfNode& node = result_.graph.nodes()[e.node];
     const ContactFormation& target = c.relaxation.cf;
     RandomGenerator rng(StreamSeed(master_, node.cf, &target));
-    bool only_impossible = true, outside = false, no_margin = false;
+    bool only_impossible = true, only_apart = true, outside = false, no_margin = false;
     const std::size_t tries = std::min<std::size_t>(e.starts.size(), options_.construct_starts);
     for (std::size_t i = 0; i < tries && !c.seed; ++i) {
       const ConstructedSeed built =
           ConstructNeighbourSeed(motions_, node.cf, e.starts[i], target, options_.construction);
       if (i == 0) c.detail = std::string(ConstructionOutcomeName(built.outcome)) + ": " + built.detail;
       only_impossible = only_impossible && (built.outcome == ConstructionOutcome::kBlocked ||
-                                            built.outcome == ConstructionOutcome::kNoMotion);
+                                            built.outcome == ConstructionOutcome::kNoMotion ||
+                                            built.outcome == ConstructionOutcome::kApart);
+      only_apart = only_apart && built.outcome == ConstructionOutcome::kApart;
       if (built.seed) c.constructed = Offered(c, *built.seed, rng, &outside, &no_margin);
     }
-    if (!c.seed) {
+    // Elements apart that no slide keeping the parent brings together: small random motions do
+    // not bring them together either (measured: 4 of 2991 on the AGH peg), so no search.
+    if (!c.seed && !only_apart) {
       SeedSearchOptions search = options_.seed_search;
       search.parent_samples = 0;
       const SeedSearchResult found = FindSeedNear(pair_, e.starts, target, rng, search);
-      if (found.seed) Offered(c, *found.seed, rng, &outside, &no_margin);
+      if (found.seed && Offered(c, *found.seed, rng, &outside, &no_margin)) {
+        Logger().debug("graph: '{}' -> '{}' seeded by the random search ({})", node.cf.ToString(),
+                       target.ToString(), c.detail);
+      }
     }
     if (!c.seed) {
       c.reason = no_margin     ? UnseededReason::kNoMargin
@@ -440,6 +450,8 @@ void CheckOptions(const GraphOptions& o) {
                       " must be >= 0");
   CFPLAN_THROW_UNLESS(o.threads >= 0, "threads ", o.threads, " must be >= 0");
   CFPLAN_THROW_UNLESS(o.parent_samples >= 0, "parent_samples ", o.parent_samples, " must be >= 0");
+  CFPLAN_THROW_UNLESS(o.parent_sample_tries >= 1, "parent_sample_tries ", o.parent_sample_tries,
+                      " must be >= 1");
   CFPLAN_THROW_UNLESS(o.tighten_starts >= 1, "tighten_starts ", o.tighten_starts, " must be >= 1");
   CFPLAN_THROW_UNLESS(o.construct_starts >= 1, "construct_starts ", o.construct_starts,
                       " must be >= 1");

@@ -115,6 +115,7 @@ const char* ConstructionOutcomeName(ConstructionOutcome outcome) {
     case ConstructionOutcome::kRealised: return "realised";
     case ConstructionOutcome::kNotOneStep: return "not-one-step";
     case ConstructionOutcome::kNoMotion: return "no-motion";
+    case ConstructionOutcome::kApart: return "apart";
     case ConstructionOutcome::kBlocked: return "blocked";
     case ConstructionOutcome::kRejected: return "rejected";
   }

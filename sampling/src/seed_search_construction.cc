@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/SVD>
+
 #include "cfplan/core/contact_geometry.h"
+#include "cfplan/core/dof.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/projection.h"
@@ -114,7 +117,48 @@ double LiftQuality(const RigidMotion& motion, const ContactRegion& p) {
   return lift / speed;
 }
 
-// The exact motion of `target` that best lifts p (its region at X_BA), translations first.
+// The first-order lift: the twist of the null space of target's constraint rows nearest to the
+// sum of p's rows (taken about the centroid of p's region), as a translation or a rotation about
+// its axis (a screw's pitch dropped); it keeps target's PCs to first order only, so its end is
+// projected onto them.
+std::optional<RigidMotion> FirstOrderLift(const ContactPair& pair, const ContactFormation& target,
+                                          const ContactRegion& p, const Eigen::Isometry3d& X_BA) {
+  Eigen::Matrix<double, Eigen::Dynamic, 6> J;
+  try {
+    J = ConstraintJacobian(pair, target, X_BA);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  const double s = pair.tolerances().scale;
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& x : p.points_B) ref += x;
+  ref /= static_cast<double>(p.points_B.size());
+  for (int i = 0; i < J.rows(); ++i) {
+    const Eigen::Vector3d n = J.row(i).head<3>().transpose();
+    J.row(i).tail<3>() -= (ref.cross(n) / s).transpose();
+  }
+  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const Eigen::Vector3d& x : p.points_B) {
+    g.head<3>() += p.n_B;
+    g.tail<3>() += (x - ref).cross(p.n_B) / s;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double threshold = pair.tolerances().rank * (sigma.size() > 0 ? sigma(0) : 0.0);
+  int rank = 0;
+  for (int i = 0; i < sigma.size(); ++i) rank += sigma(i) > threshold;
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(6 - rank);
+  if (N.cols() == 0) return std::nullopt;
+  const Eigen::Matrix<double, 6, 1> xi = N * (N.transpose() * g);
+  const Eigen::Vector3d v = xi.head<3>(), w = xi.tail<3>() / s;
+  const double radius = pair.moving().diagonal();
+  if (!(xi.norm() > kMinLift)) return std::nullopt;
+  if (w.norm() * radius <= kMinLift * v.norm()) return RigidMotion::Translation(v);
+  return RigidMotion::Rotation(w, ref + w.cross(v) / w.squaredNorm());
+}
+
+// The exact motion of `target` that best lifts p (its region at X_BA), translations first; else
+// the first-order lift.
 std::optional<RigidMotion> SeparatingMotion(const GuardedMotions& motions,
                                             const ContactFormation& target,
                                             const ContactRegion& p,
@@ -140,7 +184,10 @@ std::optional<RigidMotion> SeparatingMotion(const GuardedMotions& motions,
       best = m;
     }
   }
-  return best;
+  if (best) return best;
+  const std::optional<RigidMotion> first_order = FirstOrderLift(motions.pair(), target, p, X_BA);
+  if (first_order && LiftQuality(*first_order, p) > kMinLift) return first_order;
+  return std::nullopt;
 }
 
 ConstructedSeed Fail(ConstructionOutcome outcome, std::string detail) {
@@ -157,11 +204,11 @@ std::optional<ConstructedSeed> SlideToTouch(const GuardedMotions& motions,
   const ContactPair& pair = motions.pair();
   const double tol = pair.tolerances().length;
   const std::optional<Eigen::Vector3d> t = Alignment(motions, q, *X);
-  if (!t) return Fail(ConstructionOutcome::kNoMotion, "no point of " + q.ToString() + " to meet");
+  if (!t) return Fail(ConstructionOutcome::kApart, "no point of " + q.ToString() + " to meet");
   Eigen::Vector3d slide = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& b : FreeTranslationDirections(pair, parent, *X)) slide += t->dot(b) * b;
   if ((slide - *t).norm() > 1e3 * tol) {
-    return Fail(ConstructionOutcome::kNoMotion,
+    return Fail(ConstructionOutcome::kApart,
                 "no slide that keeps the parent brings " + q.ToString() + " together");
   }
   const double length = slide.norm();

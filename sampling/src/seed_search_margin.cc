@@ -96,8 +96,8 @@ WidenedSeed WidenSeedMargin(const GuardedMotions& motions, const ContactFormatio
                             const SeedMarginParams& params) {
   CFPLAN_THROW_UNLESS(params.wanted_tolerances > 0.0, "seed margin: wanted_tolerances ",
                       params.wanted_tolerances, " must be positive");
-  CFPLAN_THROW_UNLESS(params.max_pushes >= 0 && params.samples >= 0,
-                      "seed margin: max_pushes and samples must be >= 0");
+  CFPLAN_THROW_UNLESS(params.max_pushes >= 0 && params.samples >= 0 && params.sample_tries >= 1,
+                      "seed margin: max_pushes and samples must be >= 0, sample_tries >= 1");
   const ContactPair& pair = motions.pair();
   CFPLAN_THROW_UNLESS(IsValidConfiguration(pair, cf, X_BA, params.globally_valid),
                       "seed margin: the pose ", PoseToText(X_BA),
@@ -115,6 +115,8 @@ WidenedSeed WidenSeedMargin(const GuardedMotions& motions, const ContactFormatio
   request.seed_X_BA = out.X_BA;
   request.count = params.samples;
   request.globally_valid = params.globally_valid;
+  request.max_tries_per_sample = params.sample_tries;
+  request.max_hybrid_iterations = params.sample_tries;
   const SampleResult samples = SampleContacts(pair, request, rng);
   for (const Eigen::Isometry3d& X : samples.samples) {
     const ContactClearance clearance = motions.NearestOtherContact(cf, X);

@@ -171,7 +171,10 @@ struct GraphOptions {
   int threads = 0;
   /// Configurations of each CF, besides its seed, that tightening and constructions start from
   /// (SampleContacts from the seed, globally valid), >= 0.
-  int parent_samples = 6;
+  int parent_samples = 2;
+  /// Candidates the sampler tries per such sample (by projection: local moves from the previous
+  /// sample are enough for starts) before it gives up on it, >= 1.
+  int parent_sample_tries = 20;
   /// Of those, the first this many (seed included) start guarded motions, >= 1.
   int tighten_starts = 3;
   /// Of those, the first this many (seed included) start a candidate's construction, >= 1.
@@ -183,7 +186,7 @@ struct GraphOptions {
   /// How seeds are constructed, and the random search after a construction failed (its
   /// parent_samples is ignored: the starts above are used).
   SeedConstructionParams construction;
-  SeedSearchOptions seed_search{0, 6, 1e-3, 0.2, true};
+  SeedSearchOptions seed_search{0, 6, 1e-3, 0.2, true};  // no samples, 6 tries per start, global
   /// How new seeds are pushed inside their CF.
   SeedMarginParams margin;
   /// A new CF is kept only when its seed, pushed inside it, keeps this many contact tolerances

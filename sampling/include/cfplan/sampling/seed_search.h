@@ -74,12 +74,13 @@ enum class ConstructionOutcome {
   kRealised,       ///< a valid configuration of the target was constructed
   kNotOneStep,     ///< the target is not one relaxation step from the parent (nothing to construct)
   kNoMotion,       ///< no motion keeps the target's PCs while it separates the parent's removed PC
-                   ///< (or no slide that keeps the parent brings the new PC's elements together)
+  kApart,          ///< the new PC's elements are apart, and no slide that keeps the parent brings
+                   ///< them together
   kBlocked,        ///< such a motion exists, but another contact stops it where it starts
   kRejected,       ///< the motion's end is not a valid configuration of the target
 };
 
-/// "realised", "not-one-step", "no-motion", "blocked", "rejected".
+/// "realised", "not-one-step", "no-motion", "apart", "blocked", "rejected".
 const char* ConstructionOutcomeName(ConstructionOutcome outcome);
 
 /// Options of ConstructNeighbourSeed.
@@ -132,6 +133,8 @@ struct SeedMarginParams {
   /// Samples of the CF drawn from the seed when the pushes fall short; the one with the largest
   /// margin is kept, >= 0.
   int samples = 8;
+  /// Candidates (and hybrid iterations) the sampler tries per such sample, >= 1.
+  int sample_tries = 20;
   /// Require global validity of the widened seed.
   bool globally_valid = true;
 };
