@@ -25,6 +25,8 @@ inline Eigen::Vector2d ProjectOntoBasis(const std::array<Eigen::Vector3d, 2>& ba
 struct FacePlanePolygon {
   std::array<Eigen::Vector3d, 2> basis;
   Polygon2d polygon;
+  /// The outer loop's bounding box, in (u, v).
+  Eigen::AlignedBox2d box;
 };
 
 /// The triangles of one part's face triangulations, as an FCL BVH plus the map back to faces,

@@ -152,6 +152,24 @@ std::vector<std::array<double, 2>> TouchContext::SegmentOverFace(const FacePlane
   // longer than tol. An edge tilted so little that its part over the face stays within tol is
   // e-f, wherever its ends are.
   if ((d0 > tol_ && d1 > tol_) || (d0 < -tol_ && d1 < -tol_)) return {};
+  // The part of the segment within tol of the plane must reach over the face's box.
+  double s_lo = 0.0, s_hi = 1.0;
+  if (d1 != d0) {
+    const double s_a = (tol_ - d0) / (d1 - d0), s_b = (-tol_ - d0) / (d1 - d0);
+    s_lo = std::max(0.0, std::min(s_a, s_b));
+    s_hi = std::min(1.0, std::max(s_a, s_b));
+  }
+  Eigen::AlignedBox2d in_slab(a + s_lo * (b - a));
+  in_slab.extend(a + s_hi * (b - a));
+  in_slab.min().array() -= tol_;
+  in_slab.max().array() += tol_;
+  if (!in_slab.intersects(fp.box)) return {};
+  // An end beyond the tolerance over the face would be part of the overlap: not a line contact
+  // (the common case of an edge rising from a vertex on the face, decided without clipping).
+  auto over_face = [&](const Eigen::Vector2d& q) {
+    return fp.box.contains(q) && LocatePoint(fp.polygon, q, 0.0) == PointLocation::kInside;
+  };
+  if ((std::abs(d0) > tol_ && over_face(a)) || (std::abs(d1) > tol_ && over_face(b))) return {};
   auto intervals = ClipSegmentToPolygonInterior(fp.polygon, a, b, tol_);
   if (intervals.empty()) return {};
   const double s0 = intervals.front()[0], s1 = intervals.back()[1];

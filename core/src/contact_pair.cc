@@ -75,6 +75,7 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
       fp.polygon.emplace_back();
       for (VertexIndex v : loop) fp.polygon.back().push_back(ProjectOntoBasis(fp.basis, P.vertex(v).p_P));
     }
+    for (const Eigen::Vector2d& q : fp.polygon.front()) fp.box.extend(q);
     for (const auto& t : face.triangles) {
       mesh.triangles.push_back(t);
       mesh.on_face_boundary.push_back({IsLoopEdge(face, t[0], t[1]), IsLoopEdge(face, t[1], t[2]),

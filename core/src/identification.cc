@@ -130,12 +130,17 @@ std::vector<Contact> TouchingPairs(const TouchContext& context) {
     touching.push_back(Contact{a, b, type});
   };
 
-  // f-f: antiparallel faces whose boxes meet, A's face not wholly beyond tol on one side.
+  // f-f: antiparallel faces whose boxes meet, A's face not wholly beyond tol on one side. A face
+  // contact needs an overlap of area above tol × scale, so of diameter D above sqrt(tol scale),
+  // within tol of the plane: tilted by at most 2 tol / D = 2 sqrt(tol / scale) (twice that here).
+  const double max_tilt = 4.0 * std::sqrt(tol / context.pair().tolerances().scale);
+  const double antiparallel = -(1.0 - 0.5 * max_tilt * max_tilt);
   for (int fb = 0; fb < B.num_faces(); ++fb) {
     if (!plane_of_B_hit[fb]) continue;
     const Face& face = B.face(FaceIndex(fb));
     for (int fa = 0; fa < A.num_faces(); ++fa) {
-      if (context.n_BfA(fa).dot(face.n_P) >= 0.0 || !face_boxes_A[fa].intersects(face_boxes_B[fb])) {
+      if (context.n_BfA(fa).dot(face.n_P) > antiparallel ||
+          !face_boxes_A[fa].intersects(face_boxes_B[fb])) {
         continue;
       }
       int seen = 0;
