@@ -7,7 +7,7 @@ packages=(
   libboost-dev libboost-graph-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libompl-dev libfcl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libcgal-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
 )
 missing=()
 for p in "${packages[@]}"; do

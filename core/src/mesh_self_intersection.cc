@@ -1,11 +1,14 @@
-#include "mesh_self_intersection.h"
+// Self-intersection test of the merged faces of an imported mesh: a sweep over face bounding
+// boxes finds the candidate pairs, each judged exactly (an edge crossing the other face's interior).
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/Geometry>
 
 #include "cfplan/core/error.h"
+#include "mesh_import_internal.h"
 
 namespace cfplan {
 namespace internal {
@@ -19,6 +22,7 @@ struct PlanarFace {
   Vector3 n;
   double offset = 0.0;
   Eigen::AlignedBox3d box;
+  std::vector<int> sorted_vertices;  // Distinct, ascending.
 };
 
 // True when x (on the face's plane) lies inside the face, farther than `tolerance` from its
@@ -47,12 +51,15 @@ bool StrictlyInsideFace(const std::vector<Vector3>& points, const PlanarFace& fa
   return std::abs(winding) > M_PI;
 }
 
-bool SharesVertex(const Loops& f, const Loops& g) {
-  for (const auto& lf : f) {
-    for (int v : lf) {
-      for (const auto& lg : g) {
-        if (std::find(lg.begin(), lg.end(), v) != lg.end()) return true;
-      }
+bool SharesVertex(const PlanarFace& f, const PlanarFace& g) {
+  auto a = f.sorted_vertices.begin();
+  auto b = g.sorted_vertices.begin();
+  while (a != f.sorted_vertices.end() && b != g.sorted_vertices.end()) {
+    if (*a == *b) return true;
+    if (*a < *b) {
+      ++a;
+    } else {
+      ++b;
     }
   }
   return false;
@@ -86,6 +93,7 @@ void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
                              double tolerance) {
   const int n = static_cast<int>(faces.size());
   std::vector<PlanarFace> planar(n);
+  Eigen::AlignedBox3d all;
   for (int f = 0; f < n; ++f) {
     planar[f].loops = &faces[f];
     planar[f].n = normals[f];
@@ -96,16 +104,30 @@ void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
         planar[f].box.extend(points[v]);
         sum += normals[f].dot(points[v]);
         ++count;
+        planar[f].sorted_vertices.push_back(v);
       }
     }
+    std::sort(planar[f].sorted_vertices.begin(), planar[f].sorted_vertices.end());
     planar[f].offset = sum / count;
     planar[f].box.min().array() -= tolerance;
     planar[f].box.max().array() += tolerance;
+    all.extend(planar[f].box);
   }
-  for (int f = 0; f < n; ++f) {
-    for (int g = f + 1; g < n; ++g) {
+  // Sweep and prune along the longest axis of the model: pairs whose boxes overlap on it.
+  int axis = 0;
+  all.sizes().maxCoeff(&axis);
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::make_pair(planar[a].box.min()[axis], a) < std::make_pair(planar[b].box.min()[axis], b);
+  });
+  for (int i = 0; i < n; ++i) {
+    const PlanarFace& fi = planar[order[i]];
+    for (int j = i + 1; j < n && planar[order[j]].box.min()[axis] <= fi.box.max()[axis]; ++j) {
+      const int f = std::min(order[i], order[j]);
+      const int g = std::max(order[i], order[j]);
       if (!planar[f].box.intersects(planar[g].box)) continue;
-      if (SharesVertex(faces[f], faces[g])) continue;
+      if (SharesVertex(planar[f], planar[g])) continue;
       Vector3 x;
       const bool crosses = EdgeOfFaceCrosses(points, planar[f], planar[g], tolerance, &x) ||
                            EdgeOfFaceCrosses(points, planar[g], planar[f], tolerance, &x);

@@ -15,6 +15,10 @@
 
 namespace cfplan {
 
+namespace internal {
+class PolyhedronBuilder;
+}  // namespace internal
+
 /// A vertex: a corner where three or more faces meet.
 struct Vertex {
   /// Position in the polyhedron's frame P.
@@ -131,6 +135,8 @@ class Polyhedron {
   int genus() const;
 
  private:
+  friend class internal::PolyhedronBuilder;
+
   std::string name_;
   std::vector<Vertex> vertices_;
   std::vector<Edge> edges_;
