@@ -388,12 +388,15 @@ ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
   if (vertices < 0 || faces <= 0) {
     counts_line.Fail("the counts declare ", vertices, " vertices and ", faces, " faces");
   }
-  const long long available = static_cast<long long>(lines.size() - next);
-  if (vertices + faces > available) {
-    counts_line.Fail("the counts declare ", vertices, " vertices and ", faces,
-                     " faces, but the file has only ", available, " data lines after them");
-  }
+  // Lines are checked in order, so that the first problem is reported; a file ending early is
+  // reported once the lines it has are checked.
+  auto ends_early = [&](const char* what, long long found, long long declared) {
+    LineContext{path, lines.back().number}.Fail(
+        "the file ends after ", found, " of the ", declared, " ", what, " the counts on line ",
+        counts_line.line, " declare (", vertices, " vertices, ", faces, " faces)");
+  };
   for (long long v = 0; v < vertices; ++v) {
+    if (next + static_cast<std::size_t>(v) >= lines.size()) ends_early("vertices", v, vertices);
     const auto& line = lines[next + v];
     const LineContext at{path, line.number};
     if (line.tokens.size() < 3) at.Fail("vertex ", v, " has ", line.tokens.size(), " values, not 3");
@@ -403,6 +406,7 @@ ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
   }
   next += static_cast<std::size_t>(vertices);
   for (long long f = 0; f < faces; ++f) {
+    if (next + static_cast<std::size_t>(f) >= lines.size()) ends_early("faces", f, faces);
     const auto& line = lines[next + f];
     CheckOffFace(LineContext{path, line.number}, line.tokens, vertices, f);
   }

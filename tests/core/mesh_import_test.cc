@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -166,11 +169,26 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
       {"self_intersecting.obj", "self-intersecting"},
       {"zero_area_face.obj", "zero-area"},
       {"three_vertices.obj", "fewer than 4 vertices"},
-      {"nan_coordinate.obj", "non-finite coordinate"},
+      {"nan_coordinate.obj", "line 8: non-finite coordinate 'nan'"},
       {"inside_out.obj", "oriented inward"},
-      {"garbage.obj", "cannot read mesh"},
-      {"garbage.stl", "cannot read mesh"},
+      {"garbage.obj", "cannot read mesh: line 1: unknown OBJ statement 'this'"},
+      {"garbage.stl", "cannot read mesh: binary STL truncated"},
       {"empty.obj", "the file is empty"},
+      // Issue 13, rows 1-5: each used to crash, hang, abort or pass silently.
+      {"ply_index_out_of_range_ascii.ply",
+       "line 25: face 2 refers to vertex 100000000, but there are 12 vertices"},
+      {"ply_index_out_of_range_binary.ply",
+       "face 3 refers to vertex 100000000, but there are 12 vertices"},
+      {"off_garbled_face_line.off",
+       "line 16: face 0: corner 5 of 6 is '(mm),', not a vertex index"},
+      {"off_counts_exceed_data.off",
+       "line 3: the file ends after 1 of the 8 vertices the counts on line 2 declare"},
+      {"ply_header_only.ply", "the PLY header has no 'end_header' line"},
+      {"off_index_out_of_range.off",
+       "line 10: face 2 refers to vertex 77, but there are 4 vertices"},
+      {"obj_overflowing_coordinate.obj",
+       "line 5: coordinate '1e400' is too large for a double"},
+      {"obj_huge_coordinate.obj", "fewer than 4 vertices (2 distinct after welding)"},
   };
   for (const auto& [file, problem] : cases) {
     SCOPED_TRACE(file);
@@ -180,20 +198,170 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
   }
 }
 
-TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
-  const std::string path = InvalidPath("third_party/factory_round_hole_8mm_subdiv_3x.obj");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
+// Writes `contents` to a fresh file named `name` in the test's temporary folder.
+std::string WriteTemporary(const std::string& name, const std::string& contents) {
+  const std::string path = ::testing::TempDir() + "cfplan_mesh_import_" + name;
+  std::ofstream(path, std::ios::binary) << contents;
+  return path;
+}
+
+TEST(LoadPolyhedron, MalformedTextNamesTheLine) {
+  const std::string tetra_v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  const std::string tetra_f = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const std::string ply_header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string ply_vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::pair<std::string, std::string> cases[][2] = {
+      {{"polyline.obj", tetra_v + "l 1 2\n" + tetra_f}, {"", "line 5: a polyline ('l')"}},
+      {{"short_face.obj", tetra_v + "f 1 2\n"}, {"", "line 5: face 0 has 2 corners"}},
+      {{"zero_index.obj", tetra_v + "f 0 1 2\n"}, {"", "line 5: face 0 refers to vertex 0"}},
+      {{"word.obj", "v 0 0 zero\n" + tetra_f}, {"", "line 1: coordinate 'zero' is not a number"}},
+      {{"short_vertex.off", "OFF\n4 4 0\n0 0\n1 0 0\n0 1 0\n0 0 1\n"},
+       {"", "line 3: vertex 0 has 2 values, not 3"}},
+      {{"trailing.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n"},
+       {"", "line 8: unexpected data after the last of the 1 faces"}},
+      {{"not_off.off", "OFX\n4 4 0\n"}, {"", "does not start with the OFF keyword"}},
+      {{"short_list.ply", ply_header + ply_vertices + "3 0 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+       {"", "line 14: face 0 declares 3 values in 'vertex_indices' but lists 2"}},
+      {{"few_faces.ply", ply_header + ply_vertices + "3 0 2 1\n"},
+       {"", "the file ends after 1 of the 4 'face' elements"}},
+      {{"nan.ply", ply_header + "0 0 nan\n" + ply_vertices.substr(6)},
+       {"", "line 10: non-finite coordinate 'nan'"}},
+      {{"int_x.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\n"
+                     "property float y\nproperty float z\nelement face 4\n"
+                     "property list uchar int vertex_indices\nend_header\n"},
+       {"", "line 3: vertex property 'x' must be a float or double scalar"}},
+      {{"truncated.stl", "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"},
+       {"", "line 4: facet 0 has 1 vertices; STL facets are triangles"}},
+      {{"quad.stl", "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                    "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n"},
+       {"", "line 8: facet 0 has 4 vertices; STL facets are triangles"}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c[0].first);
+    const std::string path = WriteTemporary(c[0].first, c[0].second);
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": cannot read mesh: ");
+    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), c[1].second);
+  }
+}
+
+TEST(LoadPolyhedron, TruncatedBinaryFilesAreRefusedBeforeReading) {
+  // A binary STL claiming 2^31 triangles in 84 + 50 bytes, and a binary PLY claiming a billion
+  // vertices: refused from the sizes, without allocating for the claim.
+  std::string stl(84 + 50, '\0');
+  stl[83] = '\x80';
+  const std::string stl_path = WriteTemporary("claims.stl", stl);
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(stl_path),
+                               "binary STL truncated: it declares 2147483648 triangles");
+  const std::string ply_path = WriteTemporary(
+      "claims.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                    "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n" +
+                        std::string(64, '\0'));
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(ply_path),
+                               "truncated: the header declares 1000000000 'vertex' elements");
+}
+
+TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(InvalidPath("")), "it is a directory");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/dev/zero"), "/dev/zero: cannot read mesh: not a "
+                                                            "regular file");
+  const std::string fifo = ::testing::TempDir() + "cfplan_mesh_import_fifo.obj";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Would block forever if opened for reading.
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo), fifo + ": cannot read mesh: not a regular");
+  std::remove(fifo.c_str());
   ImportParams params;
-  params.drop_degenerate_triangles = true;
-  const Polyhedron hole = LoadPolyhedron(path, params);
-  // A plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8 vertices.
+  params.max_file_bytes = 100;
+  const std::string cube = testing::ModelPath("paper/cube.obj");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params),
+                               "more than the limit of 100 (ImportParams::max_file_bytes)");
+  params.max_file_bytes = 1000;
+  EXPECT_EQ(LoadPolyhedron(cube, params).num_faces(), 6);
+}
+
+TEST(LoadPolyhedron, TextCoordinatesArriveAsPrinted) {
+  // The AGH parts are ASCII STL: the square peg's faces lie at x, y = +-14.1421 and the hole's at
+  // +-14.4957, exactly as printed (assimp's float32 gave 14.14210033 and 14.49569988).
+  const std::string agh = "third_party/agh-scene-props/";
+  for (const auto& [model, half_side] :
+       {std::make_pair(agh + "pegs/4gon_peg.stl", 14.1421),
+        std::make_pair(agh + "holes/4gon_box_t5mm.stl", 14.4957)}) {
+    SCOPED_TRACE(model);
+    const Polyhedron P = LoadModel(model);
+    int on_side = 0;
+    for (const Vertex& v : P.vertices()) {
+      on_side += std::abs(v.p_P.x()) == half_side && std::abs(v.p_P.y()) == half_side;
+    }
+    EXPECT_EQ(on_side, 8);
+  }
+  // A 0.1 x 0.2 x 0.3 box at (14.4957, -0.7, 1e-3) in every text format (PLY declaring float).
+  const double lo[3] = {14.4957, -0.7, 1e-3};
+  const double hi[3] = {14.5957, -0.5, 0.301};
+  const char* x[2] = {"14.4957", "14.5957"};
+  const char* y[2] = {"-0.7", "-0.5"};
+  const char* z[2] = {"1e-3", "0.301"};
+  std::string vertices;
+  for (int k = 0; k < 8; ++k) {
+    vertices += std::string(x[k & 1]) + " " + y[(k >> 1) & 1] + " " + z[k >> 2] + "\n";
+  }
+  // Corner k has bits (x, y, z); quads counter-clockwise seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::string obj, off_faces;
+  for (const auto& q : quads) {
+    obj += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " +
+           std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
+    off_faces += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
+                 std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  }
+  std::string obj_vertices;
+  for (std::size_t start = 0, end; (end = vertices.find('\n', start)) != std::string::npos;
+       start = end + 1) {
+    obj_vertices += "v " + vertices.substr(start, end - start + 1);
+  }
+  const std::string files[][2] = {
+      {"box.obj", obj_vertices + obj},
+      {"box.off", "OFF\n8 6 0\n" + vertices + off_faces},
+      {"box.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
+                  "property float y\nproperty float z\nelement face 6\n"
+                  "property list uchar int vertex_indices\nend_header\n" + vertices + off_faces}};
+  for (const auto& file : files) {
+    SCOPED_TRACE(file[0]);
+    const Polyhedron box = LoadPolyhedron(WriteTemporary(file[0], file[1]));
+    ASSERT_EQ(box.num_vertices(), 8);
+    for (const Vertex& v : box.vertices()) {
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_TRUE(v.p_P[axis] == lo[axis] || v.p_P[axis] == hi[axis]) << v.p_P.transpose();
+      }
+    }
+  }
+}
+
+TEST(LoadPolyhedron, PolygonsAreTriangulatedWithoutSlivers) {
+  // The Factory round hole holds eight decagons, whose fan triangulation (assimp's) made sliver
+  // triangles lower than the import tolerance; the file itself has none. It imports by default
+  // as a plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8
+  // vertices.
+  const Polyhedron hole =
+      LoadModel("third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj");
   const int n = 144;
   EXPECT_EQ(hole.num_faces(), n + 6);
   EXPECT_EQ(hole.num_edges(), 3 * n + 12);
   EXPECT_EQ(hole.num_vertices(), 2 * n + 8);
   EXPECT_EQ(hole.genus(), 1);
-  // The unit cube with an extra collinear triangle loads as the cube once the sliver is dropped.
-  const Polyhedron cube = LoadPolyhedron(InvalidPath("zero_area_face.obj"), params);
+}
+
+TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
+  // The unit cube with an extra collinear triangle: rejected by default, and loaded as the cube
+  // once the sliver is dropped.
+  const std::string path = InvalidPath("zero_area_face.obj");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
+  ImportParams params;
+  params.drop_degenerate_triangles = true;
+  const Polyhedron cube = LoadPolyhedron(path, params);
   EXPECT_EQ(cube.num_faces(), 6);
   EXPECT_NEAR(cube.volume(), 1.0, 1e-12);
 }
