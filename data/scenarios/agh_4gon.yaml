@@ -8,10 +8,9 @@ description: >-
 units: mm
 moving: {mesh: ../models/third_party/agh-scene-props/pegs/4gon_peg.stl}
 fixed: {mesh: ../models/third_party/agh-scene-props/holes/4gon_box_t5mm.stl}
-# STL stores float32 coordinates: 14.4957 and 14.1421 import as 14.49569988 and 14.14210033, so the
-# peg touches the wall at x = 0.35359954833984375 (not the printed 0.3536, which would penetrate by
-# 4.5e-7 mm, far beyond the contact tolerance of 1e-9 x the diagonal).
+# The peg's face x = 14.1421 meets the hole's wall x = 14.4957 (both as printed in the ASCII STL
+# files) at x = 14.4957 - 14.1421 = 0.3536.
 start:
-  pose: [0.35359954833984375, 0, 40, 1, 0, 0, 0]   # peg face x = 14.4957 on the hole wall, z in [-10, 90]
+  pose: [0.3536, 0, 40, 1, 0, 0, 0]   # peg face x = 14.4957 on the hole wall, z in [-10, 90]
 goal:
   pose: [0, 0, 0, 1, 0, 0, 0]

@@ -8,9 +8,9 @@ description: >-
 units: m
 moving: {mesh: ../models/third_party/isaacgymenvs-factory/factory_rectangular_peg_8mm_loose_subdiv_3x.obj}
 fixed: {mesh: ../models/third_party/isaacgymenvs-factory/factory_rectangular_hole_8mm_subdiv_3x.obj}
-# The importer (assimp) reads coordinates as float32: 0.004072 and 0.003982 import as
-# 0.00407199981 and 0.00398200005, so the peg touches the wall at x = 8.999975398182869e-05.
+# The peg's face x = 0.003982 meets the hole's wall x = 0.004072 (both as printed in the OBJ
+# files) at x = 0.004072 - 0.003982 = 0.00009.
 start:
-  pose: [8.999975398182869e-05, 0, 0.004, 1, 0, 0, 0]   # peg face x = 0.004072 on the hole wall
+  pose: [0.00009, 0, 0.004, 1, 0, 0, 0]   # peg face x = 0.004072 on the hole wall
 goal:
   pose: [0, 0, 0, 1, 0, 0, 0]

@@ -41,10 +41,9 @@ TEST(SampleContactsPegHole, AghSquarePegOnHoleWall) {
 }
 
 TEST(SampleContactsPegHole, AghSquarePegInHoleCorner) {
-  // Shifted by the clearance along y as well: against two walls ({f-f, f-f}, 1 dof). The STL's
-  // float32 clearance is 14.49569988 - 14.14210033 = 0.35359954833984375, the start pose's x
-  // (see the scenario's comment).
-  ExpectScenarioSamplesValid("agh_4gon.yaml", Eigen::Vector3d(0, 0.35359954833984375, 0), 2);
+  // Shifted by the clearance along y as well: against two walls ({f-f, f-f}, 1 dof). The
+  // clearance is 14.4957 - 14.1421 = 0.3536 as printed in the STL files (the start pose's x).
+  ExpectScenarioSamplesValid("agh_4gon.yaml", Eigen::Vector3d(0, 0.3536, 0), 2);
 }
 
 TEST(SampleContactsPegHole, FactoryPegOnHoleWall) {
