@@ -1,7 +1,11 @@
 // `cfplan bench core`: import time per data model and identification time per pose, each with a
-// ratio against a baseline measured in the same process (transforming A's vertices).
+// ratio against a baseline measured in the same process (transforming A's vertices); import time
+// and peak memory of generated curved meshes of 5k to 200k triangles.
 
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +17,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/mesh_generators.h"
 #include "cfplan/core/mesh_import.h"
 #include "cfplan/core/scenario.h"
 #include "cli_common.h"
@@ -58,6 +63,79 @@ std::string Fixed(double value, int digits) {
   return buffer;
 }
 
+// A generated mesh of the import rows.
+struct GeneratedMesh {
+  std::string name;
+  std::function<TriangleSoup()> generate;
+};
+
+// Icospheres (every triangle its own face) and tori (genus 1, planar quads) of about 5k, 20k,
+// 80k and 200k triangles.
+std::vector<GeneratedMesh> GeneratedMeshes() {
+  std::vector<GeneratedMesh> meshes;
+  for (int frequency : {16, 32, 64, 100}) {
+    meshes.push_back({"icosphere f=" + std::to_string(frequency),
+                      [frequency] { return GenerateIcosphere(frequency, 10.0); }});
+  }
+  for (const auto& [major, minor] : {std::make_pair(50, 50), std::make_pair(100, 100),
+                                     std::make_pair(200, 200), std::make_pair(400, 250)}) {
+    meshes.push_back({"torus " + std::to_string(major) + "x" + std::to_string(minor),
+                      [major = major, minor = minor] { return GenerateTorus(major, minor, 30.0, 10.0); }});
+  }
+  return meshes;
+}
+
+// What one import of a generated mesh cost, measured in a child process.
+struct ImportCost {
+  double seconds = 0.0;   // CPU time of the import.
+  double peak_mb = 0.0;   // Peak resident memory of the import above what the soup took.
+  int faces = -1;         // Faces of the result (-1: failed).
+  std::string error;      // The InputError's message when the import failed.
+};
+
+// Imports `mesh` once in a forked child, so that its peak resident set is the import's alone.
+ImportCost MeasureImportInChild(const GeneratedMesh& mesh) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {0.0, 0.0, -1, "pipe() failed"};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    const TriangleSoup soup = mesh.generate();
+    rusage before;
+    ::getrusage(RUSAGE_SELF, &before);
+    std::string report;
+    const double start = ThreadSeconds();
+    try {
+      const Polyhedron P = PolyhedronFromTriangles(soup.points, soup.triangles, mesh.name);
+      const double seconds = ThreadSeconds() - start;
+      rusage after;
+      ::getrusage(RUSAGE_SELF, &after);
+      report = std::to_string(seconds) + " " +
+               std::to_string((after.ru_maxrss - before.ru_maxrss) / 1024.0) + " " +
+               std::to_string(P.num_faces());
+    } catch (const InputError& e) {
+      report = std::string("error ") + e.what();
+    }
+    const ssize_t written = ::write(fds[1], report.data(), report.size());
+    ::_exit(written == static_cast<ssize_t>(report.size()) ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string report;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof(buffer))) > 0;) report.append(buffer, n);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ImportCost cost;
+  if (report.rfind("error ", 0) == 0) {
+    cost.error = report.substr(6);
+  } else if (std::istringstream(report) >> cost.seconds >> cost.peak_mb >> cost.faces) {
+  } else {
+    cost.error = "the measuring process failed (status " + std::to_string(status) + ")";
+  }
+  return cost;
+}
+
 class BenchCoreCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
@@ -69,6 +147,8 @@ class BenchCoreCommand final : public Command {
     app.add_option("--min-time", min_seconds_, "Minimum measuring time per row [s]")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_flag("--skip-generated", skip_generated_,
+                 "Skip the import rows of generated 5k-200k triangle meshes (a few seconds each)");
     AddOutputOptions(app, &output_);
   }
 
@@ -112,6 +192,7 @@ class BenchCoreCommand final : public Command {
       }
     }
     document["import"] = import_rows;
+    if (!skip_generated_) document["import_generated"] = ImportGeneratedRows(common, &text);
 
     nlohmann::json identify_rows = nlohmann::json::array();
     text << "identify (CPU us per pose; ratio = identify time / time to transform A's vertices)\n";
@@ -173,7 +254,35 @@ class BenchCoreCommand final : public Command {
   }
 
  private:
+  nlohmann::json ImportGeneratedRows(const CommonOptions& common, std::ostringstream* text) {
+    nlohmann::json rows = nlohmann::json::array();
+    *text << "import of generated meshes (CPU s once; peak = resident memory the import added)\n";
+    const std::vector<GeneratedMesh> meshes = GeneratedMeshes();
+    ProgressBar progress("bench core: generated import", static_cast<int>(meshes.size()),
+                         common.quiet);
+    for (const GeneratedMesh& mesh : meshes) {
+      const std::size_t triangles = mesh.generate().triangles.size();
+      const ImportCost cost = MeasureImportInChild(mesh);
+      nlohmann::json row = {{"mesh", mesh.name}, {"triangles", triangles}};
+      if (!cost.error.empty()) {
+        row["error"] = cost.error;
+        *text << "  " << mesh.name << " (" << triangles << " triangles)  failed: " << cost.error
+              << "\n";
+      } else {
+        row["import_s"] = cost.seconds;
+        row["peak_mb"] = cost.peak_mb;
+        row["faces"] = cost.faces;
+        *text << "  " << mesh.name << " (" << triangles << " triangles)  " << Fixed(cost.seconds, 3)
+              << " s, peak " << Fixed(cost.peak_mb, 1) << " MB  (" << cost.faces << " faces)\n";
+      }
+      rows.push_back(row);
+      progress.Advance();
+    }
+    return rows;
+  }
+
   std::string data_dir_ = CFPLAN_DATA_DIR;
+  bool skip_generated_ = false;
   std::vector<std::string> scenarios_;
   double min_seconds_ = 0.2;
   OutputOptions output_;

@@ -138,6 +138,7 @@ std::vector<double> SnapToPlanes(const std::vector<bool>& kept, std::vector<Merg
       for (int v : loop) constraining[v].push_back(f);
     }
   }
+  const std::vector<Vector3> original = mesh->vertices;
   std::vector<Plane> planes(num_faces);
   std::vector<double> residuals(num_faces, 0.0);
   double previous = std::numeric_limits<double>::infinity();
@@ -171,6 +172,12 @@ std::vector<double> SnapToPlanes(const std::vector<bool>& kept, std::vector<Merg
                    residual);
     if (residual <= kSnapTargetRelativeResidual * mesh->diagonal || residual >= previous) break;
     previous = residual;
+  }
+  // Nearly parallel planes meet far away: a vertex moved farther than the tolerance shows faces
+  // that cannot be made planar near the input.
+  for (std::size_t v = 0; v < mesh->vertices.size(); ++v) {
+    if ((mesh->vertices[v] - original[v]).norm() <= mesh->tolerance) continue;
+    for (int f : constraining[v]) residuals[f] = std::numeric_limits<double>::infinity();
   }
   for (int f = 0; f < num_faces; ++f) {
     MergedFace& face = (*faces)[f];

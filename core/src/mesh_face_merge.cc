@@ -182,10 +182,11 @@ int SmallestOuterContaining(const std::vector<Polygon2d>& outers,
 }  // namespace
 
 void MergeGroup(const TriangleMesh& mesh, const std::vector<int>& members, const Plane& plane,
-                int group, std::vector<MergedFace>* faces) {
+                int group, std::vector<Eigen::Vector2d>* scratch, std::vector<MergedFace>* faces) {
   const std::vector<DirectedEdge> boundary = BoundaryEdges(mesh, members);
   const auto [u, w] = PlaneBasis(plane.n);
-  std::vector<Vector2> pts(mesh.vertices.size(), Vector2::Zero());
+  std::vector<Vector2>& pts = *scratch;  // Only the boundary's entries are written and read.
+  pts.resize(mesh.vertices.size());
   for (const DirectedEdge& e : boundary) {
     for (int v : {e.first, e.second}) pts[v] = Vector2(mesh.vertices[v].dot(u), mesh.vertices[v].dot(w));
   }

@@ -25,12 +25,13 @@ using internal::MergedFace;
 using internal::TriangleMesh;
 
 // Faces whose vertices stay farther than this (relative to the diagonal) from their plane after
-// snapping cannot be made planar: their groups are split finer (curved surfaces tessellated
-// finer than the import tolerance, whose neighbouring triangles are coplanar to that tolerance).
+// snapping, or had to move farther than the import tolerance, cannot be made planar: their groups
+// fall back to their atoms (a curved surface tessellated finer than the import tolerance, whose
+// neighbouring triangles are coplanar to that tolerance).
 constexpr double kRelativeSnapFailure = 0.01 * kRelativePolyhedronTolerance;
-// Tolerance for regrouping the triangles of such faces: only triangles coplanar to rounding
-// merge (the two halves of a planar quad).
-constexpr double kRelativeTightGrouping = 0.01 * kRelativePolyhedronTolerance;
+// Tolerance of the atoms: triangles coplanar to rounding (the two halves of a planar quad), which
+// are grouped first and never split.
+constexpr double kRelativeAtomTolerance = 0.01 * kRelativePolyhedronTolerance;
 
 std::string DescribePoint(const Vector3& p) {
   return internal::StrCat("(", p.x(), ", ", p.y(), ", ", p.z(), ")");
@@ -96,14 +97,15 @@ class Importer {
 
   Polyhedron Run() {
     ComputeTriangleGeometry();
-    std::vector<int> all(mesh_.triangles.size());
-    for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
-    internal::PlaneGroups groups = internal::GroupByPlane(mesh_, all, mesh_.tolerance);
+    std::vector<std::vector<int>> singles(mesh_.triangles.size());
+    for (std::size_t t = 0; t < singles.size(); ++t) singles[t] = {static_cast<int>(t)};
+    atoms_ = internal::GroupByPlane(mesh_, singles, kRelativeAtomTolerance * mesh_.diagonal);
+    internal::PlaneGroups groups = internal::GroupByPlane(mesh_, atoms_.members, mesh_.tolerance);
     std::vector<double> residuals = BuildFaces(groups);
-    const std::vector<int> failed = SplitFailedGroups(residuals, &groups);
-    if (!failed.empty()) {
-      Logger().debug("Import '{}': {} faces could not be made planar; their groups are regrouped "
-                     "at the tight tolerance", mesh_.name, failed.size());
+    const int failed = FallBackToAtoms(residuals, &groups);
+    if (failed > 0) {
+      Logger().debug("Import '{}': {} faces could not be made planar within the tolerance; their "
+                     "groups fall back to their atoms", mesh_.name, failed);
       mesh_.vertices = welded_;
       BuildFaces(groups);
     }
@@ -159,42 +161,41 @@ class Importer {
   // Merges, orders, simplifies and snaps the faces of `groups`; returns per face its residual.
   std::vector<double> BuildFaces(const internal::PlaneGroups& groups) {
     faces_.clear();
+    std::vector<Eigen::Vector2d> scratch;
     for (std::size_t g = 0; g < groups.members.size(); ++g) {
       internal::MergeGroup(mesh_, groups.members[g], groups.planes[g], static_cast<int>(g),
-                           &faces_);
+                           &scratch, &faces_);
     }
     OrderFacesAsInFile();
     kept_ = internal::SimplifyLoops(mesh_, &faces_);
     return internal::SnapToPlanes(kept_, &faces_, &mesh_);
   }
 
-  // Replaces every group with a face left non-planar by the groups its triangles form at the
-  // tight tolerance. @returns the indices of the failed faces.
-  std::vector<int> SplitFailedGroups(const std::vector<double>& residuals,
-                                     internal::PlaneGroups* groups) const {
-    std::vector<int> failed;
+  // Replaces every group with a face left non-planar by its atoms (each atom a group).
+  // @returns the number of failed faces.
+  int FallBackToAtoms(const std::vector<double>& residuals, internal::PlaneGroups* groups) const {
+    int failed = 0;
     std::vector<bool> group_failed(groups->members.size(), false);
     for (std::size_t f = 0; f < faces_.size(); ++f) {
       if (residuals[f] <= kRelativeSnapFailure * mesh_.diagonal) continue;
-      failed.push_back(static_cast<int>(f));
+      ++failed;
       group_failed[faces_[f].group] = true;
     }
-    if (failed.empty()) return failed;
-    std::vector<int> subset;
+    if (failed == 0) return 0;
     internal::PlaneGroups kept;
     for (std::size_t g = 0; g < groups->members.size(); ++g) {
-      if (group_failed[g]) {
-        subset.insert(subset.end(), groups->members[g].begin(), groups->members[g].end());
-      } else {
+      const std::vector<int> atoms =
+          group_failed[g] ? groups->units[g] : std::vector<int>{};
+      if (!group_failed[g]) {
         kept.members.push_back(std::move(groups->members[g]));
         kept.planes.push_back(groups->planes[g]);
+        kept.units.push_back(std::move(groups->units[g]));
       }
-    }
-    internal::PlaneGroups fine =
-        internal::GroupByPlane(mesh_, subset, kRelativeTightGrouping * mesh_.diagonal);
-    for (std::size_t g = 0; g < fine.members.size(); ++g) {
-      kept.members.push_back(std::move(fine.members[g]));
-      kept.planes.push_back(fine.planes[g]);
+      for (int a : atoms) {
+        kept.members.push_back(atoms_.members[a]);
+        kept.planes.push_back(atoms_.planes[a]);
+        kept.units.push_back({a});
+      }
     }
     *groups = std::move(kept);
     return failed;
@@ -244,6 +245,7 @@ class Importer {
   TriangleMesh mesh_;
   std::vector<Vector3> welded_;  // Vertex positions before snapping.
   bool drop_degenerate_;
+  internal::PlaneGroups atoms_;  // Groups of triangles coplanar to rounding.
   std::vector<MergedFace> faces_;
   std::vector<bool> kept_;
 };

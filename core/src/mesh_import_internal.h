@@ -62,6 +62,8 @@ struct PlaneGroups {
   std::vector<std::vector<int>> members;
   /// The fitted plane of each group.
   std::vector<Plane> planes;
+  /// The units (indices into GroupByPlane's `units`) each group was grown from.
+  std::vector<std::vector<int>> units;
 };
 
 /// Greedy welding in input order (mesh_weld.cc): a used point joins the nearest representative
@@ -71,18 +73,19 @@ std::vector<int> Weld(const std::vector<Eigen::Vector3d>& points, const std::vec
                       const Eigen::Vector3d& origin, double tolerance,
                       std::vector<Eigen::Vector3d>* welded);
 
-/// Groups the triangles `subset` (indices into mesh.triangles) by plane (mesh_plane_groups.cc).
-/// Seeds at the largest ungrouped triangle (smallest index on ties); a group grows over
-/// triangles sharing a vertex with it that face its way and whose three corners lie within
-/// `tolerance` of its plane, refitted on its members until the membership is stable.
-PlaneGroups GroupByPlane(const TriangleMesh& mesh, std::vector<int> subset,
+/// Groups `units` (each a set of triangles, indices into mesh.triangles, never split) by plane
+/// (mesh_plane_groups.cc). Seeds at the largest ungrouped unit (the earliest on ties); a group
+/// grows over units sharing a vertex with it that face its way and whose every corner lies
+/// within `tolerance` of its plane, refitted on its members until the membership is stable.
+PlaneGroups GroupByPlane(const TriangleMesh& mesh, const std::vector<std::vector<int>>& units,
                          double tolerance);
 
 /// The faces of one plane group (mesh_face_merge.cc): boundary edges (T-junctions split,
 /// opposite pairs cancelled) chained into loops; outer loops take the holes they contain.
+/// @param scratch per-vertex work space, reused across groups (resized to the vertex count).
 /// @throws InputError naming the mesh when the group's boundary is not closed or manifold.
 void MergeGroup(const TriangleMesh& mesh, const std::vector<int>& members, const Plane& plane,
-                int group, std::vector<MergedFace>* faces);
+                int group, std::vector<Eigen::Vector2d>* scratch, std::vector<MergedFace>* faces);
 
 /// Drops loop points that are straight in every loop using them, then inserts kept vertices
 /// lying on a loop's edge, so that neighbouring faces agree (mesh_face_cleanup.cc).
@@ -92,7 +95,8 @@ std::vector<bool> SimplifyLoops(const TriangleMesh& mesh, std::vector<MergedFace
 /// Fits one plane per face and moves every kept vertex onto the intersection of the planes of
 /// its faces (least squares, minimum-norm correction), repeating while that improves the fit
 /// (mesh_face_cleanup.cc). Triangular faces follow their corners and constrain nothing.
-/// @returns per face the largest distance of its vertices from its fitted plane.
+/// @returns per face the largest distance of its vertices from its fitted plane, or infinity
+///          when a vertex of it had to move farther than the import tolerance.
 std::vector<double> SnapToPlanes(const std::vector<bool>& kept, std::vector<MergedFace>* faces,
                                  TriangleMesh* mesh);
 

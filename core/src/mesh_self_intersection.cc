@@ -1,9 +1,12 @@
-// Self-intersection test of the merged faces of an imported mesh: a sweep over face bounding
-// boxes finds the candidate pairs, each judged exactly (an edge crossing the other face's interior).
+// Self-intersection test of the merged faces of an imported mesh: a grid over face bounding
+// boxes finds the candidate pairs, each judged exactly (an edge crossing the other face's
+// interior), in order of the pair's face indices.
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
 
 #include <Eigen/Geometry>
 
@@ -85,6 +88,71 @@ bool EdgeOfFaceCrosses(const std::vector<Vector3>& points, const PlanarFace& f,
   return false;
 }
 
+struct CellHash {
+  std::size_t operator()(const std::array<std::int64_t, 3>& c) const noexcept {
+    std::size_t h = 1469598103934665603ull;
+    for (std::int64_t x : c) h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// Faces whose boxes span more cells than this are paired with every face by box test alone.
+constexpr std::int64_t kMaxCellsPerFace = 64;
+// The grid's cells are at least this fraction of the model's size (flat faces have thin boxes).
+constexpr double kMinRelativeCellSize = 1e-3;
+
+// Pairs (f < g) of faces with overlapping boxes, sorted: a uniform grid with cells the size of a
+// median face box, each pair found in the cell holding the low corner of the boxes' overlap.
+std::vector<std::pair<int, int>> CandidatePairs(const std::vector<PlanarFace>& faces,
+                                                const Eigen::AlignedBox3d& all) {
+  const int n = static_cast<int>(faces.size());
+  std::vector<double> extents(n);
+  for (int f = 0; f < n; ++f) extents[f] = faces[f].box.sizes().maxCoeff();
+  std::nth_element(extents.begin(), extents.begin() + n / 2, extents.end());
+  const double cell = std::max(extents[n / 2], kMinRelativeCellSize * all.sizes().maxCoeff());
+  auto cell_of = [&](const Vector3& p) {
+    const Vector3 q = (p - all.min()) / cell;
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(q.x())),
+                                       static_cast<std::int64_t>(std::floor(q.y())),
+                                       static_cast<std::int64_t>(std::floor(q.z()))};
+  };
+  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
+  std::vector<int> big;
+  for (int f = 0; f < n; ++f) {
+    const auto lo = cell_of(faces[f].box.min());
+    const auto hi = cell_of(faces[f].box.max());
+    if ((hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1) > kMaxCellsPerFace) {
+      big.push_back(f);
+      continue;
+    }
+    for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) grid[{x, y, z}].push_back(f);
+      }
+    }
+  }
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [c, members] : grid) {
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      for (std::size_t j = i + 1; j < members.size(); ++j) {
+        const Eigen::AlignedBox3d& a = faces[members[i]].box;
+        const Eigen::AlignedBox3d& b = faces[members[j]].box;
+        if (!a.intersects(b) || cell_of(a.min().cwiseMax(b.min())) != c) continue;
+        pairs.emplace_back(std::min(members[i], members[j]), std::max(members[i], members[j]));
+      }
+    }
+  }
+  for (int f : big) {
+    for (int g = 0; g < n; ++g) {
+      const bool g_big = std::binary_search(big.begin(), big.end(), g);
+      if (g == f || (g_big && g < f) || !faces[f].box.intersects(faces[g].box)) continue;
+      pairs.emplace_back(std::min(f, g), std::max(f, g));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
@@ -113,27 +181,13 @@ void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
     planar[f].box.max().array() += tolerance;
     all.extend(planar[f].box);
   }
-  // Sweep and prune along the longest axis of the model: pairs whose boxes overlap on it.
-  int axis = 0;
-  all.sizes().maxCoeff(&axis);
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::make_pair(planar[a].box.min()[axis], a) < std::make_pair(planar[b].box.min()[axis], b);
-  });
-  for (int i = 0; i < n; ++i) {
-    const PlanarFace& fi = planar[order[i]];
-    for (int j = i + 1; j < n && planar[order[j]].box.min()[axis] <= fi.box.max()[axis]; ++j) {
-      const int f = std::min(order[i], order[j]);
-      const int g = std::max(order[i], order[j]);
-      if (!planar[f].box.intersects(planar[g].box)) continue;
-      if (SharesVertex(planar[f], planar[g])) continue;
-      Vector3 x;
-      const bool crosses = EdgeOfFaceCrosses(points, planar[f], planar[g], tolerance, &x) ||
-                           EdgeOfFaceCrosses(points, planar[g], planar[f], tolerance, &x);
-      CFPLAN_THROW_UNLESS(!crosses, name, ": self-intersecting: faces ", f, " and ", g,
-                          " cross at (", x.x(), ", ", x.y(), ", ", x.z(), ")");
-    }
+  for (const auto& [f, g] : CandidatePairs(planar, all)) {
+    if (SharesVertex(planar[f], planar[g])) continue;
+    Vector3 x;
+    const bool crosses = EdgeOfFaceCrosses(points, planar[f], planar[g], tolerance, &x) ||
+                         EdgeOfFaceCrosses(points, planar[g], planar[f], tolerance, &x);
+    CFPLAN_THROW_UNLESS(!crosses, name, ": self-intersecting: faces ", f, " and ", g,
+                        " cross at (", x.x(), ", ", x.y(), ", ", x.z(), ")");
   }
 }
 
