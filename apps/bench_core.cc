@@ -80,7 +80,9 @@ std::vector<GeneratedMesh> GeneratedMeshes() {
   for (const auto& [major, minor] : {std::make_pair(50, 50), std::make_pair(100, 100),
                                      std::make_pair(200, 200), std::make_pair(400, 250)}) {
     meshes.push_back({"torus " + std::to_string(major) + "x" + std::to_string(minor),
-                      [major = major, minor = minor] { return GenerateTorus(major, minor, 30.0, 10.0); }});
+                      [major = major, minor = minor] {
+                        return GenerateTorus(major, minor, 30.0, 10.0);
+                      }});
   }
   return meshes;
 }

@@ -81,7 +81,9 @@ std::vector<bool> SimplifyLoops(const TriangleMesh& mesh, std::vector<MergedFace
         const Vector3& a = mesh.vertices[loop[(k + n - 1) % n]];
         const Vector3& b = mesh.vertices[loop[(k + 1) % n]];
         double t = 0.0;
-        if (!StrictlyOnSegment(a, b, mesh.vertices[loop[k]], mesh.tolerance, &t)) kept[loop[k]] = true;
+        if (!StrictlyOnSegment(a, b, mesh.vertices[loop[k]], mesh.tolerance, &t)) {
+          kept[loop[k]] = true;
+        }
         length_sum += (b - mesh.vertices[loop[k]]).norm();
         ++edge_count;
       }

@@ -63,7 +63,8 @@ std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
   for (const auto& entry : count) {
     if (CountOf(count, {entry.first.second, entry.first.first}) > 0) continue;
     unmatched.push_back(&entry);
-    unmatched_length += (mesh.vertices[entry.first.first] - mesh.vertices[entry.first.second]).norm();
+    const auto& [a, b] = entry.first;
+    unmatched_length += (mesh.vertices[a] - mesh.vertices[b]).norm();
   }
   const double cell = GridCellSize(
       mesh.tolerance, unmatched.empty() ? 0.0 : unmatched_length / unmatched.size());
@@ -188,7 +189,9 @@ void MergeGroup(const TriangleMesh& mesh, const std::vector<int>& members, const
   std::vector<Vector2>& pts = *scratch;  // Only the boundary's entries are written and read.
   pts.resize(mesh.vertices.size());
   for (const DirectedEdge& e : boundary) {
-    for (int v : {e.first, e.second}) pts[v] = Vector2(mesh.vertices[v].dot(u), mesh.vertices[v].dot(w));
+    for (int v : {e.first, e.second}) {
+      pts[v] = Vector2(mesh.vertices[v].dot(u), mesh.vertices[v].dot(w));
+    }
   }
   std::vector<Loop> outers, holes;
   for (Loop& loop : ChainLoops(mesh, boundary, pts, plane)) {

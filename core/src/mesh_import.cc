@@ -13,6 +13,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/predicates.h"
+#include "cfplan/core/tolerances.h"
 #include "cfplan/core/triangulation.h"
 #include "mesh_import_internal.h"
 #include "mesh_reader.h"
@@ -23,15 +24,6 @@ namespace {
 using Vector3 = Eigen::Vector3d;
 using internal::MergedFace;
 using internal::TriangleMesh;
-
-// Faces whose vertices stay farther than this (relative to the diagonal) from their plane after
-// snapping, or had to move farther than the import tolerance, cannot be made planar: their groups
-// fall back to their atoms (a curved surface tessellated finer than the import tolerance, whose
-// neighbouring triangles are coplanar to that tolerance).
-constexpr double kRelativeSnapFailure = 0.01 * kRelativePolyhedronTolerance;
-// Tolerance of the atoms: triangles coplanar to rounding (the two halves of a planar quad), which
-// are grouped first and never split.
-constexpr double kRelativeAtomTolerance = 0.01 * kRelativePolyhedronTolerance;
 
 std::string DescribePoint(const Vector3& p) {
   return internal::StrCat("(", p.x(), ", ", p.y(), ", ", p.z(), ")");
@@ -99,7 +91,8 @@ class Importer {
     ComputeTriangleGeometry();
     std::vector<std::vector<int>> singles(mesh_.triangles.size());
     for (std::size_t t = 0; t < singles.size(); ++t) singles[t] = {static_cast<int>(t)};
-    atoms_ = internal::GroupByPlane(mesh_, singles, kRelativeAtomTolerance * mesh_.diagonal);
+    atoms_ =
+        internal::GroupByPlane(mesh_, singles, kRelativeImportAtomTolerance * mesh_.diagonal);
     internal::PlaneGroups groups = internal::GroupByPlane(mesh_, atoms_.members, mesh_.tolerance);
     std::vector<double> residuals = BuildFaces(groups);
     const int failed = FallBackToAtoms(residuals, &groups);
@@ -177,7 +170,7 @@ class Importer {
     int failed = 0;
     std::vector<bool> group_failed(groups->members.size(), false);
     for (std::size_t f = 0; f < faces_.size(); ++f) {
-      if (residuals[f] <= kRelativeSnapFailure * mesh_.diagonal) continue;
+      if (residuals[f] <= kRelativeImportSnapFailure * mesh_.diagonal) continue;
       ++failed;
       group_failed[faces_[f].group] = true;
     }

@@ -297,7 +297,8 @@ PlyCheck CheckPly(const std::string& path, std::string_view bytes) {
   std::size_t needed = 0;
   for (const PlyElement& element : header.elements) {
     const std::size_t each = MinimumBytes(element);
-    const std::size_t limit = each == 0 ? std::numeric_limits<std::size_t>::max() : body.size() / each;
+    const std::size_t limit =
+        each == 0 ? std::numeric_limits<std::size_t>::max() : body.size() / each;
     CFPLAN_THROW_UNLESS(static_cast<std::size_t>(element.count) <= limit &&
                             needed + element.count * each <= body.size(),
                         path, ": cannot read mesh: truncated: the header declares ", element.count,

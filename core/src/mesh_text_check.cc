@@ -155,7 +155,9 @@ void CheckObjFace(const LineContext& at, const std::vector<std::string_view>& to
   }
   for (std::size_t k = 1; k < tokens.size(); ++k) {
     const std::string_view corner = tokens[k];
-    if (corner.size() > kMaxObjCornerLength) at.Fail("face corner ", Quoted(corner), " is too long");
+    if (corner.size() > kMaxObjCornerLength) {
+      at.Fail("face corner ", Quoted(corner), " is too long");
+    }
     const long long index = IntegerOrThrow(at, corner.substr(0, corner.find('/')), "vertex index");
     const long long resolved = index < 0 ? defined_so_far + index : index - 1;
     if (index == 0 || resolved < 0 || resolved >= total) {
@@ -235,8 +237,8 @@ void Expect(const std::string& path, TokenStream* in, std::string_view word) {
   const std::size_t line = in->line();
   const std::string_view token = in->Next();
   if (token != word) {
-    LineContext{path, line}.Fail("expected '", word, "', found ",
-                                 token.empty() ? std::string("the end of the file") : Quoted(token));
+    const std::string found = token.empty() ? std::string("the end of the file") : Quoted(token);
+    LineContext{path, line}.Fail("expected '", word, "', found ", found);
   }
 }
 
@@ -372,7 +374,9 @@ ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
   const LineContext header{path, lines[0].number};
   // Counts follow the keyword, on its line or the next ones.
   std::vector<std::string_view> count_tokens(lines[0].tokens.begin() + 1, lines[0].tokens.end());
-  if (!count_tokens.empty() && count_tokens[0] == "BINARY") header.Fail("binary OFF is not supported");
+  if (!count_tokens.empty() && count_tokens[0] == "BINARY") {
+    header.Fail("binary OFF is not supported");
+  }
   std::size_t next = 1;
   while (count_tokens.size() < 3 && next < lines.size()) {
     count_tokens.insert(count_tokens.end(), lines[next].tokens.begin(), lines[next].tokens.end());
@@ -399,7 +403,9 @@ ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
     if (next + static_cast<std::size_t>(v) >= lines.size()) ends_early("vertices", v, vertices);
     const auto& line = lines[next + v];
     const LineContext at{path, line.number};
-    if (line.tokens.size() < 3) at.Fail("vertex ", v, " has ", line.tokens.size(), " values, not 3");
+    if (line.tokens.size() < 3) {
+      at.Fail("vertex ", v, " has ", line.tokens.size(), " values, not 3");
+    }
     for (std::size_t k = 0; k < line.tokens.size(); ++k) {
       CoordinateOrThrow(at, line.tokens[k], k < 3 ? "coordinate" : "vertex value");
     }

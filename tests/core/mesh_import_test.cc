@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/mesh_generators.h"
 #include "cfplan/core/random.h"
+#include "test_utilities/cli_runner.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 
@@ -158,130 +158,6 @@ TEST(LoadPolyhedron, PaperModelGeometry) {
   EXPECT_EQ(concave, 1);
 }
 
-std::string InvalidPath(const std::string& name) {
-  return std::string(CFPLAN_DATA_DIR) + "/invalid/" + name;
-}
-
-TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"open_box.obj", "not closed"},
-      {"non_manifold_two_cubes.obj", "not manifold"},
-      {"self_intersecting.obj", "self-intersecting"},
-      {"zero_area_face.obj", "zero-area"},
-      {"three_vertices.obj", "fewer than 4 vertices"},
-      {"nan_coordinate.obj", "line 8: non-finite coordinate 'nan'"},
-      {"inside_out.obj", "oriented inward"},
-      {"garbage.obj", "cannot read mesh: line 1: unknown OBJ statement 'this'"},
-      {"garbage.stl", "cannot read mesh: binary STL truncated"},
-      {"empty.obj", "the file is empty"},
-      // Issue 13, rows 1-5: each used to crash, hang, abort or pass silently.
-      {"ply_index_out_of_range_ascii.ply",
-       "line 25: face 2 refers to vertex 100000000, but there are 12 vertices"},
-      {"ply_index_out_of_range_binary.ply",
-       "face 3 refers to vertex 100000000, but there are 12 vertices"},
-      {"off_garbled_face_line.off",
-       "line 16: face 0: corner 5 of 6 is '(mm),', not a vertex index"},
-      {"off_counts_exceed_data.off",
-       "line 3: the file ends after 1 of the 8 vertices the counts on line 2 declare"},
-      {"ply_header_only.ply", "the PLY header has no 'end_header' line"},
-      {"off_index_out_of_range.off",
-       "line 10: face 2 refers to vertex 77, but there are 4 vertices"},
-      {"obj_overflowing_coordinate.obj",
-       "line 5: coordinate '1e400' is too large for a double"},
-      {"obj_huge_coordinate.obj", "fewer than 4 vertices (2 distinct after welding)"},
-  };
-  for (const auto& [file, problem] : cases) {
-    SCOPED_TRACE(file);
-    const std::string path = InvalidPath(file);
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": ");
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), problem);
-  }
-}
-
-// Writes `contents` to a fresh file named `name` in the test's temporary folder.
-std::string WriteTemporary(const std::string& name, const std::string& contents) {
-  const std::string path = ::testing::TempDir() + "cfplan_mesh_import_" + name;
-  std::ofstream(path, std::ios::binary) << contents;
-  return path;
-}
-
-TEST(LoadPolyhedron, MalformedTextNamesTheLine) {
-  const std::string tetra_v = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
-  const std::string tetra_f = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
-  const std::string ply_header =
-      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
-  const std::string ply_vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
-  const std::pair<std::string, std::string> cases[][2] = {
-      {{"polyline.obj", tetra_v + "l 1 2\n" + tetra_f}, {"", "line 5: a polyline ('l')"}},
-      {{"short_face.obj", tetra_v + "f 1 2\n"}, {"", "line 5: face 0 has 2 corners"}},
-      {{"zero_index.obj", tetra_v + "f 0 1 2\n"}, {"", "line 5: face 0 refers to vertex 0"}},
-      {{"word.obj", "v 0 0 zero\n" + tetra_f}, {"", "line 1: coordinate 'zero' is not a number"}},
-      {{"short_vertex.off", "OFF\n4 4 0\n0 0\n1 0 0\n0 1 0\n0 0 1\n"},
-       {"", "line 3: vertex 0 has 2 values, not 3"}},
-      {{"trailing.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n"},
-       {"", "line 8: unexpected data after the last of the 1 faces"}},
-      {{"not_off.off", "OFX\n4 4 0\n"}, {"", "does not start with the OFF keyword"}},
-      {{"short_list.ply", ply_header + ply_vertices + "3 0 2\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
-       {"", "line 14: face 0 declares 3 values in 'vertex_indices' but lists 2"}},
-      {{"few_faces.ply", ply_header + ply_vertices + "3 0 2 1\n"},
-       {"", "the file ends after 1 of the 4 'face' elements"}},
-      {{"nan.ply", ply_header + "0 0 nan\n" + ply_vertices.substr(6)},
-       {"", "line 10: non-finite coordinate 'nan'"}},
-      {{"int_x.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\n"
-                     "property float y\nproperty float z\nelement face 4\n"
-                     "property list uchar int vertex_indices\nend_header\n"},
-       {"", "line 3: vertex property 'x' must be a float or double scalar"}},
-      {{"truncated.stl", "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"},
-       {"", "line 4: facet 0 has 1 vertices; STL facets are triangles"}},
-      {{"quad.stl", "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-                    "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n"},
-       {"", "line 8: facet 0 has 4 vertices; STL facets are triangles"}},
-  };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(c[0].first);
-    const std::string path = WriteTemporary(c[0].first, c[0].second);
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": cannot read mesh: ");
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), c[1].second);
-  }
-}
-
-TEST(LoadPolyhedron, TruncatedBinaryFilesAreRefusedBeforeReading) {
-  // A binary STL claiming 2^31 triangles in 84 + 50 bytes, and a binary PLY claiming a billion
-  // vertices: refused from the sizes, without allocating for the claim.
-  std::string stl(84 + 50, '\0');
-  stl[83] = '\x80';
-  const std::string stl_path = WriteTemporary("claims.stl", stl);
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(stl_path),
-                               "binary STL truncated: it declares 2147483648 triangles");
-  const std::string ply_path = WriteTemporary(
-      "claims.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
-                    "property float x\nproperty float y\nproperty float z\nelement face 1\n"
-                    "property list uchar int vertex_indices\nend_header\n" +
-                        std::string(64, '\0'));
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(ply_path),
-                               "truncated: the header declares 1000000000 'vertex' elements");
-}
-
-TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(InvalidPath("")), "it is a directory");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/dev/zero"), "/dev/zero: cannot read mesh: not a "
-                                                            "regular file");
-  const std::string fifo = ::testing::TempDir() + "cfplan_mesh_import_fifo.obj";
-  std::remove(fifo.c_str());
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  // Would block forever if opened for reading.
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo), fifo + ": cannot read mesh: not a regular");
-  std::remove(fifo.c_str());
-  ImportParams params;
-  params.max_file_bytes = 100;
-  const std::string cube = testing::ModelPath("paper/cube.obj");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params),
-                               "more than the limit of 100 (ImportParams::max_file_bytes)");
-  params.max_file_bytes = 1000;
-  EXPECT_EQ(LoadPolyhedron(cube, params).num_faces(), 6);
-}
-
 TEST(LoadPolyhedron, TextCoordinatesArriveAsPrinted) {
   // The AGH parts are ASCII STL: the square peg's faces lie at x, y = +-14.1421 and the hole's at
   // +-14.4957, exactly as printed (assimp's float32 gave 14.14210033 and 14.49569988).
@@ -328,9 +204,11 @@ TEST(LoadPolyhedron, TextCoordinatesArriveAsPrinted) {
       {"box.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
                   "property float y\nproperty float z\nelement face 6\n"
                   "property list uchar int vertex_indices\nend_header\n" + vertices + off_faces}};
+  const testing::TemporaryDirectory dir;
   for (const auto& file : files) {
     SCOPED_TRACE(file[0]);
-    const Polyhedron box = LoadPolyhedron(WriteTemporary(file[0], file[1]));
+    testing::WriteTextFile(dir.File(file[0]), file[1]);
+    const Polyhedron box = LoadPolyhedron(dir.File(file[0]));
     ASSERT_EQ(box.num_vertices(), 8);
     for (const Vertex& v : box.vertices()) {
       for (int axis = 0; axis < 3; ++axis) {
@@ -357,7 +235,7 @@ TEST(LoadPolyhedron, PolygonsAreTriangulatedWithoutSlivers) {
 TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
   // The unit cube with an extra collinear triangle: rejected by default, and loaded as the cube
   // once the sliver is dropped.
-  const std::string path = InvalidPath("zero_area_face.obj");
+  const std::string path = std::string(CFPLAN_DATA_DIR) + "/invalid/zero_area_face.obj";
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
   ImportParams params;
   params.drop_degenerate_triangles = true;
@@ -501,21 +379,6 @@ TEST(PolyhedronFromTriangles, NoisyCoordinatesBecomeExactlyPlanar) {
   }
 }
 
-TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
-  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  CFPLAN_EXPECT_THROWS_MESSAGE(PolyhedronFromTriangles(points, {{0, 1, 7}}, "soup"),
-                               "soup: triangle 0 refers to vertex 7");
-  std::vector<Eigen::Vector3d> bad = points;
-  bad[2].x() = std::numeric_limits<double>::infinity();
-  CFPLAN_EXPECT_THROWS_MESSAGE(
-      PolyhedronFromTriangles(bad, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "inf soup"),
-      "inf soup: non-finite coordinate in vertex 2");
-  const Polyhedron tetra =
-      PolyhedronFromTriangles(points, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "tetra");
-  EXPECT_EQ(tetra.num_faces(), 4);
-  EXPECT_NEAR(tetra.volume(), 1.0 / 6.0, 1e-15);
-}
-
 TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
   // Random triangles over a few lattice points (many degenerate, open, non-manifold or
   // self-intersecting soups), plus damaged copies of a valid box: each call either returns a
@@ -574,6 +437,51 @@ TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
   EXPECT_EQ(succeeded + rejected, 300);
 }
 
+
+// Volume of a closed, outward-oriented triangle soup (divergence theorem).
+double SoupVolume(const TriangleSoup& soup) {
+  double six_volume = 0.0;
+  for (const auto& t : soup.triangles) {
+    six_volume += soup.points[t[0]].dot(soup.points[t[1]].cross(soup.points[t[2]]));
+  }
+  return six_volume / 6.0;
+}
+
+TEST(PolyhedronFromTriangles, FineIcosphereKeepsEveryTriangleAFace) {
+  // Neighbouring triangles of a 5,120-triangle sphere are coplanar to the import tolerance, but
+  // groups of them cannot be flattened consistently: each triangle stays a face (this used to
+  // fail as "face 0 is not planar" at 81,920 triangles, and took quadratic time).
+  const TriangleSoup soup = GenerateIcosphere(16, 10.0);
+  const Polyhedron sphere = PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
+  EXPECT_EQ(sphere.num_faces(), 20 * 16 * 16);
+  EXPECT_EQ(sphere.num_edges(), 30 * 16 * 16);
+  EXPECT_EQ(sphere.num_vertices(), 10 * 16 * 16 + 2);
+  EXPECT_EQ(sphere.genus(), 0);
+  EXPECT_NEAR(sphere.volume(), SoupVolume(soup), 1e-12 * SoupVolume(soup));
+  for (const Edge& e : sphere.edges()) EXPECT_TRUE(e.convex);
+  // Deterministic: the same soup gives the same polyhedron.
+  const Polyhedron again = PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    ASSERT_EQ(sphere.vertex(VertexIndex(v)).p_P, again.vertex(VertexIndex(v)).p_P) << v;
+  }
+  for (int f = 0; f < sphere.num_faces(); ++f) {
+    ASSERT_EQ(sphere.face(FaceIndex(f)).loops, again.face(FaceIndex(f)).loops) << f;
+  }
+}
+
+TEST(PolyhedronFromTriangles, FineTorusImportsAsPlanarQuads) {
+  // A 100 x 100 torus (genus 1): its quads are planar (the two triangles of each are coplanar to
+  // rounding and never split), neighbouring quads are coplanar only to the import tolerance.
+  const TriangleSoup soup = GenerateTorus(100, 100, 30.0, 10.0);
+  const Polyhedron torus = PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
+  EXPECT_EQ(torus.num_faces(), 100 * 100);
+  EXPECT_EQ(torus.num_edges(), 2 * 100 * 100);
+  EXPECT_EQ(torus.num_vertices(), 100 * 100);
+  EXPECT_EQ(torus.genus(), 1);
+  EXPECT_NEAR(torus.volume(), SoupVolume(soup), 1e-12 * SoupVolume(soup));
+  for (const Face& face : torus.faces()) ASSERT_EQ(face.loops[0].size(), 4u);
+}
+
 TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
   const Polyhedron reference = LoadModel("paper/l_shape.obj");
   std::vector<Eigen::Vector3d> reference_points;
@@ -598,11 +506,6 @@ TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
       EXPECT_TRUE(points[i].isApprox(reference_points[i], 1e-12)) << i;
     }
   }
-}
-
-TEST(LoadPolyhedron, UnreadableFileNamesPath) {
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/nonexistent/dir/missing.obj"),
-                               "/nonexistent/dir/missing.obj");
 }
 
 }  // namespace

@@ -24,6 +24,17 @@ inline constexpr double kDefaultRelativeImportTolerance = 5e-5;
 /// zero area.
 inline constexpr double kRelativePolyhedronTolerance = 1e-10;
 
+/// Import: triangles whose corners lie within this (relative to the mesh's bounding-box
+/// diagonal) of each other's plane are coplanar to rounding ("atoms", like the two halves of a
+/// planar quad): they are grouped first and always end up in one face.
+inline constexpr double kRelativeImportAtomTolerance = 1e-12;
+
+/// Import: a merged face whose vertices stay farther than this (relative to the diagonal) from its
+/// fitted plane after snapping cannot be made planar (a curved surface tessellated finer than the
+/// import tolerance); its plane group falls back to its atoms. Well below
+/// kRelativePolyhedronTolerance, which the polyhedron then checks.
+inline constexpr double kRelativeImportSnapFailure = 1e-12;
+
 /// Default angular tolerance [rad]: two directions closer than this are parallel.
 inline constexpr double kDefaultAngularTolerance = 1e-9;
 
