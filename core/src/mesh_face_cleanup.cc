@@ -23,6 +23,10 @@ using Vector3 = Eigen::Vector3d;
 constexpr int kMaxSnapIterations = 20;
 // Stop once every vertex is this close to its faces' planes (relative to the diagonal).
 constexpr double kSnapTargetRelativeResidual = 1e-14;
+// Stop when a round leaves more than this fraction of the previous residual: snapping converges
+// geometrically where the faces can be made planar (the Factory round peg: by 0.15-0.3 a round),
+// and stalls where they cannot (groups of a finely tessellated sphere: 0.99).
+constexpr double kSnapStallRatio = 0.9;
 
 // Parameter of the projection of p on segment [a, b], and whether p lies strictly between a and
 // b within `tolerance` of the segment.
@@ -172,7 +176,10 @@ std::vector<double> SnapToPlanes(const std::vector<bool>& kept, std::vector<Merg
         residuals.empty() ? 0.0 : *std::max_element(residuals.begin(), residuals.end());
     Logger().trace("Import '{}': plane snap iteration {}, residual {}", mesh->name, iteration,
                    residual);
-    if (residual <= kSnapTargetRelativeResidual * mesh->diagonal || residual >= previous) break;
+    if (residual <= kSnapTargetRelativeResidual * mesh->diagonal ||
+        residual >= kSnapStallRatio * previous) {
+      break;
+    }
     previous = residual;
   }
   // Nearly parallel planes meet far away: a vertex moved farther than the tolerance shows faces
