@@ -1,10 +1,12 @@
-// cfplan's own check of PLY files before CGAL reads them: a header that ends (CGAL and assimp
-// would otherwise read a header-only file to its end, or hang), only the property types and
-// layouts CGAL's reader handles (others make it misread or dereference a null property), element
-// counts the body can hold (so nothing is allocated for a lying header), and for ASCII files
-// every body line with its line number.
+// cfplan's own check of PLY files before CGAL reads them: a header that ends (assimp hung on a
+// header-only file), only the property types and layouts CGAL's reader handles (others make it
+// misread or dereference a null property), element counts and list lengths the body can hold (so
+// nothing is allocated for a lying header: CGAL resizes a list to its length before reading it),
+// face indices in range, and for ASCII files every body line with its line number.
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "cfplan/core/error.h"
@@ -53,6 +55,7 @@ struct PlyElement {
 
 struct PlyHeader {
   bool ascii = false;
+  bool big_endian = false;
   std::vector<PlyElement> elements;
   std::size_t body_offset = 0;  // Byte offset of the body.
   std::size_t body_line = 0;    // Line number of the body's first line (ASCII).
@@ -111,6 +114,7 @@ PlyHeader ParseHeader(const std::string& path, std::string_view bytes) {
         at.Fail("unknown PLY format ", Quoted(tokens[1]));
       }
       header.ascii = tokens[1] == "ascii";
+      header.big_endian = tokens[1] == "binary_big_endian";
     } else if (tokens.empty()) {
       at.Fail("an empty line in the PLY header");
     } else if (tokens[0] == "comment" || tokens[0] == "obj_info") {
@@ -277,6 +281,65 @@ void CheckAsciiBody(const std::string& path, const PlyHeader& header, std::strin
   }
 }
 
+// Reads an integer of `type` from a binary body at `at` (byte order of the file).
+long long ReadBinaryInteger(const PlyType& type, const char* at, bool big_endian) {
+  unsigned char raw[8];
+  std::memcpy(raw, at, type.size);
+  if (big_endian) std::reverse(raw, raw + type.size);
+  std::uint64_t bits = 0;
+  for (std::size_t k = 0; k < type.size; ++k) {
+    bits |= static_cast<std::uint64_t>(raw[k]) << (8 * k);
+  }
+  if (type.is_signed && type.size < 8 && (bits >> (8 * type.size - 1)) != 0) {
+    bits |= ~std::uint64_t{0} << (8 * type.size);  // Sign extension.
+  }
+  return static_cast<long long>(bits);
+}
+
+// Walks a binary body: every list length must fit in what is left (CGAL resizes a list to its
+// length before reading it), face lists need 3 indices within range.
+void CheckBinaryBody(const std::string& path, const PlyHeader& header, std::string_view body,
+                     bool big_endian, long long vertices) {
+  std::size_t at = 0;
+  auto need = [&](std::size_t bytes, const PlyElement& element, long long instance) {
+    CFPLAN_THROW_UNLESS(bytes <= body.size() - at, path, ": cannot read mesh: truncated: ",
+                        element.name, " ", instance, " runs past the end of the file");
+  };
+  for (const PlyElement& element : header.elements) {
+    for (long long instance = 0; instance < element.count; ++instance) {
+      for (const PlyProperty& property : element.properties) {
+        if (property.count_type == nullptr) {
+          need(property.type->size, element, instance);
+          at += property.type->size;
+          continue;
+        }
+        need(property.count_type->size, element, instance);
+        const long long count =
+            ReadBinaryInteger(*property.count_type, body.data() + at, big_endian);
+        at += property.count_type->size;
+        const bool indices = element.is_face() &&
+                             (property.name == "vertex_indices" || property.name == "vertex_index");
+        CFPLAN_THROW_UNLESS(count >= (indices ? 3 : 0), path, ": cannot read mesh: ",
+                            element.name, " ", instance, " has ", count, " ",
+                            indices ? "corners; a surface polygon needs at least 3" : "values");
+        const std::size_t room = (body.size() - at) / property.type->size;
+        CFPLAN_THROW_UNLESS(static_cast<std::size_t>(count) <= room, path,
+                            ": cannot read mesh: truncated: ", element.name, " ", instance,
+                            " declares ", count, " values, more than the file holds");
+        for (long long k = 0; indices && k < count; ++k) {
+          const long long index =
+              ReadBinaryInteger(*property.type, body.data() + at + k * property.type->size,
+                                big_endian);
+          CFPLAN_THROW_UNLESS(index >= 0 && index < vertices, path, ": cannot read mesh: face ",
+                              instance, " refers to vertex ", index, ", but there are ", vertices,
+                              " vertices");
+        }
+        at += static_cast<std::size_t>(count) * property.type->size;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 PlyCheck CheckPly(const std::string& path, std::string_view bytes) {
@@ -308,6 +371,7 @@ PlyCheck CheckPly(const std::string& path, std::string_view bytes) {
                         " bytes left");
     needed += element.count * each;
   }
+  CheckBinaryBody(path, header, body, header.big_endian, vertex->count);
   return check;
 }
 

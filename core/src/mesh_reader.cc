@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstring>
 #include <fstream>
@@ -120,6 +121,17 @@ ExpectedCounts CheckBinaryStl(const std::string& path, std::string_view bytes) {
                       count, " triangles, which take ", needed, " bytes, but the file has ",
                       bytes.size());
   CFPLAN_THROW_UNLESS(count > 0, path, ": cannot read mesh: the binary STL has no triangles");
+  // CGAL merges equal points through a std::map: a NaN would break its ordering, so every
+  // coordinate is checked here first.
+  for (std::uint32_t t = 0; t < count; ++t) {
+    float corners[9];
+    const std::size_t facet = 84 + 50 * static_cast<std::size_t>(t);
+    std::memcpy(corners, bytes.data() + facet + 12, sizeof(corners));  // After the normal.
+    for (int k = 0; k < 9; ++k) {
+      CFPLAN_THROW_UNLESS(std::isfinite(corners[k]), path, ": cannot read mesh: triangle ", t,
+                          " has a non-finite coordinate (", corners[k], ")");
+    }
+  }
   return {0, count};
 }
 

@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <cstring>
 #include <limits>
 #include <fstream>
 #include <sstream>
@@ -125,6 +126,21 @@ TEST(LoadPolyhedron, TruncatedBinaryFilesAreRefusedBeforeReading) {
                         std::string(64, '\0'));
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(ply_path),
                                "truncated: the header declares 1000000000 'vertex' elements");
+  // A face list claiming 4 billion indices (CGAL would resize the list to that first).
+  std::string list_ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uint int vertex_indices\nend_header\n" + std::string(48, '\0') +
+      std::string("\xff\xff\xff\xff", 4) + std::string(12, '\0');
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(WriteFile(dir, "list.ply", list_ply)),
+                               "face 0 declares 4294967295 values, more than the file holds");
+  // A binary STL triangle with a NaN corner (CGAL merges points through an ordered map).
+  std::string nan_stl(84 + 50, '\0');
+  nan_stl[80] = 1;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&nan_stl[84 + 12 + 4], &nan, sizeof(nan));
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(WriteFile(dir, "nan.stl", nan_stl)),
+                               "triangle 0 has a non-finite coordinate (nan)");
 }
 
 TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {

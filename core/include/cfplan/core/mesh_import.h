@@ -43,11 +43,13 @@ struct ImportParams {
 ///
 /// With `tol = relative_tolerance * diagonal` (bounding box of the referenced, scaled vertices):
 /// vertices closer than `tol` are welded (greedily, in file order); a triangle lower than `tol`
-/// (height over its longest side) is a zero-area error; planes are seeded at the largest
-/// ungrouped triangle and grow over triangles sharing a vertex with the group that face the same
-/// way and whose three corners lie within `tol` of the group's refitted plane; a group whose
-/// face cannot then be made planar (a curved surface tessellated finer than `tol`) is regrouped
-/// so that only triangles coplanar to rounding merge. Boundary points within `tol` of the segment
+/// (height over its longest side) is a zero-area error; triangles coplanar to rounding
+/// (`kRelativeImportAtomTolerance`, like the halves of a planar quad) form atoms that always stay
+/// together; plane groups are seeded at the largest ungrouped atom and grow over atoms sharing a
+/// vertex with the group that face the same way and whose corners all lie within `tol` of the
+/// group's refitted plane (compared with that plane, not with a neighbour); a group whose face
+/// cannot then be made planar with vertices moved at most `tol` (a curved surface tessellated
+/// finer than `tol`) falls back to its atoms. Boundary points within `tol` of the segment
 /// between their neighbours are dropped unless they are a corner of another face. The result's
 /// indices are deterministic for a given file and follow it: vertices in order of first use,
 /// faces in order of their first triangle (faces no triangle centroid fell in by smallest
