@@ -282,7 +282,8 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
   const std::vector<int> map = internal::Weld(scaled, used, box.min(), mesh.tolerance,
                                               &mesh.vertices);
   CFPLAN_THROW_UNLESS(mesh.vertices.size() >= 4, name, ": fewer than 4 vertices (",
-                      mesh.vertices.size(), " distinct after welding)");
+                      mesh.vertices.size(), " distinct after welding at ", mesh.tolerance, " = ",
+                      params.relative_tolerance, " x the bounding-box diagonal ", diagonal, ")");
   mesh.triangles.reserve(triangles.size());
   for (const auto& t : triangles) mesh.triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
   Importer importer(std::move(mesh), params.drop_degenerate_triangles);

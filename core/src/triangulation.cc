@@ -5,26 +5,15 @@
 #include <limits>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/predicates.h"
 
 namespace cfplan {
 namespace {
 
 using Point2 = Eigen::Vector2d;
 
-// Twice the signed area of triangle (a, b, c): > 0 when counter-clockwise.
-double Orient(const Point2& a, const Point2& b, const Point2& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
-
-double SignedArea(const std::vector<Point2>& loop) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Point2& p = loop[i];
-    const Point2& q = loop[(i + 1) % loop.size()];
-    sum += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * sum;
-}
+// Orientation and area predicates come from predicates.h (one implementation of each).
+double Orient(const Point2& a, const Point2& b, const Point2& c) { return Orient2d(a, b, c); }
 
 // True when point p lies on the closed segment [a, b] (exact predicates on doubles).
 bool OnSegment(const Point2& a, const Point2& b, const Point2& p) {

@@ -51,7 +51,9 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
        "line 10: face 2 refers to vertex 77, but there are 4 vertices"},
       {"obj_overflowing_coordinate.obj",
        "line 5: coordinate '1e400' is too large for a double"},
-      {"obj_huge_coordinate.obj", "fewer than 4 vertices (2 distinct after welding)"},
+      {"obj_huge_coordinate.obj",
+       "fewer than 4 vertices (2 distinct after welding at 5e+34 = 5e-05 x the bounding-box "
+       "diagonal 1e+39)"},
   };
   for (const auto& [file, problem] : cases) {
     SCOPED_TRACE(file);
