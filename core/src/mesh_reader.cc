@@ -5,13 +5,15 @@
 
 #include "mesh_reader.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "cfplan/core/error.h"
@@ -48,29 +50,42 @@ std::string_view FirstWord(std::string_view bytes) {
 
 // Refuses anything but a regular file of 1 to max_bytes bytes, before opening it for reading
 // (a FIFO would block, /dev/zero never ends, a directory cannot be read).
-std::size_t CheckFile(const std::string& path, std::size_t max_bytes) {
+std::size_t CheckFile(const std::string& path, std::uint64_t max_bytes) {
   struct stat status;
   CFPLAN_THROW_UNLESS(::stat(path.c_str(), &status) == 0, path,
                       ": cannot read mesh: no such file (", std::strerror(errno), ")");
   CFPLAN_THROW_UNLESS(!S_ISDIR(status.st_mode), path, ": cannot read mesh: it is a directory");
   CFPLAN_THROW_UNLESS(S_ISREG(status.st_mode), path,
                       ": cannot read mesh: not a regular file (a device, FIFO or socket)");
-  const auto size = static_cast<std::size_t>(status.st_size);
+  const auto size = static_cast<std::uint64_t>(status.st_size);
   CFPLAN_THROW_UNLESS(size > 0, path, ": cannot read mesh: the file is empty");
   CFPLAN_THROW_UNLESS(size <= max_bytes, path, ": cannot read mesh: the file has ", size,
                       " bytes, more than the limit of ", max_bytes,
                       " (ImportParams::max_file_bytes)");
-  return size;
+  return static_cast<std::size_t>(size);
 }
 
+// Reads the whole file, opened without blocking (a FIFO swapped in after CheckFile is refused by
+// fstat) and at most `size` + 1 bytes (a file that grew since is refused).
 std::string ReadBytes(const std::string& path, std::size_t size) {
-  std::ifstream in(path, std::ios::binary);
-  CFPLAN_THROW_UNLESS(in.good(), path, ": cannot read mesh: the file cannot be opened (",
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  CFPLAN_THROW_UNLESS(fd >= 0, path, ": cannot read mesh: the file cannot be opened (",
                       std::strerror(errno), ")");
-  std::string bytes(size, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  CFPLAN_THROW_UNLESS(static_cast<std::size_t>(in.gcount()) == size, path,
-                      ": cannot read mesh: read ", in.gcount(), " of ", size, " bytes");
+  struct stat status;
+  const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+  std::string bytes(size + 1, '\0');
+  std::size_t total = 0;
+  while (regular && total < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + total, bytes.size() - total);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    total += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  CFPLAN_THROW_UNLESS(regular, path, ": cannot read mesh: not a regular file");
+  CFPLAN_THROW_UNLESS(total == size, path, ": cannot read mesh: read ", total, " bytes where ",
+                      "the file had ", size, " (it changed while being read)");
+  bytes.resize(size);
   return bytes;
 }
 
@@ -152,7 +167,7 @@ MeshFormat DetectMeshFormat(const std::string& path, std::string_view bytes) {
                           "'); cfplan reads .obj, .stl, .off and .ply files"));
 }
 
-PolygonSoup ReadPolygonSoup(const std::string& path, std::size_t max_bytes) {
+PolygonSoup ReadPolygonSoup(const std::string& path, std::uint64_t max_bytes) {
   const std::size_t size = CheckFile(path, max_bytes);
   std::string bytes = ReadBytes(path, size);
   const MeshFormat format = DetectMeshFormat(path, bytes);

@@ -10,6 +10,7 @@
 /// after it.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,7 +43,7 @@ struct ExpectedCounts {
 /// @param max_bytes files larger than this are refused before reading.
 /// @throws InputError naming `path` (and the line or element) when the file is not a regular
 ///         file, is too large, empty, truncated, of an unknown format or malformed.
-PolygonSoup ReadPolygonSoup(const std::string& path, std::size_t max_bytes);
+PolygonSoup ReadPolygonSoup(const std::string& path, std::uint64_t max_bytes);
 
 /// The format of a file from its extension, confirmed (or, without a known extension, guessed)
 /// from its first bytes. @throws InputError naming `path` when neither tells.

@@ -4,7 +4,7 @@
 /// exact planar polygonal faces (DESIGN.md, Vocabulary).
 
 #include <array>
-#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,7 +27,7 @@ struct ImportParams {
   bool drop_degenerate_triangles = false;
   /// Files larger than this [bytes] are refused before reading (default 256 MiB, about 5 million
   /// triangles of OBJ text): a guard against reading a wrong path (a disk image, a log) whole.
-  std::size_t max_file_bytes = std::size_t{256} << 20;
+  std::uint64_t max_file_bytes = std::uint64_t{256} << 20;
 };
 
 /// Loads a mesh file into a Polyhedron: welds vertices, groups triangles by supporting plane,
