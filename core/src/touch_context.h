@@ -11,6 +11,7 @@
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/contact_pair.h"
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/predicates.h"
 #include "collision_data.h"
 
@@ -53,6 +54,13 @@ class TouchContext {
   std::optional<ContactType> EdgeEdge(int eA, int eB, ContactRegion* region) const;
 
  private:
+  // The parameter intervals of the segment a-b (projected into the face's plane; its ends at
+  // signed distances d0, d1 from the plane) lying over the face, when the whole part over the
+  // face is within tol of the plane and longer than tol; empty otherwise.
+  std::vector<std::array<double, 2>> SegmentOverFace(const FacePlanePolygon& fp,
+                                                     const Eigen::Vector2d& a,
+                                                     const Eigen::Vector2d& b, double d0,
+                                                     double d1) const;
   // Faces in their planes (basis in the face's own part), precomputed by the pair.
   const FacePlanePolygon& PolygonOfB(int f) const;
   const FacePlanePolygon& PolygonOfA(int f) const;  // in A's frame
@@ -71,12 +79,5 @@ class TouchContext {
   const std::vector<FacePlanePolygon>& polygons_A_;
   const std::vector<FacePlanePolygon>& polygons_B_;
 };
-
-/// True when element x lies in the closure of element y of the same polyhedron (x == y, or x is
-/// a boundary element of y).
-bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y);
-
-/// The elements whose closure contains `x` (x itself, then its incident edges and faces), sorted.
-std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x);
 
 }  // namespace cfplan::internal

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
 
@@ -12,18 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// f(t) = a cos t + b sin t + c.
-struct Trig {
-  double a = 0.0, b = 0.0, c = 0.0;
-  // Adds n . R(t) x + k, R(t) the rotation by t about unit r (Rodrigues).
-  void Add(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& r,
-           double k) {
-    const double rx = r.dot(x), rn = r.dot(n);
-    a += n.dot(x) - rx * rn;
-    b += n.dot(r.cross(x));
-    c += rx * rn + k;
-  }
-};
+// The event equations under a rotation: f(t) = a cos t + b sin t + c (contact_constraints.h).
+using Trig = TrigTerms;
 
 // A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
 // applied algebraically; only the two roots that bound the interval are turned into angles.
@@ -232,22 +223,7 @@ class Exclusions {
   std::vector<char> vertex_, edge_, face_;
 };
 
-double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                            const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
 
-// True when p lies within tol of the segment [a, b] and farther than tol from both ends.
-bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b, double tol) {
-  const Eigen::Vector3d ab = b - a;
-  const double length = ab.norm();
-  const double s = (p - a).dot(ab) / length;
-  return s > tol && s < length - tol && PointSegmentDistance(p, a, b) <= tol;
-}
 
 // True when p_P (in P's frame) lies on element e of P, boundary included.
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
@@ -257,7 +233,7 @@ bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const Elemen
       return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
-      return PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
+      return DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
     }
     case ElementKind::kFace: {
       const Face& face = P.face(FaceIndex(e.index));
@@ -273,7 +249,7 @@ bool OnConvexEdgeOf(const Polyhedron& P, const Closure& closure, int y, const Ei
   for (int e : closure.edges) {
     const Edge& edge = P.edge(EdgeIndex(e));
     if (!edge.convex || (edge.left.value() != y && edge.right.value() != y)) continue;
-    if (PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
+    if (DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
   }
   return false;
 }
@@ -383,7 +359,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.face(f) || !band_vA[v].Meets(band_fB[f], etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       Trig g;
-      g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
+      g.AddDotRotated(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d q = c_B + root.Rotate(r, x);
         return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, v, f, q);
@@ -401,7 +377,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.vertex(v) || !band_fA[f].Meets(band_vB[v], etol)) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
       Trig g;
-      g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
+      g.AddDotRotated(p - c_B, nA, r, -nA.dot(g0 - c_B));
       acc.AddRoots(g, [&](const RootDirection& root) {
         // Rotating A by t about the axis moves B's vertex by -t relative to A.
         const RootDirection back{root.cos_t, -root.sin_t};
@@ -424,8 +400,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
       const Eigen::Vector3d& w = edge_b.direction_P;
       Trig g;
-      g.Add(w.cross(c_B - p0), u, r, 0.0);
-      g.Add(w, (q0 - c_B).cross(u), r, 0.0);
+      g.AddDotRotated(w.cross(c_B - p0), u, r, 0.0);
+      g.AddDotRotated(w, (q0 - c_B).cross(u), r, 0.0);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d a0 = c_B + root.Rotate(r, q0 - c_B);
         const Eigen::Vector3d a1 = c_B + root.Rotate(r, q1 - c_B);
@@ -455,7 +431,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     const Eigen::Vector3d x = x_B - c_B;
     const Eigen::Vector3d n_e = r.cross((p1 - p0).normalized());
     Trig g;
-    g.Add(n_e, x, r, n_e.dot(c_B - p0));
+    g.AddDotRotated(n_e, x, r, n_e.dot(c_B - p0));
     acc.AddRoots(g, [&](const RootDirection& root) {
       return PointInsideSegment(c_B + root.Rotate(r, x), p0, p1, etol);
     });
@@ -466,7 +442,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     if (std::abs(r.dot(p - q0)) > etol) return;
     const Eigen::Vector3d m = r.cross((q1 - q0).normalized());
     Trig g;
-    g.Add(p - c_B, m, r, -m.dot(q0 - c_B));
+    g.AddDotRotated(p - c_B, m, r, -m.dot(q0 - c_B));
     acc.AddRoots(g, [&](const RootDirection& root) {
       return PointInsideSegment(p, c_B + root.Rotate(r, q0 - c_B), c_B + root.Rotate(r, q1 - c_B),
                                 etol);
@@ -518,12 +494,12 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     // Scaled by the edges' lengths: the conditions as distances, comparable with tol.
     for (FaceIndex fb : {edge_b.left, edge_b.right}) {
       Trig g;
-      g.Add(edge_a.length * B.face(fb).n_P, u, r, 0.0);
+      g.AddDotRotated(edge_a.length * B.face(fb).n_P, u, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
     for (FaceIndex fa : {edge_a.left, edge_a.right}) {
       Trig g;
-      g.Add(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
+      g.AddDotRotated(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
   }
