@@ -10,9 +10,7 @@ units: mm
 moving: {mesh: ../models/constructed/blind_hole_square_peg.obj}
 fixed: {mesh: ../models/constructed/blind_hole_block.obj}
 compliant: true
-# The importer (assimp) reads coordinates as float32: the top z = 20.1 imports as
-# 20.100000381469727 and the floor z = 7.85 as 7.849999904632568.
 start:
-  pose: [51, 25.35, 20.100000381469727, 1, 0, 0, 0]   # peg x in [41.1, 60.9]: beside the hole (x <= 40.6)
+  pose: [51, 25.35, 20.1, 1, 0, 0, 0]   # peg x in [41.1, 60.9]: beside the hole (x <= 40.6)
 goal:
-  pose: [30.175, 25.35, 7.849999904632568, 1, 0, 0, 0]   # seated in the middle of the hole
+  pose: [30.175, 25.35, 7.85, 1, 0, 0, 0]   # seated in the middle of the hole

@@ -12,9 +12,7 @@ units: m
 moving: {mesh: ../models/third_party/isaacgymenvs-factory/factory_rectangular_peg_8mm_tight_subdiv_3x.obj}
 fixed: {mesh: ../models/constructed/factory_8mm_hole_with_floor.obj}
 compliant: true
-# The importer (assimp) reads coordinates as float32: the top face z = 0.008992 imports as
-# 0.008991999551653862.
 start:
-  pose: [0.0083, 0, 0.008991999551653862, 1, 0, 0, 0]   # peg x in [0.0043, 0.0123], all on the top face
+  pose: [0.0083, 0, 0.008992, 1, 0, 0, 0]   # peg x in [0.0043, 0.0123], all on the top face
 goal:
   pose: [0, 0, 0, 1, 0, 0, 0]   # seated: the peg's bottom on the hole's floor z = 0

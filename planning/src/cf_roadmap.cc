@@ -6,7 +6,7 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
-#include "cfplan/graph/seed_search.h"
+#include "cfplan/sampling/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "weighted_graph.h"
 

@@ -7,6 +7,7 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/graph/task_graph.h"
 #include "cfplan/planning/contact_planner.h"
 #include "cfplan/planning/free_motion.h"
 #include "planner_state.h"
@@ -17,17 +18,14 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
                                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
                                   const GraphOptions& options, bool compliant, int guarded_roots) {
   CFPLAN_THROW_UNLESS(guarded_roots >= 0, "planning graph: guarded_roots ", guarded_roots, " < 0");
+  // The poses are checked as the planner checks them (the graph policy then checks them too).
   const ContactFormation goal_cf = planning_internal::StateCf(pair, X_goal, "goal", false);
   const ContactFormation start_cf = planning_internal::StateCf(pair, X_start, "start", false);
-  std::vector<GoalCf> roots;
-  const auto add = [&](const ContactFormation& cf, const Eigen::Isometry3d& X) {
-    const bool known = std::any_of(roots.begin(), roots.end(),
-                                   [&](const GoalCf& root) { return root.cf == cf; });
-    if (!cf.empty() && !known) roots.push_back({cf, X});
-  };
-  add(goal_cf, X_goal);
-  add(start_cf, X_start);
+  GraphTask task;
+  task.goal = TaskPose{X_goal, std::nullopt};
+  task.start = TaskPose{X_start, std::nullopt};
   if (compliant) {
+    // The guarded approach and the guarded move end at these contacts: their CFs must be nodes.
     const PathResolution resolution = DefaultPathResolution(pair);
     for (const auto& [X_free, cf, X_towards] :
          {std::make_tuple(X_goal, goal_cf, X_start), std::make_tuple(X_start, start_cf, X_goal)}) {
@@ -35,12 +33,14 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
       const std::vector<GuardedContact> contacts =
           GuardedContacts(pair, X_free, X_towards, resolution);
       for (int i = 0; i < std::min<int>(guarded_roots, static_cast<int>(contacts.size())); ++i) {
-        add(contacts[i].cf, contacts[i].X_contact);
+        task.roots.push_back(TaskPose{contacts[i].X_contact, contacts[i].cf});
       }
     }
   }
-  if (roots.empty()) return GraphResult{};  // both free: no contact state to plan through
-  return GenerateContactStateGraph(pair, roots, rng, options);
+  TaskGraphOptions task_options;
+  task_options.allow_free_goal = true;  // a goal without contact is reached by a free motion
+  task_options.graph = options;
+  return BuildTaskGraph(pair, task, rng, task_options).result;
 }
 
 GrowingGraphPlan PlanWithGrowingGraph(ContactPlanner& planner, const Eigen::Isometry3d& X_start,

@@ -5,7 +5,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/graph/seed_search.h"
+#include "cfplan/sampling/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
 
 namespace cfplan::planning_internal {

@@ -234,9 +234,9 @@ TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   const int g = graph.AddNode({corner, {}, X_goal, true});
   const int s = graph.AddNode({floor, {}, X_start, false});
   const int m = graph.AddNode({edge_on_wall, {}, X_edge, false});
-  graph.AddEdge({s, g, RelaxationKind::kDropPc, {}, {}});  // wrong: s is not more constrained
-  graph.AddEdge({g, m, RelaxationKind::kReplacePc, {}, {}});
-  graph.AddEdge({m, s, RelaxationKind::kDropPc, {}, {}});
+  graph.AddEdge({s, g, StepKind::kDrop, {}, {}});  // wrong: s is not more constrained
+  graph.AddEdge({g, m, StepKind::kReplace, {}, {}});
+  graph.AddEdge({m, s, StepKind::kDrop, {}, {}});
   RandomGenerator rng(4);
   const PlanResult plan = PlanContactMotion(pair, graph, X_start, X_goal, rng, SmallPlanner());
   ExpectSoundPlan(pair, graph, plan, X_start, X_goal, DefaultPathResolution(pair));

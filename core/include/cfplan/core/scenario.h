@@ -12,6 +12,7 @@
 /// start: {pose: [x,y,z, qw,qx,qy,qz], cf: "A.f0-B.f1"}   # pose is ^B T_A; both optional
 /// goal:  {pose: [...], cf: "..."}
 /// compliant: true                                   # optional: plans stay in contact
+/// roots: [{pose: [...]}, {pose: [...], cf: "..."}]   # optional: further contact-state graph roots
 /// tolerance: {contact: 1e-9, import: 1e-5, angle: 1e-9}  # relative to the bbox diagonal; rad
 /// ```
 /// Mesh paths are relative to the scenario file. Unknown keys and bad values are errors that name
@@ -19,6 +20,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -68,6 +70,9 @@ struct Scenario {
   /// `compliant`: plan compliant motions (every segment in contact but one guarded approach and
   /// one guarded move; `cfplan plan --compliant`), false when absent.
   bool compliant = false;
+  /// `roots`: further poses the contact-state graph grows from (each with a pose, and a CF
+  /// when given), in file order.
+  std::vector<ScenarioState> roots;
   /// `tolerance.contact`: contact tolerance relative to the larger bounding-box diagonal, > 0.
   double relative_contact_tolerance = kDefaultRelativeContactTolerance;
   /// `tolerance.import`: import tolerance relative to each mesh's bounding-box diagonal, > 0.
