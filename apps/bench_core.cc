@@ -66,9 +66,8 @@ class BenchCoreCommand final : public Command {
     app.add_option("--scenario", scenarios_,
                    "Scenario files for identification (default: the bundled cube_on_l, agh_4gon, "
                    "factory_8mm)");
-    app.add_option("--min-time", min_seconds_, "Minimum measuring time per row [s]")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    AddRealOption(app, "--min-time", &min_seconds_, "Minimum measuring time per row [s]",
+                  {0.0, 3600.0, true, false});
     AddOutputOptions(app, &output_);
   }
 
@@ -122,7 +121,7 @@ class BenchCoreCommand final : public Command {
         std::optional<Scenario> scenario;
         std::optional<ContactPair> pair;
         try {
-          scenario = LoadScenario(path);
+          scenario = LoadScenarioFile(path, common);
           pair.emplace(ScenarioContactPair(*scenario));
         } catch (const InputError& e) {
           identify_rows.push_back({{"scenario", path}, {"error", e.what()}});

@@ -47,12 +47,9 @@ class BenchSampleCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("--data", data_dir_, "Data folder holding models/paper")->capture_default_str();
-    app.add_option("--count", count_, "cfplan samples per row")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    app.add_option("--ompl-count", ompl_count_, "OMPL ProjectedStateSpace samples per row")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+    AddIntegerOption(app, "--count", &count_, "cfplan samples per row", 1);
+    AddIntegerOption(app, "--ompl-count", &ompl_count_, "OMPL ProjectedStateSpace samples per row",
+                     0);
     app.add_flag("--verify", verify_,
                  "Also check the samples that are valid by construction inside the sampler "
                  "(valid_fraction is always measured, outside the timed part)");

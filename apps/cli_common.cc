@@ -2,18 +2,76 @@
 
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <sstream>
 
-#include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/number_text.h"
 #include "cfplan/core/pose.h"
+#include "cfplan/core/validity.h"
 
 namespace cfplan::app {
+namespace {
+
+// `--max-file-size` text: bytes, or a number with a binary suffix K, M, G or T (1K = 1024).
+std::uint64_t ParseByteSize(const std::string& text) {
+  std::string digits = text;
+  std::uint64_t unit = 1;
+  if (!digits.empty()) {
+    const char suffix = digits.back();
+    const char* units = "KMGT";
+    for (int i = 0; units[i] != '\0'; ++i) {
+      if (suffix == units[i] || suffix == units[i] + ('a' - 'A')) {
+        unit = std::uint64_t{1} << (10 * (i + 1));
+        digits.pop_back();
+      }
+    }
+  }
+  const std::uint64_t count = ParseUnsigned(digits, "--max-file-size");
+  CFPLAN_THROW_UNLESS(count >= 1 && count <= std::numeric_limits<std::uint64_t>::max() / unit,
+                      "--max-file-size: ", text, " is out of range (1 byte to 16E)");
+  return count * unit;
+}
+
+std::string RangeText(const RealRange& range) {
+  const bool low = range.min != std::numeric_limits<double>::lowest();
+  const bool high = range.max != std::numeric_limits<double>::max();
+  if (low && high) {
+    return internal::StrCat(range.open_min ? "(" : "[", CompactNumber(range.min), ", ",
+                            CompactNumber(range.max), range.open_max ? ")" : "]");
+  }
+  if (low) return internal::StrCat(range.open_min ? "> " : ">= ", CompactNumber(range.min));
+  if (high) return internal::StrCat(range.open_max ? "< " : "<= ", CompactNumber(range.max));
+  return "finite";
+}
+
+}  // namespace
 
 void AddCommonOptions(CLI::App& app, CommonOptions* options) {
-  app.add_option("--seed", options->seed, "Seed of the random generator")->capture_default_str();
+  app.add_option_function<std::string>(
+         "--seed",
+         [options](const std::string& text) {
+           try {
+             options->seed = ParseUnsigned(text, "--seed");
+           } catch (const InputError& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "Seed of the random generator (0 to 18446744073709551615)")
+      ->type_name("UINT64")
+      ->default_str("0");
+  app.add_option_function<std::string>(
+         "--max-file-size",
+         [options](const std::string& text) {
+           try {
+             options->max_file_bytes = ParseByteSize(text);
+           } catch (const InputError& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "Largest input file (scenario or mesh) read, in bytes or with a suffix K, M, G "
+         "(default: 256K for scenario files, 1G for meshes)")
+      ->type_name("SIZE");
   CLI::Option* verbose =
       app.add_flag("-v,--verbose", options->verbosity, "Log more (-v debug, -vv trace) to stderr");
   app.add_flag("--quiet", options->quiet, "Print only errors on stderr, no progress bar")
@@ -33,20 +91,92 @@ void ApplyCommonOptions(const CommonOptions& options, const std::string& command
   Logger().debug("{}: seed {}", command, options.seed);
 }
 
+CLI::Option* AddRealOption(CLI::App& app, const std::string& name, double* value,
+                           const std::string& description, const RealRange& range) {
+  const std::string option = name.substr(name.rfind(',') + 1);  // "--k" of "-k,--k"
+  return app
+      .add_option_function<std::string>(
+          name,
+          [value, option, range](const std::string& text) {
+            double parsed = 0.0;
+            try {
+              parsed = ParseReal(text, option);
+            } catch (const InputError& e) {
+              throw CLI::ValidationError(e.what());
+            }
+            const bool above = range.open_min ? parsed > range.min : parsed >= range.min;
+            const bool below = range.open_max ? parsed < range.max : parsed <= range.max;
+            if (!above || !below) {
+              throw CLI::ValidationError(internal::StrCat(option, ": ", text,
+                                                          " is out of range (must be ",
+                                                          RangeText(range), ")"));
+            }
+            *value = parsed;
+          },
+          description + " (" + RangeText(range) + ")")
+      ->type_name("NUMBER")
+      ->default_str(CompactNumber(*value));
+}
+
+CLI::Option* AddIntegerOption(CLI::App& app, const std::string& name, int* value,
+                              const std::string& description, int min, int max) {
+  const std::string option = name.substr(name.rfind(',') + 1);
+  return app
+      .add_option_function<std::string>(
+          name,
+          [value, option, min, max](const std::string& text) {
+            try {
+              *value = static_cast<int>(ParseInteger(text, option, min, max));
+            } catch (const InputError& e) {
+              throw CLI::ValidationError(e.what());
+            }
+          },
+          description)
+      ->type_name("INT")
+      ->default_str(std::to_string(*value));
+}
+
+ScenarioLoadParams LoadParams(const CommonOptions& options) {
+  ScenarioLoadParams params;
+  if (options.max_file_bytes) {
+    params.max_file_bytes = *options.max_file_bytes;
+    params.max_mesh_file_bytes = *options.max_file_bytes;
+  }
+  return params;
+}
+
+Scenario LoadScenarioFile(const std::string& path, const CommonOptions& options) {
+  return LoadScenario(path, LoadParams(options));
+}
+
 void AddOutputOptions(CLI::App& app, OutputOptions* options) {
   app.add_flag("--json", options->json, "Print JSON instead of text");
-  app.add_option("--out", options->out, "Also write the JSON document to FILE (atomically)")
+  app.add_option("--out", options->out,
+                 "Also write the JSON document to FILE (a regular file; written atomically)")
       ->type_name("FILE");
 }
 
-void Emit(const OutputOptions& options, const nlohmann::json& document, const std::string& text) {
-  if (!options.out.empty()) WriteFileAtomically(options.out, document.dump(2) + "\n");
-  if (options.json) {
-    std::cout << document.dump(2) << "\n";
-  } else {
-    std::cout << text;
-  }
+StagedFile* StageOutput(OutputTransaction& outputs, const std::string& path, const char* option) {
+  if (path.empty()) return nullptr;
+  return &outputs.Stage(path, option);
+}
+
+void Emit(const OutputOptions& options, OutputTransaction& outputs, StagedFile* out,
+          const nlohmann::json& document, const std::string& text) {
+  const std::string json = JsonText(document);
+  if (out != nullptr) out->Write(json);
+  outputs.Commit();
+  std::cout << (options.json ? json : text);
   std::cout.flush();
+}
+
+void Emit(const OutputOptions& options, const nlohmann::json& document, const std::string& text) {
+  OutputTransaction outputs;
+  Emit(options, outputs, StageOutput(outputs, options.out, "--out"), document, text);
+}
+
+std::string JsonText(const nlohmann::json& document) {
+  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
@@ -71,11 +201,55 @@ std::string DofText(const DegreesOfFreedom& dof) {
   return out.str();
 }
 
-Eigen::Isometry3d PoseOrStart(const std::string& pose_text, const Scenario& scenario) {
-  if (!pose_text.empty()) return ParsePose(pose_text, "--pose");
-  CFPLAN_THROW_UNLESS(scenario.start.X_BA.has_value(), scenario.path,
-                      ": no --pose given and the scenario has no start.pose");
-  return *scenario.start.X_BA;
+Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
+                             const std::optional<Eigen::Isometry3d>& fallback,
+                             const Scenario& scenario, const char* key, const ContactPair& pair) {
+  if (text.empty()) {
+    CFPLAN_THROW_UNLESS(fallback.has_value(), scenario.path, ": no ", option,
+                        " given and the scenario has no ", key);
+    return *fallback;  // ScenarioContactPair checked its range
+  }
+  const Eigen::Isometry3d X = ParsePose(text, option);
+  CheckPoseRange(pair, X, option);
+  return X;
+}
+
+ContactFormation CfOption(const std::string& text, const char* option, const ContactPair& pair) {
+  try {
+    return ContactFormation::Parse(text, &pair.moving(), &pair.fixed());
+  } catch (const InputError& e) {
+    throw InputError(std::string(option) + ": " + e.what());
+  }
+}
+
+std::string InvalidConfigurationReason(const ContactPair& pair, const ContactFormation& cf,
+                                       const Eigen::Isometry3d& X_BA, bool check_global) {
+  const ValidityReport report = CheckConfiguration(pair, cf, X_BA, check_global);
+  if (report.valid) return "";
+  std::vector<std::string> reasons;
+  if (!report.cf_matches) {
+    const ContactFormation& found = report.identified.cf;
+    reasons.push_back(found.empty() ? "A does not touch B there"
+                                    : "the CF that holds there is '" + found.ToString() + "'");
+  }
+  if (!report.identified.degenerate.empty()) {
+    std::string list;
+    for (const Contact& c : report.identified.degenerate) {
+      list += (list.empty() ? "" : ", ") + std::string(ContactTypeName(c.type)) + " " +
+              c.ToString();
+    }
+    reasons.push_back("it has degenerate contacts (" + list + ")");
+  }
+  if (!report.locally_valid) {
+    reasons.push_back("A penetrates B locally (through an element of '" + cf.ToString() +
+                      "' or one next to it)");
+  }
+  if (check_global && !report.globally_valid) reasons.push_back("A and B overlap");
+  std::string text;
+  for (std::size_t i = 0; i < reasons.size(); ++i) {
+    text += (i == 0 ? "" : i + 1 == reasons.size() ? " and " : ", ") + reasons[i];
+  }
+  return text;
 }
 
 DegreesOfFreedom DofOf(const ContactPair& pair, const ContactFormation& cf,

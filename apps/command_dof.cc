@@ -17,26 +17,26 @@ class DofCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--cf", cf_text_,
-                   "CF such as A.f0-B.f1+A.e3-B.f2 (default: the scenario's start.cf, else the CF "
-                   "identified at the pose)");
+    cf_option_ = app.add_option(
+        "--cf", cf_text_,
+        "CF such as A.f0-B.f1+A.e3-B.f2; '' is the empty CF, no contact (default: the "
+        "scenario's start.cf, else the CF identified at the pose)");
     app.add_option("--pose", pose_text_,
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     AddOutputOptions(app, &output_);
   }
 
-  int Run(const CommonOptions&) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
-    const Eigen::Isometry3d X_BA = PoseOrStart(pose_text_, scenario);
+  int Run(const CommonOptions& common) override {
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
+    const Eigen::Isometry3d X_BA =
+        PoseOption(pose_text_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
     ContactFormation cf;
     std::string cf_source;
-    if (!cf_text_.empty()) {
-      try {
-        cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
-      } catch (const InputError& e) {
-        throw InputError(std::string("--cf: ") + e.what());
-      }
+    if (cf_option_->count() > 0) {
+      cf = CfOption(cf_text_, "--cf", pair);
       cf_source = "--cf";
     } else if (scenario.start.cf) {
       cf = *scenario.start.cf;
@@ -66,13 +66,14 @@ class DofCommand final : public Command {
       text << "note: the CF identified at this pose is "
            << (report.identified.cf.empty() ? "(none)" : report.identified.cf.ToString()) << "\n";
     }
-    Emit(output_, document, text.str());
+    Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;
   }
 
  private:
   std::string scenario_path_;
   std::string cf_text_;
+  CLI::Option* cf_option_ = nullptr;
   std::string pose_text_;
   OutputOptions output_;
 };

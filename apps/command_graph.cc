@@ -53,43 +53,29 @@ class GraphCommand final : public Command {
     app.add_option("--goal-pose", pose_text_,
                    "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
                    "goal.pose)");
-    app.add_option("--goal-cf", cf_text_,
-                   "Goal CF (default: the scenario's goal.cf, else the CF identified at the goal "
-                   "pose)");
-    app.add_option("--lmc-walks", lmc_walks_,
-                   "Guarded-motion walks from the goal pose whose CFs become further goals "
-                   "(default: 16 when the goal pose has no contact, else 0)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--max-nodes", max_nodes_, "Stop growing the graph at this many CFs")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    cf_option_ = app.add_option(
+        "--goal-cf", cf_text_,
+        "Goal CF; '' is the empty CF, no contact (default: the scenario's goal.cf, else the CF "
+        "identified at the goal pose)");
+    AddIntegerOption(app, "--lmc-walks", &lmc_walks_,
+                     "Guarded-motion walks from the goal pose whose CFs become further goals "
+                     "(default: 16 when the goal pose has no contact, else 0)",
+                     0)
+        ->default_str("auto");
+    AddIntegerOption(app, "--max-nodes", &max_nodes_, "Stop growing the graph at this many CFs", 1);
     app.add_option("--dot", dot_path_, "GraphViz DOT output file (written atomically)");
     app.add_option("--graphml", graphml_path_, "GraphML output file (written atomically)");
     AddOutputOptions(app, &output_);
   }
 
   int Run(const CommonOptions& common) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    StagedFile* dot = StageOutput(outputs, dot_path_, "--dot");
+    StagedFile* graphml = StageOutput(outputs, graphml_path_, "--graphml");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
-    GoalCf goal;
-    if (!pose_text_.empty()) {
-      goal.seed_X_BA = ParsePose(pose_text_, "--goal-pose");
-    } else {
-      CFPLAN_THROW_UNLESS(scenario.goal.X_BA.has_value(), scenario.path,
-                          ": no --goal-pose given and the scenario has no goal.pose");
-      goal.seed_X_BA = *scenario.goal.X_BA;
-    }
-    if (!cf_text_.empty()) {
-      try {
-        goal.cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
-      } catch (const InputError& e) {
-        throw InputError(std::string("--goal-cf: ") + e.what());
-      }
-    } else if (pose_text_.empty() && scenario.goal.cf) {
-      goal.cf = *scenario.goal.cf;
-    } else {
-      goal.cf = Identify(pair, goal.seed_X_BA).cf;
-    }
+    const GoalCf goal = Goal(scenario, pair);
     RandomGenerator rng(common.seed);
     // Goals: the goal CF, and the CFs that guarded motions from the goal reach (always when the
     // goal pose has no contact, e.g. a peg seated in its hole with clearance).
@@ -127,10 +113,8 @@ class GraphCommand final : public Command {
     document["seed"] = common.seed;
     document["goal"] = {{"cf", goal.cf.ToString()}, {"pose", PoseJson(goal.seed_X_BA)}};
     document["lmc"] = lmc_json;
-    if (!dot_path_.empty()) WriteFileAtomically(dot_path_, ContactStateGraphToDot(result.graph));
-    if (!graphml_path_.empty()) {
-      WriteFileAtomically(graphml_path_, ContactStateGraphToGraphMl(result.graph));
-    }
+    if (dot != nullptr) dot->Write(ContactStateGraphToDot(result.graph));
+    if (graphml != nullptr) graphml->Write(ContactStateGraphToGraphMl(result.graph));
     std::ostringstream text;
     text << "goal: " << (goal.cf.empty() ? "(no contact)" : goal.cf.ToString()) << " at "
          << PoseText(goal.seed_X_BA) << "\n";
@@ -148,14 +132,38 @@ class GraphCommand final : public Command {
       text << "  " << i << "  " << n.cf.TypeSummary() << "  " << n.cf.ToString() << "  dof "
            << DofText(n.dof) << (n.goal ? "  (goal)" : "") << "\n";
     }
-    Emit(output_, document, text.str());
+    Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;
   }
 
  private:
+  // The goal: --goal-pose or goal.pose, with --goal-cf, goal.cf (for goal.pose) or the CF
+  // identified there; a CF in contact must be a valid configuration at the pose.
+  GoalCf Goal(const Scenario& scenario, const ContactPair& pair) const {
+    GoalCf goal;
+    goal.seed_X_BA =
+        PoseOption(pose_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
+    std::string source = "its CF";
+    if (cf_option_->count() > 0) {
+      goal.cf = CfOption(cf_text_, "--goal-cf", pair);
+      source = "--goal-cf";
+    } else if (pose_text_.empty() && scenario.goal.cf) {
+      goal.cf = *scenario.goal.cf;
+      source = scenario.goal.cf_where;
+    } else {
+      goal.cf = Identify(pair, goal.seed_X_BA).cf;
+    }
+    if (goal.cf.empty()) return goal;
+    const std::string reason = InvalidConfigurationReason(pair, goal.cf, goal.seed_X_BA, false);
+    CFPLAN_THROW_UNLESS(reason.empty(), source, ": the goal pose ", PoseText(goal.seed_X_BA),
+                        " is not a valid configuration of '", goal.cf.ToString(), "': ", reason);
+    return goal;
+  }
+
   std::string scenario_path_;
   std::string pose_text_;
   std::string cf_text_;
+  CLI::Option* cf_option_ = nullptr;
   int max_nodes_ = 1000;
   int lmc_walks_ = -1;  // -1: automatic
   std::string dot_path_;

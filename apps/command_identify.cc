@@ -21,10 +21,13 @@ class IdentifyCommand final : public Command {
     AddOutputOptions(app, &output_);
   }
 
-  int Run(const CommonOptions&) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
-    const Eigen::Isometry3d X_BA = PoseOrStart(pose_text_, scenario);
+  int Run(const CommonOptions& common) override {
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
+    const Eigen::Isometry3d X_BA =
+        PoseOption(pose_text_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
     const Identification identified = Identify(pair, X_BA);
     const ValidityReport report = CheckConfiguration(pair, identified.cf, X_BA, true);
     const DegreesOfFreedom dof = DofOf(pair, identified.cf, X_BA);
@@ -59,7 +62,7 @@ class IdentifyCommand final : public Command {
     }
     text << "locally valid: " << (report.locally_valid ? "yes" : "no") << "\n"
          << "globally valid: " << (report.globally_valid ? "yes" : "no") << "\n";
-    Emit(output_, document, text.str());
+    Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;
   }
 

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "cfplan/core/input_file.h"
 #include "cfplan/core/mesh_import.h"
 #include "cfplan/core/polyhedron.h"
 #include "cli_common.h"
@@ -30,15 +31,19 @@ class InspectCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("MESH", mesh_, "Mesh file (OBJ, STL, OFF, PLY)")->required();
-    app.add_option("--import-tolerance", import_params_.relative_tolerance,
-                   "Weld/coplanarity tolerance relative to the bounding-box diagonal")
-        ->capture_default_str();
-    app.add_option("--scale", import_params_.scale, "Uniform scale applied at import")
-        ->capture_default_str();
+    AddRealOption(app, "--import-tolerance", &import_params_.relative_tolerance,
+                  "Weld/coplanarity tolerance relative to the bounding-box diagonal",
+                  {0.0, kMaxRelativeImportTolerance, true, true});
+    AddRealOption(app, "--scale", &import_params_.scale, "Uniform scale applied at import",
+                  {kMinPartScale, kMaxPartScale});
     AddOutputOptions(app, &output_);
   }
 
-  int Run(const CommonOptions&) override {
+  int Run(const CommonOptions& common) override {
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    if (common.max_file_bytes) import_params_.max_file_bytes = *common.max_file_bytes;
+    CheckInputFile(mesh_, import_params_.max_file_bytes, "mesh file");
     const Polyhedron P = LoadPolyhedron(mesh_, import_params_);
     int convex_edges = 0;
     for (const Edge& e : P.edges()) convex_edges += e.convex ? 1 : 0;
@@ -112,7 +117,7 @@ class InspectCommand final : public Command {
            << e.left.value() << " f" << e.right.value() << ", "
            << (e.convex ? "convex" : "concave") << ", length " << e.length << "\n";
     }
-    Emit(output_, document, text.str());
+    Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;
   }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,16 @@ enum ExitCode : int {
   kExitSuccess = 0,        ///< the command did what was asked
   kExitInternalError = 1,  ///< a bug or an unexpected system failure
   kExitBadInput = 2,       ///< bad input: a file, value or option (InputError, parse error)
-  kExitNoSolution = 3,     ///< the input is fine but there is no solution (no sample, no plan)
+  kExitNoSolution = 3,     ///< no solution within the budget (no sample, no plan, out of memory)
 };
 
-/// Options every command takes: `--seed`, `-v/--verbose`, `--quiet`.
+/// Options every command takes: `--seed`, `--max-file-size`, `-v/--verbose`, `--quiet`.
 struct CommonOptions {
   /// Seed of the command's RandomGenerator (logged at debug level).
   std::uint64_t seed = 0;
+  /// `--max-file-size`: the size limit of every input file [bytes]; unset: the defaults
+  /// (kDefaultMaxScenarioFileBytes for scenarios, ImportParams::max_file_bytes for meshes).
+  std::optional<std::uint64_t> max_file_bytes;
   /// Number of `-v`: 1 debug, 2 trace.
   int verbosity = 0;
   /// Only errors on stderr, no progress bar.

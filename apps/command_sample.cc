@@ -2,21 +2,24 @@
 //  [--seed S] --out samples.json [--vrml samples.wrl] [--vrml-max M]`: random contact
 // configurations of a CF (Ji & Xiao 2000, §3), as JSON and optionally VRML 2.0 (paper §4).
 
+#include <sys/statvfs.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <vector>
 
-#include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "sample_output.h"
 #include "cli_common.h"
 #include "command_registry.h"
 #include "progress_bar.h"
+#include "sample_output.h"
 
 namespace cfplan::app {
 namespace {
@@ -25,21 +28,20 @@ class SampleCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--cf", cf_text_,
-                   "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
+    cf_option_ = app.add_option(
+        "--cf", cf_text_, "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
     app.add_option("--seed-pose", pose_text_,
                    "Seed configuration x,y,z,qw,qx,qy,qz satisfying the CF (default: the "
                    "scenario's start.pose)");
-    app.add_option("-n,--count", count_, "Number of samples")->required()->check(CLI::NonNegativeNumber);
+    AddIntegerOption(app, "-n,--count", &count_, "Number of samples", 0)->required();
     app.add_option("--strategy", strategy_text_,
                    "direct (Direct Calculation wherever a range is computable), resample or "
                    "converge (the paper's Hybrid Method)")
         ->capture_default_str()
         ->check(CLI::IsMember({"direct", "resample", "converge"}));
-    app.add_option("--k", k_, "Convergent-iteration factor in (0, 1)")->capture_default_str();
-    app.add_option("--max-tries", max_tries_, "Candidates tried per sample before giving up")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    AddRealOption(app, "--k", &k_, "Convergent-iteration factor", {0.0, 1.0, true, true});
+    AddIntegerOption(app, "--max-tries", &max_tries_,
+                     "Candidates tried per sample before giving up", 1);
     app.add_flag("--projection", projection_,
                  "Sample by projection onto the constraint manifold instead of the paper's method");
     app.add_flag("--global", global_, "Require globally valid samples (no overlap anywhere)");
@@ -47,103 +49,122 @@ class SampleCommand final : public Command {
                  "Also check with identification the samples that are valid by construction");
     app.add_option("--out", out_path_, "JSON output file (written atomically)")->required();
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A at the samples");
-    app.add_option("--vrml-max", vrml_max_, "Largest number of samples drawn in the VRML file")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    AddIntegerOption(app, "--vrml-max", &vrml_max_,
+                     "Largest number of samples drawn in the VRML file", 1);
   }
 
   int Run(const CommonOptions& common) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, out_path_, "--out");
+    StagedFile* vrml = StageOutput(outputs, vrml_path_, "--vrml");
+    CheckFreeSpace(out_path_, static_cast<std::uint64_t>(count_) * kMaxSampleJsonBytes);
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
-    Eigen::Isometry3d seed_pose;
-    if (!pose_text_.empty()) {
-      seed_pose = ParsePose(pose_text_, "--seed-pose");
-    } else {
-      CFPLAN_THROW_UNLESS(scenario.start.X_BA.has_value(), scenario.path,
-                          ": no --seed-pose given and the scenario has no start.pose");
-      seed_pose = *scenario.start.X_BA;
+    const SampleRequest request = Request(scenario, pair);
+
+    // Sample in chunks (each continuing from the last sample, same generator) for the progress
+    // bar and bounded memory: the samples go to the file as they come. The result does not
+    // depend on the chunk size.
+    RandomGenerator rng(common.seed);
+    SamplesJsonWriter writer(*out, request, common.seed);
+    const std::vector<std::size_t> shown = VrmlInstanceIndices(count_, vrml_max_);
+    std::vector<Eigen::Isometry3d> instances;
+    SampleStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    {
+      ProgressBar progress("sample", count_, common.quiet);
+      SampleRequest part_request = request;
+      int done = 0;
+      do {  // once with count 0: the sampler still checks the seed
+        part_request.count = std::min(std::clamp(count_ / 100, 1, kMaxChunk), count_ - done);
+        const SampleResult part = SampleContacts(pair, part_request, rng);
+        AccumulateStats(part.stats, &stats);
+        if (part.status == SampleStatus::kSeedInvalid) throw InputError("--seed-pose: " + part.message);
+        if (part.status != SampleStatus::kOk) {
+          std::fprintf(stderr, "cfplan: no sample (%s): %s\n", SampleStatusName(part.status).c_str(),
+                       part.message.c_str());
+          return kExitNoSolution;  // nothing written
+        }
+        writer.Add(part.samples);
+        for (std::size_t i = 0; i < part.samples.size(); ++i) {
+          const std::size_t index = static_cast<std::size_t>(done) + i;
+          if (std::binary_search(shown.begin(), shown.end(), index)) {
+            instances.push_back(part.samples[i]);
+          }
+        }
+        done += part_request.count;
+        if (!part.samples.empty()) part_request.seed_X_BA = part.samples.back();
+        progress.Advance(part_request.count);
+      } while (done < count_);
     }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    writer.Finish(stats);
+    if (vrml != nullptr) vrml->Write(SamplesVrml(pair, instances, count_));
+    outputs.Commit();
+
+    std::ostringstream text;
+    text << "cf: " << request.cf.ToString() << "\n"
+         << "status: ok\n"
+         << "samples: " << count_ << " in " << seconds << " s\n"
+         << "tries: " << stats.tries << ", rejections: " << stats.rejections
+         << ", convergent iterations max " << stats.convergent_iterations_max
+         << ", resamplings max " << stats.resamplings_max << "\n"
+         << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
+    if (!common.quiet) std::fputs(text.str().c_str(), stdout);
+    return kExitSuccess;
+  }
+
+ private:
+  // Largest chunk of samples held in memory at once.
+  static constexpr int kMaxChunk = 1000;
+
+  // What to sample: --cf (else the CF identified at the seed pose) from --seed-pose (else the
+  // scenario's start.pose), which must be a valid configuration of it.
+  SampleRequest Request(const Scenario& scenario, const ContactPair& pair) const {
     SampleRequest request;
-    if (!cf_text_.empty()) {
-      try {
-        request.cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
-      } catch (const InputError& e) {
-        throw InputError(std::string("--cf: ") + e.what());
-      }
+    request.seed_X_BA =
+        PoseOption(pose_text_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair);
+    const std::string pose_source = pose_text_.empty() ? "start.pose" : "--seed-pose";
+    if (cf_option_->count() > 0) {
+      request.cf = CfOption(cf_text_, "--cf", pair);
+      CFPLAN_THROW_UNLESS(!request.cf.empty(), "--cf: '", cf_text_,
+                          "' is the empty CF (no contact), which has no contact configurations; "
+                          "give a CF with PCs, or no --cf for the CF at the seed pose");
     } else {
-      request.cf = Identify(pair, seed_pose).cf;
-      CFPLAN_THROW_UNLESS(!request.cf.empty(), "--seed-pose: A does not touch B at ",
-                          PoseText(seed_pose), "; give a seed pose in contact or --cf");
+      request.cf = Identify(pair, request.seed_X_BA).cf;
+      CFPLAN_THROW_UNLESS(!request.cf.empty(), pose_source, ": A does not touch B at ",
+                          PoseText(request.seed_X_BA), "; give a seed pose in contact or --cf");
     }
-    CFPLAN_THROW_UNLESS(k_ > 0.0 && k_ < 1.0, "--k: ", k_, " is not in (0, 1)");
-    request.seed_X_BA = seed_pose;
+    const std::string reason =
+        InvalidConfigurationReason(pair, request.cf, request.seed_X_BA, global_);
+    CFPLAN_THROW_UNLESS(reason.empty(), pose_source, ": the seed pose ",
+                        PoseText(request.seed_X_BA), " is not a valid configuration of '",
+                        request.cf.ToString(), "'", global_ ? " (--global)" : "", ": ", reason);
     request.strategy = ParseSampleStrategy(strategy_text_);
     request.k = k_;
+    request.count = count_;
     request.max_tries_per_sample = max_tries_;
     request.globally_valid = global_;
     request.verify_direct = verify_;
     request.method = projection_ ? SampleMethod::kProjection : SampleMethod::kAuto;
-
-    // Sample in chunks (each continuing from the last sample, same generator) for the progress
-    // bar; the result does not depend on the chunk size.
-    RandomGenerator rng(common.seed);
-    SampleResult result;
-    const auto start = std::chrono::steady_clock::now();
-    {
-      ProgressBar progress("sample", count_, common.quiet);
-      const int chunk = std::max(1, count_ / 100);
-      int done = 0;
-      Eigen::Isometry3d from = seed_pose;
-      while (done < count_) {
-        request.seed_X_BA = from;
-        request.count = std::min(chunk, count_ - done);
-        SampleResult part = SampleContacts(pair, request, rng);
-        AccumulateStats(part.stats, &result.stats);
-        result.samples.insert(result.samples.end(), part.samples.begin(), part.samples.end());
-        result.status = part.status;
-        result.message = part.message;
-        if (part.status != SampleStatus::kOk) break;
-        done += request.count;
-        if (!result.samples.empty()) from = result.samples.back();
-        progress.Advance(request.count);
-      }
-      if (count_ == 0) {
-        request.count = 0;
-        SampleResult part = SampleContacts(pair, request, rng);  // still checks the seed
-        result.status = part.status;
-        result.message = part.message;
-      }
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    request.seed_X_BA = seed_pose;
-    request.count = count_;
-
-    const nlohmann::json document = SamplesJson(request, common.seed, result);
-    WriteFileAtomically(out_path_, document.dump(2) + "\n");
-    if (!vrml_path_.empty()) {
-      WriteFileAtomically(vrml_path_, SamplesVrml(pair, result.samples, vrml_max_));
-    }
-    std::ostringstream text;
-    text << "cf: " << request.cf.ToString() << "\n"
-         << "status: " << SampleStatusName(result.status)
-         << (result.message.empty() ? "" : " (" + result.message + ")") << "\n"
-         << "samples: " << result.samples.size() << " of " << count_ << " in " << seconds
-         << " s\n"
-         << "tries: " << result.stats.tries << ", rejections: " << result.stats.rejections
-         << ", convergent iterations max " << result.stats.convergent_iterations_max
-         << ", resamplings max " << result.stats.resamplings_max << "\n"
-         << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
-    if (!common.quiet) std::fputs(text.str().c_str(), stdout);
-    switch (result.status) {
-      case SampleStatus::kOk: return kExitSuccess;
-      case SampleStatus::kSeedInvalid: return kExitBadInput;
-      default: return kExitNoSolution;
-    }
+    return request;
   }
 
- private:
+  // Refuses up front a file that cannot fit: `bytes` more than the file system of `path` has.
+  static void CheckFreeSpace(const std::string& path, std::uint64_t bytes) {
+    const std::size_t slash = path.find_last_of('/');
+    const std::string directory =
+        slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    struct statvfs info;
+    if (::statvfs(directory.c_str(), &info) != 0) return;  // staging already vetted the path
+    const std::uint64_t free = static_cast<std::uint64_t>(info.f_bavail) * info.f_frsize;
+    CFPLAN_THROW_UNLESS(bytes <= free, "--count: the samples need up to ", bytes >> 20,
+                        " MiB in '", directory, "', which has ", free >> 20, " MiB free");
+  }
+
   std::string scenario_path_;
+  CLI::Option* cf_option_ = nullptr;
   std::string cf_text_;
   std::string pose_text_;
   int count_ = 0;

@@ -1,8 +1,13 @@
 // The `cfplan` command-line tool: builds the command tree from the registered commands, parses
 // the arguments, runs the chosen command and maps failures to exit codes.
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <map>
 #include <memory>
 #include <string>
@@ -10,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
 #include "cli_common.h"
 #include "command_registry.h"
@@ -21,7 +27,38 @@ constexpr const char* kExitCodeHelp =
     "  0  success\n"
     "  1  internal error (a bug or an unexpected system failure)\n"
     "  2  bad input (unreadable or invalid file, bad value or option)\n"
-    "  3  no solution (e.g. no sample or no plan within the budget)\n";
+    "  3  no solution (e.g. no sample or no plan within the budget, out of memory)\n";
+
+constexpr const char* kOutOfMemory =
+    "cfplan: out of memory: the command needs more memory than the process may use (ulimit -v); "
+    "nothing was written\n";
+
+// Writes a constant message without allocating (the heap may be exhausted).
+void WriteToStderr(const char* message) {
+  const ssize_t ignored = ::write(2, message, std::strlen(message));
+  (void)ignored;
+}
+
+// std::terminate: an exception escaped a destructor, a noexcept function or a thread. Out of
+// memory is still exit 3 with a message; anything else is a bug. Temporaries are removed first.
+[[noreturn]] void OnTerminate() {
+  bool out_of_memory = false;
+  if (const std::exception_ptr exception = std::current_exception()) {
+    try {
+      std::rethrow_exception(exception);
+    } catch (const std::bad_alloc&) {
+      out_of_memory = true;
+    } catch (...) {
+    }
+  }
+  cfplan::RemoveOutputTemporaries();
+  if (out_of_memory) {
+    WriteToStderr(kOutOfMemory);
+    std::_Exit(cfplan::app::kExitNoSolution);
+  }
+  WriteToStderr("cfplan: internal error: an exception escaped (std::terminate)\n");
+  std::abort();
+}
 
 struct CommandSlot {
   CLI::App* app = nullptr;
@@ -82,6 +119,9 @@ int Main(int argc, char** argv) {
     } catch (const cfplan::InputError& e) {
       std::cerr << "cfplan: error: " << e.what() << "\n";
       return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      WriteToStderr(kOutOfMemory);
+      return cfplan::app::kExitNoSolution;
     } catch (const std::exception& e) {
       std::cerr << "cfplan: internal error: " << e.what() << "\n";
       return kExitInternalError;
@@ -94,8 +134,13 @@ int Main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::set_terminate(OnTerminate);
+  cfplan::RemoveOutputTemporariesOnSignals();
   try {
     return Main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    WriteToStderr(kOutOfMemory);
+    return cfplan::app::kExitNoSolution;
   } catch (const std::exception& e) {
     std::cerr << "cfplan: internal error: " << e.what() << "\n";
     return cfplan::app::kExitInternalError;

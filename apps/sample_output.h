@@ -1,5 +1,6 @@
 #pragma once
-// Output of `cfplan sample`: the JSON document and the VRML 2.0 scene (paper §4).
+// Output of `cfplan sample` (and the VRML of `cfplan plan`): the JSON document, written as the
+// samples arrive, and the VRML 2.0 scene (paper §4).
 
 #include <cstdint>
 #include <string>
@@ -8,20 +9,45 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "cfplan/core/atomic_file.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/sampling/contact_sampler.h"
 
 namespace cfplan::app {
 
-/// `{"cf", "seed", "seed_pose", "strategy", "k", "global", "count", "status", "message",
-/// "samples": [[x,y,z,qw,qx,qy,qz], ...], "stats": {...}}`; no timings, so the same seed gives
-/// byte-identical output.
-nlohmann::json SamplesJson(const SampleRequest& request, std::uint64_t seed,
-                           const SampleResult& result);
+/// Streams the JSON document of `cfplan sample` to a file: `{"cf", "count", "global", "k",
+/// "message", "method", "samples": [[x,y,z,qw,qx,qy,qz], ...], "seed", "seed_pose", "stats",
+/// "status", "strategy"}` — the bytes of nlohmann's dump(2) of that document, without ever
+/// holding the samples (memory does not grow with the count). No timings, so the same seed gives
+/// byte-identical output. Only a complete run is written, so `status` is "ok".
+class SamplesJsonWriter {
+ public:
+  /// @param file where the document goes; @param request, @param seed what is sampled.
+  SamplesJsonWriter(StagedFile& file, const SampleRequest& request, std::uint64_t seed);
+  /// Appends samples, in draw order.
+  void Add(const std::vector<Eigen::Isometry3d>& samples);
+  /// Writes the rest of the document (the counters of the whole run).
+  void Finish(const SampleStats& stats);
 
-/// A VRML 2.0 scene: B once, and A at up to `max_instances` of the samples (evenly spaced over
-/// the list, first and last included).
-std::string SamplesVrml(const ContactPair& pair, const std::vector<Eigen::Isometry3d>& samples,
-                        int max_instances);
+ private:
+  nlohmann::json Document(const SampleStats& stats) const;
+
+  StagedFile& file_;
+  SampleRequest request_;
+  std::uint64_t seed_;
+  std::size_t written_ = 0;
+};
+
+/// Upper bound of the bytes SamplesJsonWriter writes per sample (for a disk-space check).
+inline constexpr std::uint64_t kMaxSampleJsonBytes = 240;
+
+/// Indices of the instances a VRML scene of `count` poses shows: at most `max_instances`, evenly
+/// spaced over [0, count), first and last included; sorted.
+std::vector<std::size_t> VrmlInstanceIndices(std::size_t count, int max_instances);
+
+/// A VRML 2.0 scene: B once, and A at each pose of `instances` (chosen by VrmlInstanceIndices
+/// out of `total` poses, a number the header comment states).
+std::string SamplesVrml(const ContactPair& pair, const std::vector<Eigen::Isometry3d>& instances,
+                        std::size_t total);
 
 }  // namespace cfplan::app

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "cfplan/core/atomic_file.h"
+
 namespace cfplan::internal {
 
 void AbortWithMessage(const char* condition, const char* file, int line,
@@ -10,6 +12,7 @@ void AbortWithMessage(const char* condition, const char* file, int line,
   std::fprintf(stderr, "cfplan: internal error: %s:%d: failed invariant '%s'%s%s\n", file, line,
                condition, message.empty() ? "" : ": ", message.c_str());
   std::fflush(stderr);
+  RemoveOutputTemporaries();  // no half-written output after a failed invariant
   std::abort();
 }
 

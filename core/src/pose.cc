@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/number_text.h"
 
 namespace cfplan {
 namespace {
@@ -43,15 +44,8 @@ Eigen::Isometry3d ParsePose(const std::string& text, const std::string& what) {
   while (in >> token) {
     CFPLAN_THROW_UNLESS(count < 7, what, ": expected 7 numbers x,y,z,qw,qx,qy,qz, got more in '",
                         text, "'");
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    CFPLAN_THROW_UNLESS(used == token.size(), what, ": '", token, "' is not a number (in '", text,
-                        "')");
+    // The one number grammar of cfplan (number_text.h), as in scenario files.
+    const double value = ParseReal(token, internal::StrCat(what, "[", count, "]"));
     values[count++] = value;
   }
   CFPLAN_THROW_UNLESS(count == 7, what, ": expected 7 numbers x,y,z,qw,qx,qy,qz, got ", count,

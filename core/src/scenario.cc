@@ -1,8 +1,8 @@
 #include "cfplan/core/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <utility>
@@ -11,9 +11,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/input_file.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/mesh_import.h"
+#include "cfplan/core/number_text.h"
 #include "cfplan/core/pose.h"
+#include "scenario_structure.h"
 
 namespace cfplan {
 namespace {
@@ -59,13 +62,18 @@ class ScenarioReader {
                           ": tolerance: expected a mapping with keys contact, import, angle");
       CheckKeys(tolerance, "tolerance", {"contact", "import", "angle"});
       if (tolerance["contact"]) {
-        scenario.relative_contact_tolerance = Positive(tolerance["contact"], "tolerance.contact");
+        scenario.relative_contact_tolerance = Positive(
+            tolerance["contact"], "tolerance.contact", kMaxRelativeContactTolerance,
+            " (relative to the larger bounding-box diagonal)");
       }
       if (tolerance["import"]) {
-        scenario.relative_import_tolerance = Positive(tolerance["import"], "tolerance.import");
+        scenario.relative_import_tolerance =
+            Positive(tolerance["import"], "tolerance.import", kMaxRelativeImportTolerance,
+                     " (relative to each mesh's bounding-box diagonal)");
       }
       if (tolerance["angle"]) {
-        scenario.angular_tolerance = Positive(tolerance["angle"], "tolerance.angle");
+        scenario.angular_tolerance =
+            Positive(tolerance["angle"], "tolerance.angle", kMaxAngularTolerance, " rad");
       }
     }
     return scenario;
@@ -102,22 +110,18 @@ class ScenarioReader {
 
   double Number(const YAML::Node& node, const std::string& key) const {
     CFPLAN_THROW_UNLESS(node.IsScalar(), Where(file_, node), ": ", key, ": expected a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      CFPLAN_THROW_UNLESS(false, Where(file_, node), ": ", key, ": '", node.Scalar(),
-                          "' is not a number");
-    }
-    CFPLAN_THROW_UNLESS(std::isfinite(value), Where(file_, node), ": ", key, ": '",
-                        node.Scalar(), "' is not a finite number");
-    return value;
+    // The one number grammar of cfplan (number_text.h), as in the CLI's options.
+    return ParseReal(node.Scalar(), Where(file_, node) + ": " + key);
   }
 
-  double Positive(const YAML::Node& node, const std::string& key) const {
+  // A number in (0, max), the name of its unit or reference after it in messages.
+  double Positive(const YAML::Node& node, const std::string& key, double max,
+                  const char* unit) const {
     const double value = Number(node, key);
     CFPLAN_THROW_UNLESS(value > 0.0, Where(file_, node), ": ", key, ": ", node.Scalar(),
                         " must be positive");
+    CFPLAN_THROW_UNLESS(value < max, Where(file_, node), ": ", key, ": ", node.Scalar(),
+                        " is too large: the range is (0, ", CompactNumber(max), ")", unit);
     return value;
   }
 
@@ -144,8 +148,17 @@ class ScenarioReader {
     std::error_code error;
     CFPLAN_THROW_UNLESS(fs::is_regular_file(part.mesh, error), Where(file_, mesh), ": ", key,
                         ".mesh: no such file '", part.mesh, "'");
-    if (node["pose"]) part.X_PM = Pose(node["pose"], key + ".pose");
-    if (node["scale"]) part.scale = Positive(node["scale"], key + ".scale");
+    if (node["pose"]) {
+      part.X_PM = Pose(node["pose"], key + ".pose");
+      part.pose_where = Where(file_, node["pose"]) + ": " + key + ".pose";
+    }
+    if (const YAML::Node scale = node["scale"]) {
+      part.scale = Number(scale, key + ".scale");
+      CFPLAN_THROW_UNLESS(part.scale >= kMinPartScale && part.scale <= kMaxPartScale,
+                          Where(file_, scale), ": ", key, ".scale: ", scale.Scalar(),
+                          " is outside [", CompactNumber(kMinPartScale), ", ",
+                          CompactNumber(kMaxPartScale), "]");
+    }
     return part;
   }
 
@@ -154,9 +167,13 @@ class ScenarioReader {
                         ": expected a mapping with keys 'pose' and/or 'cf'");
     CheckKeys(node, key, {"pose", "cf"});
     ScenarioState state;
-    if (node["pose"]) state.X_BA = Pose(node["pose"], key + ".pose");
+    if (node["pose"]) {
+      state.X_BA = Pose(node["pose"], key + ".pose");
+      state.pose_where = Where(file_, node["pose"]) + ": " + key + ".pose";
+    }
     if (const YAML::Node cf = node["cf"]) {
       const std::string text = String(cf, key + ".cf");
+      state.cf_where = Where(file_, cf) + ": " + key + ".cf";
       try {
         state.cf = ContactFormation::Parse(text);
       } catch (const InputError& e) {
@@ -185,12 +202,29 @@ Polyhedron Transformed(const Polyhedron& P, const Eigen::Isometry3d& X) {
   return Polyhedron::FromPolygons(points, faces, P.name());
 }
 
-Polyhedron LoadPart(const ScenarioPart& part, double relative_import_tolerance) {
+// A part's pose moves its mesh by at most kMaxPoseDistanceInDiagonals of the mesh's diagonal.
+void CheckPartPoseRange(const ScenarioPart& part, const Polyhedron& P, const char* key) {
+  const Eigen::Vector3d centre = P.bounding_box().center();
+  const double moved = (part.X_PM * centre - centre).stableNorm();
+  const double limit = kMaxPoseDistanceInDiagonals * P.diagonal();
+  CFPLAN_THROW_UNLESS(moved <= limit, part.pose_where.empty() ? key : part.pose_where,
+                      ": moves the mesh by ", CompactNumber(moved), ", more than ",
+                      CompactNumber(kMaxPoseDistanceInDiagonals),
+                      " x its bounding-box diagonal (", CompactNumber(P.diagonal()),
+                      "); coordinates that large lose the contact tolerance to rounding");
+}
+
+Polyhedron LoadPart(const ScenarioPart& part, const Scenario& scenario, const char* key) {
   ImportParams params;
-  params.relative_tolerance = relative_import_tolerance;
+  params.relative_tolerance = scenario.relative_import_tolerance;
   params.scale = part.scale;
+  params.max_file_bytes = scenario.max_mesh_file_bytes;
+  CheckInputFile(part.mesh, params.max_file_bytes, std::string(key) + ".mesh");
   Polyhedron P = LoadPolyhedron(part.mesh, params);
-  if (!part.X_PM.isApprox(Eigen::Isometry3d::Identity(), 0.0)) P = Transformed(P, part.X_PM);
+  if (!part.X_PM.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+    CheckPartPoseRange(part, P, key);
+    P = Transformed(P, part.X_PM);
+  }
   return P;
 }
 
@@ -200,8 +234,18 @@ void CheckCfIndices(const Scenario& scenario, const ScenarioState& state, const 
   try {
     ContactFormation::Parse(state.cf->ToString(), &A, &B);
   } catch (const InputError& e) {
-    throw InputError(internal::StrCat(scenario.path, ": ", key, ".cf: ", e.what()));
+    throw InputError(internal::StrCat(
+        state.cf_where.empty() ? scenario.path + ": " + key + ".cf" : state.cf_where, ": ",
+        e.what()));
   }
+}
+
+void CheckStatePose(const ContactPair& pair, const Scenario& scenario, const ScenarioState& state,
+                    const char* key) {
+  if (!state.X_BA) return;
+  CheckPoseRange(pair, *state.X_BA,
+                 state.pose_where.empty() ? scenario.path + ": " + key + ".pose"
+                                          : state.pose_where);
 }
 
 }  // namespace
@@ -209,6 +253,7 @@ void CheckCfIndices(const Scenario& scenario, const ScenarioState& state, const 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& path) {
   YAML::Node root;
   try {
+    internal::CheckScenarioStructure(yaml_text, path);
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw InputError(internal::StrCat(path, ":", e.mark.line + 1, ":", e.mark.column + 1,
@@ -220,23 +265,38 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& path) {
   return scenario;
 }
 
-Scenario LoadScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  CFPLAN_THROW_UNLESS(in && !fs::is_directory(path), "cannot read scenario file '", path, "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScenario(text.str(), path);
+Scenario LoadScenario(const std::string& path, const ScenarioLoadParams& params) {
+  const std::string text = ReadInputFile(path, params.max_file_bytes, "scenario file");
+  Scenario scenario = ParseScenario(text, path);
+  scenario.max_mesh_file_bytes = params.max_mesh_file_bytes;
+  return scenario;
 }
 
 ContactPair ScenarioContactPair(const Scenario& scenario) {
-  Polyhedron A = LoadPart(scenario.moving, scenario.relative_import_tolerance);
-  Polyhedron B = LoadPart(scenario.fixed, scenario.relative_import_tolerance);
+  Polyhedron A = LoadPart(scenario.moving, scenario, "moving");
+  Polyhedron B = LoadPart(scenario.fixed, scenario, "fixed");
   CheckCfIndices(scenario, scenario.start, "start", A, B);
   CheckCfIndices(scenario, scenario.goal, "goal", A, B);
   ContactPairParams params;
   params.relative_contact_tolerance = scenario.relative_contact_tolerance;
   params.angular_tolerance = scenario.angular_tolerance;
-  return ContactPair(std::move(A), std::move(B), params);
+  ContactPair pair(std::move(A), std::move(B), params);
+  CheckStatePose(pair, scenario, scenario.start, "start");
+  CheckStatePose(pair, scenario, scenario.goal, "goal");
+  return pair;
+}
+
+void CheckPoseRange(const ContactPair& pair, const Eigen::Isometry3d& X_BA,
+                    const std::string& what) {
+  const Eigen::Vector3d c_A = X_BA * pair.moving().bounding_box().center();
+  const double distance = (c_A - pair.fixed().bounding_box().center()).stableNorm();
+  const double diagonal = std::max(pair.moving().diagonal(), pair.fixed().diagonal());
+  const double limit = kMaxPoseDistanceInDiagonals * diagonal;
+  CFPLAN_THROW_UNLESS(distance <= limit, what, ": puts A ", CompactNumber(distance),
+                      " from B (between the bounding-box centres), more than ",
+                      CompactNumber(kMaxPoseDistanceInDiagonals),
+                      " x the larger bounding-box diagonal (", CompactNumber(diagonal),
+                      "); contacts cannot be decided that far out");
 }
 
 }  // namespace cfplan

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
@@ -65,6 +66,10 @@ int PoseMetric::StepsNeeded(const Eigen::Isometry3d& X, const Eigen::Isometry3d&
   const double by_translation = TranslationDistance(X, Y) / resolution.max_translation_step;
   const double by_rotation = RotationDistance(X, Y) / resolution.max_rotation_step;
   const double steps = std::ceil(std::max(by_translation, by_rotation));
+  // Converted only within int's range (a double beyond it is undefined behaviour): an absurdly
+  // fine resolution saturates, a NaN (never from validated poses) takes the most steps.
+  constexpr int kMostSteps = std::numeric_limits<int>::max();
+  if (std::isnan(steps) || steps >= static_cast<double>(kMostSteps)) return kMostSteps;
   return std::max(1, static_cast<int>(steps));
 }
 

@@ -3,6 +3,7 @@
 /// Mesh import: a triangulated OBJ, STL (ASCII or binary), OFF or PLY file into a Polyhedron with
 /// exact planar polygonal faces (DESIGN.md, Vocabulary).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct ImportParams {
   /// such slivers (left by T-junction repair in some exporters) are dropped before merging; the
   /// mesh must still close up without them.
   bool drop_degenerate_triangles = false;
+  /// Largest mesh file accepted [bytes] (bounded resources); a larger file is an error.
+  std::uint64_t max_file_bytes = std::uint64_t{1} << 30;
 };
 
 /// Loads a mesh file (format from its content/extension, via assimp) into a Polyhedron: welds

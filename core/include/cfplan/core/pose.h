@@ -20,8 +20,9 @@ using PoseArray = std::array<double, 7>;
 /// @throws InputError naming `what` when a number is not finite or the quaternion is not unit.
 Eigen::Isometry3d PoseFromArray(const PoseArray& values, const std::string& what = "pose");
 
-/// Parses `"x,y,z,qw,qx,qy,qz"` (commas and/or spaces) into a pose.
-/// @throws InputError naming `what` and the offending text.
+/// Parses `"x,y,z,qw,qx,qy,qz"` (commas and/or spaces) into a pose; each number as in
+/// number_text.h (the grammar of scenario files too).
+/// @throws InputError naming `what` (and `what[i]` for a bad number) and the offending text.
 Eigen::Isometry3d ParsePose(const std::string& text, const std::string& what = "pose");
 
 /// `[x, y, z, qw, qx, qy, qz]` of a pose, with qw >= 0 (the canonical one of ±q).

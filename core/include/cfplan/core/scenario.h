@@ -13,9 +13,14 @@
 /// goal:  {pose: [...], cf: "..."}
 /// tolerance: {contact: 1e-9, import: 1e-5, angle: 1e-9}  # relative to the bbox diagonal; rad
 /// ```
-/// Mesh paths are relative to the scenario file. Unknown keys and bad values are errors that name
-/// the file, the line and the key path (e.g. `goal.pose[3]`).
+/// Mesh paths are relative to the scenario file. Unknown keys, duplicate keys (at any level),
+/// more than one YAML document and bad values are errors that name the file, the line and the key
+/// path (e.g. `goal.pose[3]`). Numbers follow number_text.h (the grammar of the CLI's options).
+/// Accepted ranges: tolerances in (0, 0.01), scales in [1e-6, 1e6], poses within
+/// kMaxPoseDistanceInDiagonals of the other part (checked by ScenarioContactPair, which knows the
+/// parts' sizes).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -23,9 +28,29 @@
 
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_pair.h"
+#include "cfplan/core/input_file.h"
+#include "cfplan/core/mesh_import.h"
 #include "cfplan/core/tolerances.h"
 
 namespace cfplan {
+
+/// Largest relative contact tolerance (`tolerance.contact`) and angular tolerance
+/// (`tolerance.angle`, rad) accepted; ContactPair's own limit.
+inline constexpr double kMaxRelativeContactTolerance = 1e-2;
+/// Largest angular tolerance [rad] accepted (`tolerance.angle`).
+inline constexpr double kMaxAngularTolerance = 1e-2;
+/// Largest relative import tolerance accepted (`tolerance.import`, `--import-tolerance`): welding
+/// vertices 1% of the diagonal apart already destroys any detail.
+inline constexpr double kMaxRelativeImportTolerance = 1e-2;
+/// Accepted range of a part's scale (`scale`, `--scale`): unit conversions, not overflows.
+inline constexpr double kMinPartScale = 1e-6;
+/// Largest part scale accepted.
+inline constexpr double kMaxPartScale = 1e6;
+/// Largest distance between A's and B's bounding-box centres a pose may give, in units of the
+/// larger bounding-box diagonal (and the largest translation of a part's own pose, in units of
+/// its mesh's diagonal). At 1e4 diagonals, rounding (1e4 x 2.2e-16) stays far below the default
+/// contact tolerance (1e-9 of the diagonal); much further, contacts cannot be decided at all.
+inline constexpr double kMaxPoseDistanceInDiagonals = 1e4;
 
 /// One part of a scenario: its mesh and where the mesh sits in the part's frame.
 struct ScenarioPart {
@@ -35,6 +60,9 @@ struct ScenarioPart {
   Eigen::Isometry3d X_PM = Eigen::Isometry3d::Identity();
   /// Uniform scale applied to the mesh's coordinates at import (unit conversion), > 0.
   double scale = 1.0;
+  /// "file:line:column: key" of the part's pose in the scenario file, for messages; "" when the
+  /// file gives no pose.
+  std::string pose_where;
 };
 
 /// A start or goal state: a pose of A in B and/or a CF; either may be absent.
@@ -44,6 +72,10 @@ struct ScenarioState {
   /// Contact formation, when given (indices are checked against the parts by
   /// ScenarioContactPair, not by LoadScenario).
   std::optional<ContactFormation> cf;
+  /// "file:line:column: key" of the pose in the scenario file, for messages ("" without one).
+  std::string pose_where;
+  /// "file:line:column: key" of the CF in the scenario file, for messages ("" without one).
+  std::string cf_where;
 };
 
 /// A loaded scenario file (a plain value).
@@ -70,22 +102,44 @@ struct Scenario {
   double relative_import_tolerance = kDefaultRelativeImportTolerance;
   /// `tolerance.angle`: angular tolerance [rad], > 0.
   double angular_tolerance = kDefaultAngularTolerance;
+  /// Size limit of each mesh file [bytes] applied by ScenarioContactPair (from
+  /// ScenarioLoadParams; not a key of the file).
+  std::uint64_t max_mesh_file_bytes = ImportParams{}.max_file_bytes;
+};
+
+/// Resource limits of LoadScenario.
+struct ScenarioLoadParams {
+  /// Largest scenario file accepted [bytes].
+  std::uint64_t max_file_bytes = kDefaultMaxScenarioFileBytes;
+  /// Largest mesh file accepted [bytes] (ImportParams::max_file_bytes of both parts).
+  std::uint64_t max_mesh_file_bytes = ImportParams{}.max_file_bytes;
 };
 
 /// Loads and validates a scenario file. Mesh files must exist (they are not imported here).
-/// @throws InputError naming the file, line and key path for an unreadable file, a YAML syntax
-///         error, an unknown or missing key, a wrong type, a bad pose (length, non-numeric,
-///         non-finite, non-unit quaternion), a non-positive tolerance or scale, a missing mesh
-///         file or a malformed CF.
-Scenario LoadScenario(const std::string& path);
+/// @throws InputError naming the file, line and key path for an unreadable file (not a regular
+///         file, larger than `params.max_file_bytes`), a YAML syntax error, more than one
+///         document, an unknown, duplicate or missing key, a wrong type, a bad pose (length,
+///         non-numeric, non-finite, non-unit quaternion), a tolerance or scale out of range, a
+///         missing mesh file or a malformed CF.
+Scenario LoadScenario(const std::string& path, const ScenarioLoadParams& params = {});
 
 /// The same from YAML text. @param path names the text in messages; relative mesh paths are
 /// resolved against its directory.
 Scenario ParseScenario(const std::string& yaml_text, const std::string& path);
 
-/// Imports both meshes (import tolerance, scale, part pose) and builds the ContactPair with the
-/// scenario's contact and angular tolerances; checks the start/goal CFs' indices against the parts.
-/// @throws InputError from mesh import (naming the mesh file) or for a CF index out of range.
+/// Imports both meshes (import tolerance, scale, part pose, size limit) and builds the
+/// ContactPair with the scenario's contact and angular tolerances; checks the start/goal CFs'
+/// indices against the parts and the part, start and goal poses with CheckPoseRange.
+/// @throws InputError from mesh import (naming the mesh file), for a CF index out of range or a
+///         pose out of range (naming the file, line and key).
 ContactPair ScenarioContactPair(const Scenario& scenario);
+
+/// Checks that a pose of A in B keeps A within kMaxPoseDistanceInDiagonals (times the larger
+/// bounding-box diagonal) of B, measured between the bounding-box centres, where contacts can
+/// still be decided. Every pose that enters cfplan (scenario keys, CLI options) is checked.
+/// @param what names the pose in messages (an option, or "file:line:col: start.pose").
+/// @throws InputError naming `what`, the distance and the limit.
+void CheckPoseRange(const ContactPair& pair, const Eigen::Isometry3d& X_BA,
+                    const std::string& what);
 
 }  // namespace cfplan

@@ -53,7 +53,8 @@ class PoseMetric {
   /// True when the step X -> Y is within `resolution` (both translation and rotation).
   bool WithinResolution(const Eigen::Isometry3d& X, const Eigen::Isometry3d& Y,
                         const PathResolution& resolution) const;
-  /// Number of equal steps that keep X -> Y within `resolution`, >= 1.
+  /// Number of equal steps that keep X -> Y within `resolution`, >= 1; saturates at INT_MAX
+  /// (a resolution absurdly fine for the distance; callers such as `cfplan plan` reject those).
   int StepsNeeded(const Eigen::Isometry3d& X, const Eigen::Isometry3d& Y,
                   const PathResolution& resolution) const;
   /// Half of A's bounding-box diagonal [model units]: the rotation weight of Distance.
