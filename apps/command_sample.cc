@@ -125,7 +125,8 @@ class SampleCommand final : public Command {
     SampleRequest request;
     request.seed_X_BA =
         PoseOption(pose_text_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair);
-    const std::string pose_source = pose_text_.empty() ? "start.pose" : "--seed-pose";
+    const std::string pose_source =
+        pose_text_.empty() ? scenario.start.pose_where : std::string("--seed-pose");
     if (cf_option_->count() > 0) {
       request.cf = CfOption(cf_text_, "--cf", pair);
       CFPLAN_THROW_UNLESS(!request.cf.empty(), "--cf: '", cf_text_,

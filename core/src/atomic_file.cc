@@ -66,7 +66,7 @@ struct OutputTarget {
 };
 
 OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix) {
-  CFPLAN_THROW_UNLESS(!path.empty(), prefix, "an empty file name");
+  CFPLAN_THROW_UNLESS(!path.empty(), prefix, "cannot write a file with an empty path");
   std::string directory, name;
   SplitPath(path, &directory, &name);
   CFPLAN_THROW_UNLESS(!name.empty() && name != "." && name != "..", prefix, "cannot write '",

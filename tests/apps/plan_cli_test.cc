@@ -108,7 +108,11 @@ TEST(CfplanPlan, StartCfThatDoesNotHoldIsBadInputAndWritesNothing) {
                                        "goal: {pose: [30, 40, 30, 1, 0, 0, 0]}\n");
   const auto run = RunCfplan({"plan", scenario, "--out", dir.File("p.json")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("start.cf 'A.f4-B.f5' does not hold"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(scenario + ":3:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("start.cf: 'A.f4-B.f5' is not a valid configuration at start.pose"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("the CF that holds there is 'A.f0-B.f4'"), std::string::npos) << run.err;
   EXPECT_EQ(dir.Entries(), std::vector<std::string>{"s.yaml"});
 }
 

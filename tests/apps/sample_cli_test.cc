@@ -1,12 +1,18 @@
 // End-to-end tests of `cfplan sample` and `cfplan bench sample`: the real binary on the bundled
 // scenarios, checking what it wrote (JSON samples judged by identification, VRML, exit codes).
 
+#include <sys/statvfs.h>
+
+#include <chrono>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
+#include "apps/cli_robustness.h"
 #include "test_utilities/cli_runner.h"
 
 namespace cfplan {
@@ -15,6 +21,7 @@ namespace {
 using testing::ReadTextFile;
 using testing::RunCfplan;
 using testing::TemporaryDirectory;
+using ::testing::HasSubstr;
 
 const std::string kCubeOnL = std::string(CFPLAN_DATA_DIR) + "/scenarios/cube_on_l.yaml";
 
@@ -56,14 +63,95 @@ TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
   EXPECT_EQ(dir.Entries().size(), 4u);  // a.json a.wrl b.json c.json, no temporaries
 }
 
-TEST(CfplanSample, SeedNotSatisfyingTheCfIsBadInput) {
+// Row 16 of issue 13: a seed pose that does not satisfy the CF is bad input that says why (also
+// with --quiet), and nothing is written.
+TEST(CfplanSample, SeedNotSatisfyingTheCfIsBadInputThatSaysWhy) {
   TemporaryDirectory dir;
-  const auto r = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f2", "--seed-pose",
-                            "50,40,35,1,0,0,0", "-n", "10", "--out", dir.File("s.json"), "--quiet"});
-  EXPECT_EQ(r.exit_code, 2);
-  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("s.json")));
-  EXPECT_EQ(doc["status"], "seed-invalid");
-  EXPECT_NE(doc["message"].get<std::string>().find("does not satisfy"), std::string::npos);
+  const auto apart = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f2", "--seed-pose",
+                                "50,40,35,1,0,0,0", "-n", "10", "--out", dir.File("s.json"),
+                                "--quiet"});
+  EXPECT_EQ(apart.exit_code, 2);
+  EXPECT_THAT(apart.err, HasSubstr("cfplan: error: --seed-pose: the seed pose 50,40,35,1,0,0,0 "
+                                   "is not a valid configuration of 'A.f0-B.f2': A does not "
+                                   "touch B there"));
+  // Two PCs that cannot hold together (the floor with two faces of the cube), from the
+  // scenario's start pose: the error names the scenario's key.
+  const auto impossible = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4+A.f1-B.f4", "-n",
+                                     "10", "--out", dir.File("s.json"), "--quiet"});
+  EXPECT_EQ(impossible.exit_code, 2);
+  EXPECT_THAT(impossible.err, HasSubstr(kCubeOnL + ":"));
+  EXPECT_THAT(impossible.err, HasSubstr("start.pose: the seed pose"));
+  EXPECT_THAT(impossible.err, HasSubstr("'A.f0-B.f4+A.f1-B.f4': the CF that holds there is "
+                                        "'A.f0-B.f4'"));
+  // Sunk into the floor.
+  const auto sunk = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4", "--seed-pose",
+                               "50,40,25,1,0,0,0", "-n", "10", "--out", dir.File("s.json"),
+                               "--vrml", dir.File("s.wrl"), "--quiet"});
+  EXPECT_EQ(sunk.exit_code, 2);
+  EXPECT_THAT(sunk.err, HasSubstr("--seed-pose: "));
+  EXPECT_THAT(sunk.err, HasSubstr("A penetrates B"));
+  const auto global = RunCfplan({"sample", kCubeOnL, "--seed-pose", "25,40,30,1,0,0,0", "-n",
+                                 "10", "--global", "--out", dir.File("s.json"), "--quiet"});
+  EXPECT_EQ(global.exit_code, 2);
+  EXPECT_THAT(global.err, HasSubstr("(--global)"));
+  EXPECT_THAT(global.err, HasSubstr("A and B overlap"));
+  EXPECT_TRUE(dir.Entries().empty());
+}
+
+// Row 10 of issue 13: samples stream to the file, so memory does not grow with the count: what
+// runs 1000 samples in a given address space runs 200000 in it too (holding the samples took
+// ~750 bytes each, 150 MB more here).
+TEST(CfplanSample, MemoryDoesNotGrowWithTheCount) {
+  if (testing::SanitizerBuild()) GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
+  TemporaryDirectory dir;
+  constexpr long kLimitKib = 150000;
+  const auto small = testing::RunCfplanWithMemoryLimit(
+      kLimitKib, {"sample", kCubeOnL, "-n", "1000", "--out", dir.File("small.json"), "--quiet"});
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  const auto large = testing::RunCfplanWithMemoryLimit(
+      kLimitKib, {"sample", kCubeOnL, "-n", "200000", "--out", dir.File("large.json"),
+                  "--vrml", dir.File("large.wrl"), "--quiet"});
+  ASSERT_EQ(large.exit_code, 0) << large.err;
+  const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("large.json")));
+  EXPECT_EQ(doc["samples"].size(), 200000u);
+  EXPECT_EQ(doc["stats"]["paper_samples"].get<int>() + doc["stats"]["projection_samples"].get<int>(),
+            200000);
+  EXPECT_EQ(dir.Entries().size(), 3u);
+}
+
+// Row 10 of issue 13: running out of memory is exit 3 with a message, never an abort, and leaves
+// no file.
+TEST(CfplanSample, OutOfMemoryIsExitThreeWithAMessage) {
+  if (testing::SanitizerBuild()) GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
+  TemporaryDirectory dir;
+  // A scenario of 1 MB of tiny YAML nodes takes yaml-cpp ~250 MB.
+  std::string yaml = "moving: {mesh: " + std::string(CFPLAN_DATA_DIR) +
+                     "/models/paper/cube.obj}\nfixed: {mesh: " + std::string(CFPLAN_DATA_DIR) +
+                     "/models/paper/l_shape.obj}\ndescription: [";
+  for (int i = 0; i < 500000; ++i) yaml += "1,";
+  testing::WriteTextFile(dir.File("big.yaml"), yaml + "1]\n");
+  const auto run = testing::RunCfplanWithMemoryLimit(
+      150000, {"sample", dir.File("big.yaml"), "-n", "5", "--max-file-size", "2M", "--out",
+               dir.File("s.json")});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("cfplan: out of memory"));
+  EXPECT_EQ(dir.Entries(), std::vector<std::string>{"big.yaml"});
+}
+
+// Row 10 of issue 13: a count whose file cannot fit on the disk is refused before any work.
+TEST(CfplanSample, CountThatCannotFitOnTheDiskIsRefusedUpFront) {
+  TemporaryDirectory dir;
+  struct statvfs info;
+  ASSERT_EQ(::statvfs(dir.path().c_str(), &info), 0);
+  const double free_bytes = static_cast<double>(info.f_bavail) * info.f_frsize;
+  if (free_bytes > 2147483647.0 * 240) GTEST_SKIP() << "more than 480 GB free";
+  const auto start = std::chrono::steady_clock::now();
+  const auto run =
+      RunCfplan({"sample", kCubeOnL, "-n", "2147483647", "--out", dir.File("s.json")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("cfplan: error: --count: the samples need up to "));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  EXPECT_TRUE(dir.Entries().empty());
 }
 
 TEST(CfplanSample, BadOptionsAreBadInput) {

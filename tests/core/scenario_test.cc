@@ -162,7 +162,7 @@ TEST(LoadScenario, NonPositiveToleranceOrScaleIsNamed) {
   CFPLAN_EXPECT_THROWS_MESSAGE(
       LoadScenario(files.Write("moving: {mesh: models/a.obj, scale: -2}\n"
                                "fixed: {mesh: models/b.stl}\n")),
-      "moving.scale: -2 must be positive");
+      "moving.scale: -2 is outside [1e-06, 1e+06]");
 }
 
 TEST(LoadScenario, BadUnitsCfOrTypeIsNamed) {
@@ -244,8 +244,143 @@ TEST(ScenarioContactPair, CfIndexOutOfRangeIsNamed) {
   WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\nfixed: {mesh: " +
                           PaperModel("l_shape.obj") + "}\ngoal: {cf: \"A.f0-B.f42\"}\n");
   const Scenario scenario = LoadScenario(path);
-  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(scenario), path + ": goal.cf: ");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(scenario), path + ":3:12: goal.cf: ");
   CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(scenario), "f42");
+}
+
+TEST(LoadScenario, DuplicateKeysAtEveryLevelNameTheKeyAndBothLines) {
+  ScenarioFiles files;
+  const std::string start = "start: {pose: [0, 0, 1, 1, 0, 0, 0]}\n";
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) +
+                                                        "moving: {mesh: models/b.stl}\n")),
+                               ":3:1: duplicate key 'moving' (first at 1:1)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) + start + start)),
+                               ":4:1: duplicate key 'start' (first at 3:1)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance: {contact: 1e-9, contact: 1e-8}\n")),
+      ":3:28: duplicate key 'tolerance.contact' (first at 3:13)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance:\n  angle: 1e-9\n  angle: 2e-9\n")),
+      ":5:3: duplicate key 'tolerance.angle' (first at 4:3)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write("moving: {mesh: models/a.obj, mesh: models/b.stl}\n"
+                               "fixed: {mesh: models/b.stl}\n")),
+      "duplicate key 'moving.mesh'");
+  // Unknown sections are checked as deep as they go (the key is reported before it is unknown).
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "extra: [{a: {b: 1, b: 2}}]\n")),
+      "duplicate key 'extra[0].a.b'");
+  // Equal after quoting or through an anchor: still the same key.
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "units: mm\n\"units\": cm\n")),
+      "duplicate key 'units'");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "&k units: mm\n*k : cm\n")),
+      "duplicate key 'units'");
+}
+
+TEST(LoadScenario, AliasesAreAcceptedAndAreNotExpandedExponentially) {
+  ScenarioFiles files;
+  const Scenario s = LoadScenario(
+      files.Write(std::string(kParts) + "name: &n twin\ndescription: *n\n"));
+  EXPECT_EQ(s.description, "twin");
+  // "Billion laughs": checking is linear in the text, and the unknown key is reported.
+  std::string laughs = std::string(kParts) + "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 20; ++i) {
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) laughs += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    laughs += "]\n";
+  }
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(laughs)), "unknown key 'a0'");
+}
+
+TEST(LoadScenario, ASecondDocumentIsAnError) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "---\nmoving: {mesh: models/b.stl}\n")),
+      ":3:1: a second YAML document; a scenario file holds one document");
+}
+
+TEST(LoadScenario, NumbersFollowTheGrammarOfTheCommandLine) {
+  ScenarioFiles files;
+  const std::string path =
+      files.Write(std::string(kParts) + "start: {pose: [1e-320, \"2\", +3, 1, 0, 0, 0]}\n");
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.start.X_BA->translation(), Eigen::Vector3d(1e-320, 2, 3));
+  EXPECT_EQ(s.start.pose_where, path + ":3:15: start.pose");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "start: {pose: [0x10, 0, 0, 1, 0, 0, 0]}\n")),
+      ":3:16: start.pose[0]: '0x10' is not a number");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "start: {pose: [1e400, 0, 0, 1, 0, 0, 0]}\n")),
+      "start.pose[0]: '1e400' is out of range (the largest number is 1.79769e+308)");
+}
+
+TEST(LoadScenario, TolerancesAndScalesOutOfRangeAreNamed) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance: {contact: 1e10}\n")),
+      ":3:22: tolerance.contact: 1e10 is too large: the range is (0, 0.01)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance: {import: 1e10}\n")),
+      ":3:21: tolerance.import: 1e10 is too large: the range is (0, 0.01)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "tolerance: {angle: 0.5}\n")),
+      "tolerance.angle: 0.5 is too large: the range is (0, 0.01) rad");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write("moving: {mesh: models/a.obj, scale: 1e300}\n"
+                               "fixed: {mesh: models/b.stl}\n")),
+      ":1:37: moving.scale: 1e300 is outside [1e-06, 1e+06]");
+}
+
+TEST(LoadScenario, OnlyRegularFilesWithinTheSizeLimitAreRead) {
+  ScenarioFiles files;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario("/dev/zero"),
+                               "cannot read scenario file '/dev/zero': it is a character device");
+  const std::string path = files.Write(std::string(kParts) + "# " + std::string(300, 'x') + "\n");
+  ScenarioLoadParams params;
+  params.max_file_bytes = 200;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path, params), "is more than the limit of 200 bytes");
+  params.max_file_bytes = 1000;
+  params.max_mesh_file_bytes = 1234;
+  EXPECT_EQ(LoadScenario(path, params).max_mesh_file_bytes, 1234u);
+}
+
+TEST(ScenarioContactPair, MeshesOverTheSizeLimitAreRefused) {
+  TemporaryDirectory dir;
+  const std::string path = dir.File("scenario.yaml");
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\nfixed: {mesh: " +
+                          PaperModel("l_shape.obj") + "}\n");
+  ScenarioLoadParams params;
+  params.max_mesh_file_bytes = 10;
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path, params)),
+                               "cannot read moving.mesh '" + PaperModel("cube.obj") + "'");
+}
+
+TEST(ScenarioContactPair, PosesFarOutsideTheModelsAreNamedNotBlamedOnTheMesh) {
+  TemporaryDirectory dir;
+  const std::string path = dir.File("scenario.yaml");
+  const std::string fixed = "fixed: {mesh: " + PaperModel("l_shape.obj") + "}\n";
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") +
+                          ", pose: [1e300, 0, 0, 1, 0, 0, 0]}\n" + fixed);
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path)), path + ":1:");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path)),
+                               "moving.pose: moves the mesh by 1e+300, more than 10000 x");
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\n" + fixed +
+                          "goal: {pose: [0, 0, 1e300, 1, 0, 0, 0]}\n");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path)),
+                               path + ":3:14: goal.pose: puts A 1e+300 from B");
+  // Within range: accepted, and CheckPoseRange agrees at the limit.
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\n" + fixed);
+  const ContactPair pair = ScenarioContactPair(LoadScenario(path));
+  const double diagonal = std::max(pair.moving().diagonal(), pair.fixed().diagonal());
+  const Eigen::Vector3d c_B = pair.fixed().bounding_box().center();
+  const Eigen::Vector3d c_A = pair.moving().bounding_box().center();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = c_B - c_A + Eigen::Vector3d(0.99 * kMaxPoseDistanceInDiagonals * diagonal, 0, 0);
+  CheckPoseRange(pair, X, "--pose");
+  X.translation().x() *= 1.02;
+  CFPLAN_EXPECT_THROWS_MESSAGE(CheckPoseRange(pair, X, "--pose"), "--pose: puts A ");
 }
 
 TEST(LoadScenario, BundledScenariosLoadAndPointIntoDataModels) {
