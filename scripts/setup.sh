@@ -8,6 +8,7 @@ packages=(
   libompl-dev libfcl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  clang libclang-rt-14-dev  # fuzzing (scripts/fuzz.sh): clang++ and its libFuzzer/sanitizer runtime
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds cfplan in Release and runs the whole test suite (unit,
-# end-to-end CLI and find_package consumer tests); then builds with ASan+UBSan and runs the
-# tests again under the sanitizers. Exits non-zero on the first failure.
+# end-to-end CLI and find_package consumer tests); then runs every libFuzzer target for a short
+# budget (scripts/fuzz.sh; CFPLAN_FUZZ_SECONDS per target, default 30; CFPLAN_FUZZ_TARGETS to
+# choose; CFPLAN_SKIP_FUZZ=1 to skip); then builds with ASan+UBSan and runs the tests again under
+# the sanitizers. Exits non-zero on the first failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "${CFPLAN_SKIP_FUZZ:-0}" != "1" ]; then
+  echo "== fuzzing (libFuzzer + ASan/UBSan, ${CFPLAN_FUZZ_SECONDS:-30} s per target)"
+  bash scripts/fuzz.sh "${CFPLAN_FUZZ_SECONDS:-30}"
+fi
 
 if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
   echo "== sanitizer build (ASan+UBSan)"

@@ -26,6 +26,8 @@ foreach(module core sampling graph planning apps)
   endif()
 endforeach()
 
+# Fuzz targets' inputs, and the replay of their committed corpus and regressions.
+add_subdirectory(fuzz)
 
 # find_package(cfplan) from an installed tree, in a separate consumer project.
 if(NOT CFPLAN_SANITIZE)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,24 @@ TEST(PoseMetric, WeighsRotationByTheBoundingRadius) {
   const Eigen::Isometry3d M = metric.Interpolate(X, Y, 0.5);
   EXPECT_NEAR(metric.TranslationDistance(X, M), 2.5, 1e-12);
   EXPECT_NEAR(metric.RotationDistance(X, M), 0.25, 1e-12);
+}
+
+TEST(PoseMetric, StepsNeededCountsEqualStepsAndSaturatesForAbsurdResolutions) {
+  const PoseMetric metric(CubeOnLPair());
+  const Eigen::Isometry3d X = PoseAt(50, 40, 30);
+  const Eigen::Isometry3d Y = PoseAt(53, 44, 30);  // 5 apart, no rotation
+  PathResolution resolution;
+  resolution.max_translation_step = 1.0;
+  resolution.max_rotation_step = 0.1;
+  EXPECT_EQ(metric.StepsNeeded(X, Y, resolution), 5);
+  EXPECT_EQ(metric.StepsNeeded(X, X, resolution), 1);
+  resolution.max_translation_step = 0.3;
+  EXPECT_EQ(metric.StepsNeeded(X, Y, resolution), 17);  // ceil(5 / 0.3)
+  // 5 / 1e-300 steps do not fit an int (converting them was undefined behaviour).
+  resolution.max_translation_step = 1e-300;
+  EXPECT_EQ(metric.StepsNeeded(X, Y, resolution), std::numeric_limits<int>::max());
+  resolution.max_translation_step = 5.0 / 2147483000.0;
+  EXPECT_GE(metric.StepsNeeded(X, Y, resolution), 2147483000);
 }
 
 }  // namespace

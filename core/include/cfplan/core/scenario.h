@@ -34,10 +34,9 @@
 
 namespace cfplan {
 
-/// Largest relative contact tolerance (`tolerance.contact`) and angular tolerance
-/// (`tolerance.angle`, rad) accepted; ContactPair's own limit.
+/// Largest relative contact tolerance accepted (`tolerance.contact`); ContactPair's own limit.
 inline constexpr double kMaxRelativeContactTolerance = 1e-2;
-/// Largest angular tolerance [rad] accepted (`tolerance.angle`).
+/// Largest angular tolerance [rad] accepted (`tolerance.angle`); ContactPair's own limit.
 inline constexpr double kMaxAngularTolerance = 1e-2;
 /// Largest relative import tolerance accepted (`tolerance.import`, `--import-tolerance`): welding
 /// vertices 1% of the diagonal apart already destroys any detail.
