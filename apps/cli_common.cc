@@ -131,9 +131,17 @@ CLI::Option* AddIntegerOption(CLI::App& app, const std::string& name, int* value
               throw CLI::ValidationError(e.what());
             }
           },
-          description)
+          description + (max == std::numeric_limits<int>::max()
+                             ? " (>= " + std::to_string(min) + ")"
+                             : " (" + std::to_string(min) + " to " + std::to_string(max) + ")"))
       ->type_name("INT")
       ->default_str(std::to_string(*value));
+}
+
+CLI::Option* AddTextOption(CLI::App& app, const std::string& name, TextOption* target,
+                           const std::string& description) {
+  target->option = app.add_option(name, target->text, description);
+  return target->option;
 }
 
 ScenarioLoadParams LoadParams(const CommonOptions& options) {
@@ -201,15 +209,15 @@ std::string DofText(const DegreesOfFreedom& dof) {
   return out.str();
 }
 
-Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
+Eigen::Isometry3d PoseOption(const TextOption& pose, const char* option,
                              const std::optional<Eigen::Isometry3d>& fallback,
                              const Scenario& scenario, const char* key, const ContactPair& pair) {
-  if (text.empty()) {
+  if (!pose.given()) {
     CFPLAN_THROW_UNLESS(fallback.has_value(), scenario.path, ": no ", option,
                         " given and the scenario has no ", key);
     return *fallback;  // ScenarioContactPair checked its range
   }
-  const Eigen::Isometry3d X = ParsePose(text, option);
+  const Eigen::Isometry3d X = ParsePose(pose.text, option);
   CheckPoseRange(pair, X, option);
   return X;
 }

@@ -50,6 +50,20 @@ CLI::Option* AddIntegerOption(CLI::App& app, const std::string& name, int* value
                               const std::string& description, int min,
                               int max = std::numeric_limits<int>::max());
 
+/// A text option that may be absent; given as "" it is still given (and parsed).
+struct TextOption {
+  /// The option's text ("" when not given).
+  std::string text;
+  /// The option, once added.
+  CLI::Option* option = nullptr;
+  /// True when the command line gives the option.
+  bool given() const { return option != nullptr && option->count() > 0; }
+};
+
+/// Adds a text option that records whether it was given.
+CLI::Option* AddTextOption(CLI::App& app, const std::string& name, TextOption* target,
+                           const std::string& description);
+
 /// Scenario-file limits from the common options (`--max-file-size`).
 ScenarioLoadParams LoadParams(const CommonOptions& options);
 
@@ -96,10 +110,10 @@ nlohmann::json DofJson(const DegreesOfFreedom& dof);
 /// `{3,2,1}` style text: "total 3 (translational 2, rotational 1)".
 std::string DofText(const DegreesOfFreedom& dof);
 
-/// The pose of option `option` (`text`, when given), else the scenario's pose `fallback` (named
-/// `key` in messages); checked with CheckPoseRange against `pair`.
+/// The pose of option `option` (`pose.text`, when given: every text is parsed), else the
+/// scenario's pose `fallback` (named `key` in messages); checked with CheckPoseRange against `pair`.
 /// @throws InputError when neither is given, the text is not a pose or the pose is out of range.
-Eigen::Isometry3d PoseOption(const std::string& text, const char* option,
+Eigen::Isometry3d PoseOption(const TextOption& pose, const char* option,
                              const std::optional<Eigen::Isometry3d>& fallback,
                              const Scenario& scenario, const char* key, const ContactPair& pair);
 

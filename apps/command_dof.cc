@@ -17,11 +17,11 @@ class DofCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    cf_option_ = app.add_option(
-        "--cf", cf_text_,
+    AddTextOption(
+        app, "--cf", &cf_,
         "CF such as A.f0-B.f1+A.e3-B.f2; '' is the empty CF, no contact (default: the "
         "scenario's start.cf, else the CF identified at the pose)");
-    app.add_option("--pose", pose_text_,
+    AddTextOption(app, "--pose", &pose_,
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     AddOutputOptions(app, &output_);
   }
@@ -32,11 +32,11 @@ class DofCommand final : public Command {
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
     const Eigen::Isometry3d X_BA =
-        PoseOption(pose_text_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
+        PoseOption(pose_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
     ContactFormation cf;
     std::string cf_source;
-    if (cf_option_->count() > 0) {
-      cf = CfOption(cf_text_, "--cf", pair);
+    if (cf_.given()) {
+      cf = CfOption(cf_.text, "--cf", pair);
       cf_source = "--cf";
     } else if (scenario.start.cf) {
       cf = *scenario.start.cf;
@@ -72,9 +72,8 @@ class DofCommand final : public Command {
 
  private:
   std::string scenario_path_;
-  std::string cf_text_;
-  CLI::Option* cf_option_ = nullptr;
-  std::string pose_text_;
+  TextOption cf_;
+  TextOption pose_;
   OutputOptions output_;
 };
 

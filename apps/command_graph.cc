@@ -50,11 +50,11 @@ class GraphCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--goal-pose", pose_text_,
+    AddTextOption(app, "--goal-pose", &pose_,
                    "Goal configuration x,y,z,qw,qx,qy,qz in contact (default: the scenario's "
                    "goal.pose)");
-    cf_option_ = app.add_option(
-        "--goal-cf", cf_text_,
+    AddTextOption(
+        app, "--goal-cf", &cf_,
         "Goal CF; '' is the empty CF, no contact (default: the scenario's goal.cf, else the CF "
         "identified at the goal pose)");
     AddIntegerOption(app, "--lmc-walks", &lmc_walks_,
@@ -142,12 +142,12 @@ class GraphCommand final : public Command {
   GoalCf Goal(const Scenario& scenario, const ContactPair& pair) const {
     GoalCf goal;
     goal.seed_X_BA =
-        PoseOption(pose_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
+        PoseOption(pose_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
     std::string source = "its CF";
-    if (cf_option_->count() > 0) {
-      goal.cf = CfOption(cf_text_, "--goal-cf", pair);
+    if (cf_.given()) {
+      goal.cf = CfOption(cf_.text, "--goal-cf", pair);
       source = "--goal-cf";
-    } else if (pose_text_.empty() && scenario.goal.cf) {
+    } else if (!pose_.given() && scenario.goal.cf) {
       goal.cf = *scenario.goal.cf;
       source = scenario.goal.cf_where;
     } else {
@@ -161,9 +161,8 @@ class GraphCommand final : public Command {
   }
 
   std::string scenario_path_;
-  std::string pose_text_;
-  std::string cf_text_;
-  CLI::Option* cf_option_ = nullptr;
+  TextOption pose_;
+  TextOption cf_;
   int max_nodes_ = 1000;
   int lmc_walks_ = -1;  // -1: automatic
   std::string dot_path_;

@@ -16,7 +16,7 @@ class IdentifyCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--pose", pose_text_,
+    AddTextOption(app, "--pose", &pose_,
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     AddOutputOptions(app, &output_);
   }
@@ -27,7 +27,7 @@ class IdentifyCommand final : public Command {
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
     const Eigen::Isometry3d X_BA =
-        PoseOption(pose_text_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
+        PoseOption(pose_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
     const Identification identified = Identify(pair, X_BA);
     const ValidityReport report = CheckConfiguration(pair, identified.cf, X_BA, true);
     const DegreesOfFreedom dof = DofOf(pair, identified.cf, X_BA);
@@ -68,7 +68,7 @@ class IdentifyCommand final : public Command {
 
  private:
   std::string scenario_path_;
-  std::string pose_text_;
+  TextOption pose_;
   OutputOptions output_;
 };
 

@@ -97,10 +97,10 @@ class PlanCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--start-pose", start_text_,
+    AddTextOption(app, "--start-pose", &start_,
                    "Start configuration x,y,z,qw,qx,qy,qz, in contact or free (left by a free "
                    "motion) (default: the scenario's start.pose)");
-    app.add_option("--goal-pose", goal_text_,
+    AddTextOption(app, "--goal-pose", &goal_,
                    "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
                    "free motion) (default: the scenario's goal.pose)");
     AddIntegerOption(app, "--max-nodes", &max_nodes_,
@@ -134,9 +134,9 @@ class PlanCommand final : public Command {
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
     const Eigen::Isometry3d X_start =
-        PoseOption(start_text_, "--start-pose", scenario.start.X_BA, scenario, "start.pose", pair);
+        PoseOption(start_, "--start-pose", scenario.start.X_BA, scenario, "start.pose", pair);
     const Eigen::Isometry3d X_goal =
-        PoseOption(goal_text_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
+        PoseOption(goal_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
     CheckStatedCfs(scenario, pair, X_start, X_goal);
 
     PlannerOptions options;
@@ -199,8 +199,8 @@ class PlanCommand final : public Command {
       const ScenarioState& state;
       const Eigen::Isometry3d& X;
       bool pose_given;
-    } states[] = {{"start", scenario.start, X_start, !start_text_.empty()},
-                  {"goal", scenario.goal, X_goal, !goal_text_.empty()}};
+    } states[] = {{"start", scenario.start, X_start, start_.given()},
+                  {"goal", scenario.goal, X_goal, goal_.given()}};
     for (const auto& s : states) {
       if (!s.state.cf || s.pose_given) continue;
       const std::string reason = InvalidConfigurationReason(pair, *s.state.cf, s.X, !local_);
@@ -211,8 +211,8 @@ class PlanCommand final : public Command {
   }
 
   std::string scenario_path_;
-  std::string start_text_;
-  std::string goal_text_;
+  TextOption start_;
+  TextOption goal_;
   int max_nodes_ = 1000;
   int roadmap_samples_ = RoadmapOptions{}.max_samples;
   double resolution_ = 0.0;

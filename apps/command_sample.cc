@@ -28,9 +28,9 @@ class SampleCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    cf_option_ = app.add_option(
-        "--cf", cf_text_, "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
-    app.add_option("--seed-pose", pose_text_,
+    AddTextOption(
+        app, "--cf", &cf_, "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
+    AddTextOption(app, "--seed-pose", &pose_,
                    "Seed configuration x,y,z,qw,qx,qy,qz satisfying the CF (default: the "
                    "scenario's start.pose)");
     AddIntegerOption(app, "-n,--count", &count_, "Number of samples", 0)->required();
@@ -124,12 +124,12 @@ class SampleCommand final : public Command {
   SampleRequest Request(const Scenario& scenario, const ContactPair& pair) const {
     SampleRequest request;
     request.seed_X_BA =
-        PoseOption(pose_text_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair);
+        PoseOption(pose_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair);
     const std::string pose_source =
-        pose_text_.empty() ? scenario.start.pose_where : std::string("--seed-pose");
-    if (cf_option_->count() > 0) {
-      request.cf = CfOption(cf_text_, "--cf", pair);
-      CFPLAN_THROW_UNLESS(!request.cf.empty(), "--cf: '", cf_text_,
+        !pose_.given() ? scenario.start.pose_where : std::string("--seed-pose");
+    if (cf_.given()) {
+      request.cf = CfOption(cf_.text, "--cf", pair);
+      CFPLAN_THROW_UNLESS(!request.cf.empty(), "--cf: '", cf_.text,
                           "' is the empty CF (no contact), which has no contact configurations; "
                           "give a CF with PCs, or no --cf for the CF at the seed pose");
     } else {
@@ -165,9 +165,8 @@ class SampleCommand final : public Command {
   }
 
   std::string scenario_path_;
-  CLI::Option* cf_option_ = nullptr;
-  std::string cf_text_;
-  std::string pose_text_;
+  TextOption cf_;
+  TextOption pose_;
   int count_ = 0;
   std::string strategy_text_ = "direct";
   double k_ = 0.5;

@@ -37,8 +37,9 @@ std::string Trim(std::string_view s) {
 // Parses "A.v3" (part 'A') into an element; `pc_text` and `cf_text` name the context in errors.
 ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P,
                         const std::string& pc_text, std::string_view cf_text) {
-  const std::string context = internal::StrCat("CF '", cf_text, "': PC '", pc_text, "'");
-  CFPLAN_THROW_UNLESS(token.size() >= 4 && token[0] == part && token[1] == '.', context,
+  // Built only for a message: copying the whole CF text for every element was quadratic.
+  const auto context = [&] { return internal::StrCat("CF '", cf_text, "': PC '", pc_text, "'"); };
+  CFPLAN_THROW_UNLESS(token.size() >= 4 && token[0] == part && token[1] == '.', context(),
                       ": expected '", part, ".<v|e|f><index>', got '", token, "'");
   ElementRef ref;
   switch (token[2]) {
@@ -46,18 +47,18 @@ ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P
     case 'e': ref.kind = ElementKind::kEdge; break;
     case 'f': ref.kind = ElementKind::kFace; break;
     default:
-      CFPLAN_THROW_UNLESS(false, context, ": unknown element kind '", token[2], "' in '", token,
+      CFPLAN_THROW_UNLESS(false, context(), ": unknown element kind '", token[2], "' in '", token,
                           "' (use v, e or f)");
   }
   const std::string digits = token.substr(3);
   CFPLAN_THROW_UNLESS(!digits.empty() && digits.size() <= 9 &&
                           std::all_of(digits.begin(), digits.end(),
                                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }),
-                      context, ": '", digits, "' in '", token, "' is not an element index");
+                      context(), ": '", digits, "' in '", token, "' is not an element index");
   ref.index = std::stoi(digits);
   if (P != nullptr) {
     const int n = ElementCount(*P, ref.kind);
-    CFPLAN_THROW_UNLESS(ref.index < n, context, ": ", token, " is out of range: part ", part,
+    CFPLAN_THROW_UNLESS(ref.index < n, context(), ": ", token, " is out of range: part ", part,
                         " has ", n, " ", KindWord(ref.kind),
                         n > 0 ? internal::StrCat(" (", KindLetter(ref.kind), "0..",
                                                  KindLetter(ref.kind), n - 1, ")")

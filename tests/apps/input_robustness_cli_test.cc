@@ -227,7 +227,8 @@ TEST(CfplanInput, PenetratingGoalSaysItPenetrates) {
   ExpectBadInput({"graph", path}, {path + ":4:44: goal.cf", "penetrates"});
 }
 
-// Row 19: "--cf ''" and "--cf '  '" are both the empty CF (no contact), as "" is in every file.
+// Row 19: "--cf ''" and "--cf '  '" are both the empty CF (no contact), as "" is in every file;
+// a given option is always parsed.
 TEST(CfplanInput, EmptyAndBlankCfAreTheSameEmptyCf) {
   const CommandResult empty = RunCfplan({"dof", kCubeOnL, "--cf", "", "--json"});
   const CommandResult blank = RunCfplan({"dof", kCubeOnL, "--cf", "   ", "--json"});
@@ -240,6 +241,11 @@ TEST(CfplanInput, EmptyAndBlankCfAreTheSameEmptyCf) {
   EXPECT_EQ(doc["dof"]["total"], 6);
   for (const char* cf : {"", "   "}) {
     ExpectBadInput({"sample", kCubeOnL, "-n", "2", "--cf", cf}, {"--cf: ", "is the empty CF"});
+  }
+  // A pose option given empty or blank is parsed too (and is no pose), as is any other text.
+  for (const char* pose : {"", "   "}) {
+    ExpectBadInput({"identify", kCubeOnL, "--pose", pose}, {"--pose: expected 7 numbers"});
+    ExpectBadInput({"plan", kCubeOnL, "--goal-pose", pose}, {"--goal-pose: expected 7 numbers"});
   }
   // Without --cf: the CF at the pose.
   const CommandResult identified = RunCfplan({"dof", kCubeOnL, "--json"});
