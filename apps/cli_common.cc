@@ -1,7 +1,8 @@
 #include "cli_common.h"
 
+#include <cerrno>
 #include <cstdio>
-#include <iostream>
+#include <cstring>
 #include <sstream>
 
 #include "cfplan/core/error.h"
@@ -174,8 +175,15 @@ void Emit(const OutputOptions& options, OutputTransaction& outputs, StagedFile* 
   const std::string json = JsonText(document);
   if (out != nullptr) out->Write(json);
   outputs.Commit();
-  std::cout << (options.json ? json : text);
-  std::cout.flush();
+  PrintToStdout(options.json ? json : text);
+}
+
+void PrintToStdout(const std::string& text) {
+  errno = 0;
+  const bool written = std::fwrite(text.data(), 1, text.size(), stdout) == text.size() &&
+                       std::fflush(stdout) == 0;
+  CFPLAN_THROW_UNLESS(written, "cannot write to standard output: ",
+                      errno != 0 ? std::strerror(errno) : "write error");
 }
 
 void Emit(const OutputOptions& options, const nlohmann::json& document, const std::string& text) {

@@ -95,6 +95,10 @@ void Emit(const OutputOptions& options, OutputTransaction& outputs, StagedFile* 
 /// is written in a transaction of its own.
 void Emit(const OutputOptions& options, const nlohmann::json& document, const std::string& text);
 
+/// Prints `text` on stdout and flushes it. @throws InputError when stdout cannot take it (a full
+/// disk, a closed pipe with SIGPIPE ignored): the command must not report success.
+void PrintToStdout(const std::string& text);
+
 /// `document` as indented JSON text and a final newline. Bytes that are not UTF-8 (in file
 /// names, say) are replaced by U+FFFD, so the text is always valid JSON.
 std::string JsonText(const nlohmann::json& document);

@@ -186,7 +186,7 @@ class PlanCommand final : public Command {
 
     const std::string text = PlanText(grown, X_start, X_goal, seconds) + "wrote " + out_path_ +
                              (vrml_path_.empty() ? "" : " and " + vrml_path_) + "\n";
-    if (!common.quiet) std::fputs(text.c_str(), stdout);
+    if (!common.quiet) PrintToStdout(text);
     return kExitSuccess;
   }
 

@@ -81,8 +81,9 @@ class SampleCommand final : public Command {
         AccumulateStats(part.stats, &stats);
         if (part.status == SampleStatus::kSeedInvalid) throw InputError("--seed-pose: " + part.message);
         if (part.status != SampleStatus::kOk) {
-          std::fprintf(stderr, "cfplan: no sample (%s): %s\n", SampleStatusName(part.status).c_str(),
-                       part.message.c_str());
+          std::fprintf(stderr, "cfplan: no sample (%s) after %d of %d samples: %s\n",
+                       SampleStatusName(part.status).c_str(),
+                       done + static_cast<int>(part.samples.size()), count_, part.message.c_str());
           return kExitNoSolution;  // nothing written
         }
         writer.Add(part.samples);
@@ -111,7 +112,7 @@ class SampleCommand final : public Command {
          << ", convergent iterations max " << stats.convergent_iterations_max
          << ", resamplings max " << stats.resamplings_max << "\n"
          << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
-    if (!common.quiet) std::fputs(text.str().c_str(), stdout);
+    if (!common.quiet) PrintToStdout(text.str());
     return kExitSuccess;
   }
 

@@ -203,5 +203,17 @@ TEST(CfplanOutput, LongestFileNameIsWrittenAndLongerIsRefused) {
   EXPECT_TRUE(Temporaries(dir).empty());
 }
 
+// A report that cannot reach stdout (a full disk) is an error, not a silent success.
+TEST(CfplanOutput, StdoutThatCannotBeWrittenIsAnError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const char* json : {"", "--json"}) {
+    const CommandResult result = testing::RunCommand(
+        {"/bin/sh", "-c", "exec \"$0\" identify \"$1\" $2 > /dev/full", CFPLAN_BINARY, kCubeOnL,
+         json});
+    EXPECT_EQ(result.exit_code, 2) << json;
+    EXPECT_THAT(result.err, HasSubstr("cfplan: error: cannot write to standard output: No space"));
+  }
+}
+
 }  // namespace
 }  // namespace cfplan

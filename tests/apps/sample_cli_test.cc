@@ -98,6 +98,17 @@ TEST(CfplanSample, SeedNotSatisfyingTheCfIsBadInputThatSaysWhy) {
   EXPECT_TRUE(dir.Entries().empty());
 }
 
+// No sample within the try budget is exit 3, says so, and writes nothing (no partial file).
+TEST(CfplanSample, NoSampleWithinTheBudgetIsExitThreeAndWritesNothing) {
+  TemporaryDirectory dir;
+  const auto run = RunCfplan({"sample", kCubeOnL, "-n", "2000", "--max-tries", "1", "--global",
+                              "--out", dir.File("s.json"), "--vrml", dir.File("s.wrl"), "--quiet"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("cfplan: no sample (budget-exhausted) after "));
+  EXPECT_THAT(run.err, HasSubstr(" of 2000 samples: no valid sample of CF 'A.f0-B.f4'"));
+  EXPECT_TRUE(dir.Entries().empty());
+}
+
 // Row 10 of issue 13: samples stream to the file, so memory does not grow with the count: what
 // runs 1000 samples in a given address space runs 200000 in it too (holding the samples took
 // ~750 bytes each, 150 MB more here).
