@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -36,6 +35,16 @@ const std::string kCubeOnL = Data("scenarios/cube_on_l.yaml");
 const std::string kParts = "moving: {mesh: " + Data("models/paper/cube.obj") + "}\nfixed: {mesh: " +
                            Data("models/paper/l_shape.obj") + "}\n";
 const std::string kStart = "start: {pose: [50, 40, 30, 1, 0, 0, 0]}\n";
+
+// True when `text` has a run of 40 or more digits (the largest double printed in full has 309).
+bool HasLongNumber(const std::string& text) {
+  int run = 0;
+  for (char c : text) {
+    run = c >= '0' && c <= '9' ? run + 1 : 0;
+    if (run >= 40) return true;
+  }
+  return false;
+}
 
 // Runs `arguments` + "--out <dir>/out.json" and expects exit 2, every `expected` text on stderr
 // and an empty directory.
@@ -147,7 +156,6 @@ TEST(CfplanInput, EveryNumericOptionRefusesBadValuesNamingItself) {
       {{"bench", "sample"}, "--count", {"0"}},
       {{"bench", "sample"}, "--ompl-count", {"-1"}},
   };
-  const std::regex long_number("[0-9]{40}");
   for (const Option& option : options) {
     std::vector<std::string> values = {"nan", "inf", "-inf", "1e400", "abc", ""};
     values.insert(values.end(), option.out_of_range.begin(), option.out_of_range.end());
@@ -159,7 +167,7 @@ TEST(CfplanInput, EveryNumericOptionRefusesBadValuesNamingItself) {
       const std::string context = option.name + " " + value;
       EXPECT_EQ(result.exit_code, 2) << context << "\n" << result.err;
       EXPECT_THAT(result.err, HasSubstr("cfplan: error: " + option.name)) << context;
-      EXPECT_FALSE(std::regex_search(result.err, long_number)) << result.err;
+      EXPECT_FALSE(HasLongNumber(result.err)) << result.err;
       EXPECT_TRUE(dir.Entries().empty()) << context;
     }
   }
