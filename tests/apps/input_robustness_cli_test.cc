@@ -281,5 +281,23 @@ TEST(CfplanInput, NumbersAreReadAlikeInOptionsAndScenarioFiles) {
                  {"--pose[0]: '1e400' is out of range"});
 }
 
+// Found by the cf fuzz target: CF parsing was quadratic in the text's length (0.7 s of CPU at
+// 200 KB, minutes at 4 MB). Now 400000 repeated PCs (4 MB) take a moment.
+TEST(CfplanInput, LongCfTextIsParsedInLinearTime) {
+  TemporaryDirectory dir;
+  std::string cf;
+  for (int i = 0; i < 400000; ++i) cf += "A.f0-B.f4+";
+  WriteTextFile(dir.File("s.yaml"), kParts + "start: {pose: [50, 40, 30, 1, 0, 0, 0], cf: \"" +
+                                        cf + "A.f0-B.f4\"}\n");
+  const auto start = std::chrono::steady_clock::now();
+  const CommandResult result =
+      RunCfplan({"dof", dir.File("s.yaml"), "--max-file-size", "8M", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json doc = nlohmann::json::parse(result.out);
+  EXPECT_EQ(doc["cf"], "A.f0-B.f4");  // repeated PCs are one
+  EXPECT_EQ(doc["cf_source"], "start.cf");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+}
+
 }  // namespace
 }  // namespace cfplan
