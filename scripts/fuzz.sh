@@ -47,13 +47,20 @@ for stl in $(find data -name '*.stl'); do
 done
 
 budget=(-max_total_time="$seconds")
-[ -n "${CFPLAN_FUZZ_RUNS:-}" ] && budget=(-runs="$CFPLAN_FUZZ_RUNS")
+# A wedged fuzzer is killed: libFuzzer's timeout handler can deadlock in the allocator when a
+# timeout strikes inside a huge allocation (seen with malformed PLY counts in assimp).
+watchdog=$((seconds + 300))
+if [ -n "${CFPLAN_FUZZ_RUNS:-}" ]; then
+  budget=(-runs="$CFPLAN_FUZZ_RUNS")
+  watchdog=$((24 * 3600))
+fi
 status=0
 for target in $targets; do
   log="build-fuzz/artifacts/$target/fuzz.log"
   echo "== fuzz $target (${CFPLAN_FUZZ_RUNS:-$seconds s})"
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
      LSAN_OPTIONS=suppressions=tests/fuzz/lsan_suppressions.txt \
+     timeout --signal=KILL "$watchdog" \
      "build-fuzz/tests/fuzz/fuzz_$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
        -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target/" \
        "build-fuzz/corpus/$target" > "$log" 2>&1; then
