@@ -8,7 +8,12 @@ packages=(
   libompl-dev libfcl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  clang libclang-rt-14-dev  # fuzzing (scripts/fuzz.sh): clang++ and its libFuzzer/sanitizer runtime
+  # Python bindings (apps/python/) and their pytest suite, for Debian's /usr/bin/python3
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest
+  # the browser test of `cfplan view` (tests/viewer/): headless Chromium with SwiftShader WebGL
+  chromium fonts-dejavu-core
+  # fuzzing (scripts/fuzz.sh, tests/fuzz/): clang++ and its libFuzzer and sanitizer runtime
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -26,6 +26,11 @@ foreach(module core sampling graph planning apps)
   endif()
 endforeach()
 
+# `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
+add_subdirectory(viewer)
+if(TARGET cfplan_python)
+  add_subdirectory(python)
+endif()
 # Fuzz targets' inputs, and the replay of their committed corpus and regressions.
 add_subdirectory(fuzz)
 

@@ -1,7 +1,10 @@
 #include "cfplan/core/contact_pair.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/error.h"
 #include "collision_data.h"
 
@@ -21,17 +24,37 @@ bool IsLoopEdge(const Face& face, VertexIndex u, VertexIndex v) {
   return false;
 }
 
-// The faces incident to any vertex of `closure`, plus `face` when it is one; sorted, unique.
-std::vector<FaceIndex> StarOf(const Polyhedron& P, const std::vector<VertexIndex>& closure,
-                              const FaceIndex* face) {
-  std::vector<FaceIndex> faces;
-  if (face) faces.push_back(*face);
-  for (VertexIndex v : closure) {
-    faces.insert(faces.end(), P.vertex(v).faces.begin(), P.vertex(v).faces.end());
+// Triangle sides' polyhedron edges and the pseudonormals of vertices and sides.
+void AddPseudonormals(const Polyhedron& P, TriangleMesh& mesh) {
+  const int n = static_cast<int>(mesh.triangles.size());
+  std::map<std::pair<int, int>, Eigen::Vector3d> side_sum;
+  mesh.vertex_pseudonormals.assign(P.num_vertices(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) {
+    const OrientedTriangle& t = mesh.part_triangles[i];
+    const Eigen::Vector3d& normal = mesh.triangle_normals[i];
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles[i][k].value(), b = mesh.triangles[i][(k + 1) % 3].value();
+      Eigen::Vector3d& sum = side_sum.try_emplace({std::min(a, b), std::max(a, b)},
+                                                  Eigen::Vector3d::Zero()).first->second;
+      sum += normal;
+      const Eigen::Vector3d u = t.p_F[(k + 1) % 3] - t.p_F[k];
+      const Eigen::Vector3d w = t.p_F[(k + 2) % 3] - t.p_F[k];
+      const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
+      mesh.vertex_pseudonormals[a] += angle * normal;
+    }
   }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  return faces;
+  for (Eigen::Vector3d& v : mesh.vertex_pseudonormals) v.normalize();
+  mesh.triangle_edges.resize(n);
+  mesh.side_pseudonormals.resize(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const VertexIndex a = mesh.triangles[i][k], b = mesh.triangles[i][(k + 1) % 3];
+      mesh.side_pseudonormals[i][k] =
+          side_sum[{std::min(a.value(), b.value()), std::max(a.value(), b.value())}].normalized();
+      const EdgeIndex e = mesh.on_face_boundary[i][k] ? P.FindEdge(a, b) : EdgeIndex();
+      mesh.triangle_edges[i][k] = e.is_valid() ? e.value() : -1;
+    }
+  }
 }
 
 }  // namespace
@@ -71,23 +94,22 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     t.on_face_boundary = mesh.on_face_boundary[i];
     mesh.triangle_normals.push_back(TriangleUnitNormal(t.p_F));
   }
+  AddPseudonormals(P, mesh);
   for (int f = 0; f < P.num_faces(); ++f) {
     Eigen::AlignedBox3d& box = mesh.face_boxes.emplace_back();
     for (const auto& loop : P.face(FaceIndex(f)).loops) {
       for (VertexIndex v : loop) box.extend(P.vertex(v).p_P);
     }
-    const FaceIndex face(f);
-    std::vector<VertexIndex> closure;
-    for (const auto& loop : P.face(face).loops) closure.insert(closure.end(), loop.begin(), loop.end());
-    mesh.face_stars.push_back(StarOf(P, closure, &face));
+    mesh.face_stars.push_back(StarFaces(P, ElementRef::Face(f)));
   }
   for (const Edge& e : P.edges()) {
     mesh.edge_boxes.emplace_back(P.vertex(e.v0).p_P.cwiseMin(P.vertex(e.v1).p_P),
                                  P.vertex(e.v0).p_P.cwiseMax(P.vertex(e.v1).p_P));
-    mesh.edge_stars.push_back(StarOf(P, {e.v0, e.v1}, nullptr));
+    mesh.edge_stars.push_back(
+        StarFaces(P, ElementRef::Edge(static_cast<int>(mesh.edge_stars.size()))));
   }
   for (int v = 0; v < P.num_vertices(); ++v) {
-    mesh.vertex_stars.push_back(StarOf(P, {VertexIndex(v)}, nullptr));
+    mesh.vertex_stars.push_back(StarFaces(P, ElementRef::Vertex(v)));
   }
   mesh.bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   mesh.bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
 
@@ -12,18 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// f(t) = a cos t + b sin t + c.
-struct Trig {
-  double a = 0.0, b = 0.0, c = 0.0;
-  // Adds n . R(t) x + k, R(t) the rotation by t about unit r (Rodrigues).
-  void Add(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& r,
-           double k) {
-    const double rx = r.dot(x), rn = r.dot(n);
-    a += n.dot(x) - rx * rn;
-    b += n.dot(r.cross(x));
-    c += rx * rn + k;
-  }
-};
+// The event equations under a rotation: f(t) = a cos t + b sin t + c (contact_constraints.h).
+using Trig = TrigTerms;
 
 // A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
 // applied algebraically; only the two roots that bound the interval are turned into angles.
@@ -232,13 +223,7 @@ class Exclusions {
   std::vector<char> vertex_, edge_, face_;
 };
 
-double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                            const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
-}
+
 
 // True when p_P (in P's frame) lies on element e of P, boundary included.
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
@@ -248,7 +233,7 @@ bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const Elemen
       return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
-      return PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
+      return DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
     }
     case ElementKind::kFace: {
       const Face& face = P.face(FaceIndex(e.index));
@@ -264,7 +249,7 @@ bool OnConvexEdgeOf(const Polyhedron& P, const Closure& closure, int y, const Ei
   for (int e : closure.edges) {
     const Edge& edge = P.edge(EdgeIndex(e));
     if (!edge.convex || (edge.left.value() != y && edge.right.value() != y)) continue;
-    if (PointSegmentDistance(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
+    if (DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol) return true;
   }
   return false;
 }
@@ -374,7 +359,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.face(f) || !band_vA[v].Meets(band_fB[f], etol)) continue;
       const Face& face = B.face(FaceIndex(f));
       Trig g;
-      g.Add(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
+      g.AddDotRotated(face.n_P, x, r, face.n_P.dot(c_B) - face.offset);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d q = c_B + root.Rotate(r, x);
         return PointInFace(*ctx.tables_B, f, q, etol, true) && !SkipVertexAFaceB(ctx, v, f, q);
@@ -392,7 +377,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       if (out_B.vertex(v) || !band_fA[f].Meets(band_vB[v], etol)) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
       Trig g;
-      g.Add(p - c_B, nA, r, -nA.dot(g0 - c_B));
+      g.AddDotRotated(p - c_B, nA, r, -nA.dot(g0 - c_B));
       acc.AddRoots(g, [&](const RootDirection& root) {
         // Rotating A by t about the axis moves B's vertex by -t relative to A.
         const RootDirection back{root.cos_t, -root.sin_t};
@@ -415,8 +400,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
       const Eigen::Vector3d& w = edge_b.direction_P;
       Trig g;
-      g.Add(w.cross(c_B - p0), u, r, 0.0);
-      g.Add(w, (q0 - c_B).cross(u), r, 0.0);
+      g.AddDotRotated(w.cross(c_B - p0), u, r, 0.0);
+      g.AddDotRotated(w, (q0 - c_B).cross(u), r, 0.0);
       acc.AddRoots(g, [&](const RootDirection& root) {
         const Eigen::Vector3d a0 = c_B + root.Rotate(r, q0 - c_B);
         const Eigen::Vector3d a1 = c_B + root.Rotate(r, q1 - c_B);
@@ -424,6 +409,77 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
         return SegmentSegmentDistance(a0, a1, p0, p1, &q) <= etol &&
                (ctx.anchors.empty() || !SkipEdgeEdge(ctx, ea, eb, q, pose_at(root)));
       });
+    }
+  }
+  // In-plane crossings of concave edges. A vertex of one part and an edge of the other that lie
+  // in one plane perpendicular to the axis stay in it, so their edge-edge and vertex-face
+  // conditions are identically zero (or never zero): a face of A turning in the plane of B's
+  // face past B's concave boundary edge, which enters B, needs the vertex-on-edge-line events.
+  // Crossing a concave edge starts with a vertex of one part reaching it, or with the edge's
+  // own end reaching an edge of the other part.
+  const double sin_tol = std::sin(ctx.pair->tolerances().angle);
+  auto in_plane = [&](const Eigen::Vector3d& direction) {
+    return std::abs(r.dot(direction)) <= sin_tol;
+  };
+  // A's vertex x (in B) reaching B's edge [p0, p1]. (A vertex reaching an edge's line at one of
+  // the edge's ends, or an edge's end reaching the other part's edge at that edge's own end, is
+  // not a crossing: the edges only meet end to end, e.g. a face of A sliding in the floor of a
+  // concave corner, along the corner line, past the line's end.)
+  auto vertex_A_on_edge_B = [&](const Eigen::Vector3d& x_B, const Eigen::Vector3d& p0,
+                                const Eigen::Vector3d& p1) {
+    if (std::abs(r.dot(x_B - p0)) > etol) return;
+    const Eigen::Vector3d x = x_B - c_B;
+    const Eigen::Vector3d n_e = r.cross((p1 - p0).normalized());
+    Trig g;
+    g.AddDotRotated(n_e, x, r, n_e.dot(c_B - p0));
+    acc.AddRoots(g, [&](const RootDirection& root) {
+      return PointInsideSegment(c_B + root.Rotate(r, x), p0, p1, etol);
+    });
+  };
+  // B's vertex p reaching A's edge [q0, q1] (in B, turning with A).
+  auto vertex_B_on_edge_A = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
+                                const Eigen::Vector3d& q1) {
+    if (std::abs(r.dot(p - q0)) > etol) return;
+    const Eigen::Vector3d m = r.cross((q1 - q0).normalized());
+    Trig g;
+    g.AddDotRotated(p - c_B, m, r, -m.dot(q0 - c_B));
+    acc.AddRoots(g, [&](const RootDirection& root) {
+      return PointInsideSegment(p, c_B + root.Rotate(r, q0 - c_B), c_B + root.Rotate(r, q1 - c_B),
+                                etol);
+    });
+  };
+  for (int eb = 0; eb < B.num_edges(); ++eb) {
+    const Edge& edge_b = B.edge(EdgeIndex(eb));
+    if (edge_b.convex || out_B.edge(eb) || !in_plane(edge_b.direction_P)) continue;
+    const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+    const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      if (!out_A.vertex(v)) vertex_A_on_edge_B(qA[v], p0, p1);
+    }
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      const Edge& edge_a = A.edge(EdgeIndex(ea));
+      const Eigen::Vector3d q0 = qA[edge_a.v0.value()], q1 = qA[edge_a.v1.value()];
+      if (out_A.edge(ea) || !in_plane(q1 - q0)) continue;
+      for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
+        if (!out_B.vertex(end.value())) vertex_B_on_edge_A(B.vertex(end).p_P, q0, q1);
+      }
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    const Eigen::Vector3d q0 = qA[edge_a.v0.value()], q1 = qA[edge_a.v1.value()];
+    if (edge_a.convex || out_A.edge(ea) || !in_plane(q1 - q0)) continue;
+    for (int v = 0; v < B.num_vertices(); ++v) {
+      if (!out_B.vertex(v)) vertex_B_on_edge_A(B.vertex(VertexIndex(v)).p_P, q0, q1);
+    }
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      if (out_B.edge(eb) || !in_plane(edge_b.direction_P)) continue;
+      for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
+        if (!out_A.vertex(end.value())) {
+          vertex_A_on_edge_B(qA[end.value()], B.vertex(edge_b.v0).p_P, B.vertex(edge_b.v1).p_P);
+        }
+      }
     }
   }
   // An e-e-c anchor: its two edges keep crossing at the rotation centre, so their edge-edge
@@ -438,12 +494,12 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     // Scaled by the edges' lengths: the conditions as distances, comparable with tol.
     for (FaceIndex fb : {edge_b.left, edge_b.right}) {
       Trig g;
-      g.Add(edge_a.length * B.face(fb).n_P, u, r, 0.0);
+      g.AddDotRotated(edge_a.length * B.face(fb).n_P, u, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
     for (FaceIndex fa : {edge_a.left, edge_a.right}) {
       Trig g;
-      g.Add(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
+      g.AddDotRotated(edge_b.length * edge_b.direction_P, X_BA.linear() * A.face(fa).n_P, r, 0.0);
       acc.AddRoots(g, [](const RootDirection&) { return true; });
     }
   }
@@ -548,6 +604,57 @@ TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eig
         X.translation() += d * v;
         return SkipEdgeEdge(ctx, ea, eb, q, X) ? kSkipped : kEvent;
       });
+    }
+  }
+  // In-plane crossings of concave edges (see FreeRotationInterval): a vertex whose path lies in
+  // one plane with an edge of the other part reaching it.
+  auto vertex_on_edge = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& p0,
+                            const Eigen::Vector3d& p1, double sign) {
+    const Eigen::Vector3d w = (p1 - p0).normalized();
+    const Eigen::Vector3d plane = v.cross(w);
+    if (plane.norm() < ctx.pair->tolerances().angle) return;
+    const Eigen::Vector3d n_plane = plane.normalized();
+    if (std::abs(n_plane.dot(x - p0)) > etol) return;
+    const Eigen::Vector3d n_e = n_plane.cross(w);
+    add(n_e.dot(x - p0), sign * n_e.dot(v), [&](double d) {
+      return PointInsideSegment(x + sign * d * v, p0, p1, etol) ? kEvent : kOff;
+    });
+  };
+  for (int eb = 0; eb < B.num_edges(); ++eb) {
+    const Edge& edge_b = B.edge(EdgeIndex(eb));
+    if (edge_b.convex || out_B.edge(eb)) continue;
+    const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
+    const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+    for (int vi = 0; vi < A.num_vertices(); ++vi) {
+      if (!out_A.vertex(vi)) vertex_on_edge(qA[vi], p0, p1, 1.0);
+    }
+    for (int ea = 0; ea < A.num_edges(); ++ea) {
+      const Edge& edge_a = A.edge(EdgeIndex(ea));
+      if (out_A.edge(ea)) continue;
+      for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
+        // Moving A by d v moves B's vertex by -d v relative to A's edge.
+        if (!out_B.vertex(end.value())) {
+          vertex_on_edge(B.vertex(end).p_P, qA[edge_a.v0.value()], qA[edge_a.v1.value()], -1.0);
+        }
+      }
+    }
+  }
+  for (int ea = 0; ea < A.num_edges(); ++ea) {
+    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    if (edge_a.convex || out_A.edge(ea)) continue;
+    const Eigen::Vector3d& q0 = qA[edge_a.v0.value()];
+    const Eigen::Vector3d& q1 = qA[edge_a.v1.value()];
+    for (int vi = 0; vi < B.num_vertices(); ++vi) {
+      if (!out_B.vertex(vi)) vertex_on_edge(B.vertex(VertexIndex(vi)).p_P, q0, q1, -1.0);
+    }
+    for (int eb = 0; eb < B.num_edges(); ++eb) {
+      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      if (out_B.edge(eb)) continue;
+      for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
+        if (!out_A.vertex(end.value())) {
+          vertex_on_edge(qA[end.value()], B.vertex(edge_b.v0).p_P, B.vertex(edge_b.v1).p_P, 1.0);
+        }
+      }
     }
   }
   TranslationIntervals result;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
@@ -102,40 +103,6 @@ Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables
   return Eigen::Vector3d::Zero();
 }
 
-bool Closure::HasVertex(int v) const {
-  return std::find(vertices.begin(), vertices.end(), v) != vertices.end();
-}
-bool Closure::HasEdge(int e) const {
-  return std::find(edges.begin(), edges.end(), e) != edges.end();
-}
-bool Closure::HasFace(int f) const {
-  return std::find(faces.begin(), faces.end(), f) != faces.end();
-}
-
-Closure ClosureOf(const Polyhedron& P, const ElementRef& e) {
-  Closure c;
-  switch (e.kind) {
-    case ElementKind::kVertex:
-      c.vertices.push_back(e.index);
-      break;
-    case ElementKind::kEdge: {
-      const Edge& edge = P.edge(EdgeIndex(e.index));
-      c.edges.push_back(e.index);
-      c.vertices = {edge.v0.value(), edge.v1.value()};
-      break;
-    }
-    case ElementKind::kFace: {
-      const Face& face = P.face(FaceIndex(e.index));
-      c.faces.push_back(e.index);
-      for (EdgeIndex ei : face.edges) c.edges.push_back(ei.value());
-      for (const auto& loop : face.loops)
-        for (VertexIndex v : loop) c.vertices.push_back(v.value());
-      break;
-    }
-  }
-  return c;
-}
-
 namespace {
 
 Eigen::Vector3d EdgePoint(const Polyhedron& P, int e, double s) {
@@ -171,24 +138,21 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   PcGeometry g;
   g.witness_found = true;
+  g.n_B = ContactNormal(pair, pc, X_BA);
   switch (pc.type()) {
     case ContactType::kVertexFace:
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P;
       break;
     case ContactType::kFaceVertex:
-      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
       g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P;
       break;
     case ContactType::kFaceFace: {
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
       g.witness_found = w.has_value();
       g.p_B = w.value_or(X_BA * A.vertex(A.face(FaceIndex(pc.a.index)).loops[0][0]).p_P);
       break;
     }
     case ContactType::kEdgeFace: {
-      g.n_B = B.face(FaceIndex(pc.b.index)).n_P;
       g.has_line = true;
       g.line_B = X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P;
       auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
@@ -197,7 +161,6 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
       break;
     }
     case ContactType::kFaceEdge: {
-      g.n_B = -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
       g.has_line = true;
       g.line_B = B.edge(EdgeIndex(pc.b.index)).direction_P;
       auto w = RandomWitness(B, tables_B, pc.b, I, tables_A, pc.a.index, X_BA, tol, rng);
@@ -212,17 +175,13 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
       const Eigen::Vector3d da = X_BA.linear() * ea.direction_P;
       const Eigen::Vector3d b0 = B.vertex(eb.v0).p_P;
       const Eigen::Vector3d db = eb.direction_P;
-      Eigen::Vector3d n = da.cross(db);
+      const Eigen::Vector3d n = da.cross(db);
       const double nn = n.norm();
       if (nn < pair.tolerances().angle) {
         g.witness_found = false;
-        g.n_B = eb.n_P;
         g.p_B = b0;
         break;
       }
-      n /= nn;
-      if (n.dot(eb.n_P) < 0.0) n = -n;
-      g.n_B = n;
       // Closest points of the two lines.
       const Eigen::Vector3d w0 = a0 - b0;
       const double b = da.dot(db), d = da.dot(w0), e = db.dot(w0);
