@@ -8,6 +8,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/number_text.h"
+#include "cfplan/core/penetration.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/validity.h"
 
@@ -44,6 +45,16 @@ std::string RangeText(const RealRange& range) {
   if (low) return internal::StrCat(range.open_min ? "> " : ">= ", CompactNumber(range.min));
   if (high) return internal::StrCat(range.open_max ? "< " : "<= ", CompactNumber(range.max));
   return "finite";
+}
+
+// "by 5 (A.v3 into B.f1, at (x, y, z))": the depth and elements of a penetration.
+std::string PenetrationDetail(const Penetration& p) {
+  const auto name = [](const char* part, const ElementRef& e) {
+    return e.index < 0 ? std::string(part) : std::string(part) + "." + e.ToString();
+  };
+  return internal::StrCat("by ", CompactNumber(p.depth), " (", name("A", p.a), " and ",
+                          name("B", p.b), ", at (", CompactNumber(p.p_B.x()), ", ",
+                          CompactNumber(p.p_B.y()), ", ", CompactNumber(p.p_B.z()), "))");
 }
 
 }  // namespace
@@ -257,10 +268,15 @@ std::string InvalidConfigurationReason(const ContactPair& pair, const ContactFor
     reasons.push_back("it has degenerate contacts (" + list + ")");
   }
   if (!report.locally_valid) {
-    reasons.push_back("A penetrates B locally (through an element of '" + cf.ToString() +
-                      "' or one next to it)");
+    const std::optional<Penetration> local = FindLocalPenetration(pair, cf, X_BA, true);
+    reasons.push_back("A penetrates B locally " +
+                      (local ? PenetrationDetail(*local)
+                             : "(through an element of '" + cf.ToString() + "' or one next to it)"));
   }
-  if (check_global && !report.globally_valid) reasons.push_back("A and B overlap");
+  if (check_global && !report.globally_valid) {
+    const std::optional<Penetration> overlap = FindPenetration(pair, X_BA);
+    reasons.push_back("A and B overlap" + (overlap ? " " + PenetrationDetail(*overlap) : ""));
+  }
   std::string text;
   for (std::size_t i = 0; i < reasons.size(); ++i) {
     text += (i == 0 ? "" : i + 1 == reasons.size() ? " and " : ", ") + reasons[i];
