@@ -3,14 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <fstream>
-#include <map>
 #include <optional>
-#include <sstream>
 
 #include <Eigen/SVD>
 
-#include "cfplan/core/mesh_import.h"
 #include "cfplan/core/random.h"
 #include "test_utilities/contact_fixtures.h"
 #include "test_utilities/convex_shape.h"
@@ -896,50 +892,6 @@ void ConstructedCaseGenerator::Impl::AddQuadrantFamilies(int pair, const DomainS
 
 namespace {
 
-// TEMPORARY until the double-precision reader lands: the models' printed decimals read with
-// strtod, triangulated, through the library's import path after the reader.
-Polyhedron LoadExact(const std::string& name) {
-  std::ifstream in(ModelPath(name));
-  std::vector<Vec3> points;
-  std::vector<std::array<int, 3>> triangles;
-  std::map<std::array<double, 3>, int> index;
-  auto id = [&](const Vec3& p) {
-    const std::array<double, 3> key = {p.x(), p.y(), p.z()};
-    const auto it = index.find(key);
-    if (it != index.end()) return it->second;
-    points.push_back(p);
-    return index[key] = static_cast<int>(points.size()) - 1;
-  };
-  std::vector<Vec3> obj_points, facet;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string tag;
-    ls >> tag;
-    if (tag == "v") {
-      std::string x, y, z;
-      ls >> x >> y >> z;
-      obj_points.emplace_back(std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
-                              std::strtod(z.c_str(), nullptr));
-    } else if (tag == "f") {
-      std::vector<int> ids;
-      int i;
-      while (ls >> i) ids.push_back(id(obj_points[i - 1]));
-      for (std::size_t k = 1; k + 1 < ids.size(); ++k) triangles.push_back({ids[0], ids[k], ids[k + 1]});
-    } else if (tag == "vertex") {
-      std::string x, y, z;
-      ls >> x >> y >> z;
-      facet.emplace_back(std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
-                         std::strtod(z.c_str(), nullptr));
-      if (facet.size() == 3) {
-        triangles.push_back({id(facet[0]), id(facet[1]), id(facet[2])});
-        facet.clear();
-      }
-    }
-  }
-  return PolyhedronFromTriangles(points, triangles, ModelPath(name));
-}
-
 }  // namespace
 
 ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Impl>()) {
@@ -965,10 +917,10 @@ ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Im
     Polyhedron B;
   };
   std::vector<Model> models;
-  models.push_back({"blind-hole block", LoadExact("constructed/blind_hole_block.obj")});
-  models.push_back({"wedge", LoadExact("constructed/wedge.obj")});
+  models.push_back({"blind-hole block", LoadModel("constructed/blind_hole_block.obj")});
+  models.push_back({"wedge", LoadModel("constructed/wedge.obj")});
   models.push_back({"L-shape", LoadModel("paper/l_shape.obj")});
-  models.push_back({"AGH square hole block", LoadExact("third_party/agh-scene-props/holes/4gon_box_t5mm.stl")});
+  models.push_back({"AGH square hole block", LoadModel("third_party/agh-scene-props/holes/4gon_box_t5mm.stl")});
   models.push_back({"paper cube", LoadModel("paper/cube.obj")});
 
   for (std::size_t s = 0; s < g.shapes.size(); ++s) {
