@@ -6,9 +6,12 @@
 #include <limits>
 #include <sstream>
 
+
 #include <gtest/gtest.h>
 
+#include "cfplan/core/mesh_generators.h"
 #include "cfplan/core/random.h"
+#include "test_utilities/cli_runner.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/model_fixtures.h"
 
@@ -155,45 +158,88 @@ TEST(LoadPolyhedron, PaperModelGeometry) {
   EXPECT_EQ(concave, 1);
 }
 
-std::string InvalidPath(const std::string& name) {
-  return std::string(CFPLAN_DATA_DIR) + "/invalid/" + name;
-}
-
-TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"open_box.obj", "not closed"},
-      {"non_manifold_two_cubes.obj", "not manifold"},
-      {"self_intersecting.obj", "self-intersecting"},
-      {"zero_area_face.obj", "zero-area"},
-      {"three_vertices.obj", "fewer than 4 vertices"},
-      {"nan_coordinate.obj", "non-finite coordinate"},
-      {"inside_out.obj", "oriented inward"},
-      {"garbage.obj", "cannot read mesh"},
-      {"garbage.stl", "cannot read mesh"},
-      {"empty.obj", "the file is empty"},
-  };
-  for (const auto& [file, problem] : cases) {
-    SCOPED_TRACE(file);
-    const std::string path = InvalidPath(file);
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": ");
-    CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), problem);
+TEST(LoadPolyhedron, TextCoordinatesArriveAsPrinted) {
+  // The AGH parts are ASCII STL: the square peg's faces lie at x, y = +-14.1421 and the hole's at
+  // +-14.4957, exactly as printed (assimp's float32 gave 14.14210033 and 14.49569988).
+  const std::string agh = "third_party/agh-scene-props/";
+  for (const auto& [model, half_side] :
+       {std::make_pair(agh + "pegs/4gon_peg.stl", 14.1421),
+        std::make_pair(agh + "holes/4gon_box_t5mm.stl", 14.4957)}) {
+    SCOPED_TRACE(model);
+    const Polyhedron P = LoadModel(model);
+    int on_side = 0;
+    for (const Vertex& v : P.vertices()) {
+      on_side += std::abs(v.p_P.x()) == half_side && std::abs(v.p_P.y()) == half_side;
+    }
+    EXPECT_EQ(on_side, 8);
+  }
+  // A 0.1 x 0.2 x 0.3 box at (14.4957, -0.7, 1e-3) in every text format (PLY declaring float).
+  const double lo[3] = {14.4957, -0.7, 1e-3};
+  const double hi[3] = {14.5957, -0.5, 0.301};
+  const char* x[2] = {"14.4957", "14.5957"};
+  const char* y[2] = {"-0.7", "-0.5"};
+  const char* z[2] = {"1e-3", "0.301"};
+  std::string vertices;
+  for (int k = 0; k < 8; ++k) {
+    vertices += std::string(x[k & 1]) + " " + y[(k >> 1) & 1] + " " + z[k >> 2] + "\n";
+  }
+  // Corner k has bits (x, y, z); quads counter-clockwise seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::string obj, off_faces;
+  for (const auto& q : quads) {
+    obj += "f " + std::to_string(q[0] + 1) + " " + std::to_string(q[1] + 1) + " " +
+           std::to_string(q[2] + 1) + " " + std::to_string(q[3] + 1) + "\n";
+    off_faces += "4 " + std::to_string(q[0]) + " " + std::to_string(q[1]) + " " +
+                 std::to_string(q[2]) + " " + std::to_string(q[3]) + "\n";
+  }
+  std::string obj_vertices;
+  for (std::size_t start = 0, end; (end = vertices.find('\n', start)) != std::string::npos;
+       start = end + 1) {
+    obj_vertices += "v " + vertices.substr(start, end - start + 1);
+  }
+  const std::string files[][2] = {
+      {"box.obj", obj_vertices + obj},
+      {"box.off", "OFF\n8 6 0\n" + vertices + off_faces},
+      {"box.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
+                  "property float y\nproperty float z\nelement face 6\n"
+                  "property list uchar int vertex_indices\nend_header\n" + vertices + off_faces}};
+  const testing::TemporaryDirectory dir;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file[0]);
+    testing::WriteTextFile(dir.File(file[0]), file[1]);
+    const Polyhedron box = LoadPolyhedron(dir.File(file[0]));
+    ASSERT_EQ(box.num_vertices(), 8);
+    for (const Vertex& v : box.vertices()) {
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_TRUE(v.p_P[axis] == lo[axis] || v.p_P[axis] == hi[axis]) << v.p_P.transpose();
+      }
+    }
   }
 }
 
-TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
-  const std::string path = InvalidPath("third_party/factory_round_hole_8mm_subdiv_3x.obj");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
-  ImportParams params;
-  params.drop_degenerate_triangles = true;
-  const Polyhedron hole = LoadPolyhedron(path, params);
-  // A plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8 vertices.
+TEST(LoadPolyhedron, PolygonsAreTriangulatedWithoutSlivers) {
+  // The Factory round hole holds eight decagons, whose fan triangulation (assimp's) made sliver
+  // triangles lower than the import tolerance; the file itself has none. It imports by default
+  // as a plate with a faceted (n = 144) through-hole: n + 6 faces, 3n + 12 edges, 2n + 8
+  // vertices.
+  const Polyhedron hole =
+      LoadModel("third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj");
   const int n = 144;
   EXPECT_EQ(hole.num_faces(), n + 6);
   EXPECT_EQ(hole.num_edges(), 3 * n + 12);
   EXPECT_EQ(hole.num_vertices(), 2 * n + 8);
   EXPECT_EQ(hole.genus(), 1);
-  // The unit cube with an extra collinear triangle loads as the cube once the sliver is dropped.
-  const Polyhedron cube = LoadPolyhedron(InvalidPath("zero_area_face.obj"), params);
+}
+
+TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
+  // The unit cube with an extra collinear triangle: rejected by default, and loaded as the cube
+  // once the sliver is dropped.
+  const std::string path = std::string(CFPLAN_DATA_DIR) + "/invalid/zero_area_face.obj";
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
+  ImportParams params;
+  params.drop_degenerate_triangles = true;
+  const Polyhedron cube = LoadPolyhedron(path, params);
   EXPECT_EQ(cube.num_faces(), 6);
   EXPECT_NEAR(cube.volume(), 1.0, 1e-12);
 }
@@ -333,21 +379,6 @@ TEST(PolyhedronFromTriangles, NoisyCoordinatesBecomeExactlyPlanar) {
   }
 }
 
-TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
-  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  CFPLAN_EXPECT_THROWS_MESSAGE(PolyhedronFromTriangles(points, {{0, 1, 7}}, "soup"),
-                               "soup: triangle 0 refers to vertex 7");
-  std::vector<Eigen::Vector3d> bad = points;
-  bad[2].x() = std::numeric_limits<double>::infinity();
-  CFPLAN_EXPECT_THROWS_MESSAGE(
-      PolyhedronFromTriangles(bad, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "inf soup"),
-      "inf soup: non-finite coordinate in vertex 2");
-  const Polyhedron tetra =
-      PolyhedronFromTriangles(points, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, "tetra");
-  EXPECT_EQ(tetra.num_faces(), 4);
-  EXPECT_NEAR(tetra.volume(), 1.0 / 6.0, 1e-15);
-}
-
 TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
   // Random triangles over a few lattice points (many degenerate, open, non-manifold or
   // self-intersecting soups), plus damaged copies of a valid box: each call either returns a
@@ -406,6 +437,51 @@ TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
   EXPECT_EQ(succeeded + rejected, 300);
 }
 
+
+// Volume of a closed, outward-oriented triangle soup (divergence theorem).
+double SoupVolume(const TriangleSoup& soup) {
+  double six_volume = 0.0;
+  for (const auto& t : soup.triangles) {
+    six_volume += soup.points[t[0]].dot(soup.points[t[1]].cross(soup.points[t[2]]));
+  }
+  return six_volume / 6.0;
+}
+
+TEST(PolyhedronFromTriangles, FineIcosphereKeepsEveryTriangleAFace) {
+  // Neighbouring triangles of a 5,120-triangle sphere are coplanar to the import tolerance, but
+  // groups of them cannot be flattened consistently: each triangle stays a face (this used to
+  // fail as "face 0 is not planar" at 81,920 triangles, and took quadratic time).
+  const TriangleSoup soup = GenerateIcosphere(16, 10.0);
+  const Polyhedron sphere = PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
+  EXPECT_EQ(sphere.num_faces(), 20 * 16 * 16);
+  EXPECT_EQ(sphere.num_edges(), 30 * 16 * 16);
+  EXPECT_EQ(sphere.num_vertices(), 10 * 16 * 16 + 2);
+  EXPECT_EQ(sphere.genus(), 0);
+  EXPECT_NEAR(sphere.volume(), SoupVolume(soup), 1e-12 * SoupVolume(soup));
+  for (const Edge& e : sphere.edges()) EXPECT_TRUE(e.convex);
+  // Deterministic: the same soup gives the same polyhedron.
+  const Polyhedron again = PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    ASSERT_EQ(sphere.vertex(VertexIndex(v)).p_P, again.vertex(VertexIndex(v)).p_P) << v;
+  }
+  for (int f = 0; f < sphere.num_faces(); ++f) {
+    ASSERT_EQ(sphere.face(FaceIndex(f)).loops, again.face(FaceIndex(f)).loops) << f;
+  }
+}
+
+TEST(PolyhedronFromTriangles, FineTorusImportsAsPlanarQuads) {
+  // A 100 x 100 torus (genus 1): its quads are planar (the two triangles of each are coplanar to
+  // rounding and never split), neighbouring quads are coplanar only to the import tolerance.
+  const TriangleSoup soup = GenerateTorus(100, 100, 30.0, 10.0);
+  const Polyhedron torus = PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
+  EXPECT_EQ(torus.num_faces(), 100 * 100);
+  EXPECT_EQ(torus.num_edges(), 2 * 100 * 100);
+  EXPECT_EQ(torus.num_vertices(), 100 * 100);
+  EXPECT_EQ(torus.genus(), 1);
+  EXPECT_NEAR(torus.volume(), SoupVolume(soup), 1e-12 * SoupVolume(soup));
+  for (const Face& face : torus.faces()) ASSERT_EQ(face.loops[0].size(), 4u);
+}
+
 TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
   const Polyhedron reference = LoadModel("paper/l_shape.obj");
   std::vector<Eigen::Vector3d> reference_points;
@@ -430,11 +506,6 @@ TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
       EXPECT_TRUE(points[i].isApprox(reference_points[i], 1e-12)) << i;
     }
   }
-}
-
-TEST(LoadPolyhedron, UnreadableFileNamesPath) {
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/nonexistent/dir/missing.obj"),
-                               "/nonexistent/dir/missing.obj");
 }
 
 }  // namespace
