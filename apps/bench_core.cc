@@ -146,9 +146,8 @@ class BenchCoreCommand final : public Command {
     app.add_option("--scenario", scenarios_,
                    "Scenario files for identification (default: the bundled cube_on_l, agh_4gon, "
                    "factory_8mm)");
-    app.add_option("--min-time", min_seconds_, "Minimum measuring time per row [s]")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    AddRealOption(app, "--min-time", &min_seconds_, "Minimum measuring time per row [s]",
+                  {0.0, 3600.0, true, false});
     app.add_flag("--skip-generated", skip_generated_,
                  "Skip the import rows of generated 5k-200k triangle meshes (a few seconds each)");
     AddOutputOptions(app, &output_);
@@ -205,7 +204,7 @@ class BenchCoreCommand final : public Command {
         std::optional<Scenario> scenario;
         std::optional<ContactPair> pair;
         try {
-          scenario = LoadScenario(path);
+          scenario = LoadScenarioFile(path, common);
           pair.emplace(ScenarioContactPair(*scenario));
         } catch (const InputError& e) {
           identify_rows.push_back({{"scenario", path}, {"error", e.what()}});

@@ -6,11 +6,14 @@
 // as JSON, GraphViz DOT and GraphML; or the counts of a graph written before.
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
+#include "cfplan/core/identification.h"
+#include "cfplan/core/number_text.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/graph/graph_stats.h"
@@ -23,20 +26,12 @@
 namespace cfplan::app {
 namespace {
 
-// "x0,y0,z0,x1,y1,z1" as a box (min corner, max corner).
+// "x0,y0,z0,x1,y1,z1" as a box (min corner, max corner), numbers in cfplan's one grammar.
 Eigen::AlignedBox3d ParseBox(const std::string& text) {
   std::vector<double> values;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      CFPLAN_THROW_UNLESS(used == item.size() && std::isfinite(values.back()), "");
-    } catch (const std::exception&) {
-      throw InputError("--region-box: '" + item + "' is not a number");
-    }
-  }
+  while (std::getline(in, item, ',')) values.push_back(ParseReal(item, "--region-box"));
   CFPLAN_THROW_UNLESS(values.size() == 6, "--region-box: expected 6 numbers x0,y0,z0,x1,y1,z1, got ",
                       values.size());
   const Eigen::Vector3d lo(values[0], values[1], values[2]), hi(values[3], values[4], values[5]);
@@ -49,34 +44,35 @@ class GraphCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML); not with --load");
-    app.add_option("--goal-pose", pose_text_,
-                   "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (default: the "
-                   "scenario's goal.pose)");
-    app.add_option("--goal-cf", cf_text_,
-                   "Goal CF, which must hold at the goal pose (default: the scenario's goal.cf, "
-                   "else the CF identified there)");
-    app.add_option("--lmc-walks", lmc_walks_,
-                   "Guarded-motion walks from each pose of the task (goal, start, roots), whose "
-                   "CFs become roots (default: 16 from a pose without contact, 4 in contact)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--max-nodes", max_nodes_, "Stop growing the graph at this many CFs")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    app.add_option("--max-depth", max_depth_,
-                   "Expand CFs only up to this breadth-first depth (roots: 0)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--time-limit", time_limit_,
-                   "Wall-clock budget [s] (a graph it cuts depends on the machine)")
-        ->check(CLI::PositiveNumber);
+    AddTextOption(app, "--goal-pose", &pose_,
+                  "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (default: the "
+                  "scenario's goal.pose)");
+    AddTextOption(app, "--goal-cf", &cf_,
+                  "Goal CF, which must hold at the goal pose; '' is the empty CF, no contact "
+                  "(default: the scenario's goal.cf, else the CF identified there)");
+    AddIntegerOption(app, "--lmc-walks", &lmc_walks_,
+                     "Guarded-motion walks from each pose of the task (goal, start, roots), whose "
+                     "CFs become roots (default: 16 from a pose without contact, 4 in contact)",
+                     0)
+        ->default_str("auto");
+    AddIntegerOption(app, "--max-nodes", &max_nodes_, "Stop growing the graph at this many CFs", 1);
+    AddIntegerOption(app, "--max-depth", &max_depth_,
+                     "Expand CFs only up to this breadth-first depth (roots: 0)", 0)
+        ->default_str("none");
+    AddRealOption(app, "--time-limit", &time_limit_,
+                  "Wall-clock budget [s] (a graph it cuts depends on the machine)",
+                  {0.0, 1e6, true})
+        ->default_str("none");
     app.add_option("--region-box", box_text_,
                    "Region of interest: A's origin in the box x0,y0,z0,x1,y1,z1 (B's frame)");
-    app.add_option("--region-distance", region_distance_,
-                   "Region of interest: A's origin within this distance of its start or goal "
-                   "position")
-        ->check(CLI::PositiveNumber);
-    app.add_option("-j,--threads", threads_,
-                   "Worker threads (default: every core); the graph is the same for every count")
-        ->check(CLI::NonNegativeNumber);
+    AddRealOption(app, "--region-distance", &region_distance_,
+                  "Region of interest: A's origin within this distance of its start or goal "
+                  "position",
+                  {0.0, std::numeric_limits<double>::max(), true})
+        ->default_str("none");
+    AddIntegerOption(app, "-j,--threads", &threads_,
+                     "Worker threads (default 0: every core); the graph is the same for every count",
+                     0, 4096);
     app.add_flag("--stats", stats_,
                  "Print counts by dof and PC type, unseeded candidates by reason and the "
                  "smallest seed margin");
@@ -89,7 +85,11 @@ class GraphCommand final : public Command {
   int Run(const CommonOptions& common) override {
     if (!load_path_.empty()) return RunLoad();
     CFPLAN_THROW_UNLESS(!scenario_path_.empty(), "graph: give a SCENARIO file (or --load)");
-    const Scenario scenario = LoadScenario(scenario_path_);
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    StagedFile* dot = StageOutput(outputs, dot_path_, "--dot");
+    StagedFile* graphml = StageOutput(outputs, graphml_path_, "--graphml");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
     const GraphTask task = Task(scenario, pair);
     TaskGraphOptions options;
@@ -134,11 +134,9 @@ class GraphCommand final : public Command {
                                                   : nullptr}};
     const GraphStats stats = SummariseGraph(result, 100.0 * pair.tolerances().length);
     document["stats"] = GraphStatsJson(stats, result);
-    if (!dot_path_.empty()) WriteFileAtomically(dot_path_, ContactStateGraphToDot(result.graph));
-    if (!graphml_path_.empty()) {
-      WriteFileAtomically(graphml_path_, ContactStateGraphToGraphMl(result.graph));
-    }
-    Emit(output_, document, Summary(built, stats, pair.tolerances().length));
+    if (dot != nullptr) dot->Write(ContactStateGraphToDot(result.graph));
+    if (graphml != nullptr) graphml->Write(ContactStateGraphToGraphMl(result.graph));
+    Emit(output_, outputs, out, document, Summary(built, stats, pair.tolerances().length));
     return kExitSuccess;
   }
 
@@ -146,19 +144,31 @@ class GraphCommand final : public Command {
   // The scenario's task, with the goal given on the command line when it is.
   GraphTask Task(const Scenario& scenario, const ContactPair& pair) const {
     GraphTask task = ScenarioGraphTask(scenario);
-    if (!pose_text_.empty()) {
-      task.goal = TaskPose{ParsePose(pose_text_, "--goal-pose"), std::nullopt};
+    if (pose_.given()) {
+      task.goal = TaskPose{
+          PoseOption(pose_, "--goal-pose", std::nullopt, scenario, "goal.pose", pair),
+          std::nullopt};
     }
     CFPLAN_THROW_UNLESS(task.goal.has_value(), scenario.path,
                         ": no --goal-pose given and the scenario has no goal.pose");
-    if (!cf_text_.empty()) {
-      try {
-        task.goal->cf = ContactFormation::Parse(cf_text_, &pair.moving(), &pair.fixed());
-      } catch (const InputError& e) {
-        throw InputError(std::string("--goal-cf: ") + e.what());
-      }
-    } else if (!pose_text_.empty()) {
+    if (cf_.given()) {
+      task.goal->cf = CfOption(cf_.text, "--goal-cf", pair);
+    } else if (pose_.given()) {
       task.goal->cf.reset();
+    }
+    // A goal in contact must be a valid configuration of its CF (the message says why not).
+    const ContactFormation goal_cf =
+        task.goal->cf ? *task.goal->cf : Identify(pair, task.goal->X_BA).cf;
+    if (!goal_cf.empty()) {
+      const std::string reason = InvalidConfigurationReason(pair, goal_cf, task.goal->X_BA, false);
+      const std::string where = cf_.given()       ? "--goal-cf"
+                                : pose_.given()   ? "--goal-pose"
+                                : task.goal->cf   ? scenario.goal.cf_where
+                                                  : scenario.path + ": goal.pose";
+      CFPLAN_THROW_UNLESS(reason.empty(), where,
+                          ": the goal pose ", PoseText(task.goal->X_BA),
+                          " is not a valid configuration of '", goal_cf.ToString(), "': ",
+                          reason);
     }
     return task;
   }
@@ -205,8 +215,8 @@ class GraphCommand final : public Command {
   }
 
   std::string scenario_path_;
-  std::string pose_text_;
-  std::string cf_text_;
+  TextOption pose_;
+  TextOption cf_;
   int max_nodes_ = 1000;
   int max_depth_ = -1;
   double time_limit_ = 0.0;

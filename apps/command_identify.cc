@@ -2,9 +2,11 @@
 // contacts, whether the pose is locally and globally valid, and the penetration when A and B
 // overlap; with --snap, the pose first moved onto the CF it almost has.
 
+#include <limits>
 #include <optional>
 #include <sstream>
 
+#include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
 #include "cfplan/core/snap.h"
@@ -66,21 +68,31 @@ class IdentifyCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--pose", pose_text_,
+    AddTextOption(app, "--pose", &pose_,
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
-    app.add_option("--snap", snap_,
-                   "Move the pose onto the CF that holds within this distance [model units] "
-                   "first, and print how far it moved");
+    snap_option_ = AddRealOption(app, "--snap", &snap_,
+                                 "Move the pose onto the CF that holds within this distance "
+                                 "[model units] first, and print how far it moved",
+                                 {0.0, std::numeric_limits<double>::max(), true, false});
     AddOutputOptions(app, &output_);
   }
 
-  int Run(const CommonOptions&) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
-    const Eigen::Isometry3d X_given = PoseOrStart(pose_text_, scenario);
+  int Run(const CommonOptions& common) override {
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, output_.out, "--out");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
+    const Eigen::Isometry3d X_given =
+        PoseOption(pose_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
     std::string snap_failure;
     std::optional<SnapResult> snapped;
-    if (snap_) snapped = SnapToContact(pair, X_given, *snap_, &snap_failure);
+    if (snap_option_->count() > 0) {
+      try {
+        snapped = SnapToContact(pair, X_given, snap_, &snap_failure);
+      } catch (const InputError& e) {
+        throw InputError(std::string("--snap: ") + e.what());
+      }
+    }
     const Eigen::Isometry3d X_BA = snapped ? snapped->X_BA : X_given;
     const Identification identified = Identify(pair, X_BA);
     const std::optional<Penetration> penetration = FindPenetration(pair, X_BA);
@@ -103,10 +115,10 @@ class IdentifyCommand final : public Command {
     document["locally_valid"] = report.locally_valid;
     document["globally_valid"] = report.globally_valid;
     document["penetration"] = PenetrationJson(pair, penetration);
-    if (snap_) document["snap"] = SnapJson(*snap_, X_given, snapped, snap_failure);
+    if (snap_option_->count() > 0) document["snap"] = SnapJson(snap_, X_given, snapped, snap_failure);
 
     std::ostringstream text;
-    if (snap_) text << SnapText(snapped, snap_failure);
+    if (snap_option_->count() > 0) text << SnapText(snapped, snap_failure);
     text << "pose: " << PoseText(X_BA) << "\n"
          << "cf: " << (identified.cf.empty() ? "(none: no contact)" : identified.cf.ToString())
          << "\n";
@@ -121,14 +133,15 @@ class IdentifyCommand final : public Command {
     text << "locally valid: " << (report.locally_valid ? "yes" : "no") << "\n"
          << "globally valid: " << (report.globally_valid ? "yes" : "no") << "\n"
          << "penetration: " << PenetrationText(pair, penetration) << "\n";
-    Emit(output_, document, text.str());
+    Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;
   }
 
  private:
   std::string scenario_path_;
-  std::string pose_text_;
-  std::optional<double> snap_;
+  TextOption pose_;
+  double snap_ = 0.0;
+  CLI::Option* snap_option_ = nullptr;
   OutputOptions output_;
 };
 

@@ -6,21 +6,29 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/number_text.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/planning/contact_planner.h"
-#include "cfplan/planning/scenario_plan_pose.h"
 #include "cli_common.h"
 #include "command_registry.h"
 #include "sample_output.h"
 
 namespace cfplan::app {
 namespace {
+
+// Finest --resolution accepted, in units of A's bounding-box diagonal (the default is 0.02): finer
+// steps only multiply the configurations checked (1e-300 would ask for ~1e301 steps).
+constexpr double kMinResolutionInDiagonals = 1e-4;
+// Largest --time-budget [s] (beyond it the budget overflows the clock's nanoseconds).
+constexpr double kMaxTimeBudgetSeconds = 1e8;
 
 nlohmann::json StatsJson(const PlanStats& s, const GraphResult& graph, int graphs) {
   return {{"graphs", graphs},
@@ -98,66 +106,108 @@ void AddPlanJson(const PlanResult& plan, nlohmann::json* document) {
   (*document)["path"] = path;
 }
 
+// The plan file's document (see apps/README.md, plan.json).
+nlohmann::json PlanJson(const Scenario& scenario, std::uint64_t seed, const GrowingGraphPlan& grown,
+                        const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal,
+                        const PathResolution& resolution, bool compliant, bool global) {
+  const PlanResult& plan = grown.plan;
+  nlohmann::json document = {
+      {"scenario", scenario.path},
+      {"seed", seed},
+      {"status", PlanStatusName(plan.status)},
+      {"compliant", compliant},
+      {"start", {{"cf", plan.path.front().cf.ToString()}, {"pose", PoseJson(X_start)}}},
+      {"goal", {{"cf", plan.path.back().cf.ToString()}, {"pose", PoseJson(X_goal)}}},
+      {"resolution",
+       {{"max_translation_step", resolution.max_translation_step},
+        {"max_rotation_step", resolution.max_rotation_step}}},
+      {"global", global},
+      {"stats", StatsJson(plan.stats, grown.graph, grown.graphs)}};
+  AddPlanJson(plan, &document);
+  return document;
+}
+
+// The summary printed on stdout.
+std::string PlanText(const GrowingGraphPlan& grown, const Eigen::Isometry3d& X_start,
+                     const Eigen::Isometry3d& X_goal, bool compliant, double seconds) {
+  const GraphResult& graph = grown.graph;
+  const PlanResult& plan = grown.plan;
+  std::ostringstream text;
+  const std::string goal_cf = plan.path.back().cf.ToString();
+  const std::string start_cf = plan.path.front().cf.ToString();
+  text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
+       << PoseText(X_start) << "\n"
+       << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
+       << "\n"
+       << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
+       << " edges (graph " << grown.graphs << " of growing size)\n"
+       << "plan" << (compliant ? " (compliant)" : "") << ": " << plan.cf_sequence.size()
+       << " CFs, " << plan.waypoints.size() << " waypoints, " << plan.path.size()
+       << " poses in " << seconds << " s including the graphs (" << plan.stats.attempts
+       << " CF sequences searched in the graph, " << plan.stats.roadmap_nodes << " roadmap nodes, "
+       << plan.stats.local_paths_checked << " local paths checked)\n";
+  for (const PlanSegment& segment : plan.segments) {
+    text << "  " << (segment.cf.empty() ? SegmentKindName(segment.kind) : segment.cf.TypeSummary())
+         << "  " << segment.cf.ToString() << " (poses " << segment.first << "-" << segment.last
+         << ")\n";
+  }
+  return text.str();
+}
+
 class PlanCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    app.add_option("--start-pose", start_text_,
-                   "Start configuration x,y,z,qw,qx,qy,qz, in contact or free (left by a free "
-                   "motion) (default: the scenario's start.pose)");
-    app.add_option("--goal-pose", goal_text_,
-                   "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
-                   "free motion) (default: the scenario's goal.pose)");
+    AddTextOption(app, "--start-pose", &start_,
+                  "Start configuration x,y,z,qw,qx,qy,qz, in contact or free (left by a free "
+                  "motion) (default: the scenario's start.pose)");
+    AddTextOption(app, "--goal-pose", &goal_,
+                  "Goal configuration x,y,z,qw,qx,qy,qz, in contact or free (reached by a "
+                  "free motion) (default: the scenario's goal.pose)");
     app.add_flag("--compliant", compliant_,
                  "Stay in contact: no free motion but one guarded approach from a start without "
                  "contact and one guarded move to a goal without contact (default: the "
                  "scenario's 'compliant' key, else off)");
-    app.add_option("--pc-change-cost", pc_change_cost_,
-                   "CF-sequence cost of one PC change, x A's bounding radius")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--failure-penalty", failure_penalty_,
-                   "CF-sequence penalty of an edge per failed segment, x A's bounding radius")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--max-nodes", max_nodes_,
-                   "Largest contact-state graph (CFs); graphs of 16, 64, ... CFs are tried first")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    app.add_option("--roadmap-samples", roadmap_samples_, "Largest number of samples per CF roadmap")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    app.add_option("--resolution", resolution_,
-                   "Largest translation step between waypoints [model units] (the rotation step "
-                   "is R / A's bounding radius); default 0.02 x A's bounding-box diagonal")
-        ->check(CLI::PositiveNumber);
-    app.add_option("--max-attempts", max_attempts_, "CF sequences tried before giving up")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
-    app.add_option("--time-budget", time_budget_, "Wall-clock budget of the planner [s], 0: none")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+    AddRealOption(app, "--pc-change-cost", &pc_change_cost_,
+                  "CF-sequence cost of one PC change, x A's bounding radius", {0.0, 1e6});
+    AddRealOption(app, "--failure-penalty", &failure_penalty_,
+                  "CF-sequence penalty of an edge per failed segment, x A's bounding radius",
+                  {0.0, 1e6});
+    AddIntegerOption(app, "--max-nodes", &max_nodes_,
+                     "Largest contact-state graph (CFs); graphs of 16, 64, ... CFs are tried first",
+                     1);
+    AddIntegerOption(app, "--roadmap-samples", &roadmap_samples_,
+                     "Largest number of samples per CF roadmap", 1);
+    AddRealOption(app, "--resolution", &resolution_,
+                  "Largest translation step between waypoints [model units] (the rotation step "
+                  "is R / A's bounding radius; at least 1e-4 x A's bounding-box diagonal); "
+                  "default 0.02 x A's bounding-box diagonal",
+                  {0.0, std::numeric_limits<double>::max(), true, false})
+        ->default_str("0.02 x diagonal");
+    AddIntegerOption(app, "--max-attempts", &max_attempts_, "CF sequences tried before giving up",
+                     1);
+    AddRealOption(app, "--time-budget", &time_budget_,
+                  "Wall-clock budget of the planner [s], 0: none", {0.0, kMaxTimeBudgetSeconds});
     app.add_flag("--local", local_,
                  "Check local validity only (default: no overlap anywhere along the plan)");
     app.add_option("--out", out_path_, "JSON output file (written atomically, only for a plan)")
         ->required();
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A along the plan");
-    app.add_option("--vrml-max", vrml_max_, "Largest number of A instances in the VRML file")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+    AddIntegerOption(app, "--vrml-max", &vrml_max_, "Largest number of A instances in the VRML file",
+                     1);
   }
 
   int Run(const CommonOptions& common) override {
-    const Scenario scenario = LoadScenario(scenario_path_);
+    OutputTransaction outputs;
+    StagedFile* out = StageOutput(outputs, out_path_, "--out");
+    StagedFile* vrml = StageOutput(outputs, vrml_path_, "--vrml");
+    const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
-    // A CF the scenario names for its start or goal must be the one that holds at the pose.
-    const auto given = [](const std::string& text, const char* option) {
-      return text.empty() ? std::nullopt : std::optional<Eigen::Isometry3d>(ParsePose(text, option));
-    };
-    const Eigen::Isometry3d X_start = ScenarioPlanPose(
-        scenario, pair, "start", given(start_text_, "--start-pose"), "--start-pose");
-    const Eigen::Isometry3d X_goal = ScenarioPlanPose(
-        scenario, pair, "goal", given(goal_text_, "--goal-pose"), "--goal-pose");
+    const Eigen::Isometry3d X_start =
+        PoseOption(start_, "--start-pose", scenario.start.X_BA, scenario, "start.pose", pair);
+    const Eigen::Isometry3d X_goal =
+        PoseOption(goal_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
+    CheckStatedCfs(scenario, pair, X_start, X_goal);
 
     PlannerOptions options;
     options.compliant = compliant_ || scenario.compliant;
@@ -169,6 +219,10 @@ class PlanCommand final : public Command {
     options.roadmap.path.check_global = !local_;
     options.roadmap.path.resolution = DefaultPathResolution(pair);
     if (resolution_ > 0.0) {
+      const double finest = kMinResolutionInDiagonals * pair.moving().diagonal();
+      CFPLAN_THROW_UNLESS(resolution_ >= finest, "--resolution: ", CompactNumber(resolution_),
+                          " is finer than ", CompactNumber(kMinResolutionInDiagonals),
+                          " x A's bounding-box diagonal (", CompactNumber(finest), ")");
       options.roadmap.path.resolution.max_translation_step = resolution_;
       options.roadmap.path.resolution.max_rotation_step =
           resolution_ / PoseMetric(pair).bounding_radius();
@@ -183,7 +237,6 @@ class PlanCommand final : public Command {
                                                         options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const GraphResult& graph = grown.graph;
     const PlanResult& plan = grown.plan;
 
     if (!plan.ok()) {
@@ -191,53 +244,49 @@ class PlanCommand final : public Command {
                    plan.message.c_str());
       return kExitNoSolution;
     }
-    std::vector<Eigen::Isometry3d> poses;
-    for (const PlanWaypoint& w : plan.path) poses.push_back(w.X_BA);
     const PathResolution& resolution = options.roadmap.path.resolution;
-    nlohmann::json document = {
-        {"scenario", scenario.path},
-        {"seed", common.seed},
-        {"status", PlanStatusName(plan.status)},
-        {"compliant", options.compliant},
-        {"start", {{"cf", plan.path.front().cf.ToString()}, {"pose", PoseJson(X_start)}}},
-        {"goal", {{"cf", plan.path.back().cf.ToString()}, {"pose", PoseJson(X_goal)}}},
-        {"resolution",
-         {{"max_translation_step", resolution.max_translation_step},
-          {"max_rotation_step", resolution.max_rotation_step}}},
-        {"global", !local_},
-        {"stats", StatsJson(plan.stats, graph, grown.graphs)}};
-    AddPlanJson(plan, &document);
-    WriteFileAtomically(out_path_, document.dump(2) + "\n");
-    if (!vrml_path_.empty()) WriteFileAtomically(vrml_path_, SamplesVrml(pair, poses, vrml_max_));
-
-    std::ostringstream text;
-    const std::string goal_cf = plan.path.back().cf.ToString();
-    const std::string start_cf = plan.path.front().cf.ToString();
-    text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
-         << PoseText(X_start) << "\n"
-         << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
-         << "\n"
-         << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
-         << " edges (graph " << grown.graphs << " of growing size)\n"
-         << "plan" << (options.compliant ? " (compliant)" : "") << ": " << plan.cf_sequence.size()
-         << " CFs, " << plan.waypoints.size() << " waypoints, " << plan.path.size()
-         << " poses in " << seconds << " s including the graphs (" << plan.stats.attempts
-         << " CF sequences searched in the graph, " << plan.stats.roadmap_nodes << " roadmap nodes, "
-         << plan.stats.local_paths_checked << " local paths checked)\n";
-    for (const PlanSegment& segment : plan.segments) {
-      text << "  " << (segment.cf.empty() ? SegmentKindName(segment.kind) : segment.cf.TypeSummary())
-           << "  " << segment.cf.ToString() << " (poses " << segment.first << "-" << segment.last
-           << ")\n";
+    const nlohmann::json document = PlanJson(scenario, common.seed, grown, X_start, X_goal,
+                                             resolution, options.compliant, !local_);
+    out->Write(JsonText(document));
+    if (vrml != nullptr) {
+      std::vector<Eigen::Isometry3d> instances;
+      for (std::size_t i : VrmlInstanceIndices(plan.path.size(), vrml_max_)) {
+        instances.push_back(plan.path[i].X_BA);
+      }
+      vrml->Write(SamplesVrml(pair, instances, plan.path.size()));
     }
-    text << "wrote " << out_path_ << (vrml_path_.empty() ? "" : " and " + vrml_path_) << "\n";
-    if (!common.quiet) std::fputs(text.str().c_str(), stdout);
+    outputs.Commit();
+
+    const std::string text = PlanText(grown, X_start, X_goal, options.compliant, seconds) +
+                             "wrote " + out_path_ +
+                             (vrml_path_.empty() ? "" : " and " + vrml_path_) + "\n";
+    if (!common.quiet) PrintToStdout(text);
     return kExitSuccess;
   }
 
  private:
+  // A CF the scenario names for its start or goal must hold, validly, at the pose used.
+  void CheckStatedCfs(const Scenario& scenario, const ContactPair& pair,
+                      const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal) const {
+    const struct {
+      const char* key;
+      const ScenarioState& state;
+      const Eigen::Isometry3d& X;
+      bool pose_given;
+    } states[] = {{"start", scenario.start, X_start, start_.given()},
+                  {"goal", scenario.goal, X_goal, goal_.given()}};
+    for (const auto& s : states) {
+      if (!s.state.cf || s.pose_given) continue;
+      const std::string reason = InvalidConfigurationReason(pair, *s.state.cf, s.X, !local_);
+      CFPLAN_THROW_UNLESS(reason.empty(), s.state.cf_where, ": '", s.state.cf->ToString(),
+                          "' is not a valid configuration at ", s.key, ".pose (", PoseText(s.X),
+                          "): ", reason);
+    }
+  }
+
   std::string scenario_path_;
-  std::string start_text_;
-  std::string goal_text_;
+  TextOption start_;
+  TextOption goal_;
   bool compliant_ = false;
   double pc_change_cost_ = CfSequenceCost{}.pc_change_cost;
   double failure_penalty_ = CfSequenceCost{}.failure_penalty;

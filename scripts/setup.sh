@@ -12,6 +12,8 @@ packages=(
   python3 python3-dev pybind11-dev python3-numpy python3-pytest
   # the browser test of `cfplan view` (tests/viewer/): headless Chromium with SwiftShader WebGL
   chromium fonts-dejavu-core
+  # fuzzing (scripts/fuzz.sh, tests/fuzz/): clang++ and its libFuzzer and sanitizer runtime
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -31,6 +31,8 @@ add_subdirectory(viewer)
 if(TARGET cfplan_python)
   add_subdirectory(python)
 endif()
+# Fuzz targets' inputs, and the replay of their committed corpus and regressions.
+add_subdirectory(fuzz)
 
 # find_package(cfplan) from an installed tree, in a separate consumer project.
 if(NOT CFPLAN_SANITIZE)

@@ -5,18 +5,15 @@
 
 #include "mesh_reader.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cctype>
-#include <cerrno>
 #include <cstring>
 #include <sstream>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/input_file.h"
 
 namespace cfplan {
 namespace internal {
@@ -46,47 +43,6 @@ std::string LowerExtension(const std::string& path) {
 std::string_view FirstWord(std::string_view bytes) {
   const std::vector<std::string_view> tokens = SplitTokens(bytes.substr(0, 256));
   return tokens.empty() ? std::string_view() : tokens[0];
-}
-
-// Refuses anything but a regular file of 1 to max_bytes bytes, before opening it for reading
-// (a FIFO would block, /dev/zero never ends, a directory cannot be read).
-std::size_t CheckFile(const std::string& path, std::uint64_t max_bytes) {
-  struct stat status;
-  CFPLAN_THROW_UNLESS(::stat(path.c_str(), &status) == 0, path,
-                      ": cannot read mesh: no such file (", std::strerror(errno), ")");
-  CFPLAN_THROW_UNLESS(!S_ISDIR(status.st_mode), path, ": cannot read mesh: it is a directory");
-  CFPLAN_THROW_UNLESS(S_ISREG(status.st_mode), path,
-                      ": cannot read mesh: not a regular file (a device, FIFO or socket)");
-  const auto size = static_cast<std::uint64_t>(status.st_size);
-  CFPLAN_THROW_UNLESS(size > 0, path, ": cannot read mesh: the file is empty");
-  CFPLAN_THROW_UNLESS(size <= max_bytes, path, ": cannot read mesh: the file has ", size,
-                      " bytes, more than the limit of ", max_bytes,
-                      " (ImportParams::max_file_bytes)");
-  return static_cast<std::size_t>(size);
-}
-
-// Reads the whole file, opened without blocking (a FIFO swapped in after CheckFile is refused by
-// fstat) and at most `size` + 1 bytes (a file that grew since is refused).
-std::string ReadBytes(const std::string& path, std::size_t size) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  CFPLAN_THROW_UNLESS(fd >= 0, path, ": cannot read mesh: the file cannot be opened (",
-                      std::strerror(errno), ")");
-  struct stat status;
-  const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
-  std::string bytes(size + 1, '\0');
-  std::size_t total = 0;
-  while (regular && total < bytes.size()) {
-    const ssize_t n = ::read(fd, bytes.data() + total, bytes.size() - total);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    total += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-  CFPLAN_THROW_UNLESS(regular, path, ": cannot read mesh: not a regular file");
-  CFPLAN_THROW_UNLESS(total == size, path, ": cannot read mesh: read ", total, " bytes where ",
-                      "the file had ", size, " (it changed while being read)");
-  bytes.resize(size);
-  return bytes;
 }
 
 // Checks what CGAL read against the counts cfplan's check found, then every index and number.
@@ -168,8 +124,8 @@ MeshFormat DetectMeshFormat(const std::string& path, std::string_view bytes) {
 }
 
 PolygonSoup ReadPolygonSoup(const std::string& path, std::uint64_t max_bytes) {
-  const std::size_t size = CheckFile(path, max_bytes);
-  std::string bytes = ReadBytes(path, size);
+  std::string bytes = ReadInputFile(path, max_bytes, "mesh");
+  CFPLAN_THROW_UNLESS(!bytes.empty(), path, ": cannot read mesh: the file is empty");
   const MeshFormat format = DetectMeshFormat(path, bytes);
   ExpectedCounts expected;
   switch (format) {

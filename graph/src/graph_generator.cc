@@ -12,7 +12,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/contact_state_graph.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/projection.h"
 #include "parallel_for.h"
 #include "tightening.h"
 

@@ -28,12 +28,12 @@ PlanResult Failure(PlanStatus status, std::string message) {
 
 // The guarded contacts of a pose without contact whose CF is in the graph (at most
 // transition_candidates), or {nullopt} for a pose in contact.
-std::vector<std::optional<GuardedContact>> Ends(PlannerState& state, const Eigen::Isometry3d& X,
+std::vector<std::optional<FirstContact>> Ends(PlannerState& state, const Eigen::Isometry3d& X,
                                                 const ContactFormation& cf,
                                                 const Eigen::Isometry3d& X_towards) {
   if (!cf.empty()) return {std::nullopt};
-  std::vector<std::optional<GuardedContact>> ends;
-  for (GuardedContact& c :
+  std::vector<std::optional<FirstContact>> ends;
+  for (FirstContact& c :
        GuardedContacts(state.pair, X, X_towards, state.options.roadmap.path.resolution)) {
     if (static_cast<int>(ends.size()) >= state.options.transition_candidates) break;
     if (state.graph.Find(c.cf)) ends.push_back(std::move(c));
@@ -43,7 +43,7 @@ std::vector<std::optional<GuardedContact>> Ends(PlannerState& state, const Eigen
 
 // The poses of the straight motion from `from` to `to` (one of them in contact, the other not),
 // `from` first; every pose but the one in contact is free (GuardedContacts checked it).
-std::vector<Eigen::Isometry3d> GuardedPoses(PlannerState& state, const GuardedContact& c,
+std::vector<Eigen::Isometry3d> GuardedPoses(PlannerState& state, const FirstContact& c,
                                             bool towards_contact) {
   CompliantPathOptions options = state.options.roadmap.path;
   const CompliantPathResult path = PlanFreePath(state.pair, c.X_contact, c.X_free, options);
@@ -67,8 +67,8 @@ PlanResult PlanCompliant(PlannerState& state, const Eigen::Isometry3d& X_start,
                                     " (no contact) reaches a CF of the contact-state graph"));
   }
   PlanResult failure = Failure(PlanStatus::kBudgetExhausted, "compliant plan: no attempt made");
-  for (const std::optional<GuardedContact>& approach : approaches) {
-    for (const std::optional<GuardedContact>& move : moves) {
+  for (const std::optional<FirstContact>& approach : approaches) {
+    for (const std::optional<FirstContact>& move : moves) {
       if (state.deadline.Passed()) return failure;
       const Eigen::Isometry3d& X_from = approach ? approach->X_contact : X_start;
       const ContactFormation& from_cf = approach ? approach->cf : start_cf;

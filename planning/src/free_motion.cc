@@ -42,7 +42,7 @@ double Reach(const ContactPair& pair) {
 
 }  // namespace
 
-std::vector<GuardedContact> GuardedContacts(const ContactPair& pair,
+std::vector<FirstContact> GuardedContacts(const ContactPair& pair,
                                             const Eigen::Isometry3d& X_free,
                                             const Eigen::Isometry3d& X_towards,
                                             const PathResolution& resolution) {
@@ -55,7 +55,7 @@ std::vector<GuardedContact> GuardedContacts(const ContactPair& pair,
   for (const Eigen::Vector3d& v : AxisDirections(X_free)) AddDirection(v, &directions);
   CompliantPathOptions options;
   options.resolution = resolution;
-  std::vector<GuardedContact> contacts;
+  std::vector<FirstContact> contacts;
   for (const Eigen::Vector3d& v : directions) {
     const std::optional<GuardedStop> stop =
         GuardedTranslation(pair, ContactFormation{}, X_free, v, Reach(pair));
@@ -69,7 +69,7 @@ std::vector<GuardedContact> GuardedContacts(const ContactPair& pair,
     contacts.push_back({X_free, stop->X_BA, cf, v, stop->distance});
   }
   std::stable_sort(contacts.begin(), contacts.end(),
-                   [&](const GuardedContact& a, const GuardedContact& b) {
+                   [&](const FirstContact& a, const FirstContact& b) {
                      return metric.Distance(a.X_contact, X_towards) <
                             metric.Distance(b.X_contact, X_towards);
                    });

@@ -30,7 +30,7 @@ GraphResult GeneratePlanningGraph(const ContactPair& pair, const Eigen::Isometry
     for (const auto& [X_free, cf, X_towards] :
          {std::make_tuple(X_goal, goal_cf, X_start), std::make_tuple(X_start, start_cf, X_goal)}) {
       if (!cf.empty()) continue;
-      const std::vector<GuardedContact> contacts =
+      const std::vector<FirstContact> contacts =
           GuardedContacts(pair, X_free, X_towards, resolution);
       for (int i = 0; i < std::min<int>(guarded_roots, static_cast<int>(contacts.size())); ++i) {
         task.roots.push_back(TaskPose{contacts[i].X_contact, contacts[i].cf});

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "cfplan/core/dof.h"
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/penetration.h"
 #include "cfplan/sampling/sampling_tolerances.h"
@@ -45,17 +46,6 @@ double RadiusAbout(const ContactPair& pair, const Eigen::Isometry3d& X_BA,
   return (x - x.dot(r) * r).norm() + 0.5 * pair.moving().diagonal();
 }
 
-// True when `inner` is `outer` or one of its boundary elements.
-bool InClosure(const Polyhedron& P, const ElementRef& outer, const ElementRef& inner) {
-  const sampling_internal::Closure c = sampling_internal::ClosureOf(P, outer);
-  switch (inner.kind) {
-    case ElementKind::kVertex: return c.HasVertex(inner.index);
-    case ElementKind::kEdge: return c.HasEdge(inner.index);
-    case ElementKind::kFace: return c.HasFace(inner.index);
-  }
-  return false;
-}
-
 // True when every PC of `inner` is a PC of `outer` or raised to one (its elements in the
 // closures of a PC of `outer`: v-f -> e-f -> f-f, e-e-c -> e-f / f-e, ...).
 bool KeepsAll(const ContactPair& pair, const ContactFormation& outer,
@@ -64,8 +54,8 @@ bool KeepsAll(const ContactPair& pair, const ContactFormation& outer,
     if (outer.Contains(pc)) continue;
     const bool raised = std::any_of(outer.pcs().begin(), outer.pcs().end(),
                                     [&](const PrincipalContact& q) {
-                                      return InClosure(pair.moving(), q.a, pc.a) &&
-                                             InClosure(pair.fixed(), q.b, pc.b);
+                                      return InClosure(pair.moving(), pc.a, q.a) &&
+                                             InClosure(pair.fixed(), pc.b, q.b);
                                     });
     if (!raised) return false;
   }

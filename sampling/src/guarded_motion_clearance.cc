@@ -6,21 +6,22 @@
 #include <limits>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/element_topology.h"
 #include "cfplan/core/predicates.h"
 #include "guarded_motion_tables.h"
 
 namespace cfplan {
 namespace {
 
-using sampling_internal::Closure;
+using Closure = ElementClosure;
 
 // Element pairs that belong to a PC of the CF: both elements in the closure of its uA and uB.
 class OwnPairs {
  public:
   OwnPairs(const ContactPair& pair, const ContactFormation& cf) {
     for (const PrincipalContact& pc : cf.pcs()) {
-      a_.push_back(sampling_internal::ClosureOf(pair.moving(), pc.a));
-      b_.push_back(sampling_internal::ClosureOf(pair.fixed(), pc.b));
+      a_.push_back(ClosureOf(pair.moving(), pc.a));
+      b_.push_back(ClosureOf(pair.fixed(), pc.b));
     }
   }
   bool VertexFace(int va, int fb) const {

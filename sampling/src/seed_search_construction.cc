@@ -10,7 +10,7 @@
 #include "cfplan/core/dof.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/sampling/projection.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/sampling/seed_search.h"
 #include "guarded_motion_tables.h"
 

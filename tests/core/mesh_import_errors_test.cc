@@ -147,18 +147,19 @@ TEST(LoadPolyhedron, TruncatedBinaryFilesAreRefusedBeforeReading) {
 
 TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(InvalidPath("")), "it is a directory");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/dev/zero"), "/dev/zero: cannot read mesh: not a "
-                                                            "regular file");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron("/dev/zero"),
+                               "cannot read mesh '/dev/zero': it is a character device, not a "
+                               "regular file");
   const testing::TemporaryDirectory dir;
   const std::string fifo = dir.File("fifo.obj");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // Would block forever if opened for reading.
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo), fifo + ": cannot read mesh: not a regular");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo), "cannot read mesh '" + fifo + "': it is a FIFO, not a regular file");
   ImportParams params;
   params.max_file_bytes = 100;
   const std::string cube = testing::ModelPath("paper/cube.obj");
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params),
-                               "more than the limit of 100 (ImportParams::max_file_bytes)");
+                               "more than the limit of 100 bytes");
   params.max_file_bytes = 1000;
   EXPECT_EQ(LoadPolyhedron(cube, params).num_faces(), 6);
 }

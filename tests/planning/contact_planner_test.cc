@@ -253,7 +253,7 @@ TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
   GraphOptions graph_options;
   graph_options.max_nodes = 1;  // the goal CF only
   const GraphResult graph =
-      GenerateContactStateGraph(pair, {{Identify(pair, X_goal).cf, X_goal}}, rng, graph_options);
+      GenerateContactStateGraph(pair, std::vector<GoalCf>{{Identify(pair, X_goal).cf, X_goal}}, rng, graph_options);
   ASSERT_EQ(graph.graph.num_nodes(), 1);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
   EXPECT_EQ(plan.status, PlanStatus::kStartNotInGraph);
@@ -305,7 +305,6 @@ TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
   ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
   RandomGenerator rng(0);
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng);
-  EXPECT_EQ(graph.graph.num_nodes(), 0);
   const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), 1u);

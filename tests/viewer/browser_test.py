@@ -80,8 +80,8 @@ def check_scene(browser, plan, graph, samples):
     expected_meshes = 2 + 1 + len(faces)  # a face highlight per part with a face in the CF
     check(stats["meshes"] == expected_meshes,
           f"scene: {expected_meshes} meshes in the scene graph ({stats['meshes']})")
-    check(stats["planFrames"] == len(plan["waypoints"]),
-          f"plan: {len(plan['waypoints'])} frames ({stats['planFrames']})")
+    check(stats["planFrames"] == len(shown_poses(plan)),
+          f"plan: {len(shown_poses(plan))} frames ({stats['planFrames']})")
     check(stats["graphNodes"] == len(graph["nodes"]) and stats["graphEdges"] == len(graph["edges"]),
           f"graph: {len(graph['nodes'])} nodes, {len(graph['edges'])} edges "
           f"({stats['graphNodes']}, {stats['graphEdges']})")
@@ -95,8 +95,13 @@ def same_pose(a, b, tolerance=1e-6):
         all(abs(x - sign * y) <= tolerance for x, y in zip(a[3:], b[3:]))
 
 
+def shown_poses(plan):
+    """The poses the viewer animates: the dense path (older plan files: the waypoints)."""
+    return plan["path"] if "path" in plan else plan["waypoints"]
+
+
 def check_plan_frames(browser, plan):
-    waypoints = plan["waypoints"]
+    waypoints = shown_poses(plan)
     for k in sorted({0, len(waypoints) // 2, len(waypoints) - 1}):
         frame = browser.evaluate(f"cfplanViewer.setFrame({k})")
         shown = browser.evaluate("cfplanViewer.shown()")
@@ -176,7 +181,7 @@ def check_screenshot(browser, path):
 
 def check_gltf(browser, glb, plan):
     document = glb_json(glb)
-    frames = len(plan["waypoints"])
+    frames = len(shown_poses(plan))
     check(len(document["nodes"]) == 3 and len(document["meshes"]) == 2 and
           len(document.get("animations", [])) == (1 if frames > 1 else 0),
           f"{glb.name}: 3 nodes, 2 meshes, {1 if frames > 1 else 0} animation (JSON chunk)")

@@ -78,10 +78,11 @@ TEST(CfplanView, PageHoldsTheLibrarysPartsAndTheInputFiles) {
   }
   const json plan = json::parse(ReadTextFile(dir.File("p.json")));
   const json& frames = scene["plan"]["frames"];
-  ASSERT_EQ(frames.size(), plan["waypoints"].size());
+  // The animation is the dense path, pose by pose.
+  ASSERT_EQ(frames.size(), plan["path"].size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    EXPECT_EQ(frames[i]["cf"], plan["waypoints"][i]["cf"]) << i;
-    EXPECT_EQ(frames[i]["pose"], plan["waypoints"][i]["pose"]) << i;
+    EXPECT_EQ(frames[i]["cf"], plan["path"][i]["cf"]) << i;
+    EXPECT_EQ(frames[i]["pose"], plan["path"][i]["pose"]) << i;
   }
   const json graph = json::parse(ReadTextFile(dir.File("g.json")));
   ASSERT_EQ(scene["graph"]["nodes"].size(), graph["nodes"].size());
@@ -150,7 +151,7 @@ TEST(CfplanView, GltfHoldsBAndAAnimatedThroughEveryWaypoint) {
   EXPECT_EQ(gltf["accessors"][position_a]["count"], 3 * triangles_a);
 
   const json plan = json::parse(ReadTextFile(dir.File("p.json")));
-  const json& waypoints = plan["waypoints"];
+  const json& waypoints = plan["path"];  // the animation's keys: every pose of the dense path
   ASSERT_EQ(gltf["animations"].size(), 1u);
   const json& animation = gltf["animations"][0];
   EXPECT_EQ(animation["extras"]["cfs"].size(), waypoints.size());
@@ -192,25 +193,26 @@ TEST(CfplanView, BadPlanFilesNameTheFileAndKey) {
   WriteTextFile(bad, "{\"waypoints\": [");
   ExpectRefused(view, bad, "not valid JSON", dir);
   json copy = plan;
+  copy.erase("path");  // an older plan file without the dense path: its waypoints are shown
   copy.erase("waypoints");
   WriteTextFile(bad, copy.dump());
   ExpectRefused(view, bad, "waypoints: missing key", dir);
   copy = plan;
-  copy["waypoints"][1]["pose"].erase(copy["waypoints"][1]["pose"].begin());
+  copy["path"][1]["pose"].erase(copy["path"][1]["pose"].begin());
   WriteTextFile(bad, copy.dump());
-  ExpectRefused(view, bad, "waypoints[1].pose: expected a pose", dir);
+  ExpectRefused(view, bad, "path[1].pose: expected a pose", dir);
   copy = plan;
-  copy["waypoints"][0]["pose"][3] = 2.0;
+  copy["path"][0]["pose"][3] = 2.0;
   WriteTextFile(bad, copy.dump());
-  ExpectRefused(view, bad, "waypoints[0].pose", dir);
+  ExpectRefused(view, bad, "path[0].pose", dir);
   copy = plan;
-  copy["waypoints"][0]["cf"] = 7;
+  copy["path"][0]["cf"] = 7;
   WriteTextFile(bad, copy.dump());
-  ExpectRefused(view, bad, "waypoints[0].cf: expected string", dir);
+  ExpectRefused(view, bad, "path[0].cf: expected string", dir);
   copy = plan;
-  copy["waypoints"][0]["cf"] = "A.f0-B.f99";
+  copy["path"][0]["cf"] = "A.f0-B.f99";
   WriteTextFile(bad, copy.dump());
-  ExpectRefused(view, bad, "waypoints[0].cf", dir);
+  ExpectRefused(view, bad, "path[0].cf", dir);
 }
 
 TEST(CfplanView, APlanForAnotherScenariosMeshesIsRefused) {

@@ -18,7 +18,7 @@
 namespace cfplan {
 
 /// A straight guarded translation from a pose without contact to its first contact.
-struct GuardedContact {
+struct FirstContact {
   /// The pose without contact the motion starts from.
   Eigen::Isometry3d X_free = Eigen::Isometry3d::Identity();
   /// The first contact: a globally valid configuration of `cf`.
@@ -39,7 +39,7 @@ struct GuardedContact {
 /// path from X_free is free before the stop (PlanFreePath at `resolution`), are kept; nearest to
 /// `X_towards` (PoseMetric) first. Deterministic (no randomness).
 /// @throws InputError when X_free is not rigid or the resolution is not positive.
-std::vector<GuardedContact> GuardedContacts(const ContactPair& pair,
+std::vector<FirstContact> GuardedContacts(const ContactPair& pair,
                                             const Eigen::Isometry3d& X_free,
                                             const Eigen::Isometry3d& X_towards,
                                             const PathResolution& resolution);
