@@ -38,7 +38,7 @@ struct PlannerOptions {
   /// joined by free motions through escape points.
   bool compliant = false;
   /// High-level searches (CF sequences tried), >= 1.
-  int max_attempts = 16;
+  int max_attempts = 1000;
   /// Wall-clock budget [s]; 0 for none. Only a run that hits it depends on the clock.
   double time_budget_seconds = 120.0;
   /// Transition configurations tried per pair of consecutive CFs, >= 1; also the number of
