@@ -94,7 +94,8 @@ void BindScenario(py::module_& m) {
           "plan",
           [](const PyScenario& s, py::object start_pose, py::object goal_pose, std::uint64_t seed,
              int max_nodes, std::optional<int> roadmap_samples, std::optional<double> resolution,
-             std::optional<int> max_attempts, std::optional<double> time_budget, bool local) {
+             std::optional<int> max_attempts, std::optional<double> time_budget, bool local,
+             std::optional<bool> compliant) {
             PlanArguments a;
             a.start_pose = std::move(start_pose);
             a.goal_pose = std::move(goal_pose);
@@ -105,15 +106,19 @@ void BindScenario(py::module_& m) {
             a.max_attempts = max_attempts.value_or(-1);
             a.time_budget = time_budget.value_or(-1.0);
             a.local = local;
+            a.compliant = compliant;
             return s.Plan(a);
           },
           py::kw_only(), py::arg("start_pose") = py::none(), py::arg("goal_pose") = py::none(),
           py::arg("seed") = 0, py::arg("max_nodes") = 1000, py::arg("roadmap_samples") = py::none(),
           py::arg("resolution") = py::none(), py::arg("max_attempts") = py::none(),
           py::arg("time_budget") = py::none(), py::arg("local") = false,
-          "A contact motion from the start to the goal pose, as `cfplan plan`: dict with status, "
-          "cf_sequence, cfs (one per waypoint), poses (numpy (m, 7)), stats; raises "
-          "NoSolutionError when no plan is found.");
+          py::arg("compliant") = py::none(),
+          "A contact motion from the start to the goal pose, as `cfplan plan` (compliant: stay in "
+          "contact; None: the scenario's 'compliant' key): dict with status, compliant, "
+          "cf_sequence, cfs and poses (numpy (m, 7)) of the waypoints, path_cfs and path (numpy "
+          "(k, 7)) of the dense path, segments ({kind, cf, first, last} into the path), stats; "
+          "raises NoSolutionError when no plan is found.");
 }
 
 }  // namespace

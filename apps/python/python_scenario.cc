@@ -214,6 +214,7 @@ py::dict PyScenario::Plan(const PlanArguments& a) const {
   const Eigen::Isometry3d X_goal = ScenarioPlanPose(scenario_, pair_, "goal",
                                                     given(a.goal_pose, "goal_pose"), "goal_pose");
   PlannerOptions options;
+  options.compliant = a.compliant.value_or(scenario_.compliant);
   if (a.max_attempts > 0) options.max_attempts = a.max_attempts;
   if (a.time_budget >= 0.0) options.time_budget_seconds = a.time_budget;
   if (a.roadmap_samples > 0) options.roadmap.max_samples = a.roadmap_samples;
@@ -251,8 +252,26 @@ py::dict PyScenario::Plan(const PlanArguments& a) const {
   stats["attempts"] = plan.stats.attempts;
   stats["roadmap_nodes"] = plan.stats.roadmap_nodes;
   stats["local_paths_checked"] = plan.stats.local_paths_checked;
+  py::list path_cfs, segments;
+  std::vector<Eigen::Isometry3d> path;
+  for (const PlanWaypoint& w : plan.path) {
+    path_cfs.append(w.cf.ToString());
+    path.push_back(w.X_BA);
+  }
+  for (const PlanSegment& segment : plan.segments) {
+    py::dict piece;
+    piece["kind"] = SegmentKindName(segment.kind);
+    piece["cf"] = segment.cf.ToString();
+    piece["first"] = segment.first;
+    piece["last"] = segment.last;
+    segments.append(piece);
+  }
   py::dict d;
   d["status"] = PlanStatusName(plan.status);
+  d["compliant"] = options.compliant;
+  d["path_cfs"] = path_cfs;
+  d["path"] = PosesValue(path);
+  d["segments"] = segments;
   d["cf_sequence"] = sequence;
   d["cfs"] = cfs;
   d["poses"] = PosesValue(poses);

@@ -56,6 +56,7 @@ struct PlanArguments {
   int max_attempts = -1;
   double time_budget = -1.0;
   bool local = false;
+  std::optional<bool> compliant;  // none: the scenario's `compliant` key
 };
 
 /// A scenario file with its parts imported (what every CLI command starts from).

@@ -91,3 +91,27 @@ def test_plan_without_a_solution_raises_no_solution_error(cube_on_l, cli, tmp_pa
 def test_plan_rejects_a_start_in_the_wrong_place(cube_on_l):
     with pytest.raises(cfplan.InputError, match="start_pose"):
         cube_on_l.plan(start_pose=[50, 40, 30, 0.5, 0, 0, 0])
+
+
+def test_compliant_plan_stays_in_contact_and_equals_cfplan_plan(data_dir, cli, tmp_path):
+    # The scenario says `compliant: true`: the square peg slides from the block's top into the
+    # blind hole without leaving contact; every pose of the dense path is judged by identify.
+    scenario = cfplan.Scenario.load(str(data_dir / "scenarios" / "blind_hole_peg.yaml"))
+    plan = scenario.plan(seed=2)
+    expected = cli.json_file(tmp_path / "p.json", "plan", scenario.path, "--seed", 2)
+    assert plan["compliant"] and expected["compliant"]
+    assert plan["path_cfs"] == [p["cf"] for p in expected["path"]]
+    np.testing.assert_allclose(plan["path"], [p["pose"] for p in expected["path"]], rtol=0,
+                               atol=1e-9)
+    assert [(s["kind"], s["cf"], s["first"], s["last"]) for s in plan["segments"]] == [
+        (s["kind"], s["cf"], s["first"], s["last"]) for s in expected["segments"]]
+    guarded = set()
+    for segment in plan["segments"]:
+        if segment["kind"] != "compliant":
+            guarded.update(range(segment["first"] + 1, segment["last"] + 1))
+    for i, pose in enumerate(plan["path"]):
+        found = scenario.identify(pose)
+        assert found["locally_valid"] and found["globally_valid"], i
+        assert found["cf"] != "" or i in guarded, f"pose {i} touches nothing"
+        assert found["cf"] == plan["path_cfs"][i], i
+    assert not scenario.plan(seed=2, compliant=False)["compliant"]
