@@ -249,6 +249,53 @@ ContactFormation CfOption(const std::string& text, const char* option, const Con
   }
 }
 
+double SnapDistance(const CLI::Option* option, double value, const Scenario& scenario) {
+  return option != nullptr && option->count() > 0 ? value : scenario.snap;
+}
+
+SnappedPose SnapPose(const ContactPair& pair, const Eigen::Isometry3d& X_given, double distance,
+                     const CLI::Option* option, const Scenario& scenario) {
+  SnappedPose pose;
+  pose.X_given = X_given;
+  pose.X_BA = X_given;
+  pose.distance = distance;
+  if (distance <= 0.0) return pose;
+  try {
+    pose.snapped = SnapToContact(pair, X_given, distance, &pose.failure);
+  } catch (const InputError& e) {
+    const bool from_option = option != nullptr && option->count() > 0;
+    throw InputError((from_option ? std::string("--snap") : scenario.snap_where) + ": " +
+                     e.what());
+  }
+  if (pose.snapped) pose.X_BA = pose.snapped->X_BA;
+  return pose;
+}
+
+nlohmann::json SnapJson(const SnappedPose& pose) {
+  nlohmann::json snap = {{"distance", pose.distance},
+                         {"from", PoseJson(pose.X_given)},
+                         {"snapped", pose.snapped.has_value()}};
+  if (pose.snapped) {
+    snap["moved"] = pose.snapped->moved;
+    snap["cf"] = pose.snapped->cf.ToString();
+  } else {
+    snap["reason"] = pose.failure;
+  }
+  return snap;
+}
+
+std::string SnapText(const SnappedPose& pose, const std::string& label) {
+  std::ostringstream out;
+  out << label;
+  if (pose.snapped) {
+    out << "snapped onto CF '" << pose.snapped->cf.ToString() << "': moved by "
+        << pose.snapped->moved << " (largest displacement of a vertex of A)\n";
+  } else {
+    out << "not snapped: " << pose.failure << "\n";
+  }
+  return out.str();
+}
+
 std::string InvalidConfigurationReason(const ContactPair& pair, const ContactFormation& cf,
                                        const Eigen::Isometry3d& X_BA, bool check_global) {
   const ValidityReport report = CheckConfiguration(pair, cf, X_BA, check_global);

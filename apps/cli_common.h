@@ -17,6 +17,7 @@
 #include "cfplan/core/identification.h"
 #include "cfplan/core/mesh_import.h"
 #include "cfplan/core/scenario.h"
+#include "cfplan/core/snap.h"
 #include "command_registry.h"
 
 namespace cfplan::app {
@@ -125,6 +126,36 @@ Eigen::Isometry3d PoseOption(const TextOption& pose, const char* option,
 /// empty CF, no contact), with indices checked against the pair's parts.
 /// @throws InputError naming the option.
 ContactFormation CfOption(const std::string& text, const char* option, const ContactPair& pair);
+
+/// A pose as a command uses it after snapping (`--snap D`, else the scenario's `snap:` key).
+struct SnappedPose {
+  /// The pose given (option or scenario).
+  Eigen::Isometry3d X_given = Eigen::Isometry3d::Identity();
+  /// The pose used: the snapped one when snapping succeeded, else X_given.
+  Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+  /// Snap distance [model units]; 0: no snapping asked for.
+  double distance = 0.0;
+  /// The snap, when one was asked for and succeeded.
+  std::optional<SnapResult> snapped;
+  /// Why it did not (no contact within the distance, penetration), when it did not.
+  std::string failure;
+};
+
+/// The snap distance of a command: `--snap`'s value when given, else the scenario's `snap`
+/// (0: none).
+double SnapDistance(const CLI::Option* option, double value, const Scenario& scenario);
+
+/// X_given snapped onto the CF it almost has (SnapToContact) when `distance` > 0; `what` names
+/// the pose in messages. A pose that does not snap is used as given (`failure` says why).
+/// @throws InputError naming `--snap` (or the scenario's snap key) for a distance out of range.
+SnappedPose SnapPose(const ContactPair& pair, const Eigen::Isometry3d& X_given, double distance,
+                     const CLI::Option* option, const Scenario& scenario);
+
+/// `{distance, from, snapped, moved, cf}` or `{distance, from, snapped: false, reason}`.
+nlohmann::json SnapJson(const SnappedPose& pose);
+
+/// "snapped onto CF '...': moved by ..." or "not snapped: ...", a line, prefixed by `label`.
+std::string SnapText(const SnappedPose& pose, const std::string& label);
 
 /// Why X_BA is not a valid configuration of `cf` ("" when it is): the CF identified there
 /// instead, degenerate contacts, local penetration, overlap (when `check_global`).

@@ -40,30 +40,6 @@ std::string PenetrationText(const ContactPair& pair, const std::optional<Penetra
   return out.str();
 }
 
-nlohmann::json SnapJson(double distance, const Eigen::Isometry3d& X_given,
-                        const std::optional<SnapResult>& snapped, const std::string& failure) {
-  nlohmann::json snap = {{"distance", distance}, {"from", PoseJson(X_given)},
-                         {"snapped", snapped.has_value()}};
-  if (snapped) {
-    snap["moved"] = snapped->moved;
-    snap["cf"] = snapped->cf.ToString();
-  } else {
-    snap["reason"] = failure;
-  }
-  return snap;
-}
-
-std::string SnapText(const std::optional<SnapResult>& snapped, const std::string& failure) {
-  std::ostringstream out;
-  if (snapped) {
-    out << "snapped onto CF '" << snapped->cf.ToString() << "': moved by " << snapped->moved
-        << " (largest displacement of a vertex of A)\n";
-  } else {
-    out << "not snapped: " << failure << "\n";
-  }
-  return out.str();
-}
-
 class IdentifyCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
@@ -72,7 +48,8 @@ class IdentifyCommand final : public Command {
                    "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     snap_option_ = AddRealOption(app, "--snap", &snap_,
                                  "Move the pose onto the CF that holds within this distance "
-                                 "[model units] first, and print how far it moved",
+                                 "[model units] first, and print how far it moved (default: "
+                                 "the scenario's snap key, else none)",
                                  {0.0, std::numeric_limits<double>::max(), true, false});
     AddOutputOptions(app, &output_);
   }
@@ -84,16 +61,9 @@ class IdentifyCommand final : public Command {
     const ContactPair pair = ScenarioContactPair(scenario);
     const Eigen::Isometry3d X_given =
         PoseOption(pose_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
-    std::string snap_failure;
-    std::optional<SnapResult> snapped;
-    if (snap_option_->count() > 0) {
-      try {
-        snapped = SnapToContact(pair, X_given, snap_, &snap_failure);
-      } catch (const InputError& e) {
-        throw InputError(std::string("--snap: ") + e.what());
-      }
-    }
-    const Eigen::Isometry3d X_BA = snapped ? snapped->X_BA : X_given;
+    const SnappedPose pose =
+        SnapPose(pair, X_given, SnapDistance(snap_option_, snap_, scenario), snap_option_, scenario);
+    const Eigen::Isometry3d& X_BA = pose.X_BA;
     const Identification identified = Identify(pair, X_BA);
     const std::optional<Penetration> penetration = FindPenetration(pair, X_BA);
     const ValidityReport report = CheckConfiguration(pair, identified.cf, X_BA, true);
@@ -115,10 +85,10 @@ class IdentifyCommand final : public Command {
     document["locally_valid"] = report.locally_valid;
     document["globally_valid"] = report.globally_valid;
     document["penetration"] = PenetrationJson(pair, penetration);
-    if (snap_option_->count() > 0) document["snap"] = SnapJson(snap_, X_given, snapped, snap_failure);
+    if (pose.distance > 0.0) document["snap"] = SnapJson(pose);
 
     std::ostringstream text;
-    if (snap_option_->count() > 0) text << SnapText(snapped, snap_failure);
+    if (pose.distance > 0.0) text << SnapText(pose, "");
     text << "pose: " << PoseText(X_BA) << "\n"
          << "cf: " << (identified.cf.empty() ? "(none: no contact)" : identified.cf.ToString())
          << "\n";

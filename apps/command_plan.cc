@@ -195,6 +195,11 @@ class PlanCommand final : public Command {
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A along the plan");
     AddIntegerOption(app, "--vrml-max", &vrml_max_, "Largest number of A instances in the VRML file",
                      1);
+    snap_option_ = AddRealOption(app, "--snap", &snap_,
+                                 "Snap the start and goal poses onto the CFs that hold within this "
+                                 "distance [model units] first (default: the scenario's snap key, "
+                                 "else none)",
+                                 {0.0, std::numeric_limits<double>::max(), true, false});
   }
 
   int Run(const CommonOptions& common) override {
@@ -203,10 +208,15 @@ class PlanCommand final : public Command {
     StagedFile* vrml = StageOutput(outputs, vrml_path_, "--vrml");
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
-    const Eigen::Isometry3d X_start =
-        PoseOption(start_, "--start-pose", scenario.start.X_BA, scenario, "start.pose", pair);
-    const Eigen::Isometry3d X_goal =
-        PoseOption(goal_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair);
+    const double snap = SnapDistance(snap_option_, snap_, scenario);
+    const SnappedPose start = SnapPose(
+        pair, PoseOption(start_, "--start-pose", scenario.start.X_BA, scenario, "start.pose", pair),
+        snap, snap_option_, scenario);
+    const SnappedPose goal = SnapPose(
+        pair, PoseOption(goal_, "--goal-pose", scenario.goal.X_BA, scenario, "goal.pose", pair),
+        snap, snap_option_, scenario);
+    const Eigen::Isometry3d& X_start = start.X_BA;
+    const Eigen::Isometry3d& X_goal = goal.X_BA;
     CheckStatedCfs(scenario, pair, X_start, X_goal);
 
     PlannerOptions options;
@@ -245,8 +255,9 @@ class PlanCommand final : public Command {
       return kExitNoSolution;
     }
     const PathResolution& resolution = options.roadmap.path.resolution;
-    const nlohmann::json document = PlanJson(scenario, common.seed, grown, X_start, X_goal,
-                                             resolution, options.compliant, !local_);
+    nlohmann::json document = PlanJson(scenario, common.seed, grown, X_start, X_goal, resolution,
+                                       options.compliant, !local_);
+    if (snap > 0.0) document["snap"] = {{"start", SnapJson(start)}, {"goal", SnapJson(goal)}};
     out->Write(JsonText(document));
     if (vrml != nullptr) {
       std::vector<Eigen::Isometry3d> instances;
@@ -257,7 +268,9 @@ class PlanCommand final : public Command {
     }
     outputs.Commit();
 
-    const std::string text = PlanText(grown, X_start, X_goal, options.compliant, seconds) +
+    const std::string snapped =
+        snap > 0.0 ? SnapText(start, "start pose: ") + SnapText(goal, "goal pose: ") : "";
+    const std::string text = snapped + PlanText(grown, X_start, X_goal, options.compliant, seconds) +
                              "wrote " + out_path_ +
                              (vrml_path_.empty() ? "" : " and " + vrml_path_) + "\n";
     if (!common.quiet) PrintToStdout(text);
@@ -285,6 +298,8 @@ class PlanCommand final : public Command {
   }
 
   std::string scenario_path_;
+  double snap_ = 0.0;
+  CLI::Option* snap_option_ = nullptr;
   TextOption start_;
   TextOption goal_;
   bool compliant_ = false;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -49,6 +50,11 @@ class SampleCommand final : public Command {
                  "Return the samples Direct Calculation makes valid by construction unchecked (the "
                  "paper's method, faster; can return penetrating samples near concave corners and "
                  "hole rims)");
+    snap_option_ = AddRealOption(app, "--snap", &snap_,
+                                 "Snap the seed pose onto the CF that holds within this distance "
+                                 "[model units] first (default: the scenario's snap key, else "
+                                 "none)",
+                                 {0.0, std::numeric_limits<double>::max(), true, false});
     app.add_option("--out", out_path_, "JSON output file (written atomically)")->required();
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A at the samples");
     AddIntegerOption(app, "--vrml-max", &vrml_max_,
@@ -62,13 +68,16 @@ class SampleCommand final : public Command {
     CheckFreeSpace(out_path_, static_cast<std::uint64_t>(count_) * kMaxSampleJsonBytes);
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
-    const SampleRequest request = Request(scenario, pair);
+    SnappedPose seed;
+    const SampleRequest request = Request(scenario, pair, &seed);
 
     // Sample in chunks (each continuing from the last sample, same generator) for the progress
     // bar and bounded memory: the samples go to the file as they come. The result does not
     // depend on the chunk size.
     RandomGenerator rng(common.seed);
-    SamplesJsonWriter writer(*out, request, common.seed);
+    SamplesJsonWriter writer(*out, request, common.seed,
+                             seed.distance > 0.0 ? nlohmann::json{{"snap", SnapJson(seed)}}
+                                                 : nlohmann::json());
     const std::vector<std::size_t> shown = VrmlInstanceIndices(count_, vrml_max_);
     std::vector<Eigen::Isometry3d> instances;
     SampleStats stats;
@@ -107,6 +116,7 @@ class SampleCommand final : public Command {
     outputs.Commit();
 
     std::ostringstream text;
+    if (seed.distance > 0.0) text << SnapText(seed, "seed pose: ");
     text << "cf: " << request.cf.ToString() << "\n"
          << "status: ok\n"
          << "samples: " << count_ << " in " << seconds << " s\n"
@@ -123,11 +133,13 @@ class SampleCommand final : public Command {
   static constexpr int kMaxChunk = 1000;
 
   // What to sample: --cf (else the CF identified at the seed pose) from --seed-pose (else the
-  // scenario's start.pose), which must be a valid configuration of it.
-  SampleRequest Request(const Scenario& scenario, const ContactPair& pair) const {
+  // scenario's start.pose, snapped when asked: `seed`), which must be a valid configuration of it.
+  SampleRequest Request(const Scenario& scenario, const ContactPair& pair, SnappedPose* seed) const {
     SampleRequest request;
-    request.seed_X_BA =
-        PoseOption(pose_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair);
+    *seed = SnapPose(
+        pair, PoseOption(pose_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair),
+        SnapDistance(snap_option_, snap_, scenario), snap_option_, scenario);
+    request.seed_X_BA = seed->X_BA;
     const std::string pose_source =
         !pose_.given() ? scenario.start.pose_where : std::string("--seed-pose");
     if (cf_.given()) {
@@ -168,6 +180,8 @@ class SampleCommand final : public Command {
   }
 
   std::string scenario_path_;
+  double snap_ = 0.0;
+  CLI::Option* snap_option_ = nullptr;
   TextOption cf_;
   TextOption pose_;
   int count_ = 0;

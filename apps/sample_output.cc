@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/pose.h"
@@ -34,8 +35,8 @@ std::string SampleText(const Eigen::Isometry3d& X) {
 }  // namespace
 
 SamplesJsonWriter::SamplesJsonWriter(StagedFile& file, const SampleRequest& request,
-                                     std::uint64_t seed)
-    : file_(file), request_(request), seed_(seed) {
+                                     std::uint64_t seed, nlohmann::json extra)
+    : file_(file), request_(request), seed_(seed), extra_(std::move(extra)) {
   const std::string text = JsonText(Document(SampleStats{}));
   const std::size_t marker = text.find(kSamplesMarker);
   CFPLAN_DEMAND(marker != std::string::npos, "no samples key in the sample document");
@@ -72,6 +73,9 @@ nlohmann::json SamplesJsonWriter::Document(const SampleStats& s) const {
   doc["status"] = SampleStatusName(SampleStatus::kOk);
   doc["message"] = "";
   doc["samples"] = nlohmann::json::array();
+  if (extra_.is_object()) {
+    for (const auto& [key, value] : extra_.items()) doc[key] = value;
+  }
   doc["stats"] = {{"tries", s.tries},
                   {"rejections", s.rejections},
                   {"convergent_iterations_total", s.convergent_iterations_total},

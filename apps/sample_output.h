@@ -23,7 +23,8 @@ namespace cfplan::app {
 class SamplesJsonWriter {
  public:
   /// @param file where the document goes; @param request, @param seed what is sampled.
-  SamplesJsonWriter(StagedFile& file, const SampleRequest& request, std::uint64_t seed);
+  SamplesJsonWriter(StagedFile& file, const SampleRequest& request, std::uint64_t seed,
+                    nlohmann::json extra = nullptr);
   /// Appends samples, in draw order.
   void Add(const std::vector<Eigen::Isometry3d>& samples);
   /// Writes the rest of the document (the counters of the whole run).
@@ -35,6 +36,7 @@ class SamplesJsonWriter {
   StagedFile& file_;
   SampleRequest request_;
   std::uint64_t seed_;
+  nlohmann::json extra_;  // further keys of the document (e.g. "snap")
   std::size_t written_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -41,7 +42,7 @@ class ScenarioReader {
     CFPLAN_THROW_UNLESS(root.IsMap(), Where(file_, root),
                         ": a scenario must be a mapping with keys 'moving' and 'fixed'");
     CheckKeys(root, "", {"name", "description", "units", "moving", "fixed", "start", "goal",
-                         "roots", "compliant", "tolerance"});
+                         "roots", "compliant", "snap", "tolerance"});
     Scenario scenario;
     scenario.path = fs::absolute(fs::path(file_)).lexically_normal().string();
     scenario.name = root["name"] ? String(root["name"], "name") : fs::path(file_).stem().string();
@@ -58,6 +59,11 @@ class ScenarioReader {
     if (root["start"]) scenario.start = State(root["start"], "start");
     if (root["goal"]) scenario.goal = State(root["goal"], "goal");
     if (root["compliant"]) scenario.compliant = Bool(root["compliant"], "compliant");
+    if (root["snap"]) {
+      scenario.snap = Positive(root["snap"], "snap", std::numeric_limits<double>::max(),
+                               " (model units)");
+      scenario.snap_where = Where(file_, root["snap"]) + ": snap";
+    }
     if (const YAML::Node roots = root["roots"]) scenario.roots = Roots(roots);
     if (const YAML::Node tolerance = root["tolerance"]) {
       CFPLAN_THROW_UNLESS(tolerance.IsMap(), Where(file_, tolerance),

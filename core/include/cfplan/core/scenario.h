@@ -12,6 +12,7 @@
 /// start: {pose: [x,y,z, qw,qx,qy,qz], cf: "A.f0-B.f1"}   # pose is ^B T_A; both optional
 /// goal:  {pose: [...], cf: "..."}
 /// compliant: true                                   # optional: plans stay in contact
+/// snap: 1e-6                                        # optional: snap poses within this distance
 /// roots: [{pose: [...]}, {pose: [...], cf: "..."}]   # optional: further contact-state graph roots
 /// tolerance: {contact: 1e-9, import: 1e-5, angle: 1e-9}  # relative to the bbox diagonal; rad
 /// ```
@@ -101,6 +102,12 @@ struct Scenario {
   /// `compliant`: plan compliant motions (every segment in contact but one guarded approach and
   /// one guarded move; `cfplan plan --compliant`), false when absent.
   bool compliant = false;
+  /// `snap` [model units]: the start and goal poses are snapped onto the CF that holds within
+  /// this distance (SnapToContact) by the commands that use them, unless --snap says otherwise;
+  /// 0 when absent.
+  double snap = 0.0;
+  /// "file:line: snap" for messages about the snap distance ("" when absent).
+  std::string snap_where;
   /// `roots`: further poses the contact-state graph grows from (each with a pose, and a CF
   /// when given), in file order.
   std::vector<ScenarioState> roots;
