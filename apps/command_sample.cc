@@ -41,6 +41,12 @@ class SampleCommand final : public Command {
         ->capture_default_str()
         ->check(CLI::IsMember({"direct", "resample", "converge"}));
     AddRealOption(app, "--k", &k_, "Convergent-iteration factor", {0.0, 1.0, true, true});
+    app.add_option("--measure", measure_text_,
+                   "contact-point (the paper's trans_1PC: translations weighted by the elements' "
+                   "overlap) or configuration (uniform over the translations that keep the PC: "
+                   "reaches faces overhanging a rim)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"contact-point", "configuration"}));
     AddIntegerOption(app, "--max-tries", &max_tries_,
                      "Candidates tried per sample before giving up", 1);
     app.add_flag("--projection", projection_,
@@ -158,6 +164,7 @@ class SampleCommand final : public Command {
                         PoseText(request.seed_X_BA), " is not a valid configuration of '",
                         request.cf.ToString(), "'", global_ ? " (--global)" : "", ": ", reason);
     request.strategy = ParseSampleStrategy(strategy_text_);
+    request.measure = ParseSampleMeasure(measure_text_);
     request.k = k_;
     request.count = count_;
     request.max_tries_per_sample = max_tries_;
@@ -186,6 +193,7 @@ class SampleCommand final : public Command {
   TextOption pose_;
   int count_ = 0;
   std::string strategy_text_ = "direct";
+  std::string measure_text_ = "contact-point";
   double k_ = 0.5;
   int max_tries_ = 1000;
   bool projection_ = false;

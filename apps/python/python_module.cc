@@ -53,7 +53,7 @@ void BindScenario(py::module_& m) {
           "sample",
           [](const PyScenario& s, int n, std::uint64_t seed, py::object seed_pose,
              std::optional<std::string> cf, std::string strategy, double k, int max_tries,
-             bool projection, bool globally_valid, bool unchecked) {
+             bool projection, bool globally_valid, bool unchecked, std::string measure) {
             SampleArguments a;
             a.n = n;
             a.seed = seed;
@@ -65,12 +65,14 @@ void BindScenario(py::module_& m) {
             a.projection = projection;
             a.globally_valid = globally_valid;
             a.unchecked = unchecked;
+            a.measure = std::move(measure);
             return s.Sample(a);
           },
           py::kw_only(), py::arg("n"), py::arg("seed") = 0, py::arg("seed_pose") = py::none(),
           py::arg("cf") = py::none(), py::arg("strategy") = "direct", py::arg("k") = 0.5,
           py::arg("max_tries") = 1000, py::arg("projection") = false,
           py::arg("globally_valid") = false, py::arg("unchecked") = false,
+          py::arg("measure") = "contact-point",
           "n random configurations of a CF (Ji & Xiao 2000) as a numpy array of shape (n, 7), "
           "as `cfplan sample`: cf defaults to the CF at seed_pose (default: the start pose).")
       .def(

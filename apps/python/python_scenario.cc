@@ -132,6 +132,7 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
   CFPLAN_THROW_UNLESS(a.k > 0.0 && a.k < 1.0, "k: ", a.k, " is not in (0, 1)");
   request.count = a.n;
   request.strategy = ParseSampleStrategy(a.strategy);
+  request.measure = ParseSampleMeasure(a.measure);
   request.k = a.k;
   request.max_tries_per_sample = a.max_tries;
   request.globally_valid = a.globally_valid;

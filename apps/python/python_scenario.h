@@ -34,6 +34,7 @@ struct SampleArguments {
   bool projection = false;
   bool globally_valid = false;
   bool unchecked = false;
+  std::string measure = "contact-point";  // or "configuration" (SampleMeasure)
 };
 
 /// Options of Scenario.graph, as `cfplan graph` takes them.

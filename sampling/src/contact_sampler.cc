@@ -12,6 +12,21 @@
 
 namespace cfplan {
 
+const char* SampleMeasureName(SampleMeasure measure) {
+  switch (measure) {
+    case SampleMeasure::kContactPoint: return "contact-point";
+    case SampleMeasure::kConfiguration: return "configuration";
+  }
+  return "?";
+}
+
+SampleMeasure ParseSampleMeasure(const std::string& text) {
+  if (text == "contact-point") return SampleMeasure::kContactPoint;
+  if (text == "configuration") return SampleMeasure::kConfiguration;
+  throw InputError(internal::StrCat("unknown sampling measure '", text,
+                                    "' (use contact-point or configuration)"));
+}
+
 std::string SampleStrategyName(SampleStrategy strategy) {
   switch (strategy) {
     case SampleStrategy::kDirect: return "direct";

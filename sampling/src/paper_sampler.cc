@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/SVD>
 
@@ -238,6 +239,54 @@ Eigen::Isometry3d Trans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
   return Translated(X_BA, p2_B - X_BA * p1_A);
 }
 
+namespace {
+
+// An extended element's centre and radius in its polyhedron's frame: a face's bounding sphere,
+// an edge's midpoint and half length.
+std::pair<Eigen::Vector3d, double> CentreAndRadius(const Polyhedron& P,
+                                                   const PolyhedronTables& tables,
+                                                   const ElementRef& e) {
+  if (e.kind == ElementKind::kFace) {
+    const FacePolygon& face = tables.faces[e.index];
+    return {face.center_P, face.radius};
+  }
+  const Edge& edge = P.edge(EdgeIndex(e.index));
+  const Eigen::Vector3d p0 = P.vertex(edge.v0).p_P, p1 = P.vertex(edge.v1).p_P;
+  return {0.5 * (p0 + p1), 0.5 * (p1 - p0).norm()};
+}
+
+// A point uniform in face `f`'s bounding box widened by `margin`, in the face's plane (in P).
+Eigen::Vector3d UniformInWidenedBox(const FacePolygon& face, double margin, RandomGenerator& rng) {
+  const Eigen::Vector2d lo = face.box_F.min().array() - margin;
+  const Eigen::Vector2d hi = face.box_F.max().array() + margin;
+  const Eigen::Vector3d q_F(rng.Uniform(lo.x(), hi.x()), rng.Uniform(lo.y(), hi.y()), 0.0);
+  return face.R_PF * q_F + face.p_PF;
+}
+
+}  // namespace
+
+bool MeasureMatters(const PrincipalContact& pc) {
+  const ContactType t = pc.type();
+  return t == ContactType::kFaceFace || t == ContactType::kEdgeFace ||
+         t == ContactType::kFaceEdge;
+}
+
+Eigen::Isometry3d UniformTrans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                                  const PrincipalContact& pc) {
+  Eigen::Vector3d d_B;
+  if (pc.b.kind == ElementKind::kFace) {  // f-f, e-f: B's face is the base, A's element moves
+    const auto [c_A, r_A] = CentreAndRadius(s.pair.moving(), s.tables_A, pc.a);
+    const Eigen::Vector3d q_B = UniformInWidenedBox(s.tables_B.faces[pc.b.index], r_A, s.rng);
+    d_B = q_B - X_BA * c_A;
+  } else {  // f-e: A's face is the base, B's edge is met at a point of A's widened face box
+    const auto [c_B, r_B] = CentreAndRadius(s.pair.fixed(), s.tables_B, pc.b);
+    const Eigen::Vector3d q_A = UniformInWidenedBox(s.tables_A.faces[pc.a.index], r_B, s.rng);
+    d_B = c_B - X_BA * q_A;
+  }
+  const Eigen::Vector3d n = ContactNormal(s.pair, pc, X_BA);
+  return Translated(X_BA, d_B - n.dot(d_B) * n);  // stay in the contact plane
+}
+
 Eigen::Vector3d GetAxis(SamplerState& s, const Eigen::Isometry3d& X_BA, int l,
                         const PrincipalContact& pc, const Eigen::Vector3d& previous_axis_B) {
   const Eigen::Vector3d n = ContactNormal(s.pair, pc, X_BA);
@@ -288,7 +337,15 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
     return Candidate{Rotate1PC(s, C, pc, g.p_B), false, g.witness_found};
   }
   Eigen::Vector3d p;
-  const Eigen::Isometry3d C = Trans1PC(s, X_seed, pc, &p);
+  Eigen::Isometry3d C;
+  if (s.request.measure == SampleMeasure::kConfiguration && MeasureMatters(pc)) {
+    C = UniformTrans1PC(s, X_seed, pc);
+    const PcGeometry g = s.Geometry(pc, C);
+    if (!g.witness_found) return std::nullopt;  // the elements do not meet there: draw again
+    p = g.p_B;
+  } else {
+    C = Trans1PC(s, X_seed, pc, &p);
+  }
   // The jump is valid by construction when the straight translation to it meets no contact
   // event (only worth computing when unchecked direct samples are asked for). Otherwise the
   // jump itself is judged before any rotation is computed; a valid one makes the rotated

@@ -66,6 +66,13 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
 // and the meeting point (in B).
 Eigen::Isometry3d Trans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
                            const PrincipalContact& pc, Eigen::Vector3d* p_meet_B);
+// True for the PC types whose trans_1PC depends on the measure (f-f, e-f, f-e).
+bool MeasureMatters(const PrincipalContact& pc);
+// trans_1PC under SampleMeasure::kConfiguration: a translation in the contact plane, uniform over
+// a box holding every translation at which the PC's elements meet (the caller rejects the ones
+// at which they do not).
+Eigen::Isometry3d UniformTrans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
+                                  const PrincipalContact& pc);
 // §3.1: rotation about the contact point through each rotational dof of the PC.
 Eigen::Isometry3d Rotate1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
                             const PrincipalContact& pc, const Eigen::Vector3d& p_contact_B);

@@ -4,11 +4,13 @@
 #include <sys/statvfs.h>
 
 #include <chrono>
+#include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
@@ -24,6 +26,29 @@ using testing::TemporaryDirectory;
 using ::testing::HasSubstr;
 
 const std::string kCubeOnL = std::string(CFPLAN_DATA_DIR) + "/scenarios/cube_on_l.yaml";
+
+TEST(CfplanSample, TheConfigurationMeasureGivesValidSamplesAndNamesItself) {
+  TemporaryDirectory dir;
+  const auto r = RunCfplan({"sample", kCubeOnL, "-n", "200", "--seed", "2", "--measure",
+                            "configuration", "--out", dir.File("s.json"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(ReadTextFile(dir.File("s.json")));
+  EXPECT_EQ(j["measure"], "configuration");
+  const ContactPair pair = ScenarioContactPair(LoadScenario(kCubeOnL));
+  const ContactFormation cf =
+      ContactFormation::Parse(j["cf"].get<std::string>(), &pair.moving(), &pair.fixed());
+  ASSERT_EQ(j["samples"].size(), 200u);
+  for (const auto& pose : j["samples"]) {
+    const Eigen::Isometry3d X = PoseFromArray(pose.get<PoseArray>());
+    EXPECT_TRUE(CheckConfiguration(pair, cf, X, false).locally_valid);
+    EXPECT_EQ(Identify(pair, X).cf, cf);
+  }
+  const auto bad = RunCfplan({"sample", kCubeOnL, "-n", "2", "--measure", "area", "--out",
+                              dir.File("t.json")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--measure"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("t.json")));
+}
 
 TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
   TemporaryDirectory dir;

@@ -289,7 +289,8 @@ TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) { ExpectStrategies
 // Direct Calculation reaches every region of the CF that the independent projection sampler
 // fills (the binned support test of ExpectStrategiesAgree, one direction), e.g. contact regions
 // that overhang the end of a face; every sample checked.
-void ExpectDirectCoversProjection(const HybridCase& c) {
+void ExpectDirectCoversProjection(const HybridCase& c,
+                                  SampleMeasure measure = SampleMeasure::kContactPoint) {
   ContactPair pair(c.A, c.B);
   const ContactFormation cf = Identify(pair, c.seed).cf;
   ASSERT_GE(cf.size(), 1) << c.name;
@@ -305,6 +306,7 @@ void ExpectDirectCoversProjection(const HybridCase& c) {
     request.count = n;
     request.strategy = SampleStrategy::kDirect;
     request.method = method;
+    request.measure = measure;
     // The paper's method as the paper runs it: samples valid by construction unchecked inside
     // the sampler (every one is judged below).
     request.verify_direct = false;
@@ -351,19 +353,95 @@ TEST(SampleContactsCoverage, DirectCoversProjectionTwoPoints) {
   ExpectDirectCoversProjection(TwoPointsCase());
 }
 
-// Disabled: the paper's single-PC method reaches this region too rarely to be seen, not a code
-// defect found so far. With the cube overhanging the L's front end next to the wall (centre x in
-// [15, 23], y < 0, turned so that its corner clears the wall) the projection sampler puts ~4% of
-// its 4000 samples there, all valid (identification, local and global), and direct calculation
-// none of 40,000 (closest centre x = 23.9). trans_1PC's uniform pair of contact points weights a
-// configuration by its overlap area, which is small there; drawing the rotation about the normal
-// jointly with the jump (an experiment, not kept) still reached it only once in 40,000. The
-// projection chain, a random walk, lingers there, so its density is no fair reference for a
-// single PC (the two-PC cases above pass the same test). Enable if the sampler's target measure
-// changes (e.g. uniform over the CF's configurations rather than over contact-point pairs).
-TEST(SampleContactsCoverage, DISABLED_DirectCoversProjectionFaceOnFloor) {
+// True when p (2D) lies in the polygon with holes `loops` (even-odd rule).
+bool InLoops(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (const auto& loop : loops) {
+    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Eigen::Vector2d& a = loop[j];
+      const Eigen::Vector2d& b = loop[i];
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+        inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+// The fraction of A's face of the f-f PC of `cf` at X_BA that lies over B's face, on a grid of
+// points over A's face triangles (B's face is horizontal here: the L's floor, normal +z).
+double FootprintOverlapFraction(const ContactPair& pair, const ContactFormation& cf,
+                                const Eigen::Isometry3d& X_BA) {
+  const PrincipalContact& pc = cf[0];
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  std::vector<std::vector<Eigen::Vector2d>> loops;
+  for (const auto& loop : B.face(FaceIndex(pc.b.index)).loops) {
+    loops.emplace_back();
+    for (VertexIndex v : loop) loops.back().push_back(B.vertex(v).p_P.head<2>());
+  }
+  double inside = 0.0, total = 0.0;
+  constexpr int kSteps = 40;
+  for (const auto& tri : A.face(FaceIndex(pc.a.index)).triangles) {
+    const Vector3d p0 = X_BA * A.vertex(tri[0]).p_P, p1 = X_BA * A.vertex(tri[1]).p_P,
+                   p2 = X_BA * A.vertex(tri[2]).p_P;
+    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    for (int i = 0; i < kSteps; ++i) {
+      for (int j = 0; i + j < kSteps; ++j) {
+        const double u = (i + 1.0 / 3.0) / kSteps, v = (j + 1.0 / 3.0) / kSteps;
+        const Vector3d q = p0 + u * (p1 - p0) + v * (p2 - p0);
+        total += area;
+        if (InLoops(loops, q.head<2>())) inside += area;
+      }
+    }
+  }
+  return inside / total;
+}
+
+// Under the paper's measure (SampleMeasure::kContactPoint) direct calculation does not cover
+// this CF: with the cube overhanging the L's front end next to the wall (centre x in [15, 23],
+// y < 0, turned so that its corner clears the wall) the projection sampler puts ~4% of its 4000
+// samples there, all valid, and direct calculation none of 40,000 (closest centre x = 23.9):
+// trans_1PC's uniform pair of contact points weights a configuration by its overlap area, which
+// is small there. The configuration measure draws the translation uniformly over those that keep
+// the faces overlapping, and covers it (the contact-point measure fails this test: "x in [15.3,
+// 23.1]: projection has 156 samples, direct calculation none").
+TEST(SampleContactsCoverage, DirectCoversProjectionFaceOnFloorUnderTheConfigurationMeasure) {
   ExpectDirectCoversProjection({"f-f (floor)", Cube(), LShape(),
-                                MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 30))});
+                                MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 30))},
+                               SampleMeasure::kConfiguration);
+}
+
+TEST(SampleContactsCoverage, TheConfigurationMeasureReachesSmallOverlapsMoreOften) {
+  // The cube flat on the L's floor: the fraction of samples whose bottom face overlaps the floor
+  // by less than a quarter of its area (the footprint's overlap with the floor's polygon, an
+  // independent computation), under each measure (measured: 0.039 and 0.096).
+  ContactPair pair(Cube(), LShape());
+  const Eigen::Isometry3d seed = MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 30));
+  const ContactFormation cf = Identify(pair, seed).cf;
+  ASSERT_EQ(cf.size(), 1);
+  std::vector<double> small_fraction;
+  for (const SampleMeasure measure : {SampleMeasure::kContactPoint, SampleMeasure::kConfiguration}) {
+    SampleRequest request;
+    request.cf = cf;
+    request.seed_X_BA = seed;
+    request.count = 2000;
+    request.measure = measure;
+    RandomGenerator rng(5);
+    const SampleResult result = SampleContacts(pair, request, rng);
+    ASSERT_EQ(result.status, SampleStatus::kOk) << result.message;
+    const sampling_testing::BatchVerdict verdict =
+        sampling_testing::CheckBatch(pair, cf, result.samples);
+    EXPECT_EQ(verdict.invalid, 0) << verdict.first_failure;
+    int small = 0;
+    for (const Eigen::Isometry3d& X : result.samples) {
+      if (FootprintOverlapFraction(pair, cf, X) < 0.25) ++small;
+    }
+    small_fraction.push_back(static_cast<double>(small) / result.samples.size());
+  }
+  EXPECT_GT(small_fraction[1], 2.0 * small_fraction[0])
+      << "contact-point " << small_fraction[0] << ", configuration " << small_fraction[1];
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionEdgeOnFloor) {

@@ -51,6 +51,25 @@ enum class SampleMethod {
   kProjection,
 };
 
+/// The measure the paper's single-PC jump (trans_1PC) draws translations from.
+enum class SampleMeasure {
+  /// The paper's: a uniform point of A's element meets a uniform point of B's element, so a
+  /// translation is drawn in proportion to the overlap of the two elements there (f-f: the
+  /// area, e-f and f-e: the length). Configurations where the overlap is small (a face
+  /// overhanging a rim, a peg at the edge of a hole) are rarely drawn. The default.
+  kContactPoint,
+  /// Uniform over the translations that keep the PC: a point uniform in the base face's
+  /// bounding box widened by the other element's radius, the other element's centre moved onto
+  /// it, and a translation whose elements do not meet drawn again. Differs from kContactPoint
+  /// for f-f, e-f and f-e only (v-f, f-v and e-e-c are uniform either way).
+  kConfiguration,
+};
+
+/// "contact-point", "configuration".
+const char* SampleMeasureName(SampleMeasure measure);
+/// Parses "contact-point" or "configuration". @throws InputError naming the text.
+SampleMeasure ParseSampleMeasure(const std::string& text);
+
 /// "direct", "resample", "converge".
 std::string SampleStrategyName(SampleStrategy strategy);
 /// Parses "direct", "resample" or "converge". @throws InputError naming the text.
@@ -68,6 +87,8 @@ struct SampleRequest {
   SampleStrategy strategy = SampleStrategy::kDirect;
   /// Method (paper or projection).
   SampleMethod method = SampleMethod::kAuto;
+  /// Measure of the single-PC jump (paper's method).
+  SampleMeasure measure = SampleMeasure::kContactPoint;
   /// Convergent-iteration factor, 0 < k < 1 (paper: θ ← kθ).
   double k = 0.5;
   /// Candidates tried per sample before giving up (status kBudgetExhausted), >= 1.
