@@ -73,7 +73,8 @@ std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
   for (int v : group_vertices) grid.Insert(v);
   std::vector<DirectedEdge> split;
   for (const auto& entry : count) {
-    const auto [edge, c] = entry;
+    const DirectedEdge edge = entry.first;  // not a structured binding: lambdas capture it below
+    const int c = entry.second;
     const bool matched = CountOf(count, {edge.second, edge.first}) > 0;
     std::vector<std::pair<double, int>> on_edge;
     const Vector3& a = mesh.vertices[edge.first];
