@@ -102,7 +102,16 @@ class Generator {
       }
       layer = ExpandLayer(layer, depth);
     }
-    result_.unseeded = static_cast<int>(result_.unseeded_candidates.size());
+    // A candidate that another step joined after all (a tightening from the candidate's CF
+    // back to its parent, in the same or a later layer) was not left without a seed.
+    std::vector<UnseededCandidate>& u = result_.unseeded_candidates;
+    u.erase(std::remove_if(u.begin(), u.end(),
+                           [&](const UnseededCandidate& c) {
+                             const std::optional<int> node = result_.graph.Find(c.cf);
+                             return node && result_.graph.Joined(c.parent, *node);
+                           }),
+            u.end());
+    result_.unseeded = static_cast<int>(u.size());
     Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed, cut by {}",
                    result_.graph.num_nodes(), result_.graph.num_edges(), result_.candidates,
                    result_.unseeded, GraphBoundName(result_.cut_by));

@@ -244,7 +244,8 @@ struct GraphResult {
   /// True when a bound cut the growth (`cut_by`).
   bool truncated = false;
   GraphBound cut_by = GraphBound::kNone;
-  /// Relaxation candidates examined, and those without a seed (`unseeded_candidates`).
+  /// Relaxation candidates examined, and those left without a seed (`unseeded_candidates`: not
+  /// counting a candidate whose CF another step joined to its parent after all).
   int candidates = 0;
   int unseeded = 0;
   std::vector<UnseededCandidate> unseeded_candidates;
