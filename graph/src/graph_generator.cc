@@ -412,9 +412,11 @@ class Generator {
     std::vector<Expansion> expansions(layer.size());
     std::vector<std::vector<Candidate>> per_node(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) expansions[i].node = layer[i];
+    const Clock::time_point t0 = Clock::now();
     graph_internal::ParallelFor(static_cast<int>(layer.size()), threads_, [&](int i) {
       Expand(expansions[i], &per_node[i]);
     });
+    const Clock::time_point t1 = Clock::now();
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < layer.size(); ++i) {
       for (Candidate& c : per_node[i]) {
@@ -426,6 +428,7 @@ class Generator {
     graph_internal::ParallelFor(static_cast<int>(candidates.size()), threads_, [&](int i) {
       Realise(candidates[i], expansions[candidates[i].expansion]);
     });
+    const Clock::time_point t2 = Clock::now();
     std::vector<int> next;
     for (const Expansion& e : expansions) {
       const bool complete =
@@ -439,6 +442,13 @@ class Generator {
       ++examined_;
       if (options_.on_progress) options_.on_progress(examined_, result_.graph.num_nodes());
     }
+    auto seconds = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    Logger().debug("graph layer {}: {} CFs expanded in {:.3f} s, {} candidates realised in {:.3f} s, "
+                   "merged in {:.3f} s ({} threads)",
+                   depth, layer.size(), seconds(t0, t1), candidates.size(), seconds(t1, t2),
+                   seconds(t2, Clock::now()), threads_);
     return next;
   }
 
