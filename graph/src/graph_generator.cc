@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/pose.h"
@@ -182,7 +183,42 @@ class Generator {
       *seed = *inside;
       *margin = motions_.NearestOtherContact(cf, *inside).distance;
     }
-    return *margin >= MinMargin() ? Offer::kKept : Offer::kNoMargin;
+    const bool inside_cf = *margin >= MinMargin() && RegionExtent(cf, *seed) >= MinMargin();
+    return inside_cf ? Offer::kKept : Offer::kNoMargin;
+  }
+
+  // The smallest extent of the regions of cf's line and plane PCs at X [model units]: a contact
+  // segment's length, an overlap polygon's width (its smallest extent across one of its edges);
+  // +infinity with point PCs only. A region thinner than the margin puts the seed on the CF's
+  // boundary: shrinking it to nothing lowers the PC (an f-f sliver on a hole's wall becomes f-e on
+  // the rim), a change of CF that NearestOtherContact does not see (the rim is in the PC's
+  // closure).
+  double RegionExtent(const ContactFormation& cf, const Eigen::Isometry3d& X) const {
+    double extent = std::numeric_limits<double>::infinity();
+    for (const PrincipalContact& pc : cf.pcs()) {
+      if (pc.contact_class() == ContactClass::kPoint) continue;
+      const std::optional<ContactRegion> region = TouchingRegion(pair_, pc, X);
+      if (!region || region->points_B.size() < 2) return 0.0;
+      const std::vector<Eigen::Vector3d>& p = region->points_B;
+      if (pc.contact_class() == ContactClass::kLine) {
+        extent = std::min(extent, (p.back() - p.front()).norm());
+        continue;
+      }
+      double width = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Eigen::Vector3d u = region->n_B.cross(p[(i + 1) % p.size()] - p[i]);
+        if (u.norm() <= pair_.tolerances().length) continue;
+        double lo = 0.0, hi = 0.0;
+        for (const Eigen::Vector3d& q : p) {
+          const double d = u.normalized().dot(q - p[i]);
+          lo = std::min(lo, d);
+          hi = std::max(hi, d);
+        }
+        width = std::min(width, hi - lo);
+      }
+      extent = std::min(extent, std::isfinite(width) ? width : 0.0);
+    }
+    return extent;
   }
 
   // False when some PC of `cf` cannot touch with A's origin in the region.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -15,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/element_topology.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
@@ -149,6 +151,34 @@ bool GivenPose(const GraphTask& task, const Eigen::Isometry3d& X) {
   return given;
 }
 
+// The thinnest region of the CF's line and plane PCs at X (core's TouchingRegion): a segment's
+// length; a polygon's width, the least over its edges of its extent across the edge.
+double ThinnestRegion(const ContactPair& pair, const ContactFormation& cf,
+                      const Eigen::Isometry3d& X) {
+  double thinnest = std::numeric_limits<double>::infinity();
+  for (const PrincipalContact& pc : cf.pcs()) {
+    if (pc.contact_class() == ContactClass::kPoint) continue;
+    const std::optional<ContactRegion> region = TouchingRegion(pair, pc, X);
+    if (!region) return 0.0;
+    const std::vector<V>& p = region->points_B;
+    if (pc.contact_class() == ContactClass::kLine) {
+      thinnest = std::min(thinnest, (p.back() - p.front()).norm());
+      continue;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const V across = region->n_B.cross(p[(i + 1) % p.size()] - p[i]);
+      if (across.norm() == 0.0) continue;
+      double lo = 0.0, hi = 0.0;
+      for (const V& q : p) {
+        lo = std::min(lo, across.normalized().dot(q - p[i]));
+        hi = std::max(hi, across.normalized().dot(q - p[i]));
+      }
+      thinnest = std::min(thinnest, hi - lo);
+    }
+  }
+  return thinnest;
+}
+
 // Every seed exactly its CF (identification), no overlap anywhere (FindPenetration) and no local
 // penetration; every edge one step; connected; every seed not given by the task at least 100
 // contact tolerances from any contact not in its CF (the sampler's clearance), as recorded.
@@ -169,6 +199,7 @@ void ExpectSoundGraph(const ContactPair& pair, const GraphTask& task, const Grap
     EXPECT_NEAR(margin, n.margin, 1e-6 * std::max(1.0, margin));
     if (!GivenPose(task, n.seed_X_BA)) {
       EXPECT_GE(margin, min_margin) << margin / pair.tolerances().length << " tolerances";
+      EXPECT_GE(ThinnestRegion(pair, n.cf, n.seed_X_BA), min_margin);
     }
   }
   for (const CfEdge& e : g.edges()) {

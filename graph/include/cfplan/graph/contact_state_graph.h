@@ -190,8 +190,9 @@ struct GraphOptions {
   /// How new seeds are pushed inside their CF.
   SeedMarginParams margin;
   /// A new CF is kept only when its seed, pushed inside it, keeps this many contact tolerances
-  /// from every contact not in the CF (GuardedMotions::NearestOtherContact), >= 0; roots are
-  /// kept as given.
+  /// from every contact not in the CF (GuardedMotions::NearestOtherContact) and its line and
+  /// plane PCs' regions are at least this long / wide (TouchingRegion: a region thinner than that
+  /// lowers its PC when it shrinks), >= 0; roots are kept as given.
   double min_margin_tolerances = 100.0;
   /// Called after each CF's candidates were merged, with the CFs examined so far and the CFs in
   /// the graph so far (e.g. for a progress bar); from the calling thread. May be empty.
