@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/pose.h"
@@ -102,7 +103,16 @@ class Generator {
       }
       layer = ExpandLayer(layer, depth);
     }
-    result_.unseeded = static_cast<int>(result_.unseeded_candidates.size());
+    // A candidate that another step joined after all (a tightening from the candidate's CF
+    // back to its parent, in the same or a later layer) was not left without a seed.
+    std::vector<UnseededCandidate>& u = result_.unseeded_candidates;
+    u.erase(std::remove_if(u.begin(), u.end(),
+                           [&](const UnseededCandidate& c) {
+                             const std::optional<int> node = result_.graph.Find(c.cf);
+                             return node && result_.graph.Joined(c.parent, *node);
+                           }),
+            u.end());
+    result_.unseeded = static_cast<int>(u.size());
     Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed, cut by {}",
                    result_.graph.num_nodes(), result_.graph.num_edges(), result_.candidates,
                    result_.unseeded, GraphBoundName(result_.cut_by));
@@ -173,7 +183,42 @@ class Generator {
       *seed = *inside;
       *margin = motions_.NearestOtherContact(cf, *inside).distance;
     }
-    return *margin >= MinMargin() ? Offer::kKept : Offer::kNoMargin;
+    const bool inside_cf = *margin >= MinMargin() && RegionExtent(cf, *seed) >= MinMargin();
+    return inside_cf ? Offer::kKept : Offer::kNoMargin;
+  }
+
+  // The smallest extent of the regions of cf's line and plane PCs at X [model units]: a contact
+  // segment's length, an overlap polygon's width (its smallest extent across one of its edges);
+  // +infinity with point PCs only. A region thinner than the margin puts the seed on the CF's
+  // boundary: shrinking it to nothing lowers the PC (an f-f sliver on a hole's wall becomes f-e on
+  // the rim), a change of CF that NearestOtherContact does not see (the rim is in the PC's
+  // closure).
+  double RegionExtent(const ContactFormation& cf, const Eigen::Isometry3d& X) const {
+    double extent = std::numeric_limits<double>::infinity();
+    for (const PrincipalContact& pc : cf.pcs()) {
+      if (pc.contact_class() == ContactClass::kPoint) continue;
+      const std::optional<ContactRegion> region = TouchingRegion(pair_, pc, X);
+      if (!region || region->points_B.size() < 2) return 0.0;
+      const std::vector<Eigen::Vector3d>& p = region->points_B;
+      if (pc.contact_class() == ContactClass::kLine) {
+        extent = std::min(extent, (p.back() - p.front()).norm());
+        continue;
+      }
+      double width = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Eigen::Vector3d u = region->n_B.cross(p[(i + 1) % p.size()] - p[i]);
+        if (u.norm() <= pair_.tolerances().length) continue;
+        double lo = 0.0, hi = 0.0;
+        for (const Eigen::Vector3d& q : p) {
+          const double d = u.normalized().dot(q - p[i]);
+          lo = std::min(lo, d);
+          hi = std::max(hi, d);
+        }
+        width = std::min(width, hi - lo);
+      }
+      extent = std::min(extent, std::isfinite(width) ? width : 0.0);
+    }
+    return extent;
   }
 
   // False when some PC of `cf` cannot touch with A's origin in the region.
@@ -403,9 +448,11 @@ class Generator {
     std::vector<Expansion> expansions(layer.size());
     std::vector<std::vector<Candidate>> per_node(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) expansions[i].node = layer[i];
+    const Clock::time_point t0 = Clock::now();
     graph_internal::ParallelFor(static_cast<int>(layer.size()), threads_, [&](int i) {
       Expand(expansions[i], &per_node[i]);
     });
+    const Clock::time_point t1 = Clock::now();
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < layer.size(); ++i) {
       for (Candidate& c : per_node[i]) {
@@ -417,6 +464,7 @@ class Generator {
     graph_internal::ParallelFor(static_cast<int>(candidates.size()), threads_, [&](int i) {
       Realise(candidates[i], expansions[candidates[i].expansion]);
     });
+    const Clock::time_point t2 = Clock::now();
     std::vector<int> next;
     for (const Expansion& e : expansions) {
       const bool complete =
@@ -430,6 +478,13 @@ class Generator {
       ++examined_;
       if (options_.on_progress) options_.on_progress(examined_, result_.graph.num_nodes());
     }
+    auto seconds = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    Logger().debug("graph layer {}: {} CFs expanded in {:.3f} s, {} candidates realised in {:.3f} s, "
+                   "merged in {:.3f} s ({} threads)",
+                   depth, layer.size(), seconds(t0, t1), candidates.size(), seconds(t1, t2),
+                   seconds(t2, Clock::now()), threads_);
     return next;
   }
 

@@ -190,8 +190,9 @@ struct GraphOptions {
   /// How new seeds are pushed inside their CF.
   SeedMarginParams margin;
   /// A new CF is kept only when its seed, pushed inside it, keeps this many contact tolerances
-  /// from every contact not in the CF (GuardedMotions::NearestOtherContact), >= 0; roots are
-  /// kept as given.
+  /// from every contact not in the CF (GuardedMotions::NearestOtherContact) and its line and
+  /// plane PCs' regions are at least this long / wide (TouchingRegion: a region thinner than that
+  /// lowers its PC when it shrinks), >= 0; roots are kept as given.
   double min_margin_tolerances = 100.0;
   /// Called after each CF's candidates were merged, with the CFs examined so far and the CFs in
   /// the graph so far (e.g. for a progress bar); from the calling thread. May be empty.
@@ -244,7 +245,8 @@ struct GraphResult {
   /// True when a bound cut the growth (`cut_by`).
   bool truncated = false;
   GraphBound cut_by = GraphBound::kNone;
-  /// Relaxation candidates examined, and those without a seed (`unseeded_candidates`).
+  /// Relaxation candidates examined, and those left without a seed (`unseeded_candidates`: not
+  /// counting a candidate whose CF another step joined to its parent after all).
   int candidates = 0;
   int unseeded = 0;
   std::vector<UnseededCandidate> unseeded_candidates;
