@@ -16,23 +16,9 @@
 #include <vector>
 
 #include "test_utilities/cli_runner.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan::testing {
-
-/// True in a sanitizer build, whose shadow memory makes `ulimit -v` meaningless.
-inline bool SanitizerBuild() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  return true;
-#else
-  return false;
-#endif
-#else
-  return false;
-#endif
-}
 
 /// Runs cfplan with `arguments` under `ulimit -v kib` (address space in KiB), through /bin/sh.
 inline CommandResult RunCfplanWithMemoryLimit(long kib, const std::vector<std::string>& arguments) {

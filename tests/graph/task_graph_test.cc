@@ -24,6 +24,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/guarded_motion.h"
 #include "test_utilities/contact_fixtures.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan {
 namespace {
@@ -436,13 +437,15 @@ const PegCase kFactoryPeg{"factory_8mm_tight_blind",
 const PegCase kBlindPeg{"blind_hole_peg", {V(29, 24.5, 7.85), V(52, 26.2, 31)},
                         V(50, 45, 20.1), V(0, 0, 0)};
 
-// One test per seed 0-9 (each a few seconds; ctest runs them in parallel).
+// One test per seed 0-9 (each a few seconds; ctest runs them in parallel); seed 0 alone in the
+// sanitizer build (the Factory pair takes ~12 s of one core per seed in Release).
 class PegReachesTheTop : public ::testing::TestWithParam<int> {};
 
 TEST_P(PegReachesTheTop, AghSquarePeg) { ExpectPegReachesTheTop(kAghPeg, GetParam()); }
 TEST_P(PegReachesTheTop, FactoryPegWithFloor) { ExpectPegReachesTheTop(kFactoryPeg, GetParam()); }
 TEST_P(PegReachesTheTop, BlindHolePeg) { ExpectPegReachesTheTop(kBlindPeg, GetParam()); }
-INSTANTIATE_TEST_SUITE_P(Seeds, PegReachesTheTop, ::testing::Range(0, 10));
+INSTANTIATE_TEST_SUITE_P(Seeds, PegReachesTheTop,
+                         ::testing::Range(0, testing::SweepCount(10, 1)));
 
 // The graph does not depend on the thread count: same CFs in the same order, same seeds and
 // edges, same unseeded candidates.
