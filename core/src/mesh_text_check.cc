@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "cfplan/core/error.h"
 #include "mesh_reader.h"
@@ -297,15 +298,39 @@ ExpectedCounts CheckAsciiStlText(const std::string& path, std::string_view text)
 
 namespace {
 
-// The OFF keyword with CGAL's optional prefixes for texture coordinates, colours and normals;
-// homogeneous (4OFF) and n-dimensional (nOFF) files are not polyhedra in 3-D.
-bool IsOffKeyword(std::string_view keyword) {
-  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF") return false;
-  std::string_view prefix = keyword.substr(0, keyword.size() - 3);
-  for (std::string_view part : {"ST", "C", "N"}) {
-    if (prefix.substr(0, part.size()) == part) prefix.remove_prefix(part.size());
+// The OFF keyword's optional prefixes (CGAL's order ST, C, N): texture coordinates, a colour and
+// a normal on every vertex line. Homogeneous (4OFF) and n-dimensional (nOFF) files are not
+// polyhedra in 3-D.
+struct OffVariant {
+  bool texture = false;  // ST: 2 values
+  bool colour = false;   // C: 1 (an index), 3 or 4 values
+  bool normal = false;   // N: 3 values
+  // The values a vertex line must have at least and at most: CGAL reads them by position
+  // (a "STOFF" vertex without its texture coordinates made it read past its entries).
+  std::size_t MinValues() const {
+    return 3 + (normal ? 3 : 0) + (texture ? 2 : 0) + (colour ? 1 : 0);
   }
-  return prefix.empty();
+  // A plain OFF vertex may carry a colour of up to 4 values without the C prefix.
+  std::size_t MaxValues() const {
+    const bool plain = !texture && !colour && !normal;
+    return 3 + (normal ? 3 : 0) + (texture ? 2 : 0) + (colour || plain ? 4 : 0);
+  }
+};
+
+std::optional<OffVariant> ParseOffKeyword(std::string_view keyword) {
+  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF") return std::nullopt;
+  std::string_view prefix = keyword.substr(0, keyword.size() - 3);
+  OffVariant variant;
+  const auto take = [&](std::string_view part, bool* flag) {
+    if (prefix.substr(0, part.size()) != part) return;
+    prefix.remove_prefix(part.size());
+    *flag = true;
+  };
+  take("ST", &variant.texture);
+  take("C", &variant.colour);
+  take("N", &variant.normal);
+  if (!prefix.empty()) return std::nullopt;
+  return variant;
 }
 
 // Lines of an OFF file with comments removed, skipping blank ones.
@@ -369,7 +394,9 @@ void CheckOffFace(const LineContext& at, const std::vector<std::string_view>& to
 ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
   const OffLines off(text);
   const auto& lines = off.lines();
-  CFPLAN_THROW_UNLESS(!lines.empty() && IsOffKeyword(lines[0].tokens[0]), path,
+  const std::optional<OffVariant> variant =
+      lines.empty() ? std::nullopt : ParseOffKeyword(lines[0].tokens[0]);
+  CFPLAN_THROW_UNLESS(variant.has_value(), path,
                       ": cannot read mesh: the file does not start with the OFF keyword");
   const LineContext header{path, lines[0].number};
   // Counts follow the keyword, on its line or the next ones.
@@ -403,8 +430,14 @@ ExpectedCounts CheckOffText(const std::string& path, std::string_view text) {
     if (next + static_cast<std::size_t>(v) >= lines.size()) ends_early("vertices", v, vertices);
     const auto& line = lines[next + v];
     const LineContext at{path, line.number};
-    if (line.tokens.size() < 3) {
-      at.Fail("vertex ", v, " has ", line.tokens.size(), " values, not 3");
+    if (line.tokens.size() < variant->MinValues() || line.tokens.size() > variant->MaxValues()) {
+      const std::size_t lo = variant->MinValues(), hi = variant->MaxValues();
+      const bool plain = !variant->texture && !variant->colour && !variant->normal;
+      at.Fail("vertex ", v, " has ", line.tokens.size(), " values where the keyword ",
+              lines[0].tokens[0], " asks for ", lo, lo == hi ? "" : internal::StrCat(" to ", hi),
+              " (x y z", variant->normal ? ", a normal" : "",
+              variant->colour || plain ? ", a colour" : "",
+              variant->texture ? ", texture coordinates" : "", ")");
     }
     for (std::size_t k = 0; k < line.tokens.size(); ++k) {
       CoordinateOrThrow(at, line.tokens[k], k < 3 ? "coordinate" : "vertex value");

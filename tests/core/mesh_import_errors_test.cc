@@ -47,6 +47,10 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
       {"off_counts_exceed_data.off",
        "line 3: the file ends after 1 of the 8 vertices the counts on line 2 declare"},
       {"ply_header_only.ply", "the PLY header has no 'end_header' line"},
+      // Found by the mesh_off fuzz target (CGAL's OFF scanner read past the vertex's values).
+      {"off_stoff_vertex_without_texture.off",
+       "line 5: vertex 0 has 3 values where the keyword STOFF asks for 5 (x y z, texture "
+       "coordinates)"},
       {"off_index_out_of_range.off",
        "line 10: face 2 refers to vertex 77, but there are 4 vertices"},
       {"obj_overflowing_coordinate.obj",
@@ -83,7 +87,7 @@ TEST(LoadPolyhedron, MalformedTextNamesTheLine) {
       {{"zero_index.obj", tetra_v + "f 0 1 2\n"}, {"", "line 5: face 0 refers to vertex 0"}},
       {{"word.obj", "v 0 0 zero\n" + tetra_f}, {"", "line 1: coordinate 'zero' is not a number"}},
       {{"short_vertex.off", "OFF\n4 4 0\n0 0\n1 0 0\n0 1 0\n0 0 1\n"},
-       {"", "line 3: vertex 0 has 2 values, not 3"}},
+       {"", "line 3: vertex 0 has 2 values where the keyword OFF asks for 3 to 7 (x y z, a colour)"}},
       {{"trailing.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n"},
        {"", "line 8: unexpected data after the last of the 1 faces"}},
       {{"not_off.off", "OFX\n4 4 0\n"}, {"", "does not start with the OFF keyword"}},
