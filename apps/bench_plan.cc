@@ -317,6 +317,7 @@ class BenchPlanCommand final : public Command {
     const PathResolution resolution = options.roadmap.path.resolution;
     GrowingGraphOptions graph_options;
     graph_options.graph.max_nodes = max_nodes_;
+    graph_options.graph.threads = 1;  // both planners on one core (the graph is the same)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(common.seed == 0 ? 1 : common.seed);  // OMPL needs a non-zero seed
 

@@ -135,6 +135,29 @@ class PathWalker {
     return Bridge(*mid, b, depth - 1, index);
   }
 
+  // True when the midpoint of the step a-b, projected onto the path's CF or onto a neighbour CF
+  // of an end of the path the step touches (`before`, `after`; null for none), is a valid
+  // configuration of that CF; else records the failure.
+  bool MidpointValid(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                     const ContactFormation* before, const ContactFormation* after, int index) {
+    ++result_->checks;
+    const Eigen::Isometry3d guess = metric_.Interpolate(a, b, 0.5);
+    const ContactFormation* cfs[] = {&cf_, before, after};
+    for (const ContactFormation* cf : cfs) {
+      if (cf == nullptr) continue;
+      const std::optional<Eigen::Isometry3d> projected =
+          ProjectOntoContactFormation(pair_, *cf, guess);
+      if (projected && IsValidConfiguration(pair_, *cf, *projected, options_.check_global)) {
+        return true;
+      }
+    }
+    Fail(CompliantPathStatus::kInvalid, index,
+         internal::StrCat("the midpoint of the step before waypoint ", index,
+                          " is not a valid configuration of ", cf_.ToString(), " (pose ",
+                          PoseToText(guess), " before projection)"));
+    return false;
+  }
+
   void Fail(CompliantPathStatus status, int index, std::string message) {
     result_->status = status;
     result_->failure_index = index;
@@ -236,6 +259,16 @@ CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPa
       return result;
     }
     result.waypoints.push_back(next);
+  }
+  if (options.check_midpoints) {
+    const int n = static_cast<int>(result.waypoints.size());
+    for (int k = 1; k < n; ++k) {
+      const ContactFormation* before = k == 1 && start_cf != request.cf ? &start_cf : nullptr;
+      const ContactFormation* after = k == n - 1 && end_cf != request.cf ? &end_cf : nullptr;
+      if (!walker.MidpointValid(result.waypoints[k - 1], result.waypoints[k], before, after, k)) {
+        return result;
+      }
+    }
   }
   Logger().trace("compliant path in {}: {} steps, {} waypoints, {} checks", request.cf.ToString(),
                  result.steps, result.waypoints.size(), result.checks);

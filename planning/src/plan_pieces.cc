@@ -31,7 +31,9 @@ void PlanPieces::AddSegment(SegmentKind kind, const ContactFormation& segment_cf
   }
   segment.last = static_cast<int>(path.size()) - 1;
   keys.insert(segment.last);
-  segments.push_back(std::move(segment));
+  // A segment without a step (a transition configuration passed through: the pose where one CF
+  // is left for the next is already the path's last) is no motion; its CF is that pose's.
+  if (segment.last > segment.first) segments.push_back(std::move(segment));
 }
 
 void PlanPieces::Append(const PlanPieces& tail) {
@@ -62,9 +64,14 @@ void FinishPlan(const ContactPair& pair, PlanPieces pieces, PlanResult* result) 
   }
   result->cf_sequence.clear();
   if (!pieces.path.empty()) result->cf_sequence.push_back(pieces.path.front().cf);
+  // Each segment's first pose (a transition configuration: the more constrained CF of the two it
+  // joins, or the CF a segment without a step passed through), then the segment's CF.
   for (const PlanSegment& segment : pieces.segments) {
-    if (result->cf_sequence.empty() || result->cf_sequence.back() != segment.cf) {
-      result->cf_sequence.push_back(segment.cf);
+    const ContactFormation* both[] = {&pieces.path[segment.first].cf, &segment.cf};
+    for (const ContactFormation* cf : both) {
+      if (result->cf_sequence.empty() || result->cf_sequence.back() != *cf) {
+        result->cf_sequence.push_back(*cf);
+      }
     }
   }
   // The last pose's CF (the goal's, or a transition's) closes the sequence.

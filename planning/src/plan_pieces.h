@@ -24,7 +24,8 @@ struct PlanPieces {
   void Begin(const ContactFormation& cf, const Eigen::Isometry3d& X);
   // Appends a segment whose poses are `poses` (poses[0] is the path's last pose, not repeated):
   // the interior poses carry `interior`, the last one `last`; poses[i] for i in `corners` and the
-  // last pose are key poses. Poses equal to the previous one are skipped.
+  // last pose are key poses. Poses equal to the previous one are skipped; a segment left without
+  // a step is not recorded (the path's last pose then carries `last`).
   void AddSegment(SegmentKind kind, const ContactFormation& segment_cf,
                   const std::vector<Eigen::Isometry3d>& poses, const ContactFormation& interior,
                   const ContactFormation& last, const std::vector<int>& corners = {});

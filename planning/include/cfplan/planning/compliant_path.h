@@ -73,6 +73,10 @@ struct CompliantPathOptions {
   int max_subdivision_depth = kDefaultMaxSubdivisionDepth;
   /// Also require every configuration to be globally valid (A and B overlap nowhere).
   bool check_global = true;
+  /// Also judge the midpoint of every step (interpolated, projected onto the CF, or onto the
+  /// neighbour CF of an end the step touches): the path is certified at half its resolution, so
+  /// that a thin overlap between two valid waypoints (a corner passing a rim) is not missed.
+  bool check_midpoints = true;
 };
 
 /// A local path to check: from X_start to X_end inside `cf`.
