@@ -15,6 +15,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/config.h>
@@ -169,7 +170,10 @@ class RrtConnectBaseline {
     setup_->clear();
     Run run;
     const double t0 = CpuSeconds();
-    const ob::PlannerStatus status = setup_->solve(budget_seconds);
+    // The budget is CPU time, as the times reported: on a shared machine a wall-clock budget
+    // would stop RRTConnect after a fraction of it.
+    const ob::PlannerStatus status = setup_->solve(ob::PlannerTerminationCondition(
+        [t0, budget_seconds] { return CpuSeconds() - t0 >= budget_seconds; }));
     run.seconds = CpuSeconds() - t0;
     run.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
     if (run.solved) {
