@@ -17,7 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <functional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -104,6 +104,9 @@ const Case kCases[] = {
     {"BlindHolePeg", "blind_hole_peg", nullptr, 50, true},
     {"BlindHolePegTilted", "blind_hole_peg", &BlindTiltedStart, 1, false},
 };
+
+// Test names and messages show the case's name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 // The seed range: CFPLAN_PLAN_SEEDS="first-last" (the issue's: 0-49), else the case's ctest
 // seeds (under the sanitizers, which run ~10 times slower, seed 0 of the cheaper cases only).
