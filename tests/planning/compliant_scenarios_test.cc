@@ -171,9 +171,12 @@ struct SeedOutcome {
 SeedOutcome PlanAndJudge(const ContactPair& pair, const Scenario& scenario,
                          const Eigen::Isometry3d& X_start, const Eigen::Isometry3d& X_goal,
                          std::uint64_t seed) {
-  // As `cfplan plan --compliant --seed S` (command_plan.cc), on this thread only.
+  // As `cfplan plan --compliant --seed S --time-budget 0` (command_plan.cc), on this thread
+  // only: no wall-clock budget (the CLI's 120 s), so that the outcome depends on the seed alone,
+  // not on the machine's load; the 1000 CF sequences bound the search.
   PlannerOptions options;
   options.compliant = true;
+  options.time_budget_seconds = 0.0;
   options.roadmap.path.check_global = true;
   options.roadmap.path.resolution = DefaultPathResolution(pair);
   GrowingGraphOptions graph_options;
