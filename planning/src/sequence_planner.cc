@@ -109,9 +109,12 @@ bool SequencePlanner::LeavesInto(const Eigen::Isometry3d& T, const ContactFormat
 }
 
 // Configurations of node `more` to try as transitions, best first: the goal when it is that CF,
-// the current configuration when it is, one found near the current configuration, then the
-// CF's seed and samples of it, nearest to the current configuration first.
-std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more,
+// the current configuration when it is, one found near the current configuration, one found
+// near the seed of `less` (the other end of the edge; when it is the next CF, that is where the
+// motion leaves `more` for it: e.g. an edge on a face next to the face's boundary edge it is
+// about to cross), then the CF's seed and samples of it, nearest to the current configuration
+// first.
+std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int less,
                                                                const RoadmapEnd& current) {
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> pool;
@@ -122,6 +125,9 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more,
   search.globally_valid = options_.roadmap.path.check_global;
   const SeedSearchResult near = FindSeedNear(pair_, {current.X_BA}, more_cf, rng_, search);
   if (near.seed) pool.push_back(*near.seed);
+  const SeedSearchResult towards =
+      FindSeedNear(pair_, {graph_.nodes()[less].seed_X_BA}, more_cf, rng_, search);
+  if (towards.seed) pool.push_back(*towards.seed);
   const Eigen::Isometry3d& seed = graph_.nodes()[more].seed_X_BA;
   SampleRequest request;
   request.cf = more_cf;
@@ -147,7 +153,7 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(int from, i
   const int more = parent_of_.at(EdgeKey(from, to));
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> candidates;
-  for (const Eigen::Isometry3d& T : TransitionPool(more, current)) {
+  for (const Eigen::Isometry3d& T : TransitionPool(more, more == from ? to : from, current)) {
     if (static_cast<int>(candidates.size()) >= options_.transition_candidates) break;
     const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
                                        [&](const Eigen::Isometry3d& c) { return SamePose(c, T); });

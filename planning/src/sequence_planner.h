@@ -43,7 +43,7 @@ class SequencePlanner {
   const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
   bool LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
                   const ContactFormation& less);
-  std::vector<Eigen::Isometry3d> TransitionPool(int more, const RoadmapEnd& current);
+  std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current);
   std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current);
   bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
                const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
