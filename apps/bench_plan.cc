@@ -15,6 +15,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/config.h>
@@ -169,7 +170,10 @@ class RrtConnectBaseline {
     setup_->clear();
     Run run;
     const double t0 = CpuSeconds();
-    const ob::PlannerStatus status = setup_->solve(budget_seconds);
+    // The budget is CPU time, as the times reported: on a shared machine a wall-clock budget
+    // would stop RRTConnect after a fraction of it.
+    const ob::PlannerStatus status = setup_->solve(ob::PlannerTerminationCondition(
+        [t0, budget_seconds] { return CpuSeconds() - t0 >= budget_seconds; }));
     run.seconds = CpuSeconds() - t0;
     run.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
     if (run.solved) {
@@ -317,6 +321,7 @@ class BenchPlanCommand final : public Command {
     const PathResolution resolution = options.roadmap.path.resolution;
     GrowingGraphOptions graph_options;
     graph_options.graph.max_nodes = max_nodes_;
+    graph_options.graph.threads = 1;  // both planners on one core (the graph is the same)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(common.seed == 0 ? 1 : common.seed);  // OMPL needs a non-zero seed
 
