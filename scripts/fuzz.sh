@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds cfplan's libFuzzer targets (clang, ASan+UBSan) into build-fuzz/ and runs each for a fixed
-# budget: scripts/fuzz.sh [SECONDS per target, default 60].
+# budget: scripts/fuzz.sh [SECONDS per target, default 60], as many targets at once as cores.
 #   CFPLAN_FUZZ_TARGETS="scenario cf"   run only these targets (default: all, see tests/fuzz/)
 #   CFPLAN_FUZZ_RUNS=N                  stop each target after N executions instead of SECONDS
 # The corpus of each target is build-fuzz/corpus/<target>: the committed seeds of
@@ -54,17 +54,28 @@ if [ -n "${CFPLAN_FUZZ_RUNS:-}" ]; then
   budget=(-runs="$CFPLAN_FUZZ_RUNS")
   watchdog=$((24 * 3600))
 fi
+# Each target runs on one core; as many run at once as there are cores.
+run_target() {  # run_target TARGET: 0 when it ran its budget without a finding
+  local target="$1" log="build-fuzz/artifacts/$1/fuzz.log"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions=tests/fuzz/lsan_suppressions.txt \
+  timeout --signal=KILL "$watchdog" \
+    "build-fuzz/tests/fuzz/fuzz_$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target/" \
+      "build-fuzz/corpus/$target" > "$log" 2>&1
+}
+for target in $targets; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  echo "== fuzz $target (${CFPLAN_FUZZ_RUNS:-$seconds s})"
+  rm -f "build-fuzz/artifacts/$target/status"
+  (if run_target "$target"; then echo 0; else echo 1; fi > "build-fuzz/artifacts/$target/status") &
+done
+wait
 status=0
 for target in $targets; do
   log="build-fuzz/artifacts/$target/fuzz.log"
-  echo "== fuzz $target (${CFPLAN_FUZZ_RUNS:-$seconds s})"
-  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-     LSAN_OPTIONS=suppressions=tests/fuzz/lsan_suppressions.txt \
-     timeout --signal=KILL "$watchdog" \
-     "build-fuzz/tests/fuzz/fuzz_$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target/" \
-       "build-fuzz/corpus/$target" > "$log" 2>&1; then
-    grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "$log" | tail -2 || true
+  if [ "$(cat "build-fuzz/artifacts/$target/status" 2>/dev/null)" = "0" ]; then
+    echo "fuzz $target: $(grep -E "Done [0-9]+ runs" "$log" | tail -1)"
   else
     status=1
     echo "fuzz $target FAILED; last lines of $log:"
