@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "cfplan/core/error.h"
+#include "file_kind.h"
 #include "cfplan/core/logging.h"
 #include "temporary_registry.h"
 
@@ -49,14 +50,6 @@ std::string RealPath(const std::string& path) {
   return out;
 }
 
-const char* KindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
 
 // Where an output may go: the file replaced (a symbolic link to a regular file resolved) and a
 // key that is the same for two paths naming the same file.
@@ -85,12 +78,12 @@ OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix)
                           "); cfplan writes only regular files");
       CFPLAN_THROW_UNLESS(::stat(resolved.c_str(), &info) == 0 && S_ISREG(info.st_mode), prefix,
                           "cannot write '", path, "': a symbolic link to '", resolved, "', ",
-                          KindOf(info.st_mode), "; cfplan writes only regular files");
+                          internal::FileKindName(info.st_mode), "; cfplan writes only regular files");
       target.file = resolved;
       SplitPath(resolved, &directory, &name);
     }
     CFPLAN_THROW_UNLESS(S_ISREG(info.st_mode), prefix, "cannot write '", path, "': it is ",
-                        KindOf(info.st_mode), "; cfplan writes only regular files");
+                        internal::FileKindName(info.st_mode), "; cfplan writes only regular files");
   } else {
     const int error = errno;
     CFPLAN_THROW_UNLESS(error == ENOENT, prefix, "cannot write '", path, "': ",
@@ -212,7 +205,7 @@ void OutputTransaction::Commit() {
     struct stat info;
     if (::lstat(file->target_.c_str(), &info) == 0) {
       CFPLAN_THROW_UNLESS(S_ISREG(info.st_mode), file->Prefix(), "it became ",
-                          KindOf(info.st_mode), " while cfplan was writing");
+                          internal::FileKindName(info.st_mode), " while cfplan was writing");
     }
   }
   std::vector<std::string> directories;

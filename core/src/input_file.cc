@@ -8,23 +8,16 @@
 #include <cstring>
 
 #include "cfplan/core/error.h"
+#include "file_kind.h"
 
 namespace cfplan {
 namespace {
 
-const char* KindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
 
 void CheckStat(const struct stat& info, const std::string& path, std::uint64_t max_bytes,
                std::string_view what) {
   CFPLAN_THROW_UNLESS(S_ISREG(info.st_mode), "cannot read ", what, " '", path, "': it is ",
-                      KindOf(info.st_mode), ", not a regular file");
+                      internal::FileKindName(info.st_mode), ", not a regular file");
   const auto size = static_cast<std::uint64_t>(info.st_size);
   CFPLAN_THROW_UNLESS(size <= max_bytes, "cannot read ", what, " '", path, "': ", size,
                       " bytes is more than the limit of ", max_bytes,
