@@ -11,8 +11,8 @@
 #include <cstring>
 
 #include "cfplan/core/error.h"
-#include "file_kind.h"
 #include "cfplan/core/logging.h"
+#include "file_kind.h"
 #include "temporary_registry.h"
 
 namespace cfplan {

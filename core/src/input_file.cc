@@ -13,7 +13,6 @@
 namespace cfplan {
 namespace {
 
-
 void CheckStat(const struct stat& info, const std::string& path, std::uint64_t max_bytes,
                std::string_view what) {
   CFPLAN_THROW_UNLESS(S_ISREG(info.st_mode), "cannot read ", what, " '", path, "': it is ",
