@@ -14,6 +14,8 @@ packages=(
   chromium fonts-dejavu-core
   # fuzzing (scripts/fuzz.sh, tests/fuzz/): clang++ and its libFuzzer and sanitizer runtime
   clang libclang-rt-14-dev
+  # OMPL's benchmark statistics script, which reads `cfplan bench plan --log` (tests/apps)
+  ompl-demos
 )
 missing=()
 for p in "${packages[@]}"; do
