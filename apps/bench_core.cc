@@ -63,12 +63,6 @@ std::string Fixed(double value, int digits) {
   return buffer;
 }
 
-// A generated mesh of the import rows.
-struct GeneratedMesh {
-  std::string name;
-  std::function<TriangleSoup()> generate;
-};
-
 // Icospheres (every triangle its own face) and tori (genus 1, planar quads) of about 5k, 20k,
 // 80k and 200k triangles.
 std::vector<GeneratedMesh> GeneratedMeshes() {
@@ -149,7 +143,8 @@ class BenchCoreCommand final : public Command {
     AddRealOption(app, "--min-time", &min_seconds_, "Minimum measuring time per row [s]",
                   {0.0, 3600.0, true, false});
     app.add_flag("--skip-generated", skip_generated_,
-                 "Skip the import rows of generated 5k-200k triangle meshes (a few seconds each)");
+                 "Skip the rows of generated meshes: import of 5k-200k triangles (a few seconds "
+                 "each), identification on parts of 100-10k faces");
     AddOutputOptions(app, &output_);
   }
 
@@ -250,11 +245,46 @@ class BenchCoreCommand final : public Command {
       }
     }
     document["identify"] = identify_rows;
+    if (!skip_generated_) document["identify_generated"] = IdentifyGeneratedRows(common, &text);
     Emit(output_, document, text.str());
     return kExitSuccess;
   }
 
  private:
+  // Identification on parts of growing size at a contact pose and a free pose; ratio = time /
+  // time of the family's smallest part, measured in this run.
+  nlohmann::json IdentifyGeneratedRows(const CommonOptions& common, std::ostringstream* text) {
+    nlohmann::json rows = nlohmann::json::array();
+    *text << "identify on generated parts resting on a vertex on a slab (CPU us per pose; ratio = "
+             "time / time of the family's smallest part)\n";
+    const std::vector<GeneratedMesh> meshes = ScaleMeshes();
+    ProgressBar progress("bench core: identify at scale", static_cast<int>(meshes.size()),
+                         common.quiet);
+    double smallest_contact = 0.0, smallest_free = 0.0;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const PartOnSlab part = MakePartOnSlab(meshes[k]);
+      const ContactFormation cf = Identify(part.pair, part.on_vertex_X_BA).cf;
+      const double contact =
+          SecondsPerRun([&] { Identify(part.pair, part.on_vertex_X_BA); }, min_seconds_);
+      const double free = SecondsPerRun([&] { Identify(part.pair, part.free_X_BA); }, min_seconds_);
+      if (k % 3 == 0) smallest_contact = contact, smallest_free = free;
+      const int faces = part.pair.moving().num_faces();
+      rows.push_back({{"mesh", meshes[k].name},
+                      {"faces", faces},
+                      {"cf", cf.ToString()},
+                      {"contact_us", contact * 1e6},
+                      {"contact_ratio", contact / smallest_contact},
+                      {"free_us", free * 1e6},
+                      {"free_ratio", free / smallest_free}});
+      *text << "  " << meshes[k].name << " (" << faces << " faces, cf "
+            << (cf.empty() ? "none" : cf.ToString()) << ")  contact " << Fixed(contact * 1e6, 2)
+            << " us (ratio " << Fixed(contact / smallest_contact, 2) << ")  free "
+            << Fixed(free * 1e6, 3) << " us (ratio " << Fixed(free / smallest_free, 2) << ")\n";
+      progress.Advance();
+    }
+    return rows;
+  }
+
   nlohmann::json ImportGeneratedRows(const CommonOptions& common, std::ostringstream* text) {
     nlohmann::json rows = nlohmann::json::array();
     *text << "import of generated meshes (CPU s once; peak = resident memory the import added)\n";

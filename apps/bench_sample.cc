@@ -1,7 +1,9 @@
 // `cfplan bench sample [--json]`: the paper's Table 2 (Ji & Xiao 2000) re-measured — seconds per
 // 1000 samples for each example, beside the paper's figure — with the convergent-iteration and
 // resampling counts, the fraction of samples that identification accepts, and OMPL's
-// ProjectedStateSpace sampling the same CF in the same run.
+// ProjectedStateSpace sampling the same CF in the same run. With --scale: v-f and f-f sampling
+// on generated parts of about 100, 1k and 10k faces on a slab, against the smallest of each
+// family.
 
 #include <ctime>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench_support.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "cfplan/sampling/ompl_sampling.h"
@@ -50,6 +53,9 @@ class BenchSampleCommand final : public Command {
     AddIntegerOption(app, "--count", &count_, "cfplan samples per row", 1);
     AddIntegerOption(app, "--ompl-count", &ompl_count_, "OMPL ProjectedStateSpace samples per row",
                      0);
+    app.add_flag("--scale", scale_,
+                 "Instead of Table 2: v-f and f-f sampling on generated parts of ~100, 1k and 10k "
+                 "faces on a slab (--count samples per row)");
     app.add_flag("--unchecked", unchecked_,
                  "Return the samples valid by construction unchecked, as in the paper "
                  "(valid_fraction is always measured, outside the timed part)");
@@ -57,6 +63,7 @@ class BenchSampleCommand final : public Command {
   }
 
   int Run(const CommonOptions& common) override {
+    if (scale_) return RunScale(common);
     const std::vector<PaperExample> examples = PaperTable2Examples(data_dir_);
     struct Row {
       const PaperExample* example;
@@ -155,6 +162,61 @@ class BenchSampleCommand final : public Command {
   }
 
  private:
+  // The scale rows: CPU ms per sample of the part resting on its vertex (v-f) and flat on its
+  // face (f-f), each checked by CheckConfiguration outside the timed part; ratio = time / time of
+  // the family's smallest part in this run.
+  int RunScale(const CommonOptions& common) {
+    nlohmann::json rows = nlohmann::json::array();
+    std::ostringstream text;
+    text << "cfplan bench sample --scale: " << count_
+         << " samples per row (CPU ms per sample, one core; ratio = time / time of the family's "
+            "smallest part)\n";
+    const std::vector<GeneratedMesh> meshes = ScaleMeshes();
+    ProgressBar progress("bench sample --scale", static_cast<int>(meshes.size()), common.quiet);
+    double smallest[2] = {0.0, 0.0};
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const PartOnSlab part = MakePartOnSlab(meshes[k]);
+      nlohmann::json row = {{"mesh", meshes[k].name}, {"faces", part.pair.moving().num_faces()}};
+      text << "  " << meshes[k].name << " (" << part.pair.moving().num_faces() << " faces)";
+      const std::pair<const char*, std::pair<ContactFormation, Eigen::Isometry3d>> cases[] = {
+          {"v-f", {part.on_vertex_cf, part.on_vertex_X_BA}},
+          {"f-f", {part.on_face_cf, part.on_face_X_BA}}};
+      for (int c = 0; c < 2; ++c) {
+        SampleRequest request;
+        request.cf = cases[c].second.first;
+        request.seed_X_BA = cases[c].second.second;
+        request.count = count_;
+        request.verify_direct = !unchecked_;
+        RandomGenerator rng(common.seed);
+        const double start = CpuSeconds();
+        const SampleResult result = SampleContacts(part.pair, request, rng);
+        const double seconds = CpuSeconds() - start;
+        int valid = 0;
+        for (const Eigen::Isometry3d& X : result.samples) {
+          if (CheckConfiguration(part.pair, request.cf, X).valid) ++valid;
+        }
+        const double n = static_cast<double>(result.samples.size());
+        const double ms = n > 0 ? seconds / n * 1e3 : std::numeric_limits<double>::infinity();
+        if (k % 3 == 0) smallest[c] = ms;
+        row[cases[c].first] = {{"cf", request.cf.ToString()},
+                               {"samples", result.samples.size()},
+                               {"status", SampleStatusName(result.status)},
+                               {"ms_per_sample", Number(ms)},
+                               {"ratio", Number(ms / smallest[c])},
+                               {"valid_fraction", n > 0 ? valid / n : 0.0}};
+        text << "  " << cases[c].first << " " << Fixed(ms, 4) << " ms (ratio "
+             << Fixed(ms / smallest[c], 2) << ", valid " << valid << "/" << result.samples.size()
+             << ")";
+      }
+      text << "\n";
+      rows.push_back(row);
+      progress.Advance();
+    }
+    Emit(output_, rows, text.str());
+    return kExitSuccess;
+  }
+
+  bool scale_ = false;
   std::string data_dir_ = CFPLAN_DATA_DIR;
   int count_ = 1000;
   int ompl_count_ = 1000;

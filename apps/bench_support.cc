@@ -6,6 +6,8 @@
 #include <optional>
 
 #include "cfplan/core/identification.h"
+#include "cfplan/core/mesh_import.h"
+#include "cfplan/core/primitives.h"
 
 namespace cfplan::app {
 namespace {
@@ -118,6 +120,52 @@ double TransformVerticesBaseline(const Polyhedron& A, const Eigen::Isometry3d& X
   double checksum = 0.0;
   for (const Vertex& v : A.vertices()) checksum += (X_BA * v.p_P).sum();
   return checksum;
+}
+
+std::vector<GeneratedMesh> ScaleMeshes() {
+  std::vector<GeneratedMesh> meshes;
+  for (int frequency : {2, 7, 22}) {
+    meshes.push_back({"icosphere f=" + std::to_string(frequency),
+                      [frequency] { return GenerateIcosphere(frequency, 10.0); }});
+  }
+  for (int segments : {10, 32, 100}) {
+    meshes.push_back({"torus " + std::to_string(segments) + "x" + std::to_string(segments),
+                      [segments] { return GenerateTorus(segments, segments, 30.0, 10.0); }});
+  }
+  return meshes;
+}
+
+PartOnSlab MakePartOnSlab(const GeneratedMesh& mesh) {
+  const TriangleSoup soup = mesh.generate();
+  Polyhedron A = PolyhedronFromTriangles(soup.points, soup.triangles, mesh.name);
+  const double size = A.diagonal();
+  Polyhedron B = MakeBox(Eigen::Vector3d(4 * size, 4 * size, 0.1 * size),
+                         Eigen::Vector3d(0.0, 0.0, -0.05 * size), "slab");
+  // Turns `down` (in A) to -z and puts the point p of A at the origin.
+  auto resting = [](const Eigen::Vector3d& down, const Eigen::Vector3d& p) {
+    Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+    X_BA.linear() = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).matrix();
+    X_BA.translation() = -(X_BA.linear() * p);
+    return X_BA;
+  };
+  // The imported vertex at the soup's first point.
+  int first = 0;
+  for (int i = 0; i < A.num_vertices(); ++i) {
+    if ((A.vertex(VertexIndex(i)).p_P - soup.points[0]).norm() <
+        (A.vertex(VertexIndex(first)).p_P - soup.points[0]).norm()) {
+      first = i;
+    }
+  }
+  const Eigen::Vector3d& p0 = A.vertex(VertexIndex(first)).p_P;
+  const Face& face = A.face(FaceIndex(0));
+  PartOnSlab part{ContactPair(std::move(A), std::move(B)), resting(p0, p0),
+                  Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                  ContactFormation({{ElementRef::Vertex(first), ElementRef::Face(5)}}),
+                  ContactFormation({{ElementRef::Face(0), ElementRef::Face(5)}})};
+  part.on_face_X_BA = resting(face.n_P, part.pair.moving().vertex(face.loops[0][0]).p_P);
+  part.free_X_BA = part.on_vertex_X_BA;
+  part.free_X_BA.translation().z() += 3.0 * size;
+  return part;
 }
 
 }  // namespace cfplan::app

@@ -36,15 +36,6 @@ TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_B
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
                       X_BA.matrix());
   X_AB_ = X_BA_.inverse(Eigen::Isometry);
-  p_BvA_.reserve(A_.num_vertices());
-  for (const Vertex& v : A_.vertices()) p_BvA_.push_back(X_BA_ * v.p_P);
-  n_BfA_.reserve(A_.num_faces());
-  offset_BfA_.reserve(A_.num_faces());
-  for (const Face& f : A_.faces()) {
-    const Eigen::Vector3d n = X_BA_.linear() * f.n_P;
-    n_BfA_.push_back(n);
-    offset_BfA_.push_back(f.offset + n.dot(X_BA_.translation()));
-  }
 }
 
 void TouchContext::CheckElement(ElementRef e, bool of_moving) const {
@@ -56,22 +47,22 @@ const FacePlanePolygon& TouchContext::PolygonOfB(int f) const { return polygons_
 const FacePlanePolygon& TouchContext::PolygonOfA(int f) const { return polygons_A_[f]; }
 
 bool TouchContext::VertexVertex(int vA, int vB) const {
-  return (p_BvA_[vA] - B_.vertex(VertexIndex(vB)).p_P).norm() <= tol_;
+  return (p_BvA(vA) - B_.vertex(VertexIndex(vB)).p_P).norm() <= tol_;
 }
 
 bool TouchContext::VertexEdge(int vA, int eB) const {
   const Edge& e = B_.edge(EdgeIndex(eB));
-  return PointInsideSegment(p_BvA_[vA], B_.vertex(e.v0).p_P, B_.vertex(e.v1).p_P, tol_);
+  return PointInsideSegment(p_BvA(vA), B_.vertex(e.v0).p_P, B_.vertex(e.v1).p_P, tol_);
 }
 
 bool TouchContext::EdgeVertex(int eA, int vB) const {
   const Edge& e = A_.edge(EdgeIndex(eA));
-  return PointInsideSegment(B_.vertex(VertexIndex(vB)).p_P, p_BvA_[e.v0], p_BvA_[e.v1], tol_);
+  return PointInsideSegment(B_.vertex(VertexIndex(vB)).p_P, p_BvA(e.v0), p_BvA(e.v1), tol_);
 }
 
 bool TouchContext::VertexFace(int vA, int fB, ContactRegion* region) const {
   const Face& face = B_.face(FaceIndex(fB));
-  const Eigen::Vector3d& p = p_BvA_[vA];
+  const Eigen::Vector3d& p = p_BvA(vA);
   const double d = SignedDistanceToPlane(face.n_P, face.offset, p);
   if (std::abs(d) > tol_) return false;
   const FacePlanePolygon& fp = PolygonOfB(fB);
@@ -86,7 +77,7 @@ bool TouchContext::VertexFace(int vA, int fB, ContactRegion* region) const {
 
 bool TouchContext::FaceVertex(int fA, int vB, ContactRegion* region) const {
   const Eigen::Vector3d& p_B = B_.vertex(VertexIndex(vB)).p_P;
-  const double d = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], p_B);
+  const double d = SignedDistanceToPlane(n_BfA(fA), offset_BfA(fA), p_B);
   if (std::abs(d) > tol_) return false;
   const FacePlanePolygon& fp = PolygonOfA(fA);
   const Eigen::Vector3d p_A = X_AB_ * p_B;
@@ -94,7 +85,7 @@ bool TouchContext::FaceVertex(int fA, int vB, ContactRegion* region) const {
     return false;
   }
   if (region != nullptr) {
-    region->n_B = -n_BfA_[fA];
+    region->n_B = -n_BfA(fA);
     region->p_B = p_B;
     region->points_B = {p_B};
   }
@@ -104,8 +95,8 @@ bool TouchContext::FaceVertex(int fA, int vB, ContactRegion* region) const {
 bool TouchContext::EdgeFace(int eA, int fB, ContactRegion* region) const {
   const Edge& edge = A_.edge(EdgeIndex(eA));
   const Face& face = B_.face(FaceIndex(fB));
-  const Eigen::Vector3d& p0 = p_BvA_[edge.v0];
-  const Eigen::Vector3d& p1 = p_BvA_[edge.v1];
+  const Eigen::Vector3d& p0 = p_BvA(edge.v0);
+  const Eigen::Vector3d& p1 = p_BvA(edge.v1);
   const double d0 = SignedDistanceToPlane(face.n_P, face.offset, p0);
   const double d1 = SignedDistanceToPlane(face.n_P, face.offset, p1);
   const FacePlanePolygon& fp = PolygonOfB(fB);
@@ -127,14 +118,14 @@ bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
   const Edge& edge = B_.edge(EdgeIndex(eB));
   const Eigen::Vector3d& q0 = B_.vertex(edge.v0).p_P;
   const Eigen::Vector3d& q1 = B_.vertex(edge.v1).p_P;
-  const double d0 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q0);
-  const double d1 = SignedDistanceToPlane(n_BfA_[fA], offset_BfA_[fA], q1);
+  const double d0 = SignedDistanceToPlane(n_BfA(fA), offset_BfA(fA), q0);
+  const double d1 = SignedDistanceToPlane(n_BfA(fA), offset_BfA(fA), q1);
   const FacePlanePolygon& fp = PolygonOfA(fA);
   const auto intervals = SegmentOverFace(fp, Project(fp.basis, X_AB_ * q0),
                                          Project(fp.basis, X_AB_ * q1), d0, d1);
   if (intervals.empty()) return false;
   if (region != nullptr) {
-    region->n_B = -n_BfA_[fA];
+    region->n_B = -n_BfA(fA);
     region->points_B = {q0 + intervals.front()[0] * (q1 - q0),
                         q0 + intervals.back()[1] * (q1 - q0)};
     region->p_B = region->points_B[0];
@@ -189,7 +180,7 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   // Antiparallel planes; the overlap (of the faces seen along B's normal) within tol of B's
   // plane everywhere (the height of A's plane is affine: the overlap's corners decide), so that a
   // face tilted within the tolerance over a smaller face is f-f wherever its own corners are.
-  const Eigen::Vector3d& nA = n_BfA_[fA];
+  const Eigen::Vector3d& nA = n_BfA(fA);
   const double cosine = nA.dot(n);
   if (cosine >= 0.0) return false;
   // Overlap area by clipping triangle pairs (the triangulations tile each face exactly, so the
@@ -201,7 +192,7 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   };
   auto height_of_A = [&](const Eigen::Vector2d& q) {
     const Eigen::Vector3d x = basis_of_B(q);
-    return (offset_BfA_[fA] - nA.dot(x)) / cosine;
+    return (offset_BfA(fA) - nA.dot(x)) / cosine;
   };
   auto triangle = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                       const Eigen::Vector3d& p2) {
@@ -218,11 +209,16 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   };
   double area = 0.0;
   std::vector<Eigen::Vector2d> piece_points;
+  // A's triangles in B's face basis, placed once.
+  std::vector<std::array<Eigen::Vector2d, 3>> placed_A;
+  placed_A.reserve(faceA.triangles.size());
+  for (const auto& ta : faceA.triangles) {
+    placed_A.push_back(triangle(p_BvA(ta[0]), p_BvA(ta[1]), p_BvA(ta[2])));
+  }
   for (const auto& tb : faceB.triangles) {
     const auto b = triangle(B_.vertex(tb[0]).p_P, B_.vertex(tb[1]).p_P, B_.vertex(tb[2]).p_P);
     const Eigen::AlignedBox2d box_b = box_of(b);
-    for (const auto& ta : faceA.triangles) {
-      const auto a = triangle(p_BvA_[ta[0]], p_BvA_[ta[1]], p_BvA_[ta[2]]);
+    for (const auto& a : placed_A) {
       if (!box_of(a).intersects(box_b)) continue;
       area += TriangleOverlapArea(a, b, &piece_points);
     }
@@ -237,7 +233,7 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
     for (const auto& loop : faceA.loops) {
       polygonA.emplace_back();
       for (auto it = loop.rbegin(); it != loop.rend(); ++it) {
-        polygonA.back().push_back(Project(basis, p_BvA_[*it]));
+        polygonA.back().push_back(Project(basis, p_BvA(*it)));
       }
     }
     std::vector<Eigen::Vector2d> outline;
@@ -259,8 +255,8 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
 std::optional<ContactType> TouchContext::EdgeEdge(int eA, int eB, ContactRegion* region) const {
   const Edge& edgeA = A_.edge(EdgeIndex(eA));
   const Edge& edgeB = B_.edge(EdgeIndex(eB));
-  const Eigen::Vector3d& p0 = p_BvA_[edgeA.v0];
-  const Eigen::Vector3d& p1 = p_BvA_[edgeA.v1];
+  const Eigen::Vector3d& p0 = p_BvA(edgeA.v0);
+  const Eigen::Vector3d& p1 = p_BvA(edgeA.v1);
   const Eigen::Vector3d& q0 = B_.vertex(edgeB.v0).p_P;
   const Eigen::Vector3d& q1 = B_.vertex(edgeB.v1).p_P;
   const double length_A = (p1 - p0).norm();

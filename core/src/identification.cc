@@ -2,242 +2,348 @@
 #include "cfplan/core/logging.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
 #include "cfplan/core/error.h"
+#include "collision_data.h"
+#include "near_triangle_pairs.h"
 #include "touch_context.h"
 
 namespace cfplan {
 namespace {
 
 using internal::TouchContext;
+using internal::BvhRootsWithin;
+using internal::VisitNearTrianglePairs;
 
-Eigen::AlignedBox3d SegmentBox(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double tol) {
-  Eigen::AlignedBox3d box(p.cwiseMin(q), p.cwiseMax(q));
-  box.min().array() -= tol;
-  box.max().array() += tol;
+using IndexPair = std::pair<int, int>;
+
+// The candidate reach of the broad phase, relative to the contact tolerance: the predicates
+// accept points within the tolerance of an element in the plane and across it, so two touching
+// elements are within sqrt(2) tol; twice that leaves room for rounding.
+constexpr double kRelativeCandidateReach = 2.0;
+
+// Parts with at most this many triangle pairs have them tested one by one (box against box)
+// instead of by the BVH descent, which costs more than it saves on a few dozen triangles.
+constexpr std::size_t kMaxDirectTrianglePairs = 1024;
+
+Eigen::AlignedBox3d Grown(Eigen::AlignedBox3d box, double by) {
+  box.min().array() -= by;
+  box.max().array() += by;
   return box;
 }
 
-// Every touching element pair of any type that is not dominated by another touching pair.
-// Pairs are visited in decreasing dimension (f-f; e-f, f-e; v-f, f-v, e-e; v-e, e-v; v-v): a
-// pair can only be dominated by a pair of higher total dimension, so a candidate already
+// Distinct ids in the order added, with constant-time membership; reused across queries (a
+// stamp per id says whether it belongs to the current set).
+class IdSet {
+ public:
+  // Empties the set for ids in [0, universe).
+  void Reset(int universe) {
+    if (static_cast<int>(stamp_.size()) < universe) {
+      stamp_.resize(universe, 0);
+      slot_.resize(universe);
+    }
+    if (++generation_ == 0) {  // wrapped: no stale stamp may match
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      generation_ = 1;
+    }
+    ids.clear();
+  }
+  void Add(int id) {
+    if (stamp_[id] == generation_) return;
+    stamp_[id] = generation_;
+    slot_[id] = static_cast<int>(ids.size());
+    ids.push_back(id);
+  }
+  // The position of `id` in `ids`.
+  int Slot(int id) const {
+    CFPLAN_DEMAND(stamp_[id] == generation_, "element ", id, " is not in the set");
+    return slot_[id];
+  }
+
+  std::vector<int> ids;
+
+ private:
+  std::vector<std::uint32_t> stamp_;
+  std::vector<int> slot_;
+  std::uint32_t generation_ = 0;
+};
+
+// The elements of one part near the other at a pose, placed in B's frame, with their boxes grown
+// by the tolerance: per element its position (vertices) or box (edges, faces) and plane (faces).
+struct NearElements {
+  IdSet vertices, edges, faces;
+  std::vector<Eigen::Vector3d> p_B;                // of vertices.ids[k]
+  std::vector<Eigen::AlignedBox3d> edge_boxes;     // of edges.ids[k]
+  std::vector<Eigen::AlignedBox3d> face_boxes;     // of faces.ids[k]
+  std::vector<Eigen::Vector3d> n_B;                // of faces.ids[k]
+  std::vector<double> offsets;                     // of faces.ids[k]
+
+  const Eigen::Vector3d& Position(int v) const { return p_B[vertices.Slot(v)]; }
+};
+
+// Finds every touching element pair of A and B at one pose that is not dominated by another
+// touching pair. The triangle pairs of A and B within reach of each other (FCL's BVHs) give the
+// elements of each part that can touch the other; only those are placed and classified, so the
+// cost follows the contact, not the parts' sizes.
+//
+// Pairs are visited by decreasing total dimension (f-f; e-f, f-e; v-f, f-v, e-e; v-e, e-v; v-v):
+// a pair can only be dominated by a pair of higher total dimension, so a candidate already
 // dominated by a pair found earlier is skipped without being classified.
-std::vector<Contact> TouchingPairs(const TouchContext& context) {
-  const Polyhedron& A = context.A();
-  const Polyhedron& B = context.B();
-  const double tol = context.tol();
-  std::vector<Contact> touching;
+class TouchFinder {
+ public:
+  explicit TouchFinder(const TouchContext& context)
+      : context_(context),
+        A_(context.A()),
+        B_(context.B()),
+        mesh_A_(context.pair().collision_data().moving),
+        mesh_B_(context.pair().collision_data().fixed),
+        tol_(context.tol()),
+        reach_(kRelativeCandidateReach * context.tol()) {}
 
-  Eigen::AlignedBox3d box_A;
-  for (int i = 0; i < A.num_vertices(); ++i) box_A.extend(context.p_BvA(i));
-  box_A.min().array() -= tol;
-  box_A.max().array() += tol;
-  Eigen::AlignedBox3d box_B = B.bounding_box();
-  box_B.min().array() -= tol;
-  box_B.max().array() += tol;
-  if (!box_A.intersects(box_B)) return touching;
+  std::vector<Contact> Find() {
+    NearTriangles();
+    if (scratch_.near.empty()) return {};
+    Collect(true, scratch_.A);
+    Collect(false, scratch_.B);
+    const NearElements& A = scratch_.A;
+    const NearElements& B = scratch_.B;
+    FaceFace(A, B);
+    ElementsOnFaces(ElementKind::kEdge, A, B, true);
+    ElementsOnFaces(ElementKind::kEdge, B, A, false);
+    ElementsOnFaces(ElementKind::kVertex, A, B, true);
+    ElementsOnFaces(ElementKind::kVertex, B, A, false);
+    EdgeEdge(A, B);
+    VerticesOnEdges(A, B, true);
+    VerticesOnEdges(B, A, false);
+    VertexVertex(A, B);
+    return std::move(touching_);
+  }
 
-  // Per-thread scratch buffers, reused across calls (identification runs once per candidate
+ private:
+  // The triangle pairs whose bounding volumes come within reach and which are not Separated, in
+  // scratch_.near.
+  void NearTriangles() {
+    std::vector<IndexPair>& near = scratch_.near;
+    near.clear();
+    if (!BvhRootsWithin(*mesh_A_.bvh, context_.X_BA(), *mesh_B_.bvh, reach_)) return;
+    const std::size_t nA = mesh_A_.triangles.size(), nB = mesh_B_.triangles.size();
+    if (nA * nB > kMaxDirectTrianglePairs) {
+      VisitNearTrianglePairs(*mesh_A_.bvh, context_.X_BA(), *mesh_B_.bvh, reach_,
+                             [&](int ta, int tb) {
+                               if (!Separated(ta, tb)) near.emplace_back(ta, tb);
+                               return false;
+                             });
+      return;
+    }
+    for (std::size_t ta = 0; ta < nA; ++ta) {
+      Eigen::AlignedBox3d box;
+      for (VertexIndex v : mesh_A_.triangles[ta]) box.extend(context_.p_BvA(v));
+      box = Grown(box, reach_);
+      for (std::size_t tb = 0; tb < nB; ++tb) {
+        if (box.intersects(mesh_B_.part_boxes[tb]) && !Separated(ta, tb)) {
+          near.emplace_back(static_cast<int>(ta), static_cast<int>(tb));
+        }
+      }
+    }
+  }
+
+  // True when triangle ta of A lies wholly farther than the reach on one side of the plane of
+  // tb's face, or tb of B of that of ta's face: then none of their elements touch.
+  bool Separated(int ta, int tb) const {
+    auto beyond = [this](const std::array<double, 3>& d) {
+      return (d[0] > reach_ && d[1] > reach_ && d[2] > reach_) ||
+             (d[0] < -reach_ && d[1] < -reach_ && d[2] < -reach_);
+    };
+    const Face& fb = B_.face(mesh_B_.triangle_face[tb]);
+    const std::array<VertexIndex, 3>& va = mesh_A_.triangles[ta];
+    std::array<double, 3> d;
+    for (int k = 0; k < 3; ++k) d[k] = fb.n_P.dot(context_.p_BvA(va[k])) - fb.offset;
+    if (beyond(d)) return true;
+    const int fa = mesh_A_.triangle_face[ta];
+    const Eigen::Vector3d n = context_.n_BfA(fa);
+    const double offset = context_.offset_BfA(fa);
+    const std::array<VertexIndex, 3>& vb = mesh_B_.triangles[tb];
+    for (int k = 0; k < 3; ++k) d[k] = n.dot(B_.vertex(vb[k]).p_P) - offset;
+    return beyond(d);
+  }
+
+  // The elements of the near triangles of A (`of_A`) or B, placed.
+  void Collect(bool of_A, NearElements& out) const {
+    const TriangleMesh& mesh = of_A ? mesh_A_ : mesh_B_;
+    const Polyhedron& P = of_A ? A_ : B_;
+    out.vertices.Reset(P.num_vertices());
+    out.edges.Reset(P.num_edges());
+    out.faces.Reset(P.num_faces());
+    for (const IndexPair& pair : scratch_.near) {
+      const int t = of_A ? pair.first : pair.second;
+      for (VertexIndex v : mesh.triangles[t]) out.vertices.Add(v);
+      for (int e : mesh.triangle_edges[t]) {
+        if (e >= 0) out.edges.Add(e);
+      }
+      out.faces.Add(mesh.triangle_face[t]);
+    }
+    out.p_B.clear();
+    for (int v : out.vertices.ids) {
+      out.p_B.push_back(of_A ? context_.p_BvA(v) : P.vertex(VertexIndex(v)).p_P);
+    }
+    out.edge_boxes.clear();
+    for (int e : out.edges.ids) {
+      const Edge& edge = P.edge(EdgeIndex(e));
+      const Eigen::Vector3d& p0 = out.Position(edge.v0);
+      const Eigen::Vector3d& p1 = out.Position(edge.v1);
+      out.edge_boxes.push_back(Grown(Eigen::AlignedBox3d(p0.cwiseMin(p1), p0.cwiseMax(p1)), tol_));
+    }
+    out.face_boxes.clear();
+    out.n_B.clear();
+    out.offsets.clear();
+    for (int f : out.faces.ids) {
+      const Face& face = P.face(FaceIndex(f));
+      const Eigen::AlignedBox3d& box_P = mesh.face_boxes[f];
+      if (of_A) {  // the part-frame box, turned: a box around the turned one
+        const Eigen::Matrix3d& R = context_.X_BA().linear();
+        const Eigen::Vector3d center = context_.X_BA() * box_P.center();
+        const Eigen::Vector3d half = R.cwiseAbs() * (0.5 * box_P.sizes());
+        out.face_boxes.push_back(Grown(Eigen::AlignedBox3d(center - half, center + half), tol_));
+        out.n_B.push_back(context_.n_BfA(f));
+        out.offsets.push_back(context_.offset_BfA(f));
+      } else {
+        out.face_boxes.push_back(Grown(box_P, tol_));
+        out.n_B.push_back(face.n_P);
+        out.offsets.push_back(face.offset);
+      }
+    }
+  }
+
+  // Classifies a (of A) and b (of B) unless dominated by a pair found before.
+  void Try(ElementRef a, ElementRef b) {
+    for (const Contact& c : touching_) {
+      if (InClosure(A_, a, c.a) && InClosure(B_, b, c.b)) return;
+    }
+    if (const std::optional<ContactType> type = context_.Classify(a, b, nullptr)) {
+      touching_.push_back(Contact{a, b, *type});
+    }
+  }
+  // Try with the elements in the order of their parts: u of the part `first_is_A` says.
+  void TryOrdered(ElementRef u, ElementRef v, bool first_is_A) {
+    if (first_is_A) {
+      Try(u, v);
+    } else {
+      Try(v, u);
+    }
+  }
+
+  // f-f: near-antiparallel faces whose boxes meet. A face contact needs an overlap of area above
+  // tol × scale, so of diameter D above sqrt(tol scale), within tol of the plane: tilted by at
+  // most 2 tol / D = 2 sqrt(tol / scale) (twice that here).
+  void FaceFace(const NearElements& A, const NearElements& B) {
+    const double max_tilt = 4.0 * std::sqrt(tol_ / context_.pair().tolerances().scale);
+    const double antiparallel = -(1.0 - 0.5 * max_tilt * max_tilt);
+    for (std::size_t i = 0; i < A.faces.ids.size(); ++i) {
+      for (std::size_t j = 0; j < B.faces.ids.size(); ++j) {
+        if (A.n_B[i].dot(B.n_B[j]) > antiparallel ||
+            !A.face_boxes[i].intersects(B.face_boxes[j])) {
+          continue;
+        }
+        Try(ElementRef::Face(A.faces.ids[i]), ElementRef::Face(B.faces.ids[j]));
+      }
+    }
+  }
+
+  // e-f and v-f (from = A, first_is_A) or f-e and f-v (from = B): elements of `from` of `kind`
+  // within tol of the plane of a face of `onto` (an edge: its ends not both beyond tol on one
+  // side), their boxes meeting.
+  void ElementsOnFaces(ElementKind kind, const NearElements& from, const NearElements& onto,
+                       bool first_is_A) {
+    const Polyhedron& P = first_is_A ? A_ : B_;
+    for (std::size_t j = 0; j < onto.faces.ids.size(); ++j) {
+      const ElementRef face = ElementRef::Face(onto.faces.ids[j]);
+      auto distance = [&](int v) { return onto.n_B[j].dot(from.Position(v)) - onto.offsets[j]; };
+      if (kind == ElementKind::kVertex) {
+        for (std::size_t i = 0; i < from.vertices.ids.size(); ++i) {
+          if (std::abs(distance(from.vertices.ids[i])) > tol_ ||
+              !onto.face_boxes[j].contains(from.p_B[i])) {
+            continue;
+          }
+          TryOrdered(ElementRef::Vertex(from.vertices.ids[i]), face, first_is_A);
+        }
+        continue;
+      }
+      for (std::size_t i = 0; i < from.edges.ids.size(); ++i) {
+        const Edge& e = P.edge(EdgeIndex(from.edges.ids[i]));
+        const double d0 = distance(e.v0), d1 = distance(e.v1);
+        if ((d0 > tol_ && d1 > tol_) || (d0 < -tol_ && d1 < -tol_) ||
+            !from.edge_boxes[i].intersects(onto.face_boxes[j])) {
+          continue;
+        }
+        TryOrdered(ElementRef::Edge(from.edges.ids[i]), face, first_is_A);
+      }
+    }
+  }
+
+  // e-e: edges whose boxes meet.
+  void EdgeEdge(const NearElements& A, const NearElements& B) {
+    for (std::size_t i = 0; i < A.edges.ids.size(); ++i) {
+      for (std::size_t j = 0; j < B.edges.ids.size(); ++j) {
+        if (A.edge_boxes[i].intersects(B.edge_boxes[j])) {
+          Try(ElementRef::Edge(A.edges.ids[i]), ElementRef::Edge(B.edges.ids[j]));
+        }
+      }
+    }
+  }
+
+  // v-e (from = A, first_is_A) or e-v (from = B): vertices inside an edge's box.
+  void VerticesOnEdges(const NearElements& from, const NearElements& onto, bool first_is_A) {
+    for (std::size_t i = 0; i < from.vertices.ids.size(); ++i) {
+      for (std::size_t j = 0; j < onto.edges.ids.size(); ++j) {
+        if (onto.edge_boxes[j].contains(from.p_B[i])) {
+          TryOrdered(ElementRef::Vertex(from.vertices.ids[i]), ElementRef::Edge(onto.edges.ids[j]),
+                     first_is_A);
+        }
+      }
+    }
+  }
+
+  void VertexVertex(const NearElements& A, const NearElements& B) {
+    for (std::size_t i = 0; i < A.vertices.ids.size(); ++i) {
+      for (std::size_t j = 0; j < B.vertices.ids.size(); ++j) {
+        if ((A.p_B[i] - B.p_B[j]).squaredNorm() <= 4.0 * tol_ * tol_) {
+          Try(ElementRef::Vertex(A.vertices.ids[i]), ElementRef::Vertex(B.vertices.ids[j]));
+        }
+      }
+    }
+  }
+
+  // Buffers reused across queries on a thread (identification runs once per candidate
   // configuration in the samplers' inner loops).
   struct Scratch {
-    std::vector<int> near_A, near_B;
-    std::vector<Eigen::AlignedBox3d> edge_boxes_A, edge_boxes_B;
-    std::vector<signed char> side_of_B, side_of_A;
-    std::vector<char> plane_of_B_hit, plane_of_A_hit;
-    std::vector<Eigen::AlignedBox3d> face_boxes_A;
+    std::vector<IndexPair> near;
+    NearElements A, B;
   };
-  thread_local Scratch scratch;
-  // Vertices that can touch anything of the other part at all.
-  std::vector<int>& near_A = scratch.near_A;
-  std::vector<int>& near_B = scratch.near_B;
-  near_A.clear();
-  near_B.clear();
-  for (int i = 0; i < A.num_vertices(); ++i) {
-    if (box_B.contains(context.p_BvA(i))) near_A.push_back(i);
-  }
-  for (int j = 0; j < B.num_vertices(); ++j) {
-    if (box_A.contains(B.vertex(VertexIndex(j)).p_P)) near_B.push_back(j);
-  }
-  std::vector<Eigen::AlignedBox3d>& edge_boxes_A = scratch.edge_boxes_A;
-  std::vector<Eigen::AlignedBox3d>& edge_boxes_B = scratch.edge_boxes_B;
-  edge_boxes_A.clear();
-  for (const Edge& e : A.edges()) {
-    edge_boxes_A.push_back(SegmentBox(context.p_BvA(e.v0), context.p_BvA(e.v1), tol));
-  }
-  edge_boxes_B.clear();
-  for (const Eigen::AlignedBox3d& box : context.pair().collision_data().fixed.edge_boxes) {
-    edge_boxes_B.emplace_back(box.min().array() - tol, box.max().array() + tol);
-  }
+  static thread_local Scratch scratch_;
 
-  // side_of_B[fb * nA + i]: where A's vertex i lies relative to the plane of B's face fb: 0
-  // within tol of it, +1 above, -1 below; and the same for B's vertices and A's faces. A plane
-  // is `hit` when some vertex lies on it or vertices lie on both sides (an element tilted within
-  // the tolerance over a face can have its ends beyond the tolerance on either side).
-  const int nA = A.num_vertices();
-  const int nB = B.num_vertices();
-  auto side = [tol](double d) -> signed char { return d > tol ? 1 : (d < -tol ? -1 : 0); };
-  std::vector<signed char>& side_of_B = scratch.side_of_B;
-  std::vector<char>& plane_of_B_hit = scratch.plane_of_B_hit;
-  side_of_B.resize(static_cast<std::size_t>(B.num_faces()) * nA);
-  plane_of_B_hit.assign(B.num_faces(), 0);
-  for (int fb = 0; fb < B.num_faces(); ++fb) {
-    const Face& face = B.face(FaceIndex(fb));
-    int seen = 0;  // bit 0: below, bit 1: on, bit 2: above
-    for (int i = 0; i < nA; ++i) {
-      const signed char k = side(face.n_P.dot(context.p_BvA(i)) - face.offset);
-      side_of_B[fb * nA + i] = k;
-      seen |= 1 << (k + 1);
-    }
-    plane_of_B_hit[fb] = (seen & 2) != 0 || seen == 5;
-  }
-  std::vector<signed char>& side_of_A = scratch.side_of_A;
-  std::vector<char>& plane_of_A_hit = scratch.plane_of_A_hit;
-  side_of_A.resize(static_cast<std::size_t>(A.num_faces()) * nB);
-  plane_of_A_hit.assign(A.num_faces(), 0);
-  for (int fa = 0; fa < A.num_faces(); ++fa) {
-    int seen = 0;
-    for (int j = 0; j < nB; ++j) {
-      const signed char k = side(context.n_BfA(fa).dot(B.vertex(VertexIndex(j)).p_P) -
-                                 context.offset_BfA(fa));
-      side_of_A[fa * nB + j] = k;
-      seen |= 1 << (k + 1);
-    }
-    plane_of_A_hit[fa] = (seen & 2) != 0 || seen == 5;
-  }
-  // An edge can lie over a face within tol unless both its ends are beyond tol on one side.
-  auto may_touch = [](signed char s0, signed char s1) { return s0 * s1 != 1; };
-  std::vector<Eigen::AlignedBox3d>& face_boxes_A = scratch.face_boxes_A;
-  face_boxes_A.clear();
-  for (const Face& f : A.faces()) {
-    Eigen::AlignedBox3d box;
-    for (VertexIndex v : f.loops.front()) box.extend(context.p_BvA(v));
-    box.min().array() -= tol;
-    box.max().array() += tol;
-    face_boxes_A.push_back(box);
-  }
-  const std::vector<Eigen::AlignedBox3d>& face_boxes_B = context.pair().collision_data().fixed.face_boxes;
+  const TouchContext& context_;
+  const Polyhedron& A_;
+  const Polyhedron& B_;
+  const TriangleMesh& mesh_A_;
+  const TriangleMesh& mesh_B_;
+  double tol_;
+  double reach_;
+  std::vector<Contact> touching_;
+};
 
-  auto dominated = [&](ElementRef a, ElementRef b) {
-    for (const Contact& c : touching) {
-      if (InClosure(A, a, c.a) && InClosure(B, b, c.b)) return true;
-    }
-    return false;
-  };
-  auto add = [&](ElementRef a, ElementRef b, ContactType type) {
-    touching.push_back(Contact{a, b, type});
-  };
+thread_local TouchFinder::Scratch TouchFinder::scratch_;
 
-  // f-f: antiparallel faces whose boxes meet, A's face not wholly beyond tol on one side. A face
-  // contact needs an overlap of area above tol × scale, so of diameter D above sqrt(tol scale),
-  // within tol of the plane: tilted by at most 2 tol / D = 2 sqrt(tol / scale) (twice that here).
-  const double max_tilt = 4.0 * std::sqrt(tol / context.pair().tolerances().scale);
-  const double antiparallel = -(1.0 - 0.5 * max_tilt * max_tilt);
-  for (int fb = 0; fb < B.num_faces(); ++fb) {
-    if (!plane_of_B_hit[fb]) continue;
-    const Face& face = B.face(FaceIndex(fb));
-    for (int fa = 0; fa < A.num_faces(); ++fa) {
-      if (context.n_BfA(fa).dot(face.n_P) > antiparallel ||
-          !face_boxes_A[fa].intersects(face_boxes_B[fb])) {
-        continue;
-      }
-      int seen = 0;
-      for (VertexIndex v : A.face(FaceIndex(fa)).loops.front()) {
-        seen |= 1 << (side_of_B[fb * nA + v] + 1);
-      }
-      if ((seen == 1 || seen == 4) || !context.FaceFace(fa, fb, nullptr)) continue;
-      add(ElementRef::Face(fa), ElementRef::Face(fb), ContactType::kFaceFace);
-    }
-  }
-
-  // e-f, f-e.
-  for (int fb = 0; fb < B.num_faces(); ++fb) {
-    if (!plane_of_B_hit[fb]) continue;
-    for (int ea = 0; ea < A.num_edges(); ++ea) {
-      const Edge& e = A.edge(EdgeIndex(ea));
-      if (!may_touch(side_of_B[fb * nA + e.v0], side_of_B[fb * nA + e.v1]) ||
-          !edge_boxes_A[ea].intersects(face_boxes_B[fb])) {
-        continue;
-      }
-      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Face(fb);
-      if (!dominated(a, b) && context.EdgeFace(ea, fb, nullptr)) {
-        add(a, b, ContactType::kEdgeFace);
-      }
-    }
-  }
-  for (int fa = 0; fa < A.num_faces(); ++fa) {
-    if (!plane_of_A_hit[fa]) continue;
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
-      const Edge& e = B.edge(EdgeIndex(eb));
-      if (!may_touch(side_of_A[fa * nB + e.v0], side_of_A[fa * nB + e.v1]) ||
-          !edge_boxes_B[eb].intersects(face_boxes_A[fa])) {
-        continue;
-      }
-      const ElementRef a = ElementRef::Face(fa), b = ElementRef::Edge(eb);
-      if (!dominated(a, b) && context.FaceEdge(fa, eb, nullptr)) {
-        add(a, b, ContactType::kFaceEdge);
-      }
-    }
-  }
-
-  // v-f, f-v, e-e.
-  for (int fb = 0; fb < B.num_faces(); ++fb) {
-    if (!plane_of_B_hit[fb]) continue;
-    for (int i : near_A) {
-      if (side_of_B[fb * nA + i] != 0) continue;
-      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Face(fb);
-      if (!dominated(a, b) && context.VertexFace(i, fb, nullptr)) {
-        add(a, b, ContactType::kVertexFace);
-      }
-    }
-  }
-  for (int fa = 0; fa < A.num_faces(); ++fa) {
-    if (!plane_of_A_hit[fa]) continue;
-    for (int j : near_B) {
-      if (side_of_A[fa * nB + j] != 0) continue;
-      const ElementRef a = ElementRef::Face(fa), b = ElementRef::Vertex(j);
-      if (!dominated(a, b) && context.FaceVertex(fa, j, nullptr)) {
-        add(a, b, ContactType::kFaceVertex);
-      }
-    }
-  }
-  for (int ea = 0; ea < A.num_edges(); ++ea) {
-    if (!edge_boxes_A[ea].intersects(box_B)) continue;
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (!edge_boxes_A[ea].intersects(edge_boxes_B[eb])) continue;
-      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Edge(eb);
-      if (dominated(a, b)) continue;
-      if (const auto type = context.EdgeEdge(ea, eb, nullptr)) add(a, b, *type);
-    }
-  }
-
-  // v-e, e-v.
-  for (int i : near_A) {
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (!edge_boxes_B[eb].contains(context.p_BvA(i))) continue;
-      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Edge(eb);
-      if (!dominated(a, b) && context.VertexEdge(i, eb)) add(a, b, ContactType::kVertexEdge);
-    }
-  }
-  for (int j : near_B) {
-    const Eigen::Vector3d& p = B.vertex(VertexIndex(j)).p_P;
-    for (int ea = 0; ea < A.num_edges(); ++ea) {
-      if (!edge_boxes_A[ea].contains(p)) continue;
-      const ElementRef a = ElementRef::Edge(ea), b = ElementRef::Vertex(j);
-      if (!dominated(a, b) && context.EdgeVertex(ea, j)) add(a, b, ContactType::kEdgeVertex);
-    }
-  }
-
-  // v-v.
-  for (int i : near_A) {
-    for (int j : near_B) {
-      const ElementRef a = ElementRef::Vertex(i), b = ElementRef::Vertex(j);
-      if (!dominated(a, b) && context.VertexVertex(i, j)) add(a, b, ContactType::kVertexVertex);
-    }
-  }
-  return touching;
+// Every touching element pair of any type that is not dominated by another touching pair.
+std::vector<Contact> TouchingPairs(const TouchContext& context) {
+  return TouchFinder(context).Find();
 }
 
 }  // namespace

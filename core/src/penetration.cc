@@ -16,10 +16,12 @@
 #include "cfplan/core/predicates.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
+#include "near_triangle_pairs.h"
 
 namespace cfplan {
 namespace {
 
+using internal::VisitNearTrianglePairs;
 using Vec3 = Eigen::Vector3d;
 
 // A triangle of a part in B's frame with its bounding box, for pairwise classification.
@@ -494,41 +496,6 @@ std::optional<Vec3> ClearPointInside(const Polyhedron& inner, const Eigen::Isome
     return X_outer.inverse(Eigen::Isometry) * q;
   }
   return std::nullopt;
-}
-
-// Calls visit(triangle of A, triangle of B) for every pair of BVH leaves whose bounding volumes
-// (the RSS part of FCL's OBBRSS) come within tol, by a simultaneous descent of both trees.
-// Stops and returns true as soon as visit does.
-template <typename Visit>
-bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
-                            const Eigen::Isometry3d& X_BA,
-                            const fcl::BVHModel<fcl::OBBRSSd>& bvh_B, double tol, Visit visit) {
-  if (bvh_A.getNumBVs() == 0 || bvh_B.getNumBVs() == 0) return false;
-  // fcl::distance(R, T, b1, b2) takes (R, T) as the pose of b2's frame in b1's, as FCL's own
-  // traversal nodes compute it (relativeTransform): here B's frame in A's.
-  const Eigen::Isometry3d X_AB = X_BA.inverse();
-  const Eigen::Matrix3d R = X_AB.linear();
-  const Vec3 T = X_AB.translation();
-  std::vector<std::pair<int, int>> stack = {{0, 0}};
-  while (!stack.empty()) {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    const fcl::BVNode<fcl::OBBRSSd>& node_A = bvh_A.getBV(i);
-    const fcl::BVNode<fcl::OBBRSSd>& node_B = bvh_B.getBV(j);
-    if (fcl::distance(R, T, node_A.bv, node_B.bv) > tol) continue;
-    if (node_A.isLeaf() && node_B.isLeaf()) {
-      if (visit(node_A.primitiveId(), node_B.primitiveId())) return true;
-      continue;
-    }
-    if (!node_A.isLeaf() && (node_B.isLeaf() || node_A.bv.size() >= node_B.bv.size())) {
-      stack.emplace_back(node_A.leftChild(), j);
-      stack.emplace_back(node_A.rightChild(), j);
-    } else {
-      stack.emplace_back(i, node_B.leftChild());
-      stack.emplace_back(i, node_B.rightChild());
-    }
-  }
-  return false;
 }
 
 }  // namespace

@@ -18,7 +18,8 @@
 namespace cfplan::internal {
 
 /// Classifies element pairs of A (at X_BA) and B. Every geometric quantity is in B's frame unless
-/// named otherwise.
+/// named otherwise. A's elements are placed when asked for, so a query costs what it looks at,
+/// not the size of A.
 class TouchContext {
  public:
   TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA);
@@ -35,12 +36,15 @@ class TouchContext {
   const Polyhedron& A() const { return A_; }
   const Polyhedron& B() const { return B_; }
   double tol() const { return tol_; }
+  const Eigen::Isometry3d& X_BA() const { return X_BA_; }
   /// A's vertex i, in B.
-  const Eigen::Vector3d& p_BvA(int i) const { return p_BvA_[i]; }
+  Eigen::Vector3d p_BvA(int i) const { return X_BA_ * A_.vertex(VertexIndex(i)).p_P; }
   /// Outward normal of A's face g, in B.
-  const Eigen::Vector3d& n_BfA(int g) const { return n_BfA_[g]; }
+  Eigen::Vector3d n_BfA(int g) const { return X_BA_.linear() * A_.face(FaceIndex(g)).n_P; }
   /// Plane offset of A's face g, in B.
-  double offset_BfA(int g) const { return offset_BfA_[g]; }
+  double offset_BfA(int g) const {
+    return A_.face(FaceIndex(g)).offset + n_BfA(g).dot(X_BA_.translation());
+  }
 
   // Individual predicates (indices must be valid).
   bool VertexVertex(int vA, int vB) const;
@@ -73,9 +77,6 @@ class TouchContext {
   double tol_;
   double angle_tol_;
   double area_tol_;
-  std::vector<Eigen::Vector3d> p_BvA_;
-  std::vector<Eigen::Vector3d> n_BfA_;
-  std::vector<double> offset_BfA_;
   const std::vector<FacePlanePolygon>& polygons_A_;
   const std::vector<FacePlanePolygon>& polygons_B_;
 };

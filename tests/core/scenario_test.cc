@@ -387,7 +387,8 @@ TEST(LoadScenario, BundledScenariosLoadAndPointIntoDataModels) {
   const fs::path scenarios = fs::path(CFPLAN_DATA_DIR) / "scenarios";
   const std::string models = (fs::path(CFPLAN_DATA_DIR) / "models").lexically_normal().string();
   int count = 0;
-  for (const auto& entry : fs::directory_iterator(scenarios)) {
+  // Also those of scenarios/large/, kept out of the suites that graph every bundled scenario.
+  for (const auto& entry : fs::recursive_directory_iterator(scenarios)) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
     const Scenario s = LoadScenario(entry.path().string());

@@ -6,6 +6,7 @@
 #include "cfplan/graph/task_graph.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -437,15 +438,21 @@ const PegCase kFactoryPeg{"factory_8mm_tight_blind",
 const PegCase kBlindPeg{"blind_hole_peg", {V(29, 24.5, 7.85), V(52, 26.2, 31)},
                         V(50, 45, 20.1), V(0, 0, 0)};
 
-// One test per seed 0-9 (each a few seconds; ctest runs them in parallel); seed 0 alone in the
-// sanitizer build (the Factory pair takes ~12 s of one core per seed in Release).
+// One test per seed: 0-2 in ctest (each a few seconds; ctest runs them in parallel), seed 0 alone
+// in the sanitizer build (the Factory pair takes ~12 s of one core per seed in Release);
+// CFPLAN_GRAPH_SEEDS=N runs seeds 0 to N-1 (the sweep: 10).
+int GraphSeedCount() {
+  if (const char* text = std::getenv("CFPLAN_GRAPH_SEEDS")) return std::max(1, std::atoi(text));
+  return testing::SweepCount(3, 1);
+}
+
 class PegReachesTheTop : public ::testing::TestWithParam<int> {};
 
 TEST_P(PegReachesTheTop, AghSquarePeg) { ExpectPegReachesTheTop(kAghPeg, GetParam()); }
 TEST_P(PegReachesTheTop, FactoryPegWithFloor) { ExpectPegReachesTheTop(kFactoryPeg, GetParam()); }
 TEST_P(PegReachesTheTop, BlindHolePeg) { ExpectPegReachesTheTop(kBlindPeg, GetParam()); }
 INSTANTIATE_TEST_SUITE_P(Seeds, PegReachesTheTop,
-                         ::testing::Range(0, testing::SweepCount(10, 1)));
+                         ::testing::Range(0, GraphSeedCount()));
 
 // The graph does not depend on the thread count: same CFs in the same order, same seeds and
 // edges, same unseeded candidates.

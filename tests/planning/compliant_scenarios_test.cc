@@ -31,6 +31,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/planning/contact_planner.h"
 #include "test_utilities/planning_fixtures.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan {
 namespace {
@@ -84,19 +85,19 @@ struct Case {
   const char* scenario;
   // Replaces the scenario's start; null: the scenario's.
   Eigen::Isometry3d (*start)();
-  // Seeds 0..ctest_seeds-1 run by default (ctest): all 50 where the sweep fits ctest's budget
-  // of a few minutes on 2 cores, fewer for the costly cases, whose 50 seeds
-  // scripts/plan_sweep.sh runs (CFPLAN_PLAN_SEEDS=0-49).
+  // Seeds 0..ctest_seeds-1 run by default (ctest): all 50 of the cheapest case, 10 of those
+  // that take a second or more per plan, one or two of the costly ones; scripts/plan_sweep.sh
+  // runs all 50 of every case (CFPLAN_PLAN_SEEDS=0-49).
   int ctest_seeds;
 };
 
 const Case kCases[] = {
     {"CubeFloorToCorner", "cube_on_l", nullptr, 50},
-    {"AghPegOnBlock", "agh_4gon_on_block", nullptr, 50},
+    {"AghPegOnBlock", "agh_4gon_on_block", nullptr, 10},
     {"AghPegTiltedOnBlock", "agh_4gon_on_block", &AghTiltedStart, 1},
     {"FactoryTightBlind", "factory_8mm_tight_blind", nullptr, 2},
     {"FactoryTightBlindTilted", "factory_8mm_tight_blind", &FactoryTiltedStart, 1},
-    {"BlindHolePeg", "blind_hole_peg", nullptr, 50},
+    {"BlindHolePeg", "blind_hole_peg", nullptr, 10},
     {"BlindHolePegTilted", "blind_hole_peg", &BlindTiltedStart, 1},
 };
 
@@ -113,11 +114,8 @@ std::pair<int, int> Seeds(const Case& c) {
     }
     return {first, last};
   }
-#if defined(__SANITIZE_ADDRESS__)
-  return {kFirstSeed, kFirstSeed};
-#else
+  if (testing::SanitizerBuild()) return {kFirstSeed, kFirstSeed};
   return {kFirstSeed, kFirstSeed + c.ctest_seeds - 1};
-#endif
 }
 
 int Threads() {
@@ -222,11 +220,10 @@ TEST_P(CompliantScenario, EverySeedGivesASoundCompliantPlan) {
     ASSERT_EQ(start_cf.TypeSummary(), "e-f") << start_cf.ToString();
     ASSERT_TRUE(IsValidConfiguration(pair, start_cf, X_start, true));
   }
-#if defined(__SANITIZE_ADDRESS__)
-  if (std::getenv("CFPLAN_PLAN_SEEDS") == nullptr && c.ctest_seeds < kLastSeed + 1) {
+  if (testing::SanitizerBuild() && std::getenv("CFPLAN_PLAN_SEEDS") == nullptr &&
+      c.ctest_seeds < 10) {
     GTEST_SKIP() << c.name << ": too slow under the sanitizers (scripts/plan_sweep.sh runs it)";
   }
-#endif
   const auto [first, last] = Seeds(c);
   std::vector<SeedOutcome> outcomes(last - first + 1);
   std::atomic<int> next{0};

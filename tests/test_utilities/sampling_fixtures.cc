@@ -10,6 +10,7 @@
 #include "cfplan/core/validity.h"
 #include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/projection.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan::sampling_testing {
 namespace {
@@ -110,11 +111,8 @@ BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
 int SamplingTestCount(int fallback) {
   const char* env = std::getenv("CFPLAN_SAMPLING_TEST_COUNT");
   if (env != nullptr && std::atoi(env) > 0) return std::atoi(env);
-#if defined(__SANITIZE_ADDRESS__)
-  return std::max(1, fallback / 10);  // sanitizer builds run ~10x slower
-#else
-  return fallback;
-#endif
+  // Sanitizer builds run ~10x slower.
+  return testing::SanitizerBuild() ? std::max(1, fallback / 10) : fallback;
 }
 
 }  // namespace cfplan::sampling_testing
