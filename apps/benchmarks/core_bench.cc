@@ -70,6 +70,40 @@ void RegisterIdentifyBenchmarks(std::vector<std::shared_ptr<cfplan::ContactPair>
   }
 }
 
+// Identification on generated parts of ~100 to ~10k faces resting on a vertex on a slab, and
+// lifted clear of it (the scale rows of `cfplan bench core`). The parts are built lazily, on the
+// first run of a benchmark, so that filtering them out costs nothing.
+void RegisterScaleBenchmarks() {
+  for (const cfplan::app::GeneratedMesh& mesh : cfplan::app::ScaleMeshes()) {
+    auto part = std::make_shared<std::unique_ptr<cfplan::app::PartOnSlab>>();
+    auto get = [part, mesh]() -> const cfplan::app::PartOnSlab& {
+      if (!*part) {
+        *part = std::make_unique<cfplan::app::PartOnSlab>(cfplan::app::MakePartOnSlab(mesh));
+      }
+      return **part;
+    };
+    std::string name = mesh.name;
+    for (char& c : name) c = c == ' ' ? '_' : c;
+    benchmark::RegisterBenchmark(("BM_IdentifyScale/" + name + "/on_vertex").c_str(),
+                                 [get](benchmark::State& state) {
+                                   const cfplan::app::PartOnSlab& p = get();
+                                   for (auto _ : state) {
+                                     benchmark::DoNotOptimize(
+                                         cfplan::Identify(p.pair, p.on_vertex_X_BA));
+                                   }
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_IdentifyScale/" + name + "/free").c_str(),
+                                 [get](benchmark::State& state) {
+                                   const cfplan::app::PartOnSlab& p = get();
+                                   for (auto _ : state) {
+                                     benchmark::DoNotOptimize(cfplan::Identify(p.pair, p.free_X_BA));
+                                   }
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,6 +112,7 @@ int main(int argc, char** argv) {
   std::vector<std::shared_ptr<cfplan::ContactPair>> pairs;
   RegisterImportBenchmarks();
   RegisterIdentifyBenchmarks(&pairs);
+  RegisterScaleBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
