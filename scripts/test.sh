@@ -1,18 +1,28 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds cfplan in Release and runs the whole test suite (unit,
 # end-to-end CLI and find_package consumer tests); then runs every libFuzzer target for a short
-# budget (scripts/fuzz.sh; CFPLAN_FUZZ_SECONDS per target, default 30; CFPLAN_FUZZ_TARGETS to
+# budget (scripts/fuzz.sh; CFPLAN_FUZZ_SECONDS per target, default 15; CFPLAN_FUZZ_TARGETS to
 # choose; CFPLAN_SKIP_FUZZ=1 to skip); then builds with ASan+UBSan and runs the tests again under
-# the sanitizers. Exits non-zero on the first failure.
+# the sanitizers. Exits non-zero on the first failure. Each stage prints its wall time, so a CI
+# log shows where the budget (30 minutes on 2 cores) goes. The long sweeps run a few seeds here;
+# scripts/plan_sweep.sh and CFPLAN_GRAPH_SEEDS=10 run them whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
+stage_start=$SECONDS
+stage_done() {  # stage_done NAME: prints the stage's wall time
+  echo "== $1: $((SECONDS - stage_start)) s"
+  stage_start=$SECONDS
+}
 bash scripts/build.sh
+stage_done "Release build"
 ctest --test-dir build --output-on-failure -j"$jobs"
+stage_done "Release tests"
 
 if [ "${CFPLAN_SKIP_FUZZ:-0}" != "1" ]; then
-  echo "== fuzzing (libFuzzer + ASan/UBSan, ${CFPLAN_FUZZ_SECONDS:-30} s per target)"
-  bash scripts/fuzz.sh "${CFPLAN_FUZZ_SECONDS:-30}"
+  echo "== fuzzing (libFuzzer + ASan/UBSan, ${CFPLAN_FUZZ_SECONDS:-15} s per target)"
+  bash scripts/fuzz.sh "${CFPLAN_FUZZ_SECONDS:-15}"
+  stage_done "fuzzing"
 fi
 
 if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
@@ -22,6 +32,8 @@ if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
         -DCFPLAN_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j"$jobs"
+  stage_done "sanitizer build"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  stage_done "sanitizer tests"
 fi
