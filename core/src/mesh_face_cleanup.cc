@@ -9,6 +9,7 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/predicates.h"
 #include "cfplan/core/tolerances.h"
 #include "mesh_import_internal.h"
 #include "mesh_point_grid.h"
@@ -27,15 +28,6 @@ constexpr double kSnapTargetRelativeResidual = 1e-14;
 // geometrically where the faces can be made planar (the Factory round peg: by 0.15-0.3 a round),
 // and stalls where they cannot (groups of a finely tessellated sphere: 0.99).
 constexpr double kSnapStallRatio = 0.9;
-
-// Parameter of the projection of p on segment [a, b], and whether p lies strictly between a and
-// b within `tolerance` of the segment.
-bool StrictlyOnSegment(const Vector3& a, const Vector3& b, const Vector3& p, double tolerance,
-                       double* t) {
-  const Vector3 ab = b - a;
-  *t = (p - a).dot(ab) / ab.squaredNorm();
-  return *t > 0.0 && *t < 1.0 && (a + *t * ab - p).norm() <= tolerance;
-}
 
 std::string DescribePoint(const Vector3& p) {
   return StrCat("(", p.x(), ", ", p.y(), ", ", p.z(), ")");
@@ -84,8 +76,7 @@ std::vector<bool> SimplifyLoops(const TriangleMesh& mesh, std::vector<MergedFace
       for (std::size_t k = 0; k < n; ++k) {
         const Vector3& a = mesh.vertices[loop[(k + n - 1) % n]];
         const Vector3& b = mesh.vertices[loop[(k + 1) % n]];
-        double t = 0.0;
-        if (!StrictlyOnSegment(a, b, mesh.vertices[loop[k]], mesh.tolerance, &t)) {
+        if (!PointBetweenSegmentEnds(mesh.vertices[loop[k]], a, b, mesh.tolerance)) {
           kept[loop[k]] = true;
         }
         length_sum += (b - mesh.vertices[loop[k]]).norm();
@@ -115,8 +106,8 @@ std::vector<bool> SimplifyLoops(const TriangleMesh& mesh, std::vector<MergedFace
         grid.ForEachNearSegment(mesh.vertices[a], mesh.vertices[b], mesh.tolerance, [&](int v) {
           double t = 0.0;
           if (v != a && v != b &&
-              StrictlyOnSegment(mesh.vertices[a], mesh.vertices[b], mesh.vertices[v],
-                                mesh.tolerance, &t)) {
+              PointBetweenSegmentEnds(mesh.vertices[v], mesh.vertices[a], mesh.vertices[b],
+                                      mesh.tolerance, &t)) {
             on_edge.emplace_back(t, v);
           }
         });

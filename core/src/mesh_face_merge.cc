@@ -82,9 +82,8 @@ std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
     if (!matched) {
       grid.ForEachNearSegment(a, b, mesh.tolerance, [&](int v) {
         if (v == edge.first || v == edge.second) return;
-        const Vector3 ab = b - a;
-        const double t = (mesh.vertices[v] - a).dot(ab) / ab.squaredNorm();
-        if (t > 0.0 && t < 1.0 && (a + t * ab - mesh.vertices[v]).norm() <= mesh.tolerance) {
+        double t = 0.0;
+        if (PointBetweenSegmentEnds(mesh.vertices[v], a, b, mesh.tolerance, &t)) {
           on_edge.emplace_back(t, v);
         }
       });

@@ -40,12 +40,7 @@ std::vector<std::array<int, 3>> TriangulateSoup(const internal::PolygonSoup& sou
       triangles.push_back({polygon[0], polygon[1], polygon[2]});
       continue;
     }
-    Vector3 newell = Vector3::Zero();
-    const Vector3& origin = soup.points[polygon[0]];
-    for (std::size_t k = 0; k < polygon.size(); ++k) {
-      newell += (soup.points[polygon[k]] - origin)
-                    .cross(soup.points[polygon[(k + 1) % polygon.size()]] - origin);
-    }
+    const Vector3 newell = NewellVector(soup.points, polygon, soup.points[polygon[0]]);
     CFPLAN_THROW_UNLESS(newell.norm() > 0.0, path, ": zero-area face: polygon ", f,
                         " of the file has no area");
     const auto [u, w] = PlaneBasis(newell.normalized());

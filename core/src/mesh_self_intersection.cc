@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/predicates.h"
 #include "mesh_import_internal.h"
 
 namespace cfplan {
@@ -34,11 +35,10 @@ bool StrictlyInsideFace(const std::vector<Vector3>& points, const PlanarFace& fa
                         const Vector3& x, double tolerance) {
   for (const auto& loop : *face.loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
-      const Vector3& a = points[loop[i]];
-      const Vector3& b = points[loop[(i + 1) % loop.size()]];
-      const Vector3 ab = b - a;
-      const double t = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      if ((a + t * ab - x).norm() <= tolerance) return false;
+      if (DistanceToSegment(x, points[loop[i]], points[loop[(i + 1) % loop.size()]]) <=
+          tolerance) {
+        return false;
+      }
     }
   }
   // Winding number about the face normal: the boundary's subtended angles sum to 2 pi for a point

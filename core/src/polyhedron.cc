@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/predicates.h"
 #include "cfplan/core/tolerances.h"
 #include "cfplan/core/triangulation.h"
 
@@ -31,18 +32,6 @@ struct Corner {
   int loop;
   int position;
 };
-
-// Area vector (twice the area times the unit normal) of a closed loop, by Newell's method.
-Vector3 NewellVector(const std::vector<Vector3>& points, const std::vector<int>& loop,
-                     const Vector3& origin) {
-  Vector3 sum = Vector3::Zero();
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vector3 p = points[loop[i]] - origin;
-    const Vector3 q = points[loop[(i + 1) % loop.size()]] - origin;
-    sum += p.cross(q);
-  }
-  return sum;
-}
 
 // A unit vector perpendicular to unit n, from the loop's first edge when possible.
 Vector3 InPlaneAxis(const Vector3& n, const Vector3& along) {
@@ -168,11 +157,9 @@ class PolyhedronBuilder {
       const auto [p0, n0] = neighbours(corners_[i][0]);
       const auto [p1, n1] = neighbours(corners_[i][1]);
       if (!(p0 == n1 && n0 == p1)) continue;
-      const Vector3& a = points_[p0];
-      const Vector3 ab = points_[n0] - a;
-      const double t = (points_[i] - a).dot(ab) / ab.squaredNorm();
-      if (t <= 0.0 || t >= 1.0) continue;
-      if ((a + t * ab - points_[i]).norm() <= tolerance_) keep_[i] = false;
+      if (PointBetweenSegmentEnds(points_[i], points_[p0], points_[n0], tolerance_)) {
+        keep_[i] = false;
+      }
     }
     vertex_of_point_.assign(num_points_, VertexIndex());
     for (int i = 0; i < num_points_; ++i) {

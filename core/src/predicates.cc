@@ -292,6 +292,25 @@ bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (r - s * u).norm() <= tol;
 }
 
+bool PointBetweenSegmentEnds(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, double tol, double* t) {
+  const Eigen::Vector3d ab = b - a;
+  const double s = (p - a).dot(ab) / ab.squaredNorm();
+  if (t) *t = s;
+  return s > 0.0 && s < 1.0 && (a + s * ab - p).norm() <= tol;
+}
+
+Eigen::Vector3d NewellVector(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<int>& loop, const Eigen::Vector3d& origin) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Eigen::Vector3d p = points[loop[i]] - origin;
+    const Eigen::Vector3d q = points[loop[(i + 1) % loop.size()]] - origin;
+    sum += p.cross(q);
+  }
+  return sum;
+}
+
 SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                              const Eigen::Vector3d& q0,
                                              const Eigen::Vector3d& q1) {

@@ -1,6 +1,7 @@
 #include "cfplan/core/predicates.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +167,36 @@ TEST(ClosestPointsOfSegments, CrossingSkewAndEndpoints) {
   cp = ClosestPointsOfSegments({0, 0, 0}, {0, 0, 0}, {-1, 1, 0}, {1, 1, 0});
   EXPECT_NEAR(cp.t, 0.5, 1e-15);
   EXPECT_NEAR(cp.distance, 1.0, 1e-15);
+}
+
+TEST(PointBetweenSegmentEnds, StrictlyBetweenWithoutEndMargin) {
+  const Eigen::Vector3d a(0.2, -1.2, 0.5), b(2.2, -1.2, 0.5);
+  double t = -1.0;
+  EXPECT_TRUE(PointBetweenSegmentEnds({0.7, -1.2, 0.5 + 0.5e-3}, a, b, 1e-3, &t));
+  EXPECT_NEAR(t, 0.25, 1e-15);
+  // Near an end is still between (unlike PointInsideSegment), on an end or past it is not.
+  EXPECT_TRUE(PointBetweenSegmentEnds({0.2 + 1e-6, -1.2, 0.5}, a, b, 1e-3));
+  EXPECT_FALSE(PointInsideSegment({0.2 + 1e-6, -1.2, 0.5}, a, b, 1e-3));
+  EXPECT_FALSE(PointBetweenSegmentEnds(a, a, b, 1e-3, &t));
+  EXPECT_EQ(t, 0.0);
+  EXPECT_FALSE(PointBetweenSegmentEnds({2.3, -1.2, 0.5}, a, b, 1e-3, &t));
+  EXPECT_NEAR(t, 1.05, 1e-14);
+  // Farther than the tolerance from the segment.
+  EXPECT_FALSE(PointBetweenSegmentEnds({0.7, -1.2, 0.5 + 2e-3}, a, b, 1e-3));
+}
+
+TEST(NewellVector, TwiceTheAreaAlongTheNormal) {
+  // A non-convex L in the plane z = 0.5, counter-clockwise about +z, area 5; any origin.
+  const std::vector<Eigen::Vector3d> points{{0, 0, 0.5}, {3, 0, 0.5}, {3, 1, 0.5},
+                                            {1, 1, 0.5}, {1, 3, 0.5}, {0, 3, 0.5}};
+  const std::vector<int> loop{0, 1, 2, 3, 4, 5};
+  for (const Eigen::Vector3d& origin : {points[0], Eigen::Vector3d(-2.5, 7.0, 1.2)}) {
+    EXPECT_TRUE(testing::MatricesNear(NewellVector(points, loop, origin),
+                                      Eigen::Vector3d(0, 0, 10), 1e-12));
+  }
+  const std::vector<int> reversed(loop.rbegin(), loop.rend());
+  EXPECT_TRUE(testing::MatricesNear(NewellVector(points, reversed, points[0]),
+                                    Eigen::Vector3d(0, 0, -10), 1e-12));
 }
 
 TEST(AreParallel, AngleTolerance) {

@@ -115,6 +115,20 @@ SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Ei
 bool PointInsideSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                         const Eigen::Vector3d& b, double tol);
 
+/// True when p lies within tol of the segment [a, b] and projects strictly between its ends
+/// (parameter 0 < t < 1 along a + t (b - a), with no margin at the ends, unlike
+/// PointInsideSegment): a point on an edge that splits it. When `t` is non-null it receives the
+/// parameter, whatever the answer.
+/// @pre a != b.
+bool PointBetweenSegmentEnds(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, double tol, double* t = nullptr);
+
+/// Area vector of the closed 3-D loop points[loop[0]], points[loop[1]], ... by Newell's method:
+/// twice the loop's area times its unit normal (counter-clockwise about it), summed from
+/// `origin` (any point; one near the loop keeps the rounding small).
+Eigen::Vector3d NewellVector(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<int>& loop, const Eigen::Vector3d& origin);
+
 /// True when the directions u and v (non-zero, any length) are parallel or antiparallel within
 /// `angle_tol` [rad].
 bool AreParallel(const Eigen::Vector3d& u, const Eigen::Vector3d& v, double angle_tol);
