@@ -50,13 +50,9 @@ struct Interval {
 Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                               const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B);
 
-// The translations d along unit v_B that cause no new contact, as the event-free interval
-// containing 0, clamped to [-limit, limit].
-Interval FreeTranslationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
-                                 const Eigen::Vector3d& v_B, double limit);
-
-// Both translation intervals of one event search: `strict` bounded by every event, `anchored`
-// (a superset) by the events that the context's anchors do not skip.
+// The translations d along unit v_B that cause no new contact, as the event-free intervals
+// containing 0, clamped to [-limit, limit]: `strict` bounded by every event, `anchored` (a
+// superset) by the events that the context's anchors do not skip.
 struct TranslationIntervals {
   Interval strict, anchored;
 };

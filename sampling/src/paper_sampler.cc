@@ -454,7 +454,7 @@ std::vector<int> AxesOf(TwoPcKind kind) {
 
 Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
                         const Eigen::Vector3d& v_B, double limit) {
-  return FreeTranslationInterval(events, X_BA, v_B, limit);
+  return FreeTranslationIntervals(events, X_BA, v_B, limit).anchored;
 }
 
 namespace {

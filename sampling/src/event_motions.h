@@ -1,0 +1,406 @@
+#pragma once
+// The two motions of the contact-event search (contact_events.h): a rotation of A about a fixed
+// axis and a translation along a fixed direction. Each motion gives the event equation of an
+// element pair, where the pair's elements are at a root of it, bounds of the elements (two
+// elements can meet during the motion only when their bounds meet), and collects the roots into
+// the event-free interval around 0. The element loops that use them are in contact_events.cc.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/polyhedron.h"
+#include "contact_events.h"
+#include "sampling_geometry.h"
+
+namespace cfplan::sampling_internal {
+
+// A root of f(t) = a cos t + b sin t + c as the unit vector (cos t, sin t): found, compared and
+// applied algebraically; only the two roots that bound the interval are turned into angles.
+struct RootDirection {
+  double cos_t = 1.0, sin_t = 0.0;
+  // Rodrigues: x rotated by t about unit r.
+  Eigen::Vector3d Rotate(const Eigen::Vector3d& r, const Eigen::Vector3d& x) const {
+    return cos_t * x + sin_t * r.cross(x) + ((1.0 - cos_t) * r.dot(x)) * r;
+  }
+  // A strictly increasing function of t on (-pi, pi], with values in (-2, 2].
+  double PseudoAngle() const { return sin_t >= 0.0 ? 1.0 - cos_t : cos_t - 1.0; }
+  // t in (-pi, pi], consistent with PseudoAngle (sin t = -0 counts as >= 0).
+  double Angle() const {
+    const double t = std::atan2(std::abs(sin_t), cos_t);
+    return sin_t >= 0.0 ? t : -t;
+  }
+  // The rotation by t about unit r.
+  Eigen::Matrix3d Matrix(const Eigen::Vector3d& r) const {
+    Eigen::Matrix3d K;
+    K << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+    return cos_t * Eigen::Matrix3d::Identity() + sin_t * K + (1.0 - cos_t) * r * r.transpose();
+  }
+};
+
+// Collects the event-free interval: the nearest event on each side of 0. Distances from 0 are
+// compared as pseudo-angles in (0, 4] (4 for a full turn), increasing with the angle itself.
+class RotationAccumulator {
+ public:
+  explicit RotationAccumulator(double zero_tol) : zero_tol_(zero_tol) {}
+  // Roots of f; `on_element(root)` tells whether the event point at the root is on the element.
+  template <typename OnElement>
+  void AddRoots(const TrigTerms& f, OnElement&& on_element) {
+    const double R2 = f.a * f.a + f.b * f.b;
+    const double c_margin = std::abs(f.c) - zero_tol_;
+    if (c_margin > 0.0 && c_margin * c_margin > R2) return;  // |c| > R + tol: never zero
+    const double R = std::sqrt(R2);
+    if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
+    if (R <= 0.0) return;                                        // never zero
+    // Roots at phi +- delta, (cos phi, sin phi) = (a, b) / R, cos delta = -c / R.
+    const double cos_phi = f.a / R, sin_phi = f.b / R;
+    const double cos_delta = std::clamp(-f.c / R, -1.0, 1.0);
+    const double sin_delta = std::sqrt(std::max(0.0, 1.0 - cos_delta * cos_delta));
+    const bool touching_now = std::abs(f.a + f.c) <= zero_tol_;
+    for (double sign : {1.0, -1.0}) {
+      RootDirection root;
+      root.cos_t = cos_phi * cos_delta - sign * sin_phi * sin_delta;
+      root.sin_t = sin_phi * cos_delta + sign * cos_phi * sin_delta;
+      // An existing contact at t = 0 (part of the current contact state) is not an event.
+      if (touching_now && root.cos_t > 0.0 && std::abs(root.sin_t) < kNearZeroAngle) continue;
+      const double p = root.PseudoAngle();
+      if (p == 0.0) continue;  // t = 0 bounds neither side
+      const double up = p > 0.0 ? p : p + 4.0;
+      const double down = p < 0.0 ? -p : 4.0 - p;
+      if (up >= up_ && down >= down_) continue;  // cannot tighten: skip the element test
+      if (!on_element(root)) continue;
+      if (up < up_) {
+        up_ = up;
+        hi_root_ = root;
+      }
+      if (down < down_) {
+        down_ = down;
+        lo_root_ = root;
+      }
+    }
+  }
+  // The event-free interval around 0; (-pi, pi) when no event was added.
+  Interval Result() const;
+
+ private:
+  static constexpr double kNearZeroAngle = 1e-7;
+  double zero_tol_;
+  double up_ = 4.0, down_ = 4.0;  // pseudo-distances of the nearest events above and below 0
+  RootDirection hi_root_, lo_root_;
+};
+
+// The axial and radial extent of a set of points about an axis (unit r through c): both are
+// invariant under rotation about the axis, so two elements can meet during the rotation only
+// when their bands overlap.
+struct Band {
+  double h_lo = 0.0, h_hi = 0.0, rho_lo = 0.0, rho_hi = 0.0;
+  bool Meets(const Band& o, double tol) const {
+    return h_lo <= o.h_hi + tol && o.h_lo <= h_hi + tol && rho_lo <= o.rho_hi + tol &&
+           o.rho_lo <= rho_hi + tol;
+  }
+};
+
+class AxisFrame {
+ public:
+  AxisFrame(const Eigen::Vector3d& r, const Eigen::Vector3d& c) : r_(r), c_(c) {}
+  Band Point(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d x = p - c_;
+    const double h = r_.dot(x);
+    const double rho = (x - h * r_).norm();
+    return {h, h, rho, rho};
+  }
+  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    const Eigen::Vector3d x0 = p0 - c_, d = p1 - p0;
+    const double h0 = r_.dot(x0), hd = r_.dot(d);
+    // Radial vector w0 + s wd, s in [0, 1]: |w|^2 is convex in s.
+    const Eigen::Vector3d w0 = x0 - h0 * r_, wd = d - hd * r_;
+    const double wd2 = wd.squaredNorm();
+    const double s = wd2 > 0.0 ? std::clamp(-w0.dot(wd) / wd2, 0.0, 1.0) : 0.0;
+    return {std::min(h0, h0 + hd), std::max(h0, h0 + hd), (w0 + s * wd).norm(),
+            std::max(w0.norm(), (w0 + wd).norm())};
+  }
+  Band Sphere(const Eigen::Vector3d& centre, double radius) const {
+    const Band b = Point(centre);
+    return {b.h_lo - radius, b.h_hi + radius, std::max(0.0, b.rho_lo - radius),
+            b.rho_hi + radius};
+  }
+
+ private:
+  Eigen::Vector3d r_, c_;
+};
+
+// The extent of a set of points in an orthonormal frame (e1, e2, v): under a translation along
+// v the (e1, e2) extent is invariant and the v extent shifts, so two elements can meet at a
+// translation d only when their (e1, e2) extents overlap and the v extents overlap after the
+// shift.
+struct Slab {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  // True when this (moving) slab can meet the fixed slab o for some d in [d_lo, d_hi].
+  bool Meets(const Slab& o, double d_lo, double d_hi, double tol) const {
+    return lo.x() <= o.hi.x() + tol && o.lo.x() <= hi.x() + tol && lo.y() <= o.hi.y() + tol &&
+           o.lo.y() <= hi.y() + tol && lo.z() + d_lo <= o.hi.z() + tol &&
+           o.lo.z() <= hi.z() + d_hi + tol;
+  }
+};
+
+class SlabFrame {
+ public:
+  explicit SlabFrame(const Eigen::Vector3d& v) {
+    const Eigen::Vector3d e1 = v.unitOrthogonal();
+    R_.row(0) = e1.transpose();
+    R_.row(1) = v.cross(e1).transpose();
+    R_.row(2) = v.transpose();
+  }
+  Slab Point(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d q = R_ * p;
+    return {q, q};
+  }
+  Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    const Eigen::Vector3d a = R_ * p0, b = R_ * p1;
+    return {a.cwiseMin(b), a.cwiseMax(b)};
+  }
+
+ private:
+  Eigen::Matrix3d R_;
+};
+
+// The band of a face from its vertices' bands (axial extent and largest radius are attained at
+// vertices) and its bounding sphere's band (a lower bound of the smallest radius).
+Band FaceBand(const Face& face, const std::vector<Band>& vertex_bands, const Band& sphere);
+
+// The slab of a face: the box of its outer loop's vertices.
+Slab FaceSlab(const Face& face, const std::vector<Slab>& vertex_slabs);
+
+// The verdict on an event found along the motion: its point lies on both elements (kEvent), lies
+// on them but an anchor skips it (kSkipped), or misses one of them (kOff).
+enum class Verdict { kOff, kSkipped, kEvent };
+
+// The event equation under a translation by d: k0 + k1 d = 0 (k0 the value at d = 0, in length
+// units).
+struct Linear {
+  double k0 = 0.0, k1 = 0.0;
+};
+
+// Collects the event-free translation intervals: every event bounds `strict`; events the anchors
+// skip do not bound `anchored` (a superset).
+class TranslationAccumulator {
+ public:
+  TranslationAccumulator(double limit, double zero_tol)
+      : strict_{-limit, limit}, anchored_{-limit, limit}, zero_tol_(zero_tol) {}
+  // The root d of f; `judge(d)` is the verdict on the event at d.
+  template <typename Judge>
+  void AddRoot(const Linear& f, Judge&& judge) {
+    if (std::abs(f.k1) <= 1e-12) return;  // parallel motion: identically zero or never zero
+    const double d = -f.k0 / f.k1;
+    if (std::abs(f.k0) <= zero_tol_ && std::abs(d) <= 10.0 * zero_tol_) return;  // existing contact
+    if (d >= anchored_.hi || d <= anchored_.lo) return;
+    const Verdict verdict = judge(d);
+    if (verdict == Verdict::kOff) return;
+    if (d > 0.0) strict_.hi = std::min(strict_.hi, d); else strict_.lo = std::max(strict_.lo, d);
+    if (verdict == Verdict::kSkipped) return;
+    if (d > 0.0) anchored_.hi = d; else anchored_.lo = d;
+  }
+  const Interval& anchored() const { return anchored_; }
+  TranslationIntervals Result() const { return {strict_, anchored_}; }
+
+ private:
+  Interval strict_, anchored_;
+  double zero_tol_;
+};
+
+// Rotation of A by t about the axis (unit r through c, in B): each event condition is
+// a cos t + b sin t + c = 0, bounded by the elements' bands about the axis.
+class RotationMotion {
+ public:
+  using Param = RootDirection;
+  using Bound = Band;
+  using Equation = TrigTerms;
+  struct FaceOfA {
+    Eigen::Vector3d n, point;  // A's face normal and a point of the face, in B.
+  };
+
+  RotationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                 const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B)
+      : ctx_(ctx), X_BA_(X_BA), X_AB_(X_BA.inverse()), r_(r_B.normalized()), c_(c_B),
+        axis_(r_, c_B), etol_(ctx.on_element_tol),
+        sin_tol_(std::sin(ctx.pair->tolerances().angle)), acc_(ctx.pair->tolerances().length) {}
+
+  Band Point(const Eigen::Vector3d& p) const { return axis_.Point(p); }
+  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    return axis_.Segment(p0, p1);
+  }
+  Band FaceBound(const Face& face, const std::vector<Band>& vertex_bands,
+                 const Eigen::Vector3d& center_B, double radius) const {
+    return FaceBand(face, vertex_bands, axis_.Sphere(center_B, radius));
+  }
+  bool MayMeet(const Band& a, const Band& b) const { return a.Meets(b, etol_); }
+
+  TrigTerms VertexOnFace(const Eigen::Vector3d& q_B, const Face& face_B) const {
+    TrigTerms g;
+    g.AddDotRotated(face_B.n_P, q_B - c_, r_, face_B.n_P.dot(c_) - face_B.offset);
+    return g;
+  }
+  Eigen::Vector3d PointOfA(const Eigen::Vector3d& q_B, const RootDirection& t) const {
+    return c_ + t.Rotate(r_, q_B - c_);
+  }
+  FaceOfA MovingFace(const Face& face, const FacePolygon& poly) const {
+    return {X_BA_.linear() * face.n_P, X_BA_ * poly.p_PF};
+  }
+  TrigTerms FaceOnVertex(const FaceOfA& face, const Eigen::Vector3d& p_B) const {
+    TrigTerms g;
+    g.AddDotRotated(p_B - c_, face.n, r_, -face.n.dot(face.point - c_));
+    return g;
+  }
+  // Rotating A by t about the axis moves B's point by -t relative to A.
+  Eigen::Vector3d PointOfBInA(const Eigen::Vector3d& p_B, const RootDirection& t) const {
+    const RootDirection back{t.cos_t, -t.sin_t};
+    return X_AB_ * (c_ + back.Rotate(r_, p_B - c_));
+  }
+  Eigen::Vector3d EdgeDirection(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                                double /*length*/) const {
+    return (q1 - q0).normalized();
+  }
+  bool EdgeOnEdge(const Eigen::Vector3d& u, const Eigen::Vector3d& q0, const Edge& edge_b,
+                  const Eigen::Vector3d& p0, TrigTerms* g) const {
+    const Eigen::Vector3d& w = edge_b.direction_P;
+    g->AddDotRotated(w.cross(c_ - p0), u, r_, 0.0);
+    g->AddDotRotated(w, (q0 - c_).cross(u), r_, 0.0);
+    return true;
+  }
+  // A's pose after the rotation to `t`.
+  Eigen::Isometry3d PoseAt(const RootDirection& t) const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    const Eigen::Matrix3d R = t.Matrix(r_);
+    X.linear() = R * X_BA_.linear();
+    X.translation() = c_ + R * (X_BA_.translation() - c_);
+    return X;
+  }
+  template <typename Judge>
+  void Add(const TrigTerms& g, Judge&& judge) {
+    acc_.AddRoots(g, [&](const RootDirection& t) { return judge(t) == Verdict::kEvent; });
+  }
+
+  bool InPlane(const Eigen::Vector3d& direction) const {
+    return std::abs(r_.dot(direction)) <= sin_tol_;
+  }
+  // A's vertex x (in B) reaching B's edge [p0, p1]. (A vertex reaching an edge's line at one of
+  // the edge's ends, or an edge's end reaching the other part's edge at that edge's own end, is
+  // not a crossing: the edges only meet end to end, e.g. a face of A sliding in the floor of a
+  // concave corner, along the corner line, past the line's end.)
+  void VertexOfAOnEdgeOfB(const Eigen::Vector3d& x_B, const Eigen::Vector3d& p0,
+                          const Eigen::Vector3d& p1);
+  // B's vertex p reaching A's edge [q0, q1] (in B, turning with A).
+  void VertexOfBOnEdgeOfA(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
+                          const Eigen::Vector3d& q1);
+
+  // An e-e-c anchor: its two edges keep crossing at the rotation centre, so their edge-edge
+  // condition is identically zero and cannot bound the rotation. The contact changes (and, past
+  // it, A's edge enters a face of B at the crossing point or B's edge a face of A) where A's edge
+  // becomes coplanar with a face of B at B's edge, or B's edge with a face of A at A's edge.
+  void AddCrossingAnchorEvents();
+  Interval Result() const { return acc_.Result(); }
+
+ private:
+  const EventContext& ctx_;
+  const Eigen::Isometry3d X_BA_, X_AB_;
+  const Eigen::Vector3d r_, c_;
+  const AxisFrame axis_;
+  const double etol_, sin_tol_;
+  RotationAccumulator acc_;
+};
+
+// Translation of A by d along unit v (in B): each event condition is linear in d, bounded by the
+// elements' slabs along v.
+class TranslationMotion {
+ public:
+  using Param = double;
+  using Bound = Slab;
+  using Equation = Linear;
+  using FaceOfA = const Face*;
+
+  TranslationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                    const Eigen::Vector3d& v_B, double limit)
+      : X_BA_(X_BA), X_AB_(X_BA.inverse()), v_(v_B.normalized()), v_A_(X_AB_.linear() * v_),
+        frame_(v_), etol_(ctx.on_element_tol), angle_tol_(ctx.pair->tolerances().angle),
+        acc_(limit, ctx.pair->tolerances().length) {}
+
+  Slab Point(const Eigen::Vector3d& p) const { return frame_.Point(p); }
+  Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+    return frame_.Segment(p0, p1);
+  }
+  Slab FaceBound(const Face& face, const std::vector<Slab>& vertex_slabs,
+                 const Eigen::Vector3d& /*center_B*/, double /*radius*/) const {
+    return FaceSlab(face, vertex_slabs);
+  }
+  // Within the anchored interval found so far (a translation beyond it is not looked at).
+  bool MayMeet(const Slab& a, const Slab& b) const {
+    return a.Meets(b, acc_.anchored().lo, acc_.anchored().hi, etol_);
+  }
+
+  Linear VertexOnFace(const Eigen::Vector3d& q_B, const Face& face_B) const {
+    return {face_B.n_P.dot(q_B) - face_B.offset, face_B.n_P.dot(v_)};
+  }
+  Eigen::Vector3d PointOfA(const Eigen::Vector3d& q_B, double d) const { return q_B + d * v_; }
+  FaceOfA MovingFace(const Face& face, const FacePolygon& /*poly*/) const { return &face; }
+  // Moving A by d v moves B's vertex by -d v relative to A.
+  Linear FaceOnVertex(const Face* face, const Eigen::Vector3d& p_B) const {
+    const Eigen::Vector3d p_A = X_AB_ * p_B;
+    return {face->n_P.dot(p_A) - face->offset, -face->n_P.dot(v_A_)};
+  }
+  Eigen::Vector3d PointOfBInA(const Eigen::Vector3d& p_B, double d) const {
+    return X_AB_ * p_B - d * v_A_;
+  }
+  Eigen::Vector3d EdgeDirection(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                                double length) const {
+    return (q1 - q0) / length;
+  }
+  // False for parallel edges (no isolated event).
+  bool EdgeOnEdge(const Eigen::Vector3d& u, const Eigen::Vector3d& q0, const Edge& edge_b,
+                  const Eigen::Vector3d& p0, Linear* f) const {
+    const Eigen::Vector3d uw = u.cross(edge_b.direction_P);
+    if (uw.norm() < angle_tol_) return false;
+    const Eigen::Vector3d nuw = uw.normalized();
+    *f = {(q0 - p0).dot(nuw), v_.dot(nuw)};
+    return true;
+  }
+  // A's pose after the translation by d.
+  Eigen::Isometry3d PoseAt(double d) const {
+    Eigen::Isometry3d X = X_BA_;
+    X.translation() += d * v_;
+    return X;
+  }
+  template <typename Judge>
+  void Add(const Linear& f, Judge&& judge) {
+    acc_.AddRoot(f, judge);
+  }
+
+  // Every edge direction: VertexOnEdge tests whether the vertex's path lies in a plane with it.
+  bool InPlane(const Eigen::Vector3d& /*direction*/) const { return true; }
+  void VertexOfAOnEdgeOfB(const Eigen::Vector3d& x_B, const Eigen::Vector3d& p0,
+                          const Eigen::Vector3d& p1) {
+    VertexOnEdge(x_B, p0, p1, 1.0);
+  }
+  // Moving A by d v moves B's vertex by -d v relative to A's edge.
+  void VertexOfBOnEdgeOfA(const Eigen::Vector3d& p, const Eigen::Vector3d& q0,
+                          const Eigen::Vector3d& q1) {
+    VertexOnEdge(p, q0, q1, -1.0);
+  }
+  TranslationIntervals Result() const { return acc_.Result(); }
+
+ private:
+  // The point x, moving by sign d v, reaching the edge [p0, p1] while its path lies in one plane
+  // with the edge.
+  void VertexOnEdge(const Eigen::Vector3d& x, const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                    double sign);
+
+  const Eigen::Isometry3d X_BA_, X_AB_;
+  const Eigen::Vector3d v_, v_A_;
+  const SlabFrame frame_;
+  const double etol_, angle_tol_;
+  TranslationAccumulator acc_;
+};
+
+}  // namespace cfplan::sampling_internal
