@@ -124,6 +124,76 @@ std::optional<std::vector<int>> CfRoadmap::ShortestPath(int from, int to) const 
   return planning_internal::ShortestPath(graph, from, to);
 }
 
+// Adds both ends as nodes and samples from the seed (first use) and from configurations of the
+// CF near both ends; returns the ends' nodes.
+std::pair<int, int> CfRoadmap::JoinEnds(const RoadmapEnd& entry, const RoadmapEnd& exit,
+                                        RandomGenerator& rng) {
+  std::vector<Eigen::Isometry3d> seeds;
+  if (!sampled_) seeds = sample_seeds_;
+  for (const RoadmapEnd* end : {&entry, &exit}) {
+    for (const Eigen::Isometry3d& X : SeedsNear(*end, rng)) {
+      seeds.push_back(X);
+      sample_seeds_.push_back(X);
+    }
+  }
+  const int entry_node = AddNode(entry.X_BA, entry.cf, false);
+  const int exit_node = AddNode(exit.X_BA, exit.cf, false);
+  const int per_seed =
+      std::max(1, (sampled_ ? options_.growth_samples : options_.initial_samples) /
+                      std::max<int>(1, static_cast<int>(seeds.size())));
+  sampled_ = true;
+  for (const Eigen::Isometry3d& seed : seeds) AddSamples(seed, per_seed, rng);
+  // The ends joined the roadmap before these samples existed: join them to their nearest again.
+  JoinToNearest(entry_node);
+  JoinToNearest(exit_node);
+  return {entry_node, exit_node};
+}
+
+// Grows from a random sampled node (or a seed): the sampler's chain explores the CF. Returns
+// false when no sample was added (max_samples reached, or the sampler gave up).
+bool CfRoadmap::Grow(int entry_node, int exit_node, RandomGenerator& rng) {
+  const int before = samples_;
+  if (samples_ < options_.max_samples) {
+    std::vector<int> sampled;
+    for (int n = 0; n < num_nodes(); ++n) {
+      if (node_cfs_[n] == cf_) sampled.push_back(n);
+    }
+    const Eigen::Isometry3d from =
+        sampled.empty() ? sample_seeds_[rng.UniformIndex(sample_seeds_.size())]
+                        : nodes_[sampled[rng.UniformIndex(sampled.size())]];
+    AddSamples(from, options_.growth_samples, rng);
+    JoinToNearest(entry_node);
+    JoinToNearest(exit_node);
+  }
+  return samples_ != before;
+}
+
+// The dense path along `nodes` (entry first), whose edges are all valid.
+RoadmapQueryResult CfRoadmap::PathThrough(const RoadmapEnd& entry,
+                                          const std::vector<int>& nodes) const {
+  RoadmapQueryResult result;
+  result.found = true;
+  result.nodes = nodes;
+  result.waypoints.push_back(entry.X_BA);
+  result.node_waypoints.push_back(0);
+  for (std::size_t n = 1; n < nodes.size(); ++n) {
+    const int a = nodes[n - 1];
+    const int b = nodes[n];
+    const std::vector<Eigen::Isometry3d>& w = edges_.at(std::minmax(a, b)).waypoints;
+    if (a < b) {
+      result.waypoints.insert(result.waypoints.end(), w.begin() + 1, w.end());
+    } else {
+      result.waypoints.insert(result.waypoints.end(), w.rbegin() + 1, w.rend());
+    }
+    result.node_waypoints.push_back(static_cast<int>(result.waypoints.size()) - 1);
+  }
+  Logger().debug("roadmap {}: connected through {} nodes, {} waypoints ({} nodes, {} edges "
+                 "checked, {} invalid)",
+                 cf_.ToString(), nodes.size(), result.waypoints.size(), num_nodes(),
+                 stats_.edges_checked, stats_.edges_invalid);
+  return result;
+}
+
 RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd& exit,
                                       RandomGenerator& rng) {
   RoadmapQueryResult result;
@@ -145,44 +215,11 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
     return result;
   }
 
-  // Sample from the seed (first use) and from configurations of the CF near both ends.
-  std::vector<Eigen::Isometry3d> seeds;
-  if (!sampled_) seeds = sample_seeds_;
-  for (const RoadmapEnd* end : {&entry, &exit}) {
-    for (const Eigen::Isometry3d& X : SeedsNear(*end, rng)) {
-      seeds.push_back(X);
-      sample_seeds_.push_back(X);
-    }
-  }
-  const int entry_node = AddNode(entry.X_BA, entry.cf, false);
-  const int exit_node = AddNode(exit.X_BA, exit.cf, false);
-  const int per_seed =
-      std::max(1, (sampled_ ? options_.growth_samples : options_.initial_samples) /
-                      std::max<int>(1, static_cast<int>(seeds.size())));
-  sampled_ = true;
-  for (const Eigen::Isometry3d& seed : seeds) AddSamples(seed, per_seed, rng);
-  // The ends joined the roadmap before these samples existed: join them to their nearest again.
-  JoinToNearest(entry_node);
-  JoinToNearest(exit_node);
-
+  const auto [entry_node, exit_node] = JoinEnds(entry, exit, rng);
   while (true) {
     const std::optional<std::vector<int>> nodes = ShortestPath(entry_node, exit_node);
     if (!nodes) {
-      // Grow from a random sampled node (or a seed): the sampler's chain explores the CF.
-      const int before = samples_;
-      if (samples_ < options_.max_samples) {
-        std::vector<int> sampled;
-        for (int n = 0; n < num_nodes(); ++n) {
-          if (node_cfs_[n] == cf_) sampled.push_back(n);
-        }
-        const Eigen::Isometry3d from =
-            sampled.empty() ? sample_seeds_[rng.UniformIndex(sample_seeds_.size())]
-                            : nodes_[sampled[rng.UniformIndex(sampled.size())]];
-        AddSamples(from, options_.growth_samples, rng);
-        JoinToNearest(entry_node);
-        JoinToNearest(exit_node);
-      }
-      if (samples_ == before) {
+      if (!Grow(entry_node, exit_node, rng)) {
         result.message = internal::StrCat("roadmap ", cf_.ToString(), ": entry and exit not ",
                                           "connected with ", samples_, " samples (",
                                           stats_.edges_invalid, " of ", stats_.edges_checked,
@@ -196,27 +233,7 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
       const auto key = std::minmax((*nodes)[n - 1], (*nodes)[n]);
       valid = CheckEdge(key.first, key.second);
     }
-    if (!valid) continue;
-    result.found = true;
-    result.nodes = *nodes;
-    result.waypoints.push_back(entry.X_BA);
-    result.node_waypoints.push_back(0);
-    for (std::size_t n = 1; n < nodes->size(); ++n) {
-      const int a = (*nodes)[n - 1];
-      const int b = (*nodes)[n];
-      const std::vector<Eigen::Isometry3d>& w = edges_.at(std::minmax(a, b)).waypoints;
-      if (a < b) {
-        result.waypoints.insert(result.waypoints.end(), w.begin() + 1, w.end());
-      } else {
-        result.waypoints.insert(result.waypoints.end(), w.rbegin() + 1, w.rend());
-      }
-      result.node_waypoints.push_back(static_cast<int>(result.waypoints.size()) - 1);
-    }
-    Logger().debug("roadmap {}: connected through {} nodes, {} waypoints ({} nodes, {} edges "
-                   "checked, {} invalid)",
-                   cf_.ToString(), nodes->size(), result.waypoints.size(), num_nodes(),
-                   stats_.edges_checked, stats_.edges_invalid);
-    return result;
+    if (valid) return PathThrough(entry, *nodes);
   }
 }
 

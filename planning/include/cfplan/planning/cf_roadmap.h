@@ -118,6 +118,10 @@ class CfRoadmap {
   bool CheckEdge(int i, int j);
   std::optional<std::vector<int>> ShortestPath(int from, int to) const;
   std::vector<Eigen::Isometry3d> SeedsNear(const RoadmapEnd& end, RandomGenerator& rng) const;
+  std::pair<int, int> JoinEnds(const RoadmapEnd& entry, const RoadmapEnd& exit,
+                               RandomGenerator& rng);
+  bool Grow(int entry_node, int exit_node, RandomGenerator& rng);
+  RoadmapQueryResult PathThrough(const RoadmapEnd& entry, const std::vector<int>& nodes) const;
 
   const ContactPair& pair_;
   ContactFormation cf_;
