@@ -49,7 +49,6 @@ std::string SampleStatusName(SampleStatus status) {
     case SampleStatus::kOk: return "ok";
     case SampleStatus::kSeedInvalid: return "seed-invalid";
     case SampleStatus::kBudgetExhausted: return "budget-exhausted";
-    case SampleStatus::kUnsupported: return "unsupported";
   }
   return "?";
 }

@@ -368,22 +368,6 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
 // ---------------------------------------------------------------------------------------------
 // Two PCs (§3.2)
 
-const char* TwoPcKindName(TwoPcKind kind) {
-  switch (kind) {
-    case TwoPcKind::kParallelTwoPoints: return "parallel CPs, two point PCs";
-    case TwoPcKind::kParallelCollinear: return "parallel CPs, collinear contact points/lines";
-    case TwoPcKind::kParallelOther: return "parallel CPs, other";
-    case TwoPcKind::kTwoPlanes: return "two plane PCs";
-    case TwoPcKind::kLinePlane: return "line PC and plane PC";
-    case TwoPcKind::kTwoNonParallelLines: return "two non-parallel line PCs";
-    case TwoPcKind::kPointPlane: return "point PC and plane PC";
-    case TwoPcKind::kTwoParallelLines: return "two parallel line PCs";
-    case TwoPcKind::kPointLine: return "point PC and line PC";
-    case TwoPcKind::kTwoPoints: return "two point PCs";
-  }
-  return "?";
-}
-
 TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
                         const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const ContactClass c1 = pc1.contact_class(), c2 = pc2.contact_class();
@@ -512,8 +496,7 @@ Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::
 }
 
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
-                                    const PrincipalContact& pc1, const PrincipalContact& pc2,
-                                    TwoPcKind kind) {
+                                    const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const Eigen::Isometry3d& X = C.X_BA;
   const SampleStrategy strategy = s.request.strategy;
   const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X);
@@ -578,7 +561,6 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     r.normalize();
     c = g1.p_B;
   }
-  (void)kind;
   // Both PCs hold throughout: the axis passes through both.
   const Interval iv = FindAngleRange(s.Events(&pc1, &pc2), X, r, c);
   return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false,
@@ -598,7 +580,7 @@ std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3
   }
   Candidate C = Trans2PC(s, X_seed, v, pc1, pc2);
   for (int l : AxesOf(kind)) {
-    std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2, kind);
+    std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2);
     if (!next) return std::nullopt;
     C = *next;
   }

@@ -96,7 +96,6 @@ enum class TwoPcKind {
   kPointLine,              // X, Y
   kTwoPoints,              // X, Y, Z
 };
-const char* TwoPcKindName(TwoPcKind kind);
 
 // Classifies {pc1, pc2} at X_BA (pc1 the PC with fewer dofs).
 TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
@@ -116,8 +115,7 @@ Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_B
 // §3.2: one rotational variable about X (l = 1), Y (l = 2, combined with a translation) or
 // Z (l = 3). Returns nullopt when the hybrid step found no valid value within its budget.
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
-                                    const PrincipalContact& pc1, const PrincipalContact& pc2,
-                                    TwoPcKind kind);
+                                    const PrincipalContact& pc1, const PrincipalContact& pc2);
 
 // Beyond the paper: random perturbation of X_prev projected onto the CF's constraint manifold.
 std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry3d& X_prev,

@@ -114,10 +114,9 @@ enum class SampleStatus {
   kOk,               ///< `count` valid samples were drawn.
   kSeedInvalid,      ///< the seed pose is not a valid configuration of the CF.
   kBudgetExhausted,  ///< some sample found no valid candidate within the try budget.
-  kUnsupported,      ///< no method applies to this CF (reserved: projection applies to every CF).
 };
 
-/// "ok", "seed-invalid", "budget-exhausted", "unsupported".
+/// "ok", "seed-invalid", "budget-exhausted".
 std::string SampleStatusName(SampleStatus status);
 
 /// Counters over one request.
