@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/predicates.h"
 #include "mesh_import_internal.h"
@@ -144,7 +145,7 @@ std::vector<Loop> ChainLoops(const TriangleMesh& mesh, const std::vector<Directe
         const Vector2& next = pts[boundary[candidate].second];
         double angle = std::atan2(Orient2d(pts[at], pts[from], next),
                                   (pts[from] - pts[at]).dot(next - pts[at]));
-        if (angle <= 0.0) angle += 2.0 * M_PI;
+        if (angle <= 0.0) angle += 2.0 * kPi;
         if (angle > best_angle) {
           best_angle = angle;
           best = candidate;

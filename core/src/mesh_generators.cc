@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 
 namespace cfplan {
@@ -67,9 +68,9 @@ TriangleSoup GenerateTorus(int major, int minor, double major_radius, double min
                       "GenerateTorus: needs major, minor >= 3 and major_radius > minor_radius > 0");
   TriangleSoup soup;
   for (int a = 0; a < major; ++a) {
-    const double theta = 2.0 * M_PI * a / major;
+    const double theta = 2.0 * kPi * a / major;
     for (int b = 0; b < minor; ++b) {
-      const double phi = 2.0 * M_PI * b / minor;
+      const double phi = 2.0 * kPi * b / minor;
       const double rho = major_radius + minor_radius * std::cos(phi);
       soup.points.emplace_back(rho * std::cos(theta), rho * std::sin(theta),
                                minor_radius * std::sin(phi));

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/predicates.h"
 #include "mesh_import_internal.h"
@@ -51,7 +52,7 @@ bool StrictlyInsideFace(const std::vector<Vector3>& points, const PlanarFace& fa
       winding += std::atan2(a.cross(b).dot(face.n), a.dot(b));
     }
   }
-  return std::abs(winding) > M_PI;
+  return std::abs(winding) > kPi;
 }
 
 bool SharesVertex(const PlanarFace& f, const PlanarFace& g) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 
 namespace cfplan {
@@ -22,7 +23,7 @@ double RandomGenerator::Normal() {
   // Box-Muller; 1 - Uniform01() is in (0, 1], so the log is finite.
   const double u1 = 1.0 - Uniform01();
   const double u2 = Uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
 }  // namespace cfplan

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/validity.h"
 
 namespace cfplan::graph_internal {
@@ -43,7 +44,7 @@ std::vector<TighteningStep> Tighten(const GuardedMotions& motions, const Contact
     for (const RigidMotion& motion : motions.FreeMotions(cf, X)) {
       const bool turning = motion.kind == RigidMotion::Kind::kRotation;
       // A full turn either way: the rotation interval is computed on the whole circle.
-      const double limit = turning ? 3.14159265358979323846 : params.max_distance;
+      const double limit = turning ? kPi : params.max_distance;
       ++counters->guarded_motions;
       const std::optional<GuardedContact> stop =
           motions.MoveToContact(cf, X, motion, limit, params.max_events);

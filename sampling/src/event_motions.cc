@@ -2,14 +2,10 @@
 
 #include <limits>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/predicates.h"
 
 namespace cfplan::sampling_internal {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 Interval RotationAccumulator::Result() const {
   Interval iv;

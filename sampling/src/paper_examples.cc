@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/mesh_import.h"
@@ -16,7 +17,7 @@ namespace {
 using Eigen::Vector3d;
 
 Eigen::Matrix3d Rot(const Vector3d& axis, double degrees) {
-  return Eigen::AngleAxisd(degrees * 3.14159265358979323846 / 180.0, axis.normalized())
+  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized())
       .toRotationMatrix();
 }
 

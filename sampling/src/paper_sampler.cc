@@ -7,6 +7,7 @@
 
 #include <Eigen/SVD>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/validity.h"
@@ -16,8 +17,6 @@
 
 namespace cfplan::sampling_internal {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A unit vector orthogonal to unit n.
 Eigen::Vector3d AnyOrthogonal(const Eigen::Vector3d& n) {

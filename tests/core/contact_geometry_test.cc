@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/predicates.h"
 #include "test_utilities/contact_fixtures.h"
@@ -71,7 +72,7 @@ TEST_F(TouchingRegionTest, FaceFaceOverhangingTheFloorEdge) {
   for (const V& p : r->points_B) EXPECT_LE(p.x(), 80.0 + 1e-12);
   // Rotated 45 degrees about the normal, half over the edge: still an overlap polygon.
   Eigen::Isometry3d turned = X;
-  turned.linear() = Eigen::AngleAxisd(M_PI / 4, V::UnitZ()).toRotationMatrix();
+  turned.linear() = Eigen::AngleAxisd(kPi / 4, V::UnitZ()).toRotationMatrix();
   turned.translation() = V(80, 40, 30);
   const auto t = TouchingRegion(pair_, c.cf[0], turned);
   ASSERT_TRUE(t.has_value());

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
@@ -30,7 +31,7 @@ using testing::penetration::RotatedAbout;
 using testing::penetration::Rotation;
 using testing::penetration::VertexAt;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 DegreesOfFreedom Dof(int total, int translational, int rotational) {
   DegreesOfFreedom d;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/predicates.h"
 #include "cfplan/core/random.h"
@@ -189,8 +190,8 @@ TEST_F(CubeLShape, RandomEdgeDownAndFaceDownPoses) {
   const ElementRef edge_y = testing::EdgeAt(A, V(-10, -10, -10), V(-10, 10, -10));
   const ElementRef bottom = testing::FaceAt(A, -V::UnitZ(), V(0, 0, -10));
   for (int trial = 0; trial < 50; ++trial) {
-    const double yaw = rng.Uniform(-M_PI, M_PI);
-    const double tilt = rng.Uniform(0.05, M_PI / 2 - 0.05);
+    const double yaw = rng.Uniform(-kPi, kPi);
+    const double tilt = rng.Uniform(0.05, kPi / 2 - 0.05);
     const V target(rng.Uniform(50, 60), rng.Uniform(25, 55), 20);
     // Edge down: tilt about the edge (y axis), then yaw about the floor normal.
     const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, V::UnitZ()).toRotationMatrix() *
@@ -216,7 +217,7 @@ TEST_F(CubeLShape, RandomEdgeCrossings) {
   const PrincipalContact expected{edge_z, outer};
   int checked = 0;
   for (int trial = 0; trial < 50; ++trial) {
-    const double spin = rng.Uniform(-M_PI, M_PI);
+    const double spin = rng.Uniform(-kPi, kPi);
     const Eigen::Matrix3d R = testing::RotationTaking(V(-1, -1, 0).normalized(),
                                                       -V(1, 0, 1).normalized(), spin);
     // Skip spins that make the edges nearly parallel (then the cube meets the L elsewhere).
@@ -285,7 +286,7 @@ TEST(Identify, TinyCubeOnEveryFaceOfEveryDataModel) {
       const V n = pair.fixed().face(FaceIndex(f)).n_P;
       const V c = points[f].first;
       const ElementRef face = ElementRef::Face(f);
-      const double spin = rng.Uniform(-M_PI, M_PI);
+      const double spin = rng.Uniform(-kPi, kPi);
       const Eigen::Isometry3d X_vertex = testing::PoseTaking(
           testing::RotationTaking(V(-1, -1, -1).normalized(), -n, spin), V(-h, -h, -h), c);
       const Eigen::Isometry3d X_edge = testing::PoseTaking(

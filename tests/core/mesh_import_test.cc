@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/mesh_generators.h"
 #include "cfplan/core/random.h"
 #include "test_utilities/cli_runner.h"
@@ -82,7 +83,7 @@ TEST(LoadPolyhedron, FacetedRoundPegImports) {
   // Close to a cylinder of diameter 7.986 mm and length 50 mm (the facets cut in a little).
   const Eigen::Vector3d size = peg.bounding_box().sizes();
   EXPECT_NEAR(size.z(), 0.05, 1e-6);
-  const double cylinder = M_PI * 0.25 * 7.986e-3 * 7.986e-3 * 0.05;
+  const double cylinder = kPi * 0.25 * 7.986e-3 * 7.986e-3 * 0.05;
   EXPECT_NEAR(peg.volume(), cylinder, 0.01 * cylinder);
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/random.h"
@@ -70,13 +71,13 @@ TEST_F(CubeOnL, AdjacentFaceDippingBelowFloorIsLocalPenetration) {
   const ElementRef edge = EdgeBetween(A(), Vector3d(-10, -10, -10), Vector3d(-10, 10, -10));
   const ContactFormation cf({PrincipalContact{edge, FloorTop()}});
   const Vector3d pivot(40, 40, 20);
-  const Eigen::Isometry3d on_edge = RotatedAbout(Resting(), -10 * M_PI / 180, pivot,
+  const Eigen::Isometry3d on_edge = RotatedAbout(Resting(), -10 * kPi / 180, pivot,
                                                  Vector3d::UnitY());
   ASSERT_EQ(Identify(pair_, on_edge).cf, cf);
   EXPECT_FALSE(HasLocalPenetration(pair_, cf, on_edge));
   EXPECT_FALSE(HasGlobalOverlap(pair_, on_edge));
 
-  const Eigen::Isometry3d dipping = RotatedAbout(Resting(), 10 * M_PI / 180, pivot,
+  const Eigen::Isometry3d dipping = RotatedAbout(Resting(), 10 * kPi / 180, pivot,
                                                  Vector3d::UnitY());
   EXPECT_TRUE(HasLocalPenetration(pair_, cf, dipping));
   EXPECT_TRUE(HasGlobalOverlap(pair_, dipping));
@@ -109,7 +110,7 @@ TEST_F(CubeOnL, VertexOnFloorFromAboveIsValidAndFromBelowPenetrates) {
   EXPECT_FALSE(HasGlobalOverlap(pair_, X));
   // Turned upside down about the contact point the cube hangs inside the slab from the same
   // vertex: no face of A crosses the floor transversally, yet A's faces enter B.
-  const Eigen::Isometry3d inside = RotatedAbout(X, M_PI, contact, Vector3d::UnitX());
+  const Eigen::Isometry3d inside = RotatedAbout(X, kPi, contact, Vector3d::UnitX());
   EXPECT_TRUE(HasLocalPenetration(pair_, cf, inside));
   EXPECT_TRUE(HasGlobalOverlap(pair_, inside));
 }
@@ -175,7 +176,7 @@ TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
   for (int k = 0; k < 200; ++k) {
     const Vector3d axis(rng.Normal(), rng.Normal(), rng.Normal());
     const Eigen::Isometry3d X =
-        k % 2 == 0 ? MakePose(Rotation(rng.Uniform(0, M_PI), axis),
+        k % 2 == 0 ? MakePose(Rotation(rng.Uniform(0, kPi), axis),
                               Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90),
                                        rng.Uniform(0, 100)))
                    : Resting(rng.Uniform(-3, 3) * tol());

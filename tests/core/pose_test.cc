@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "test_utilities/expect.h"
 
 namespace cfplan {
@@ -33,7 +34,7 @@ TEST(ParsePose, RoundTripsThroughArray) {
 
 TEST(PoseToArray, ChoosesNonNegativeQw) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(1.5 * M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.linear() = Eigen::AngleAxisd(1.5 * kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_GE(PoseToArray(X)[3], 0.0);
 }
 

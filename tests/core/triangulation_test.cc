@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/random.h"
 #include "test_utilities/expect.h"
 
@@ -112,7 +113,7 @@ TEST(TriangulatePolygon, NonConvexPolygonWithSeveralHoles) {
   // A U shape with two square holes in the base and one in a wall, plus a 12-gon hole.
   Loop twelve;
   for (int k = 11; k >= 0; --k) {
-    const double angle = 2.0 * M_PI * k / 12.0;
+    const double angle = 2.0 * kPi * k / 12.0;
     twelve.emplace_back(50 + 4 * std::cos(angle), 10 + 4 * std::sin(angle));
   }
   ExpectExactCover({{{0, 0}, {60, 0}, {60, 60}, {40, 60}, {40, 20}, {20, 20}, {20, 60}, {0, 60}},
@@ -140,7 +141,7 @@ TEST(TriangulatePolygon, RandomStarPolygonsWithHoles) {
     const int n = 5 + static_cast<int>(random.UniformIndex(20));
     Loop outer;
     for (int k = 0; k < n; ++k) {
-      const double angle = 2.0 * M_PI * (k + random.Uniform(0.1, 0.9)) / n;
+      const double angle = 2.0 * kPi * (k + random.Uniform(0.1, 0.9)) / n;
       const double radius = random.Uniform(4.0, 10.0);
       outer.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
     }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
 #include "test_utilities/planning_fixtures.h"
 
@@ -20,7 +21,7 @@ using testing::PoseAt;
 
 struct FloorQuery {
   Eigen::Isometry3d X_entry = PoseAt(30.5, 10, 30);           // 0.5 from the wall
-  Eigen::Isometry3d X_exit = PoseAt(35, 70, 30, M_PI / 4);   // turned, 0.86 from the wall
+  Eigen::Isometry3d X_exit = PoseAt(35, 70, 30, kPi / 4);   // turned, 0.86 from the wall
 };
 
 RoadmapOptions SmallRoadmap() {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
 #include "test_utilities/expect.h"
 #include "test_utilities/planning_fixtures.h"
@@ -57,7 +58,7 @@ TEST(PlanCompliantPath, TurningIntoTheWallFailsAtTheFirstTouchingStep) {
   // Next to the wall (0.5 away), turning by 45 degrees about z while sliding along it: the
   // cube's lowest-x edge sweeps into the wall face x = 20 early on. Both ends are valid.
   const Eigen::Isometry3d X_start = PoseAt(30.5, 15, 30);
-  const Eigen::Isometry3d X_end = PoseAt(35, 65, 30, M_PI / 4);
+  const Eigen::Isometry3d X_end = PoseAt(35, 65, 30, kPi / 4);
   const ContactFormation floor = Identify(pair, X_start).cf;
   ASSERT_EQ(Identify(pair, X_end).cf, floor);
   CompliantPathOptions options;
@@ -67,12 +68,12 @@ TEST(PlanCompliantPath, TurningIntoTheWallFailsAtTheFirstTouchingStep) {
   EXPECT_EQ(path.status, CompliantPathStatus::kInvalid) << path.message;
   // The first step whose configuration touches or crosses the wall, from the geometry: at
   // t = i / steps the cube's extent towards -x is 10 (cos a + sin a), a = t pi / 4.
-  const int steps = static_cast<int>(std::ceil((M_PI / 4) / 0.01));
+  const int steps = static_cast<int>(std::ceil((kPi / 4) / 0.01));
   ASSERT_EQ(path.steps, steps);
   int expected = -1;
   for (int i = 1; i < steps && expected < 0; ++i) {
     const double t = static_cast<double>(i) / steps;
-    const double a = t * M_PI / 4;
+    const double a = t * kPi / 4;
     if (30.5 + 4.5 * t - 10 * (std::cos(a) + std::sin(a)) <= 20.0) expected = i;
   }
   ASSERT_GT(expected, 1);

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/scenario.h"
 #include "test_utilities/expect.h"
@@ -107,7 +108,7 @@ TEST(PlanContactMotion, TurnedStartNextToTheWallGoesThroughTheRoadmap) {
   // Turned by 45 degrees, 1.9 from the wall: turning back while sliding straight into the
   // corner sweeps the cube into the wall, so the floor CF's roadmap must find the way.
   const ContactPair pair = CubeOnLPair();
-  const Eigen::Isometry3d X_start = PoseAt(36, 10, 30, M_PI / 4);
+  const Eigen::Isometry3d X_start = PoseAt(36, 10, 30, kPi / 4);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
   const ContactFormation floor = Identify(pair, X_start).cf;
   const CompliantPathRequest direct{floor, X_start, std::nullopt, X_goal, Identify(pair, X_goal).cf};
@@ -369,8 +370,8 @@ TEST(ContactPlanner, KeepsItsRoadmapsAcrossQueries) {
   // the roadmap the first one built, and both plans are sound.
   const ContactPair pair = CubeOnLPair();
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
-  const Eigen::Isometry3d X_first = PoseAt(36, 10, 30, M_PI / 4);
-  const Eigen::Isometry3d X_second = PoseAt(37, 12, 30, M_PI / 4 + 0.05);
+  const Eigen::Isometry3d X_first = PoseAt(36, 10, 30, kPi / 4);
+  const Eigen::Isometry3d X_second = PoseAt(37, 12, 30, kPi / 4 + 0.05);
   RandomGenerator rng(3);
   GraphOptions graph_options;
   graph_options.max_nodes = kMaxGraphNodes;

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/validity.h"
@@ -25,8 +26,6 @@ using Eigen::Vector3d;
 using sampling_testing::FaceAt;
 using sampling_testing::MakePose;
 using sampling_testing::Rot;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Upper 0.1% point of the chi-square distribution with `dof` degrees of freedom
 // (Wilson-Hilferty approximation; z = 3.090 for 0.001).

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "test_utilities/model_fixtures.h"
 
 namespace cfplan::testing {
@@ -142,7 +143,7 @@ std::vector<ContactCase> CubeLShapeCases(const Polyhedron& A, const Polyhedron& 
                    pcs({{cube_bottom, floor_top}, {cube_left, wall_face}}), {}});
   // Edge on the floor, the cube tilted 30 degrees about the edge.
   cases.push_back({"e-f",
-                   PoseTaking(Eigen::AngleAxisd(-M_PI / 6, y).toRotationMatrix(),
+                   PoseTaking(Eigen::AngleAxisd(-kPi / 6, y).toRotationMatrix(),
                               V(-10, 0, -10), V(50, 40, 20)),
                    pcs({{edge_y, floor_top}}), {}});
   cases.push_back({"v-f", PoseTaking(RotationTaking(n_corner_A, -z, 0.3), V(-10, -10, -10),

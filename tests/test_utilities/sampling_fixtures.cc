@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/core/contact_constraints.h"
@@ -47,7 +48,7 @@ ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Ve
 }
 
 Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double degrees) {
-  return Eigen::AngleAxisd(degrees * 3.14159265358979323846 / 180.0, axis.normalized())
+  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized())
       .toRotationMatrix();
 }
 
