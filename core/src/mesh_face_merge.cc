@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/predicates.h"
 #include "mesh_import_internal.h"
@@ -82,9 +83,8 @@ std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
     if (!matched) {
       grid.ForEachNearSegment(a, b, mesh.tolerance, [&](int v) {
         if (v == edge.first || v == edge.second) return;
-        const Vector3 ab = b - a;
-        const double t = (mesh.vertices[v] - a).dot(ab) / ab.squaredNorm();
-        if (t > 0.0 && t < 1.0 && (a + t * ab - mesh.vertices[v]).norm() <= mesh.tolerance) {
+        double t = 0.0;
+        if (PointBetweenSegmentEnds(mesh.vertices[v], a, b, mesh.tolerance, &t)) {
           on_edge.emplace_back(t, v);
         }
       });
@@ -145,7 +145,7 @@ std::vector<Loop> ChainLoops(const TriangleMesh& mesh, const std::vector<Directe
         const Vector2& next = pts[boundary[candidate].second];
         double angle = std::atan2(Orient2d(pts[at], pts[from], next),
                                   (pts[from] - pts[at]).dot(next - pts[at]));
-        if (angle <= 0.0) angle += 2.0 * M_PI;
+        if (angle <= 0.0) angle += 2.0 * kPi;
         if (angle > best_angle) {
           best_angle = angle;
           best = candidate;

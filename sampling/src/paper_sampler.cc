@@ -7,17 +7,15 @@
 
 #include <Eigen/SVD>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
-#include "cfplan/core/validity.h"
 #include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/projection.h"
 #include "cfplan/sampling/sampling_tolerances.h"
 
 namespace cfplan::sampling_internal {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A unit vector orthogonal to unit n.
 Eigen::Vector3d AnyOrthogonal(const Eigen::Vector3d& n) {
@@ -179,55 +177,6 @@ std::optional<Candidate> HybridLoop(SamplerState& s, SampleStrategy strategy, Dr
 
 }  // namespace
 
-SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in,
-                           RandomGenerator& rng_in, SampleStats& stats_in)
-    : pair(pair_in), request(request_in), rng(rng_in), stats(stats_in) {
-  tables_A = BuildTables(pair.moving());
-  tables_B = BuildTables(pair.fixed());
-  events.pair = &pair;
-  events.tables_A = &tables_A;
-  events.tables_B = &tables_B;
-  events.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
-  limit = pair.moving().diagonal() + pair.fixed().diagonal();
-  projection_translation = kProjectionInitialTranslation * pair.moving().diagonal();
-  projection_rotation = kProjectionInitialRotation;
-}
-
-bool SamplerState::IsValid(const Eigen::Isometry3d& X_BA) const {
-  return IsValidConfiguration(pair, request.cf, X_BA, request.globally_valid);
-}
-
-const EventContext& SamplerState::Events(const PrincipalContact* anchor1,
-                                         const PrincipalContact* anchor2,
-                                         const PrincipalContact* exclude,
-                                         const PrincipalContact* exclude_b) {
-  std::array<ElementRef, 8> key;  // absent arguments stay at index -1
-  int k = 0;
-  for (const PrincipalContact* pc : {anchor1, anchor2, exclude, exclude_b}) {
-    if (pc) {
-      key[k] = pc->a;
-      key[k + 1] = pc->b;
-    }
-    k += 2;
-  }
-  auto [it, added] = contexts_.try_emplace(key, events);
-  EventContext& ctx = it->second;
-  if (added) {
-    if (anchor1) ctx.AddAnchor(*anchor1);
-    if (anchor2) ctx.AddAnchor(*anchor2);
-    if (exclude) {
-      ctx.exclude_A.push_back(ClosureOf(pair.moving(), exclude->a));
-      ctx.exclude_B.push_back(ClosureOf(pair.fixed(), exclude->b));
-    }
-    if (exclude_b) ctx.exclude_B.push_back(ClosureOf(pair.fixed(), exclude_b->b));
-  }
-  return ctx;
-}
-
-PcGeometry SamplerState::Geometry(const PrincipalContact& pc, const Eigen::Isometry3d& X_BA) {
-  return ComputePcGeometry(pair, tables_A, tables_B, pc, X_BA, rng);
-}
-
 // ---------------------------------------------------------------------------------------------
 // Single PC (§3.1)
 
@@ -368,22 +317,6 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
 // ---------------------------------------------------------------------------------------------
 // Two PCs (§3.2)
 
-const char* TwoPcKindName(TwoPcKind kind) {
-  switch (kind) {
-    case TwoPcKind::kParallelTwoPoints: return "parallel CPs, two point PCs";
-    case TwoPcKind::kParallelCollinear: return "parallel CPs, collinear contact points/lines";
-    case TwoPcKind::kParallelOther: return "parallel CPs, other";
-    case TwoPcKind::kTwoPlanes: return "two plane PCs";
-    case TwoPcKind::kLinePlane: return "line PC and plane PC";
-    case TwoPcKind::kTwoNonParallelLines: return "two non-parallel line PCs";
-    case TwoPcKind::kPointPlane: return "point PC and plane PC";
-    case TwoPcKind::kTwoParallelLines: return "two parallel line PCs";
-    case TwoPcKind::kPointLine: return "point PC and line PC";
-    case TwoPcKind::kTwoPoints: return "two point PCs";
-  }
-  return "?";
-}
-
 TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
                         const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const ContactClass c1 = pc1.contact_class(), c2 = pc2.contact_class();
@@ -454,7 +387,7 @@ std::vector<int> AxesOf(TwoPcKind kind) {
 
 Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
                         const Eigen::Vector3d& v_B, double limit) {
-  return FreeTranslationInterval(events, X_BA, v_B, limit);
+  return FreeTranslationIntervals(events, X_BA, v_B, limit).anchored;
 }
 
 namespace {
@@ -512,8 +445,7 @@ Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::
 }
 
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
-                                    const PrincipalContact& pc1, const PrincipalContact& pc2,
-                                    TwoPcKind kind) {
+                                    const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const Eigen::Isometry3d& X = C.X_BA;
   const SampleStrategy strategy = s.request.strategy;
   const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X);
@@ -578,7 +510,6 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     r.normalize();
     c = g1.p_B;
   }
-  (void)kind;
   // Both PCs hold throughout: the axis passes through both.
   const Interval iv = FindAngleRange(s.Events(&pc1, &pc2), X, r, c);
   return Candidate{Orthonormalized(RotateAbout(X, r, c, UniformIn(iv, s.rng))), false,
@@ -598,7 +529,7 @@ std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3
   }
   Candidate C = Trans2PC(s, X_seed, v, pc1, pc2);
   for (int l : AxesOf(kind)) {
-    std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2, kind);
+    std::optional<Candidate> next = Rotate1Dof(s, l, C, pc1, pc2);
     if (!next) return std::nullopt;
     C = *next;
   }
