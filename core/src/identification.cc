@@ -24,6 +24,7 @@ using internal::BvhRootsWithin;
 using internal::VisitNearTrianglePairs;
 
 using IndexPair = std::pair<int, int>;
+using Triangle = std::array<Eigen::Vector3d, 3>;
 
 // The candidate reach of the broad phase, relative to the contact tolerance: the predicates
 // accept points within the tolerance of an element in the plane and across it, so two touching
@@ -138,34 +139,57 @@ class TouchFinder {
     if (nA * nB > kMaxDirectTrianglePairs) {
       VisitNearTrianglePairs(*mesh_A_.bvh, context_.X_BA(), *mesh_B_.bvh, reach_,
                              [&](int ta, int tb) {
-                               if (!Separated(ta, tb)) near.emplace_back(ta, tb);
+                               if (!Separated(ta, PlacedTriangle(ta), tb)) {
+                                 near.emplace_back(ta, tb);
+                               }
                                return false;
                              });
       return;
     }
+    // A's triangles placed, then B's triangles near A's box, then the pairs.
+    std::vector<Triangle>& placed_A = scratch_.placed_A;
+    std::vector<Eigen::AlignedBox3d>& boxes_A = scratch_.boxes_A;
+    std::vector<int>& near_B = scratch_.near_B;
+    placed_A.clear();
+    boxes_A.clear();
+    Eigen::AlignedBox3d box_A;
     for (std::size_t ta = 0; ta < nA; ++ta) {
+      placed_A.push_back(PlacedTriangle(static_cast<int>(ta)));
       Eigen::AlignedBox3d box;
-      for (VertexIndex v : mesh_A_.triangles[ta]) box.extend(context_.p_BvA(v));
-      box = Grown(box, reach_);
-      for (std::size_t tb = 0; tb < nB; ++tb) {
-        if (box.intersects(mesh_B_.part_boxes[tb]) && !Separated(ta, tb)) {
-          near.emplace_back(static_cast<int>(ta), static_cast<int>(tb));
+      for (const Eigen::Vector3d& p : placed_A.back()) box.extend(p);
+      boxes_A.push_back(Grown(box, reach_));
+      box_A.extend(boxes_A.back());
+    }
+    near_B.clear();
+    for (std::size_t tb = 0; tb < nB; ++tb) {
+      if (box_A.intersects(mesh_B_.part_boxes[tb])) near_B.push_back(static_cast<int>(tb));
+    }
+    for (std::size_t ta = 0; ta < nA; ++ta) {
+      for (int tb : near_B) {
+        if (boxes_A[ta].intersects(mesh_B_.part_boxes[tb]) &&
+            !Separated(static_cast<int>(ta), placed_A[ta], tb)) {
+          near.emplace_back(static_cast<int>(ta), tb);
         }
       }
     }
   }
 
-  // True when triangle ta of A lies wholly farther than the reach on one side of the plane of
-  // tb's face, or tb of B of that of ta's face: then none of their elements touch.
-  bool Separated(int ta, int tb) const {
+  // Triangle ta of A, placed in B.
+  Triangle PlacedTriangle(int ta) const {
+    const std::array<VertexIndex, 3>& v = mesh_A_.triangles[ta];
+    return {context_.p_BvA(v[0]), context_.p_BvA(v[1]), context_.p_BvA(v[2])};
+  }
+
+  // True when triangle ta of A (placed: p_B) lies wholly farther than the reach on one side of
+  // the plane of tb's face, or tb of B of that of ta's face: then none of their elements touch.
+  bool Separated(int ta, const Triangle& p_B, int tb) const {
     auto beyond = [this](const std::array<double, 3>& d) {
       return (d[0] > reach_ && d[1] > reach_ && d[2] > reach_) ||
              (d[0] < -reach_ && d[1] < -reach_ && d[2] < -reach_);
     };
     const Face& fb = B_.face(mesh_B_.triangle_face[tb]);
-    const std::array<VertexIndex, 3>& va = mesh_A_.triangles[ta];
     std::array<double, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = fb.n_P.dot(context_.p_BvA(va[k])) - fb.offset;
+    for (int k = 0; k < 3; ++k) d[k] = fb.n_P.dot(p_B[k]) - fb.offset;
     if (beyond(d)) return true;
     const int fa = mesh_A_.triangle_face[ta];
     const Eigen::Vector3d n = context_.n_BfA(fa);
@@ -325,6 +349,9 @@ class TouchFinder {
   // configuration in the samplers' inner loops).
   struct Scratch {
     std::vector<IndexPair> near;
+    std::vector<Triangle> placed_A;
+    std::vector<Eigen::AlignedBox3d> boxes_A;
+    std::vector<int> near_B;
     NearElements A, B;
   };
   static thread_local Scratch scratch_;

@@ -16,11 +16,13 @@
 #include "cfplan/core/predicates.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
+#include "containment.h"
 #include "near_triangle_pairs.h"
 
 namespace cfplan {
 namespace {
 
+using internal::ClearPointInside;
 using internal::VisitNearTrianglePairs;
 using Vec3 = Eigen::Vector3d;
 
@@ -438,64 +440,6 @@ std::optional<DepthFeature> DeepCrossing(FacePlacer& A, FaceIndex fa, FacePlacer
     }
   }
   return deepest;
-}
-
-// Solid angle of triangle (a, b, c) seen from the origin, signed by orientation (Van Oosterom
-// and Strackee, 1983).
-double SolidAngle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double la = a.norm(), lb = b.norm(), lc = c.norm();
-  const double numerator = a.dot(b.cross(c));
-  const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-  return 2.0 * std::atan2(numerator, denominator);
-}
-
-// Where q (in B's frame) lies relative to the closed polyhedron P placed by X: on its surface
-// (within tol), or inside or outside by the winding number (sum of solid angles / 4 pi).
-enum class PointLocation { kOnSurface, kInside, kOutside };
-
-PointLocation Locate(const Vec3& q, const Polyhedron& P, const Eigen::Isometry3d& X,
-                     const Eigen::AlignedBox3d& box, double tol) {
-  if (box.exteriorDistance(q) > tol) return PointLocation::kOutside;
-  double solid_angle = 0.0;
-  for (const Face& face : P.faces()) {
-    for (const auto& t : face.triangles) {
-      const std::array<Vec3, 3> p = {X * P.vertex(t[0]).p_P, X * P.vertex(t[1]).p_P,
-                                     X * P.vertex(t[2]).p_P};
-      if (PointTriangleDistance(q, p) <= tol) return PointLocation::kOnSurface;
-      solid_angle += SolidAngle(p[0] - q, p[1] - q, p[2] - q);
-    }
-  }
-  // The winding number of a closed oriented surface is an integer: 1 inside, 0 outside.
-  return solid_angle > 2.0 * M_PI ? PointLocation::kInside : PointLocation::kOutside;
-}
-
-// Sample points of P placed by X: its vertices and the centroids of its face triangles.
-std::vector<Vec3> SamplePoints(const Polyhedron& P, const Eigen::Isometry3d& X) {
-  std::vector<Vec3> points;
-  for (const Vertex& v : P.vertices()) points.push_back(X * v.p_P);
-  for (const Face& face : P.faces()) {
-    for (const auto& t : face.triangles) {
-      points.push_back(X * ((P.vertex(t[0]).p_P + P.vertex(t[1]).p_P + P.vertex(t[2]).p_P) / 3.0));
-    }
-  }
-  return points;
-}
-
-// The first sample point of `inner` (placed by X_inner) that is off the surface of `outer`
-// (placed by X_outer), when it lies inside `outer`, in outer's frame. Without boundary crossings,
-// the boundary of `inner` is inside, outside or on that of `outer`, so one such point decides.
-std::optional<Vec3> ClearPointInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
-                                     const Polyhedron& outer, const Eigen::Isometry3d& X_outer,
-                                     double tol) {
-  Eigen::AlignedBox3d box;
-  for (const Vertex& v : outer.vertices()) box.extend(X_outer * v.p_P);
-  for (const Vec3& q : SamplePoints(inner, X_inner)) {
-    const PointLocation location = Locate(q, outer, X_outer, box, tol);
-    if (location == PointLocation::kOnSurface) continue;
-    if (location == PointLocation::kOutside) return std::nullopt;
-    return X_outer.inverse(Eigen::Isometry) * q;
-  }
-  return std::nullopt;
 }
 
 }  // namespace
