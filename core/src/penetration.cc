@@ -17,90 +17,18 @@
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
 #include "containment.h"
+#include "face_placer.h"
 #include "near_triangle_pairs.h"
 
 namespace cfplan {
 namespace {
 
 using internal::ClearPointInside;
+using internal::FacePlacer;
+using internal::Place;
+using internal::PlacedTriangle;
 using internal::VisitNearTrianglePairs;
 using Vec3 = Eigen::Vector3d;
-
-// A triangle of a part in B's frame with its bounding box, for pairwise classification.
-struct PlacedTriangle {
-  OrientedTriangle triangle;
-  Eigen::AlignedBox3d box;
-};
-
-// Triangle i of a part's mesh, placed by X (the part's frame to B's frame).
-PlacedTriangle Place(const Polyhedron& P, const TriangleMesh& mesh, int i,
-                     const Eigen::Isometry3d& X) {
-  PlacedTriangle placed;
-  for (int k = 0; k < 3; ++k) {
-    placed.triangle.p_F[k] = X * P.vertex(mesh.triangles[i][k]).p_P;
-    placed.box.extend(placed.triangle.p_F[k]);
-  }
-  placed.triangle.on_face_boundary = mesh.on_face_boundary[i];
-  return placed;
-}
-
-// The triangles of faces of one part in B's frame: a moving part's faces are placed by X (with
-// their normals and boxes) once per query, on first use; a fixed part's (X = identity) are the
-// mesh's own.
-class FacePlacer {
- public:
-  // Places the moving part's triangles by X.
-  FacePlacer(const Polyhedron& P, const TriangleMesh& mesh, const Eigen::Isometry3d& X)
-      : P_(P), mesh_(mesh), X_(X), placed_(P.num_faces(), false), fixed_(false) {}
-  // The fixed part's triangles, as stored.
-  FacePlacer(const Polyhedron& P, const TriangleMesh& mesh)
-      : P_(P), mesh_(mesh), X_(Eigen::Isometry3d::Identity()), fixed_(true) {}
-  // Face f's triangles, placed: [first, last) of triangle().
-  std::pair<int, int> Range(FaceIndex f) {
-    const int first = mesh_.first_triangle[f.value()];
-    const int last = mesh_.first_triangle[f.value() + 1];
-    if (!fixed_ && !placed_[f.value()]) {
-      placed_[f.value()] = true;
-      if (triangles_.empty()) {
-        triangles_.resize(mesh_.triangles.size());
-        normals_.resize(mesh_.triangles.size());
-        face_boxes_.resize(P_.num_faces());
-      }
-      Eigen::AlignedBox3d face_box;
-      for (int i = first; i < last; ++i) {
-        triangles_[i] = Place(P_, mesh_, i, X_);
-        normals_[i] = X_.linear() * mesh_.triangle_normals[i];
-        face_box.extend(triangles_[i].box);
-      }
-      face_boxes_[f.value()] = face_box;
-    }
-    return {first, last};
-  }
-  // Valid after Range(face of triangle i).
-  const OrientedTriangle& triangle(int i) const {
-    return fixed_ ? mesh_.part_triangles[i] : triangles_[i].triangle;
-  }
-  const Eigen::AlignedBox3d& box(int i) const {
-    return fixed_ ? mesh_.part_boxes[i] : triangles_[i].box;
-  }
-  const Eigen::Vector3d& normal(int i) const {
-    return fixed_ ? mesh_.triangle_normals[i] : normals_[i];
-  }
-  // Valid after Range(f).
-  const Eigen::AlignedBox3d& face_box(FaceIndex f) const {
-    return fixed_ ? mesh_.face_boxes[f.value()] : face_boxes_[f.value()];
-  }
-
- private:
-  const Polyhedron& P_;
-  const TriangleMesh& mesh_;
-  Eigen::Isometry3d X_;
-  std::vector<bool> placed_;
-  bool fixed_;
-  std::vector<PlacedTriangle> triangles_;
-  std::vector<Eigen::Vector3d> normals_;
-  std::vector<Eigen::AlignedBox3d> face_boxes_;
-};
 
 // Gate of the penetration tests, relative to the contact tolerance: triangle pairs that cross by
 // this much (TrianglesCross) are candidates, and the depth of the overlap there decides. Below
@@ -261,21 +189,14 @@ bool InNormalCone(const Vec3& n1, const Vec3& n2, const Vec3& v) {
   return n1.cross(v).dot(axis) >= -kConeSlack && v.cross(n2).dot(axis) >= -kConeSlack;
 }
 
-// The depth of the overlap where triangle ta of A (placed by X_BA) crosses triangle tb of B:
-// the largest of the depth inside B of ta's vertices, the depth inside A of tb's vertices, and
-// the depth inside one part of the middle of an edge of the other's triangle where it passes
-// over the first's, and the distance between a polyhedron edge of ta and one of tb that pass
-// through each other. An overlap of two polyhedral surfaces is deepest at such features; the
-// depth is the translation that would undo it there.
-DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
-  const Polyhedron& A = q.pair.moving();
+// CrossingDepth's part at a concave edge of B: the depth behind tb's face of the part of ta (or
+// of one of its edges) that lies in the plane of the edge's other face.
+void AddOverhangDepth(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
   const Polyhedron& B = q.pair.fixed();
-  const ContactPair::CollisionData& data = q.pair.collision_data();
-  const TriangleMesh& mesh_A = data.moving;
-  const TriangleMesh& mesh_B = data.fixed;
-  DepthFeature deepest;
-  auto consider = [&](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
-    if (depth > deepest.depth) deepest = {depth, a, b, p_B};
+  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
+  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
+  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
   };
   // Across a concave edge g of B (a side of tb), the plane of g's other face f runs inside B:
   // the part of ta (or of one of its edges) lying in that plane beyond g is as deep inside B as
@@ -323,6 +244,18 @@ DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
                ElementRef::Edge(g), x0);
     }
   }
+}
+
+// CrossingDepth's parts at coplanar faces (the thinner solid's depth) and at the triangles'
+// vertices (their depth inside the other part).
+void AddCoplanarAndVertexDepths(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
+  const Polyhedron& A = q.pair.moving();
+  const Polyhedron& B = q.pair.fixed();
+  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
+  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
+  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
+  };
   if (const std::optional<Vec3> c = CoplanarOverlapPoint(q, ta, tb)) {
     // Faces in one plane with the same orientation: both solids lie behind it, and overlap as
     // deep as the thinner of them is there.
@@ -349,6 +282,17 @@ DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
                ElementRef::Vertex(w.value()), q_B);
     }
   }
+}
+
+// CrossingDepth's part at the triangles' edges passing over the other triangle.
+void AddEdgeOverDepths(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
+  const Polyhedron& A = q.pair.moving();
+  const Polyhedron& B = q.pair.fixed();
+  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
+  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
+  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
+  };
   // Edges of one triangle passing behind the other: the middle of the part of the edge over
   // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
   for (int k = 0; k < 3; ++k) {
@@ -375,6 +319,17 @@ DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
       }
     }
   }
+}
+
+// CrossingDepth's part at two convex edges passing through each other.
+void AddEdgeThroughEdgeDepth(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
+  const Polyhedron& A = q.pair.moving();
+  const Polyhedron& B = q.pair.fixed();
+  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
+  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
+  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
+  };
   const double sin_parallel = std::sin(q.pair.tolerances().angle);
   const double tol = q.pair.tolerances().length;
   for (int k = 0; k < 3; ++k) {
@@ -410,6 +365,20 @@ DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
       consider(c.distance, ElementRef::Edge(ea), ElementRef::Edge(eb), c.q);
     }
   }
+}
+
+// The depth of the overlap where triangle ta of A (placed by X_BA) crosses triangle tb of B:
+// the largest of the depth inside B of ta's vertices, the depth inside A of tb's vertices, and
+// the depth inside one part of the middle of an edge of the other's triangle where it passes
+// over the first's, and the distance between a polyhedron edge of ta and one of tb that pass
+// through each other. An overlap of two polyhedral surfaces is deepest at such features; the
+// depth is the translation that would undo it there.
+DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
+  DepthFeature deepest;
+  AddOverhangDepth(q, ta, tb, &deepest);
+  AddCoplanarAndVertexDepths(q, ta, tb, &deepest);
+  AddEdgeOverDepths(q, ta, tb, &deepest);
+  AddEdgeThroughEdgeDepth(q, ta, tb, &deepest);
   return deepest;
 }
 

@@ -214,7 +214,8 @@ void AddContactEvents(const EventContext& ctx, const MotionElements<typename Mot
 // moving in the plane of B's face past B's concave boundary edge, which enters B, needs the
 // vertex-on-edge-line events. Crossing a concave edge starts with a vertex of one part reaching
 // it, or with the edge's own end reaching an edge of the other part. `motion.InPlane` selects
-// the edges that can move in such a plane.
+// the edges that can move in such a plane. As for the contact events, a pair is tried only when
+// the bounds of its elements under the motion meet (an edge's bound holds its ends').
 template <typename Motion>
 void AddConcaveEdgeEvents(const MotionElements<typename Motion::Bound>& el, Motion& motion) {
   const Polyhedron& A = el.A;
@@ -225,13 +226,18 @@ void AddConcaveEdgeEvents(const MotionElements<typename Motion::Bound>& el, Moti
     const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
     const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
     for (int v = 0; v < A.num_vertices(); ++v) {
-      if (!el.out_A.vertex(v)) motion.VertexOfAOnEdgeOfB(el.q_A[v], p0, p1);
+      if (!el.out_A.vertex(v) && motion.MayMeet(el.vertex_A[v], el.edge_B[eb])) {
+        motion.VertexOfAOnEdgeOfB(el.q_A[v], p0, p1);
+      }
     }
     for (int ea = 0; ea < A.num_edges(); ++ea) {
       const Edge& edge_a = A.edge(EdgeIndex(ea));
       const Eigen::Vector3d& q0 = el.q_A[edge_a.v0.value()];
       const Eigen::Vector3d& q1 = el.q_A[edge_a.v1.value()];
-      if (el.out_A.edge(ea) || !motion.InPlane(q1 - q0)) continue;
+      if (el.out_A.edge(ea) || !motion.InPlane(q1 - q0) ||
+          !motion.MayMeet(el.edge_A[ea], el.edge_B[eb])) {
+        continue;
+      }
       for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
         if (!el.out_B.vertex(end.value())) motion.VertexOfBOnEdgeOfA(B.vertex(end).p_P, q0, q1);
       }
@@ -243,11 +249,16 @@ void AddConcaveEdgeEvents(const MotionElements<typename Motion::Bound>& el, Moti
     const Eigen::Vector3d& q1 = el.q_A[edge_a.v1.value()];
     if (edge_a.convex || el.out_A.edge(ea) || !motion.InPlane(q1 - q0)) continue;
     for (int v = 0; v < B.num_vertices(); ++v) {
-      if (!el.out_B.vertex(v)) motion.VertexOfBOnEdgeOfA(B.vertex(VertexIndex(v)).p_P, q0, q1);
+      if (!el.out_B.vertex(v) && motion.MayMeet(el.edge_A[ea], el.vertex_B[v])) {
+        motion.VertexOfBOnEdgeOfA(B.vertex(VertexIndex(v)).p_P, q0, q1);
+      }
     }
     for (int eb = 0; eb < B.num_edges(); ++eb) {
       const Edge& edge_b = B.edge(EdgeIndex(eb));
-      if (el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P)) continue;
+      if (el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P) ||
+          !motion.MayMeet(el.edge_A[ea], el.edge_B[eb])) {
+        continue;
+      }
       for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
         if (!el.out_A.vertex(end.value())) {
           motion.VertexOfAOnEdgeOfB(el.q_A[end.value()], B.vertex(edge_b.v0).p_P,
