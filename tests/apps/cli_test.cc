@@ -362,6 +362,17 @@ TEST(CfplanBench, CoreReportsImportAndIdentifyRows) {
   for (const json& pose : cube["poses"]) labels.push_back(pose["label"]);
   EXPECT_THAT(labels, ::testing::UnorderedElementsAre("goal", "start", "free", "tilted on an edge",
                                                       "tilted on a vertex"));
+  // The scale rows: each generated part rests on one vertex on the slab's top face (B.f5), and
+  // nothing touches at the free pose.
+  ASSERT_EQ(result["identify_generated"].size(), 6u);
+  for (const json& row : result["identify_generated"]) {
+    const std::string cf = row["cf"];
+    EXPECT_EQ(cf.rfind("A.v", 0), 0u) << row["mesh"] << ": " << cf;
+    EXPECT_NE(cf.find("-B.f5"), std::string::npos) << row["mesh"] << ": " << cf;
+    EXPECT_EQ(cf.find('+'), std::string::npos) << row["mesh"] << ": " << cf;
+    EXPECT_GT(row["contact_us"].get<double>(), 0.0);
+    EXPECT_GT(row["free_us"].get<double>(), 0.0);
+  }
 }
 
 }  // namespace

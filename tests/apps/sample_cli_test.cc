@@ -217,5 +217,28 @@ TEST(CfplanBenchSample, JsonRowsHaveTheRequiredKeys) {
   }
 }
 
+// The scale rows: v-f and f-f samples on generated parts of ~100 to ~10k faces, each sample
+// judged by CheckConfiguration (valid_fraction), the ratio 1 on each family's smallest part.
+TEST(CfplanBenchSample, ScaleRowsSampleEveryPartValidly) {
+  const auto r = RunCfplan({"bench", "sample", "--scale", "--json", "--count", "5", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rows.size(), 6u);  // icospheres and tori of ~100, 1k and 10k faces
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const nlohmann::json& row = rows[k];
+    if (k % 3 != 0) {
+      EXPECT_GT(row["faces"], rows[k - 1]["faces"]) << row["mesh"];
+    }
+    for (const char* type : {"v-f", "f-f"}) {
+      SCOPED_TRACE(row["mesh"].get<std::string>() + " " + type);
+      EXPECT_EQ(row[type]["samples"], 5);
+      EXPECT_EQ(row[type]["valid_fraction"], 1.0);
+      if (k % 3 == 0) {
+        EXPECT_EQ(row[type]["ratio"], 1.0);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cfplan
