@@ -53,9 +53,10 @@ std::vector<Eigen::Vector3d> SamplePoints(const Polyhedron& P, const Eigen::Isom
 
 }  // namespace
 
-std::optional<Eigen::Vector3d> ClearPointInside(const Polyhedron& inner, const Eigen::Isometry3d& X_inner,
-                                     const Polyhedron& outer, const Eigen::Isometry3d& X_outer,
-                                     double tol) {
+std::optional<Eigen::Vector3d> ClearPointInside(const Polyhedron& inner,
+                                                const Eigen::Isometry3d& X_inner,
+                                                const Polyhedron& outer,
+                                                const Eigen::Isometry3d& X_outer, double tol) {
   Eigen::AlignedBox3d box;
   for (const Vertex& v : outer.vertices()) box.extend(X_outer * v.p_P);
   for (const Eigen::Vector3d& q : SamplePoints(inner, X_inner)) {

@@ -189,197 +189,195 @@ bool InNormalCone(const Vec3& n1, const Vec3& n2, const Vec3& v) {
   return n1.cross(v).dot(axis) >= -kConeSlack && v.cross(n2).dot(axis) >= -kConeSlack;
 }
 
-// CrossingDepth's part at a concave edge of B: the depth behind tb's face of the part of ta (or
-// of one of its edges) that lies in the plane of the edge's other face.
-void AddOverhangDepth(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
-  const Polyhedron& B = q.pair.fixed();
-  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
-  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
-  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
-    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
-  };
-  // Across a concave edge g of B (a side of tb), the plane of g's other face f runs inside B:
-  // the part of ta (or of one of its edges) lying in that plane beyond g is as deep inside B as
-  // it is behind tb's face. (Nothing else measures a face or an edge of A lying on a face of B
-  // and reaching over its concave boundary, in the plane.)
-  const double tol_overhang = q.pair.tolerances().length;
-  std::array<Vec3, 3> placed;
-  for (int k = 0; k < 3; ++k) placed[k] = q.X_BA * mesh_A.part_triangles[ta].p_F[k];
-  for (int l = 0; l < 3; ++l) {
-    const int g = mesh_B.triangle_edges[tb][l];
-    if (g < 0 || B.edge(EdgeIndex(g)).convex) continue;
-    const Edge& edge_g = B.edge(EdgeIndex(g));
-    const FaceIndex own = mesh_B.triangle_face[tb];
-    const Face& behind = B.face(own);
-    const Face& plane = B.face(edge_g.left == own ? edge_g.right : edge_g.left);
-    const Vec3& g0 = B.vertex(edge_g.v0).p_P;
-    const Vec3& g1 = B.vertex(edge_g.v1).p_P;
-    auto in_plane = [&](const Vec3& x) {
-      return std::abs(plane.n_P.dot(x) - plane.offset) <= tol_overhang;
-    };
-    auto depth_of = [&](const Vec3& x) { return behind.offset - behind.n_P.dot(x); };
-    // The points of segment [x0, x1] within g's extent: their deepest behind tb's face.
-    auto segment_depth = [&](const Vec3& x0, const Vec3& x1) {
-      const Vec3 w = edge_g.direction_P;
-      const double s0 = w.dot(x0 - g0), s1 = w.dot(x1 - g0), length = w.dot(g1 - g0);
-      double lo = 0.0, hi = 1.0;
-      if (s0 == s1) {
-        if (s0 < 0.0 || s0 > length) return 0.0;
-      } else {
-        const double t_start = (0.0 - s0) / (s1 - s0), t_end = (length - s0) / (s1 - s0);
-        lo = std::max(lo, std::min(t_start, t_end));
-        hi = std::min(hi, std::max(t_start, t_end));
-        if (lo > hi) return 0.0;
-      }
-      return std::max(depth_of(x0 + lo * (x1 - x0)), depth_of(x0 + hi * (x1 - x0)));
-    };
-    const bool whole = in_plane(placed[0]) && in_plane(placed[1]) && in_plane(placed[2]);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& x0 = placed[k];
-      const Vec3& x1 = placed[(k + 1) % 3];
-      if (!(whole || (mesh_A.triangle_edges[ta][k] >= 0 && in_plane(x0) && in_plane(x1)))) continue;
-      consider(segment_depth(x0, x1),
-               whole ? ElementRef::Face(mesh_A.triangle_face[ta].value())
-                     : ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
-               ElementRef::Edge(g), x0);
-    }
-  }
-}
-
-// CrossingDepth's parts at coplanar faces (the thinner solid's depth) and at the triangles'
-// vertices (their depth inside the other part).
-void AddCoplanarAndVertexDepths(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
-  const Polyhedron& A = q.pair.moving();
-  const Polyhedron& B = q.pair.fixed();
-  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
-  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
-  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
-    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
-  };
-  if (const std::optional<Vec3> c = CoplanarOverlapPoint(q, ta, tb)) {
-    // Faces in one plane with the same orientation: both solids lie behind it, and overlap as
-    // deep as the thinner of them is there.
-    const Vec3 into = -mesh_B.triangle_normals[tb];
-    const double tol = q.pair.tolerances().length;
-    const double depth = std::min(RayDepth(mesh_B, *c, into, tol),
-                                  RayDepth(mesh_A, q.X_AB * *c, q.X_AB.linear() * into, tol));
-    consider(depth, ElementRef::Face(mesh_A.triangle_face[ta].value()),
-             ElementRef::Face(mesh_B.triangle_face[tb].value()), *c);
-  }
-  for (int k = 0; k < 3; ++k) {
-    const VertexIndex v = mesh_A.triangles[ta][k];
-    const Vec3 p_B = q.X_BA * A.vertex(v).p_P;
-    const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, p_B);
-    if (in_B.triangle >= 0) {
-      consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Vertex(v.value()),
-               ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), p_B);
-    }
-    const VertexIndex w = mesh_B.triangles[tb][k];
-    const Vec3& q_B = B.vertex(w).p_P;
-    const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, q.X_AB * q_B);
-    if (in_A.triangle >= 0) {
-      consider(DepthInside(in_A, mesh_A, q.star_A), ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
-               ElementRef::Vertex(w.value()), q_B);
-    }
-  }
-}
-
-// CrossingDepth's part at the triangles' edges passing over the other triangle.
-void AddEdgeOverDepths(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
-  const Polyhedron& A = q.pair.moving();
-  const Polyhedron& B = q.pair.fixed();
-  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
-  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
-  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
-    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
-  };
-  // Edges of one triangle passing behind the other: the middle of the part of the edge over
-  // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
-  for (int k = 0; k < 3; ++k) {
-    if (mesh_A.triangle_edges[ta][k] >= 0) {
-      const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
-      const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
-      if (const std::optional<Vec3> mid = MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F,
-                                                     mesh_B.triangle_normals[tb])) {
-        const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
-        consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
-                 ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), *mid);
-      }
-    }
-    if (mesh_B.triangle_edges[tb][k] >= 0) {
-      const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
-      const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
-      if (const std::optional<Vec3> mid = MiddleOver(q.X_AB * q0, q.X_AB * q1,
-                                                     mesh_A.part_triangles[ta].p_F,
-                                                     mesh_A.triangle_normals[ta])) {
-        const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
-        consider(DepthInside(in_A, mesh_A, q.star_A),
-                 ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
-                 ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *mid);
-      }
-    }
-  }
-}
-
-// CrossingDepth's part at two convex edges passing through each other.
-void AddEdgeThroughEdgeDepth(const DepthQuery& q, int ta, int tb, DepthFeature* deepest) {
-  const Polyhedron& A = q.pair.moving();
-  const Polyhedron& B = q.pair.fixed();
-  const TriangleMesh& mesh_A = q.pair.collision_data().moving;
-  const TriangleMesh& mesh_B = q.pair.collision_data().fixed;
-  auto consider = [deepest](double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
-    if (depth > deepest->depth) *deepest = {depth, a, b, p_B};
-  };
-  const double sin_parallel = std::sin(q.pair.tolerances().angle);
-  const double tol = q.pair.tolerances().length;
-  for (int k = 0; k < 3; ++k) {
-    const int ea = mesh_A.triangle_edges[ta][k];
-    if (ea < 0) continue;
-    const Edge& edge_A = A.edge(EdgeIndex(ea));
-    const Vec3 p0 = q.X_BA * A.vertex(edge_A.v0).p_P, p1 = q.X_BA * A.vertex(edge_A.v1).p_P;
-    for (int l = 0; l < 3; ++l) {
-      const int eb = mesh_B.triangle_edges[tb][l];
-      if (eb < 0) continue;
-      const Edge& edge_B = B.edge(EdgeIndex(eb));
-      const Vec3& q0 = B.vertex(edge_B.v0).p_P;
-      const Vec3& q1 = B.vertex(edge_B.v1).p_P;
-      if ((p1 - p0).normalized().cross((q1 - q0).normalized()).norm() <= sin_parallel) continue;
-      const SegmentClosestPoints c = ClosestPointsOfSegments(p0, p1, q0, q1);
-      if (!(c.s > 0.0 && c.s < 1.0 && c.t > 0.0 && c.t < 1.0) || !(c.distance > 0.0)) continue;
-      // Two convex edges pass through each other by `distance` when m, from A's edge to B's,
-      // points into A and out of B (-m among the normals of A's faces at its edge, m among B's):
-      // the wedges of their faces then overlap in the tetrahedron whose corners are where each
-      // edge crosses the other edge's two face planes, and only the plane of normal m, with A
-      // moved back by the distance, separates them. That holds where the faces and edges are
-      // there: every corner on its edge and in its face. (A convex edge cannot cross a concave
-      // one at a point without penetrating already; vertex and edge-middle depths cover them.)
-      if (!edge_A.convex || !edge_B.convex) continue;
-      const Vec3 m = (c.q - c.p) / c.distance;
-      const Eigen::Matrix3d R_BA = q.X_BA.linear();
-      if (!InNormalCone(R_BA * A.face(edge_A.left).n_P, R_BA * A.face(edge_A.right).n_P, -m) ||
-          !InNormalCone(B.face(edge_B.left).n_P, B.face(edge_B.right).n_P, m) ||
-          !CrossesFacesNear(B, mesh_B, edge_B, p0, p1, tol) ||
-          !CrossesFacesNear(A, mesh_A, edge_A, q.X_AB * q0, q.X_AB * q1, tol)) {
-        continue;
-      }
-      consider(c.distance, ElementRef::Edge(ea), ElementRef::Edge(eb), c.q);
-    }
-  }
-}
-
 // The depth of the overlap where triangle ta of A (placed by X_BA) crosses triangle tb of B:
 // the largest of the depth inside B of ta's vertices, the depth inside A of tb's vertices, and
 // the depth inside one part of the middle of an edge of the other's triangle where it passes
 // over the first's, and the distance between a polyhedron edge of ta and one of tb that pass
 // through each other. An overlap of two polyhedral surfaces is deepest at such features; the
 // depth is the translation that would undo it there.
-DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
+// One CrossingDepth query: the triangles, their parts and meshes, and the deepest feature so far.
+struct CrossingDepthSearch {
+  DepthFeature Deepest() {
+    AddOverhangDepth();
+    AddCoplanarAndVertexDepths();
+    AddEdgeOverDepths();
+    AddEdgeThroughEdgeDepth();
+    return deepest;
+  }
+
+  void Consider(double depth, ElementRef a, ElementRef b, const Vec3& p_B) {
+    if (depth > deepest.depth) deepest = {depth, a, b, p_B};
+  }
+
+  // CrossingDepth's part at a concave edge of B: the depth behind tb's face of the part of ta (or
+  // of one of its edges) that lies in the plane of the edge's other face.
+  void AddOverhangDepth() {
+    // Across a concave edge g of B (a side of tb), the plane of g's other face f runs inside B:
+    // the part of ta (or of one of its edges) lying in that plane beyond g is as deep inside B as
+    // it is behind tb's face. (Nothing else measures a face or an edge of A lying on a face of B
+    // and reaching over its concave boundary, in the plane.)
+    const double tol_overhang = q.pair.tolerances().length;
+    std::array<Vec3, 3> placed;
+    for (int k = 0; k < 3; ++k) placed[k] = q.X_BA * mesh_A.part_triangles[ta].p_F[k];
+    for (int l = 0; l < 3; ++l) {
+      const int g = mesh_B.triangle_edges[tb][l];
+      if (g < 0 || B.edge(EdgeIndex(g)).convex) continue;
+      const Edge& edge_g = B.edge(EdgeIndex(g));
+      const FaceIndex own = mesh_B.triangle_face[tb];
+      const Face& behind = B.face(own);
+      const Face& plane = B.face(edge_g.left == own ? edge_g.right : edge_g.left);
+      const Vec3& g0 = B.vertex(edge_g.v0).p_P;
+      const Vec3& g1 = B.vertex(edge_g.v1).p_P;
+      auto in_plane = [&](const Vec3& x) {
+        return std::abs(plane.n_P.dot(x) - plane.offset) <= tol_overhang;
+      };
+      auto depth_of = [&](const Vec3& x) { return behind.offset - behind.n_P.dot(x); };
+      // The points of segment [x0, x1] within g's extent: their deepest behind tb's face.
+      auto segment_depth = [&](const Vec3& x0, const Vec3& x1) {
+        const Vec3 w = edge_g.direction_P;
+        const double s0 = w.dot(x0 - g0), s1 = w.dot(x1 - g0), length = w.dot(g1 - g0);
+        double lo = 0.0, hi = 1.0;
+        if (s0 == s1) {
+          if (s0 < 0.0 || s0 > length) return 0.0;
+        } else {
+          const double t_start = (0.0 - s0) / (s1 - s0), t_end = (length - s0) / (s1 - s0);
+          lo = std::max(lo, std::min(t_start, t_end));
+          hi = std::min(hi, std::max(t_start, t_end));
+          if (lo > hi) return 0.0;
+        }
+        return std::max(depth_of(x0 + lo * (x1 - x0)), depth_of(x0 + hi * (x1 - x0)));
+      };
+      const bool whole = in_plane(placed[0]) && in_plane(placed[1]) && in_plane(placed[2]);
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& x0 = placed[k];
+        const Vec3& x1 = placed[(k + 1) % 3];
+        const bool edge_in_plane =
+            mesh_A.triangle_edges[ta][k] >= 0 && in_plane(x0) && in_plane(x1);
+        if (!whole && !edge_in_plane) continue;
+        Consider(segment_depth(x0, x1),
+                 whole ? ElementRef::Face(mesh_A.triangle_face[ta].value())
+                       : ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
+                 ElementRef::Edge(g), x0);
+      }
+    }
+  }
+
+  // CrossingDepth's parts at coplanar faces (the thinner solid's depth) and at the triangles'
+  // vertices (their depth inside the other part).
+  void AddCoplanarAndVertexDepths() {
+    if (const std::optional<Vec3> c = CoplanarOverlapPoint(q, ta, tb)) {
+      // Faces in one plane with the same orientation: both solids lie behind it, and overlap as
+      // deep as the thinner of them is there.
+      const Vec3 into = -mesh_B.triangle_normals[tb];
+      const double tol = q.pair.tolerances().length;
+      const double depth = std::min(RayDepth(mesh_B, *c, into, tol),
+                                    RayDepth(mesh_A, q.X_AB * *c, q.X_AB.linear() * into, tol));
+      Consider(depth, ElementRef::Face(mesh_A.triangle_face[ta].value()),
+               ElementRef::Face(mesh_B.triangle_face[tb].value()), *c);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const VertexIndex v = mesh_A.triangles[ta][k];
+      const Vec3 p_B = q.X_BA * A.vertex(v).p_P;
+      const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, p_B);
+      if (in_B.triangle >= 0) {
+        Consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Vertex(v.value()),
+                 ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), p_B);
+      }
+      const VertexIndex w = mesh_B.triangles[tb][k];
+      const Vec3& q_B = B.vertex(w).p_P;
+      const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, q.X_AB * q_B);
+      if (in_A.triangle >= 0) {
+        Consider(DepthInside(in_A, mesh_A, q.star_A),
+                 ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
+                 ElementRef::Vertex(w.value()), q_B);
+      }
+    }
+  }
+
+  // CrossingDepth's part at the triangles' edges passing over the other triangle.
+  void AddEdgeOverDepths() {
+    // Edges of one triangle passing behind the other: the middle of the part of the edge over
+    // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
+    for (int k = 0; k < 3; ++k) {
+      if (mesh_A.triangle_edges[ta][k] >= 0) {
+        const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
+        const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
+        if (const std::optional<Vec3> mid = MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F,
+                                                       mesh_B.triangle_normals[tb])) {
+          const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
+          Consider(DepthInside(in_B, mesh_B, q.star_B),
+                   ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
+                   ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), *mid);
+        }
+      }
+      if (mesh_B.triangle_edges[tb][k] >= 0) {
+        const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
+        const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
+        if (const std::optional<Vec3> mid = MiddleOver(q.X_AB * q0, q.X_AB * q1,
+                                                       mesh_A.part_triangles[ta].p_F,
+                                                       mesh_A.triangle_normals[ta])) {
+          const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
+          Consider(DepthInside(in_A, mesh_A, q.star_A),
+                   ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
+                   ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *mid);
+        }
+      }
+    }
+  }
+
+  // CrossingDepth's part at two convex edges passing through each other.
+  void AddEdgeThroughEdgeDepth() {
+    const double sin_parallel = std::sin(q.pair.tolerances().angle);
+    const double tol = q.pair.tolerances().length;
+    for (int k = 0; k < 3; ++k) {
+      const int ea = mesh_A.triangle_edges[ta][k];
+      if (ea < 0) continue;
+      const Edge& edge_A = A.edge(EdgeIndex(ea));
+      const Vec3 p0 = q.X_BA * A.vertex(edge_A.v0).p_P, p1 = q.X_BA * A.vertex(edge_A.v1).p_P;
+      for (int l = 0; l < 3; ++l) {
+        const int eb = mesh_B.triangle_edges[tb][l];
+        if (eb < 0) continue;
+        const Edge& edge_B = B.edge(EdgeIndex(eb));
+        const Vec3& q0 = B.vertex(edge_B.v0).p_P;
+        const Vec3& q1 = B.vertex(edge_B.v1).p_P;
+        if ((p1 - p0).normalized().cross((q1 - q0).normalized()).norm() <= sin_parallel) continue;
+        const SegmentClosestPoints c = ClosestPointsOfSegments(p0, p1, q0, q1);
+        if (!(c.s > 0.0 && c.s < 1.0 && c.t > 0.0 && c.t < 1.0) || !(c.distance > 0.0)) continue;
+        // Two convex edges pass through each other by `distance` when m, from A's edge to B's,
+        // points into A and out of B (-m among the normals of A's faces at its edge, m among B's):
+        // the wedges of their faces then overlap in the tetrahedron whose corners are where each
+        // edge crosses the other edge's two face planes, and only the plane of normal m, with A
+        // moved back by the distance, separates them. That holds where the faces and edges are
+        // there: every corner on its edge and in its face. (A convex edge cannot cross a concave
+        // one at a point without penetrating already; vertex and edge-middle depths cover them.)
+        if (!edge_A.convex || !edge_B.convex) continue;
+        const Vec3 m = (c.q - c.p) / c.distance;
+        const Eigen::Matrix3d R_BA = q.X_BA.linear();
+        if (!InNormalCone(R_BA * A.face(edge_A.left).n_P, R_BA * A.face(edge_A.right).n_P, -m) ||
+            !InNormalCone(B.face(edge_B.left).n_P, B.face(edge_B.right).n_P, m) ||
+            !CrossesFacesNear(B, mesh_B, edge_B, p0, p1, tol) ||
+            !CrossesFacesNear(A, mesh_A, edge_A, q.X_AB * q0, q.X_AB * q1, tol)) {
+          continue;
+        }
+        Consider(c.distance, ElementRef::Edge(ea), ElementRef::Edge(eb), c.q);
+      }
+    }
+  }
+
+  const DepthQuery& q;
+  const int ta, tb;
+  const Polyhedron& A;
+  const Polyhedron& B;
+  const TriangleMesh& mesh_A;
+  const TriangleMesh& mesh_B;
   DepthFeature deepest;
-  AddOverhangDepth(q, ta, tb, &deepest);
-  AddCoplanarAndVertexDepths(q, ta, tb, &deepest);
-  AddEdgeOverDepths(q, ta, tb, &deepest);
-  AddEdgeThroughEdgeDepth(q, ta, tb, &deepest);
-  return deepest;
+};
+
+DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
+  const ContactPair::CollisionData& data = q.pair.collision_data();
+  CrossingDepthSearch search{q, ta, tb, q.pair.moving(), q.pair.fixed(), data.moving,
+                             data.fixed, {}};
+  return search.Deepest();
 }
 
 // The deepest overlap (deeper than `depth_threshold`) where a triangle of face fa of A crosses
