@@ -2,8 +2,6 @@
 // Private to cfplan_core: the triangles of a part's faces placed in B's frame on first use, for
 // the penetration tests (core/src/penetration.cc).
 
-#include <algorithm>
-#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -12,6 +10,7 @@
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
+#include "stamped_set.h"
 
 namespace cfplan::internal {
 
@@ -33,27 +32,22 @@ inline PlacedTriangle Place(const Polyhedron& P, const TriangleMesh& mesh, int i
   return placed;
 }
 
-// FacePlacer's storage: the placed faces' triangles, in the order placed; per face (valid where
-// its stamp is the query's) where they start and the face's box. Kept per thread between queries.
+// FacePlacer's storage, kept per thread between queries: the placed faces' triangles in the
+// order placed, and per placed face (those in `is_placed`) where they start and the face's box.
 struct PlacedFaceStore {
   std::vector<PlacedTriangle> triangles;
   std::vector<Eigen::Vector3d> normals;
-  std::vector<std::uint32_t> stamp;
+  StampedSet is_placed;
   std::vector<int> start;
   std::vector<Eigen::AlignedBox3d> face_boxes;
-  std::uint32_t generation = 0;
 
   void Reset(int faces) {
     triangles.clear();
     normals.clear();
-    if (static_cast<int>(stamp.size()) < faces) {
-      stamp.resize(faces, 0);
+    is_placed.Clear(faces);
+    if (static_cast<int>(start.size()) < faces) {
       start.resize(faces);
       face_boxes.resize(faces);
-    }
-    if (++generation == 0) {  // wrapped: no stale stamp may match
-      std::fill(stamp.begin(), stamp.end(), 0);
-      generation = 1;
     }
   }
 };
@@ -82,8 +76,7 @@ class FacePlacer {
   std::pair<int, int> Range(FaceIndex f) {
     const int first = mesh_.first_triangle[f.value()];
     const int last = mesh_.first_triangle[f.value() + 1];
-    if (!fixed_ && store_.stamp[f.value()] != store_.generation) {
-      store_.stamp[f.value()] = store_.generation;
+    if (!fixed_ && store_.is_placed.Insert(f.value())) {
       store_.start[f.value()] = static_cast<int>(store_.triangles.size());
       Eigen::AlignedBox3d face_box;
       for (int i = first; i < last; ++i) {

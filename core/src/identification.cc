@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "cfplan/core/error.h"
 #include "collision_data.h"
 #include "near_triangle_pairs.h"
+#include "stamped_set.h"
 #include "touch_context.h"
 
 namespace cfplan {
@@ -21,6 +21,7 @@ namespace {
 
 using internal::TouchContext;
 using internal::BvhRootsWithin;
+using internal::StampedSet;
 using internal::VisitNearTrianglePairs;
 
 using IndexPair = std::pair<int, int>;
@@ -41,40 +42,31 @@ Eigen::AlignedBox3d Grown(Eigen::AlignedBox3d box, double by) {
   return box;
 }
 
-// Distinct ids in the order added, with constant-time membership; reused across queries (a
-// stamp per id says whether it belongs to the current set).
+// Distinct ids in the order added, with constant-time membership; reused across queries.
 class IdSet {
  public:
   // Empties the set for ids in [0, universe).
   void Reset(int universe) {
-    if (static_cast<int>(stamp_.size()) < universe) {
-      stamp_.resize(universe, 0);
-      slot_.resize(universe);
-    }
-    if (++generation_ == 0) {  // wrapped: no stale stamp may match
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      generation_ = 1;
-    }
+    members_.Clear(universe);
+    if (static_cast<int>(slot_.size()) < universe) slot_.resize(universe);
     ids.clear();
   }
   void Add(int id) {
-    if (stamp_[id] == generation_) return;
-    stamp_[id] = generation_;
+    if (!members_.Insert(id)) return;
     slot_[id] = static_cast<int>(ids.size());
     ids.push_back(id);
   }
   // The position of `id` in `ids`.
   int Slot(int id) const {
-    CFPLAN_DEMAND(stamp_[id] == generation_, "element ", id, " is not in the set");
+    CFPLAN_DEMAND(members_.Contains(id), "element ", id, " is not in the set");
     return slot_[id];
   }
 
   std::vector<int> ids;
 
  private:
-  std::vector<std::uint32_t> stamp_;
+  StampedSet members_;
   std::vector<int> slot_;
-  std::uint32_t generation_ = 0;
 };
 
 // The elements of one part near the other at a pose, placed in B's frame, with their boxes grown

@@ -3,14 +3,14 @@
 // FCL's BVHs (built once per pair, in each part's frame) propose the triangle pairs of A and B
 // that come within a distance, so a query's cost follows the few elements near the other part.
 
-#include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
 #include <fcl/fcl.h>
+
+#include "stamped_set.h"
 
 namespace cfplan::internal {
 
@@ -76,12 +76,11 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
   const Eigen::Vector3d T = X_AB.translation();
   // Per-thread buffers kept between calls (identification runs in the samplers' inner loops),
   // moved out for the call, so that a nested call gets its own: the descent's stack, and B's
-  // placed nodes (valid where their stamp is this call's).
+  // nodes placed in A's frame (those in `is_placed`).
   struct Buffers {
     std::vector<std::pair<int, int>> stack;
     std::vector<PlacedBox> placed;
-    std::vector<std::uint32_t> stamp;
-    std::uint32_t generation = 0;
+    StampedSet is_placed;
   };
   thread_local Buffers spare;
   Buffers buffers = std::move(spare);
@@ -90,19 +89,10 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
     ~GiveBack() { spare = std::move(buffers); }
   } give_back{buffers};
   const std::size_t nodes_B = static_cast<std::size_t>(bvh_B.getNumBVs());
-  if (buffers.stamp.size() < nodes_B) {
-    buffers.stamp.resize(nodes_B, 0);
-    buffers.placed.resize(nodes_B);
-  }
-  if (++buffers.generation == 0) {  // wrapped: no stale stamp may match
-    std::fill(buffers.stamp.begin(), buffers.stamp.end(), 0);
-    buffers.generation = 1;
-  }
+  if (buffers.placed.size() < nodes_B) buffers.placed.resize(nodes_B);
+  buffers.is_placed.Clear(nodes_B);
   auto placed = [&](int j) -> const PlacedBox& {
-    if (buffers.stamp[j] != buffers.generation) {
-      buffers.stamp[j] = buffers.generation;
-      buffers.placed[j] = Place(R, T, bvh_B.getBV(j).bv.obb);
-    }
+    if (buffers.is_placed.Insert(j)) buffers.placed[j] = Place(R, T, bvh_B.getBV(j).bv.obb);
     return buffers.placed[j];
   };
   std::vector<std::pair<int, int>>& stack = buffers.stack;
