@@ -215,7 +215,8 @@ class TouchFinder {
       const Edge& edge = P.edge(EdgeIndex(e));
       const Eigen::Vector3d& p0 = out.Position(edge.v0);
       const Eigen::Vector3d& p1 = out.Position(edge.v1);
-      out.edge_boxes.push_back(Grown(Eigen::AlignedBox3d(p0.cwiseMin(p1), p0.cwiseMax(p1)), tol_));
+      const Eigen::AlignedBox3d box(p0.cwiseMin(p1), p0.cwiseMax(p1));
+      out.edge_boxes.push_back(Grown(box, tol_));
     }
     out.face_boxes.clear();
     out.n_B.clear();
