@@ -3,9 +3,11 @@
 # budget: scripts/fuzz.sh [SECONDS per target, default 60], as many targets at once as cores.
 #   CFPLAN_FUZZ_TARGETS="scenario cf"   run only these targets (default: all, see tests/fuzz/)
 #   CFPLAN_FUZZ_RUNS=N                  stop each target after N executions instead of SECONDS
+#   CFPLAN_FUZZ_TIMEOUT=S               a single input slower than S s (wall) fails (default 10;
+#                                       raise it for a long run beside other work, e.g. under nice)
 # The corpus of each target is build-fuzz/corpus/<target>: the committed seeds of
 # tests/fuzz/corpus/<target>, the matching files of data/ and what earlier runs found. A crash,
-# leak, timeout (10 s) or broken invariant stops the script with a non-zero exit; the input is in
+# leak, timeout or broken invariant stops the script with a non-zero exit; the input is in
 # build-fuzz/artifacts/<target>/. Once the bug is fixed, commit the input to
 # tests/fuzz/regressions/<target>/ (replayed by fuzz_replay_tests in every test build).
 set -euo pipefail
@@ -60,8 +62,8 @@ run_target() {  # run_target TARGET: 0 when it ran its budget without a finding
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=tests/fuzz/lsan_suppressions.txt \
   timeout --signal=KILL "$watchdog" \
-    "build-fuzz/tests/fuzz/fuzz_$target" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target/" \
+    "build-fuzz/tests/fuzz/fuzz_$target" "${budget[@]}" -timeout="${CFPLAN_FUZZ_TIMEOUT:-10}" \
+      -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target/" \
       "build-fuzz/corpus/$target" > "$log" 2>&1
 }
 for target in $targets; do

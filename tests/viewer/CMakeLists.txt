@@ -9,10 +9,10 @@ if(NOT DEFINED Python3_EXECUTABLE)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()
 set(viewer_work ${CMAKE_CURRENT_BINARY_DIR})
-# The instrumented build checks the same paths on 30/40-CF graphs (the full ones take minutes).
+# The instrumented build checks the page in the browser on a 30-CF graph (the full one takes
+# minutes).
 if(CFPLAN_SANITIZE)
   set(browser_arguments --max-nodes 30)
-  set(size_arguments --max-nodes 40)
 endif()
 # The screenshot this test takes is the one committed as apps/viewer/screenshot.png.
 add_test(NAME viewer_browser
@@ -22,11 +22,15 @@ add_test(NAME viewer_browser
 set_tests_properties(viewer_browser PROPERTIES LABELS viewer TIMEOUT 600 COST 500
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
-# Sizes with the default (full) graphs in the optimised build. (COST: the two longest tests of
-# the suite start first and run beside the rest.)
-add_test(NAME viewer_sizes
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/size_test.py
-          --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data
-          --work ${viewer_work}/sizes ${size_arguments})
-set_tests_properties(viewer_sizes PROPERTIES LABELS viewer TIMEOUT 900 COST 1000
-  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# Sizes with the default (full) graphs, in the optimised build only: a page's size does not depend
+# on the instrumentation, and the plan, graph and view paths it runs are checked under the
+# sanitizers by the CLI tests and viewer_browser (under ASan it took ten minutes, a third of CI).
+# (COST: the two longest tests of the suite start first and run beside the rest.)
+if(NOT CFPLAN_SANITIZE)
+  add_test(NAME viewer_sizes
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/size_test.py
+            --cfplan $<TARGET_FILE:cfplan> --data ${PROJECT_SOURCE_DIR}/data
+            --work ${viewer_work}/sizes)
+  set_tests_properties(viewer_sizes PROPERTIES LABELS viewer TIMEOUT 900 COST 1000
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
