@@ -1,7 +1,7 @@
 // `cfplan bench plan SCENARIO [--runs N] [--time-budget T] [--start-pose P] [--goal-pose P]
 //  [--log FILE] [--json]`: cfplan's planner (compliant when the scenario says so or with
 // --compliant) and, in the same process on the same start, goal and time budget, OMPL's
-// RRTConnect in free SE(3) — what a user would reach for otherwise — with FCL collision
+// RRTConnect in free SE(3) — what a user would reach for otherwise — with exact collision
 // checking. Per planner: success rate, median and 90th-percentile time, path length, CFs in the
 // sequence; and OMPL's benchmark log format (--log) for ompl_benchmark_statistics and Planner
 // Arena. Not part of the library's API: benchmark code lives here.
@@ -123,8 +123,8 @@ void SetState(const Eigen::Isometry3d& X, ob::State* state) {
 }
 
 // OMPL's RRTConnect in SE(3). A state is valid when A and B do not overlap (HasGlobalOverlap:
-// FCL's BVH collision query proposes triangle pairs, classified exactly so that touching is
-// allowed; FCL's own mesh collision reports the start and goal, which touch, as colliding).
+// the parts' triangle hierarchies propose triangle pairs, classified exactly so that touching is
+// allowed; FCL's mesh collision would report the start and goal, which touch, as colliding).
 class RrtConnectBaseline {
  public:
   RrtConnectBaseline(const ContactPair& pair, const Eigen::Isometry3d& X_start,

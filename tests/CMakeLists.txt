@@ -25,6 +25,8 @@ foreach(module core sampling graph planning apps)
     gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
   endif()
 endforeach()
+# White-box tests of cfplan_core's private acceleration structures (core/src/*.h).
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
 # `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
 add_subdirectory(viewer)

@@ -1,16 +1,15 @@
 #pragma once
-// Private to cfplan_core: FCL acceleration data of a ContactPair (keeps FCL out of public headers).
+// Private to cfplan_core: the acceleration data of a ContactPair (kept out of public headers).
 
 #include <array>
 #include <memory>
 #include <vector>
 
-#include <fcl/fcl.h>
-
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/predicates.h"
 #include "cfplan/core/triangle_contact.h"
+#include "triangle_bvh.h"
 
 namespace cfplan {
 
@@ -29,13 +28,13 @@ struct FacePlanePolygon {
   Eigen::AlignedBox2d box;
 };
 
-/// The triangles of one part's face triangulations, as an FCL BVH plus the map back to faces,
+/// The triangles of one part's face triangulations, with their hierarchy and the map back to faces,
 /// and the faces' plane polygons (built once per pair, shared by every query).
 struct TriangleMesh {
   /// face_polygons[f]: face f in its plane.
   std::vector<FacePlanePolygon> face_polygons;
-  /// BVH over all face triangles, in the part's own frame.
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
+  /// The hierarchy over all face triangles, in the part's own frame.
+  internal::TriangleBvh bvh;
   /// triangles[i]: the vertex indices of triangle i (as in Face::triangles).
   std::vector<std::array<VertexIndex, 3>> triangles;
   /// on_face_boundary[i][k]: the edge from vertex k to k + 1 of triangle i lies on its face's

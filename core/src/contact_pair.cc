@@ -61,10 +61,6 @@ void AddPseudonormals(const Polyhedron& P, TriangleMesh& mesh) {
 
 TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   TriangleMesh mesh;
-  std::vector<fcl::Vector3d> points;
-  points.reserve(P.num_vertices());
-  for (const Vertex& v : P.vertices()) points.push_back(v.p_P);
-  std::vector<fcl::Triangle> triangles;
   mesh.first_triangle.reserve(P.num_faces() + 1);
   for (int f = 0; f < P.num_faces(); ++f) {
     mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
@@ -81,7 +77,6 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
       mesh.on_face_boundary.push_back({IsLoopEdge(face, t[0], t[1]), IsLoopEdge(face, t[1], t[2]),
                                        IsLoopEdge(face, t[2], t[0])});
       mesh.triangle_face.push_back(FaceIndex(f));
-      triangles.emplace_back(t[0].value(), t[1].value(), t[2].value());
     }
   }
   mesh.first_triangle.push_back(static_cast<int>(mesh.triangles.size()));
@@ -112,10 +107,10 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   for (int v = 0; v < P.num_vertices(); ++v) {
     mesh.vertex_stars.push_back(StarFaces(P, ElementRef::Vertex(v)));
   }
-  mesh.bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  mesh.bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-  mesh.bvh->addSubModel(points, triangles);
-  mesh.bvh->endModel();
+  std::vector<std::array<Eigen::Vector3d, 3>> corners;
+  corners.reserve(mesh.part_triangles.size());
+  for (const OrientedTriangle& t : mesh.part_triangles) corners.push_back(t.p_F);
+  mesh.bvh = internal::TriangleBvh(corners, mesh.triangle_face);
   return mesh;
 }
 

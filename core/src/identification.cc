@@ -83,9 +83,9 @@ struct NearElements {
 };
 
 // Finds every touching element pair of A and B at one pose that is not dominated by another
-// touching pair. The triangle pairs of A and B within reach of each other (FCL's BVHs) give the
-// elements of each part that can touch the other; only those are placed and classified, so the
-// cost follows the contact, not the parts' sizes.
+// touching pair. The triangle pairs of A and B within reach of each other (the parts'
+// hierarchies) give the elements of each part that can touch the other; only those are placed and
+// classified, so the cost follows the contact, not the parts' sizes.
 //
 // Pairs are visited by decreasing total dimension (f-f; e-f, f-e; v-f, f-v, e-e; v-e, e-v; v-v):
 // a pair can only be dominated by a pair of higher total dimension, so a candidate already
@@ -126,10 +126,10 @@ class TouchFinder {
   void NearTriangles() {
     std::vector<IndexPair>& near = scratch_.near;
     near.clear();
-    if (!BvhRootsWithin(*mesh_A_.bvh, context_.X_BA(), *mesh_B_.bvh, reach_)) return;
+    if (!BvhRootsWithin(mesh_A_, context_.X_BA(), mesh_B_, reach_)) return;
     const std::size_t nA = mesh_A_.triangles.size(), nB = mesh_B_.triangles.size();
     if (nA * nB > kMaxDirectTrianglePairs) {
-      VisitNearTrianglePairs(*mesh_A_.bvh, context_.X_BA(), *mesh_B_.bvh, reach_,
+      VisitNearTrianglePairs(mesh_A_, context_.X_BA(), mesh_B_, reach_,
                              [&](int ta, int tb) {
                                if (!Separated(ta, PlacedTriangle(ta), tb)) {
                                  near.emplace_back(ta, tb);

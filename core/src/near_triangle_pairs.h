@@ -1,37 +1,35 @@
 #pragma once
 // Private to cfplan_core: the broad phase shared by identification and the penetration tests.
-// FCL's BVHs (built once per pair, in each part's frame) propose the triangle pairs of A and B
-// that come within a distance, so a query's cost follows the few elements near the other part.
+// The parts' TriangleBvh hierarchies (built once per pair, in each part's frame) propose the
+// triangle pairs of A and B that come within a distance, so a query's cost follows the few
+// elements near the other part.
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <fcl/fcl.h>
 
+#include "collision_data.h"
 #include "stamped_set.h"
+#include "triangle_bvh.h"
 
 namespace cfplan::internal {
 
-// An oriented box of B placed in A's frame: its axes (columns) and centre, its half extents.
-struct PlacedBox {
-  Eigen::Matrix3d axes;
-  Eigen::Vector3d center;
-  Eigen::Vector3d extent;
-};
-
-inline PlacedBox Place(const Eigen::Matrix3d& R, const Eigen::Vector3d& T, const fcl::OBBd& box) {
-  return {R * box.axis, R * box.To + T, box.extent};
+// The box placed by the rigid motion (R, T).
+inline OrientedBox Place(const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
+                         const OrientedBox& box) {
+  return {R * box.axes, R * box.center + T, box.extent};
 }
 
-// True unless the oriented box of A (the OBB part of FCL's OBBRSS) and B's placed box are
-// farther apart than `reach`: A's box grown by `reach` on every side is tested for overlap with
-// B's by the fifteen separating axes (Gottschalk et al. 1996; as FCL's obbDisjoint, with the
-// same slack on the rotation's entries against rounding).
-inline bool BoxesWithin(const fcl::OBBd& box_A, const PlacedBox& box_B, double reach) {
-  const Eigen::Matrix3d M = box_A.axis.transpose() * box_B.axes;  // B's axes in A's box
-  const Eigen::Vector3d t = box_A.axis.transpose() * (box_B.center - box_A.To);
+// True unless box_A and box_B (in one frame) are farther apart than `reach`: A's box grown by
+// `reach` on every side is tested for overlap with B's by the fifteen separating axes
+// (Gottschalk et al. 1996; as FCL's obbDisjoint, with the same slack on the rotation's entries
+// against rounding).
+inline bool BoxesWithin(const OrientedBox& box_A, const OrientedBox& box_B, double reach) {
+  const Eigen::Matrix3d M = box_A.axes.transpose() * box_B.axes;  // B's axes in A's box
+  const Eigen::Vector3d t = box_A.axes.transpose() * (box_B.center - box_A.center);
   const Eigen::Vector3d a = box_A.extent.array() + reach;
   const Eigen::Vector3d& b = box_B.extent;
   const Eigen::Matrix3d M_abs = M.cwiseAbs().array() + 1e-6;
@@ -54,24 +52,42 @@ inline bool BoxesWithin(const fcl::OBBd& box_A, const PlacedBox& box_B, double r
   return true;
 }
 
-// True unless the root boxes of the parts' BVHs (A at X_BA) are farther apart than `reach`.
-inline bool BvhRootsWithin(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A, const Eigen::Isometry3d& X_BA,
-                           const fcl::BVHModel<fcl::OBBRSSd>& bvh_B, double reach) {
-  if (bvh_A.getNumBVs() == 0 || bvh_B.getNumBVs() == 0) return false;
-  const Eigen::Isometry3d X_AB = X_BA.inverse();
-  return BoxesWithin(bvh_A.getBV(0).bv.obb,
-                     Place(X_AB.linear(), X_AB.translation(), bvh_B.getBV(0).bv.obb), reach);
+// True unless the triangle (corners in the box's frame) lies wholly beyond `reach` of one of
+// the box's faces: the box's three axes as separating axes.
+inline bool TriangleNearBox(const std::array<Eigen::Vector3d, 3>& corners, const OrientedBox& box,
+                            double reach) {
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d axis = box.axes.col(k);
+    const double c = axis.dot(box.center), e = box.extent[k] + reach;
+    const double d0 = axis.dot(corners[0]) - c, d1 = axis.dot(corners[1]) - c,
+                 d2 = axis.dot(corners[2]) - c;
+    if ((d0 > e && d1 > e && d2 > e) || (d0 < -e && d1 < -e && d2 < -e)) return false;
+  }
+  return true;
 }
 
-// Calls visit(triangle of A, triangle of B) for every pair of BVH leaves whose bounding volumes
-// come within `reach` (BoxesWithin), by a simultaneous descent of both trees. Stops and returns
-// true as soon as visit does. Each node of B the descent meets is placed in A's frame once.
+// True unless the root boxes of the parts' hierarchies (A at X_BA) are farther apart than
+// `reach`.
+inline bool BvhRootsWithin(const TriangleMesh& mesh_A, const Eigen::Isometry3d& X_BA,
+                           const TriangleMesh& mesh_B, double reach) {
+  if (mesh_A.bvh.empty() || mesh_B.bvh.empty()) return false;
+  const Eigen::Isometry3d X_AB = X_BA.inverse(Eigen::Isometry);
+  return BoxesWithin(mesh_A.bvh.node(0).box,
+                     Place(X_AB.linear(), X_AB.translation(), mesh_B.bvh.node(0).box), reach);
+}
+
+// Calls visit(triangle of A, triangle of B) for the triangle pairs of every pair of leaves whose
+// boxes come within `reach` (BoxesWithin), by a simultaneous descent of both hierarchies; of a
+// leaf of several triangles, only those near the other leaf's box (TriangleNearBox). Stops and
+// returns true as soon as visit does. Each node of B the descent meets is placed in A's frame
+// once.
 template <typename Visit>
-bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
-                            const Eigen::Isometry3d& X_BA,
-                            const fcl::BVHModel<fcl::OBBRSSd>& bvh_B, double reach, Visit visit) {
-  if (bvh_A.getNumBVs() == 0 || bvh_B.getNumBVs() == 0) return false;
-  const Eigen::Isometry3d X_AB = X_BA.inverse();
+bool VisitNearTrianglePairs(const TriangleMesh& mesh_A, const Eigen::Isometry3d& X_BA,
+                            const TriangleMesh& mesh_B, double reach, Visit visit) {
+  const TriangleBvh& bvh_A = mesh_A.bvh;
+  const TriangleBvh& bvh_B = mesh_B.bvh;
+  if (bvh_A.empty() || bvh_B.empty()) return false;
+  const Eigen::Isometry3d X_AB = X_BA.inverse(Eigen::Isometry);
   const Eigen::Matrix3d R = X_AB.linear();
   const Eigen::Vector3d T = X_AB.translation();
   // Per-thread buffers kept between calls (identification runs in the samplers' inner loops),
@@ -79,7 +95,7 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
   // nodes placed in A's frame (those in `is_placed`).
   struct Buffers {
     std::vector<std::pair<int, int>> stack;
-    std::vector<PlacedBox> placed;
+    std::vector<OrientedBox> placed;
     StampedSet is_placed;
   };
   thread_local Buffers spare;
@@ -88,31 +104,58 @@ bool VisitNearTrianglePairs(const fcl::BVHModel<fcl::OBBRSSd>& bvh_A,
     Buffers& buffers;
     ~GiveBack() { spare = std::move(buffers); }
   } give_back{buffers};
-  const std::size_t nodes_B = static_cast<std::size_t>(bvh_B.getNumBVs());
+  const std::size_t nodes_B = static_cast<std::size_t>(bvh_B.num_nodes());
   if (buffers.placed.size() < nodes_B) buffers.placed.resize(nodes_B);
   buffers.is_placed.Clear(nodes_B);
-  auto placed = [&](int j) -> const PlacedBox& {
-    if (buffers.is_placed.Insert(j)) buffers.placed[j] = Place(R, T, bvh_B.getBV(j).bv.obb);
+  auto placed = [&](int j) -> const OrientedBox& {
+    if (buffers.is_placed.Insert(j)) buffers.placed[j] = Place(R, T, bvh_B.node(j).box);
     return buffers.placed[j];
+  };
+  // A leaf pair's triangles: those of each leaf near the other's box, when there are several.
+  auto visit_leaves = [&](const BvhNode& leaf_A, const BvhNode& leaf_B, const OrientedBox& box_B) {
+    const int* const begin_A = bvh_A.triangles().data() + leaf_A.begin;
+    const int* const begin_B = bvh_B.triangles().data() + leaf_B.begin;
+    if (leaf_A.count == 1 && leaf_B.count == 1) return visit(*begin_A, *begin_B);
+    std::array<int, TriangleBvh::kLeafTriangles> near_A{}, near_B{};
+    int num_A = 0, num_B = 0;
+    for (const int* ta = begin_A; ta != begin_A + leaf_A.count; ++ta) {
+      if (leaf_A.count == 1 || TriangleNearBox(mesh_A.part_triangles[*ta].p_F, box_B, reach)) {
+        near_A[num_A++] = *ta;
+      }
+    }
+    if (num_A == 0) return false;
+    const OrientedBox box_A = Place(X_BA.linear(), X_BA.translation(), leaf_A.box);
+    for (const int* tb = begin_B; tb != begin_B + leaf_B.count; ++tb) {
+      if (leaf_B.count == 1 || TriangleNearBox(mesh_B.part_triangles[*tb].p_F, box_A, reach)) {
+        near_B[num_B++] = *tb;
+      }
+    }
+    for (int a = 0; a < num_A; ++a) {
+      for (int b = 0; b < num_B; ++b) {
+        if (visit(near_A[a], near_B[b])) return true;
+      }
+    }
+    return false;
   };
   std::vector<std::pair<int, int>>& stack = buffers.stack;
   stack.assign(1, {0, 0});
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
     stack.pop_back();
-    const fcl::BVNode<fcl::OBBRSSd>& node_A = bvh_A.getBV(i);
-    const fcl::BVNode<fcl::OBBRSSd>& node_B = bvh_B.getBV(j);
-    if (!BoxesWithin(node_A.bv.obb, placed(j), reach)) continue;
-    if (node_A.isLeaf() && node_B.isLeaf()) {
-      if (visit(node_A.primitiveId(), node_B.primitiveId())) return true;
+    const BvhNode& node_A = bvh_A.node(i);
+    const BvhNode& node_B = bvh_B.node(j);
+    const OrientedBox& box_B = placed(j);
+    if (!BoxesWithin(node_A.box, box_B, reach)) continue;
+    if (node_A.is_leaf() && node_B.is_leaf()) {
+      if (visit_leaves(node_A, node_B, box_B)) return true;
       continue;
     }
-    if (!node_A.isLeaf() && (node_B.isLeaf() || node_A.bv.size() >= node_B.bv.size())) {
-      stack.emplace_back(node_A.leftChild(), j);
-      stack.emplace_back(node_A.rightChild(), j);
+    if (!node_A.is_leaf() && (node_B.is_leaf() || node_A.size >= node_B.size)) {
+      stack.emplace_back(node_A.right, j);
+      stack.emplace_back(i + 1, j);
     } else {
-      stack.emplace_back(i, node_B.leftChild());
-      stack.emplace_back(i, node_B.rightChild());
+      stack.emplace_back(i, node_B.right);
+      stack.emplace_back(i, j + 1);
     }
   }
   return false;

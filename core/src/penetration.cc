@@ -8,7 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include <fcl/fcl.h>
 #include <spdlog/spdlog.h>
 
 #include "cfplan/core/error.h"
@@ -480,11 +479,11 @@ std::optional<Penetration> Overlap(const ContactPair& pair, const Eigen::Isometr
   const ContactPair::CollisionData& data = pair.collision_data();
   const Eigen::Isometry3d X_AB = X_BA.inverse(Eigen::Isometry);
 
-  // FCL's BVHs propose the candidate triangle pairs: every pair whose bounding volumes come
+  // The hierarchies propose the candidate triangle pairs: every pair whose bounding volumes come
   // within tol (fcl::collide would miss touching-type crossings: coplanar with the same normal,
   // dipping). Each candidate that crosses by the gate has the depth of its overlap measured.
   std::optional<DepthFeature> found;
-  VisitNearTrianglePairs(*data.moving.bvh, X_BA, *data.fixed.bvh, tol, [&](int ta, int tb) {
+  VisitNearTrianglePairs(data.moving, X_BA, data.fixed, tol, [&](int ta, int tb) {
     const FaceIndex fa = data.moving.triangle_face[ta];
     const FaceIndex fb = data.fixed.triangle_face[tb];
     const PlacedTriangle a = Place(A, data.moving, ta, X_BA);

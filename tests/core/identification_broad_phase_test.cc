@@ -1,7 +1,7 @@
-// Identification classifies only the elements of the triangle pairs its broad phase (FCL's BVHs)
-// finds near the other part. Judged here against the definition: every element pair of A and B
-// classified (ClassifyTouch), the dominated ones removed — on curved parts of many faces, at
-// poses where elements of every kind touch, crossing or not.
+// Identification classifies only the elements of the triangle pairs its broad phase (the parts'
+// triangle hierarchies) finds near the other part. Judged here against the definition: every
+// element pair of A and B classified (ClassifyTouch), the dominated ones removed — on curved
+// parts of many faces, at poses where elements of every kind touch, crossing or not.
 
 #include <gtest/gtest.h>
 
