@@ -25,8 +25,10 @@ foreach(module core sampling graph planning apps)
     gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
   endif()
 endforeach()
-# White-box tests of cfplan_core's private acceleration structures (core/src/*.h).
+# White-box tests of private units: cfplan_core's acceleration structures (core/src/*.h) and the
+# sampler's event search (sampling/src/contact_events.h).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(sampling_tests PRIVATE ${PROJECT_SOURCE_DIR}/sampling/src)
 
 # `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
 add_subdirectory(viewer)

@@ -8,9 +8,9 @@
 #include <Eigen/Geometry>
 
 #include "cfplan/core/polyhedron.h"
+#include "cfplan/core/stamped_set.h"
 #include "cfplan/core/triangle_contact.h"
 #include "collision_data.h"
-#include "stamped_set.h"
 
 namespace cfplan::internal {
 

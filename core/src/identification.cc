@@ -11,9 +11,9 @@
 #include <spdlog/spdlog.h>
 
 #include "cfplan/core/error.h"
+#include "cfplan/core/stamped_set.h"
 #include "collision_data.h"
 #include "near_triangle_pairs.h"
-#include "stamped_set.h"
 #include "touch_context.h"
 
 namespace cfplan {
@@ -21,7 +21,6 @@ namespace {
 
 using internal::TouchContext;
 using internal::BvhRootsWithin;
-using internal::StampedSet;
 using internal::VisitNearTrianglePairs;
 
 using IndexPair = std::pair<int, int>;

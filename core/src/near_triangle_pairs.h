@@ -11,8 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include "cfplan/core/stamped_set.h"
 #include "collision_data.h"
-#include "stamped_set.h"
 #include "triangle_bvh.h"
 
 namespace cfplan::internal {
@@ -23,33 +23,48 @@ inline OrientedBox Place(const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
   return {R * box.axes, R * box.center + T, box.extent};
 }
 
-// True unless box_A and box_B (in one frame) are farther apart than `reach`: A's box grown by
-// `reach` on every side is tested for overlap with B's by the fifteen separating axes
-// (Gottschalk et al. 1996; as FCL's obbDisjoint, with the same slack on the rotation's entries
-// against rounding).
-inline bool BoxesWithin(const OrientedBox& box_A, const OrientedBox& box_B, double reach) {
+// True unless box_A, swept along the segment [-s, s], and box_B (all in one frame) are farther
+// apart than `reach`: A's box grown by `reach` on every side is tested for overlap with B's by
+// the fifteen separating axes of the two boxes (Gottschalk et al. 1996; as FCL's obbDisjoint,
+// with the same slack on the rotation's entries against rounding), the sweep adding |L . s| to
+// A's radius on each axis L. kSwept = false leaves the sweep out (s unused).
+template <bool kSwept>
+inline bool SweptBoxesWithin(const OrientedBox& box_A, const OrientedBox& box_B, double reach,
+                             const Eigen::Vector3d& s) {
   const Eigen::Matrix3d M = box_A.axes.transpose() * box_B.axes;  // B's axes in A's box
   const Eigen::Vector3d t = box_A.axes.transpose() * (box_B.center - box_A.center);
   const Eigen::Vector3d a = box_A.extent.array() + reach;
   const Eigen::Vector3d& b = box_B.extent;
   const Eigen::Matrix3d M_abs = M.cwiseAbs().array() + 1e-6;
+  Eigen::Vector3d s_A = Eigen::Vector3d::Zero();  // the sweep in A's box
+  if constexpr (kSwept) s_A = box_A.axes.transpose() * s;
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(t[i]) > a[i] + M_abs.row(i).dot(b)) return false;
+    double radius = a[i] + M_abs.row(i).dot(b);
+    if constexpr (kSwept) radius += std::abs(s_A[i]);
+    if (std::abs(t[i]) > radius) return false;
   }
   for (int j = 0; j < 3; ++j) {
-    if (std::abs(M.col(j).dot(t)) > M_abs.col(j).dot(a) + b[j]) return false;
+    double radius = M_abs.col(j).dot(a) + b[j];
+    if constexpr (kSwept) radius += std::abs(M.col(j).dot(s_A));
+    if (std::abs(M.col(j).dot(t)) > radius) return false;
   }
   for (int i = 0; i < 3; ++i) {
     const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
     for (int j = 0; j < 3; ++j) {
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
       const double distance = std::abs(t[i2] * M(i1, j) - t[i1] * M(i2, j));
-      const double radius = a[i1] * M_abs(i2, j) + a[i2] * M_abs(i1, j) + b[j1] * M_abs(i, j2) +
-                            b[j2] * M_abs(i, j1);
+      double radius = a[i1] * M_abs(i2, j) + a[i2] * M_abs(i1, j) + b[j1] * M_abs(i, j2) +
+                      b[j2] * M_abs(i, j1);
+      if constexpr (kSwept) radius += std::abs(s_A[i2] * M(i1, j) - s_A[i1] * M(i2, j));
       if (distance > radius) return false;
     }
   }
   return true;
+}
+
+// True unless box_A and box_B (in one frame) are farther apart than `reach`.
+inline bool BoxesWithin(const OrientedBox& box_A, const OrientedBox& box_B, double reach) {
+  return SweptBoxesWithin<false>(box_A, box_B, reach, Eigen::Vector3d::Zero());
 }
 
 // True unless the triangle (corners in the box's frame) lies wholly beyond `reach` of one of
@@ -76,16 +91,14 @@ inline bool BvhRootsWithin(const TriangleMesh& mesh_A, const Eigen::Isometry3d& 
                      Place(X_AB.linear(), X_AB.translation(), mesh_B.bvh.node(0).box), reach);
 }
 
-// Calls visit(triangle of A, triangle of B) for the triangle pairs of every pair of leaves whose
-// boxes come within `reach` (BoxesWithin), by a simultaneous descent of both hierarchies; of a
-// leaf of several triangles, only those near the other leaf's box (TriangleNearBox). Stops and
-// returns true as soon as visit does. Each node of B the descent meets is placed in A's frame
-// once.
-template <typename Visit>
-bool VisitNearTrianglePairs(const TriangleMesh& mesh_A, const Eigen::Isometry3d& X_BA,
-                            const TriangleMesh& mesh_B, double reach, Visit visit) {
-  const TriangleBvh& bvh_A = mesh_A.bvh;
-  const TriangleBvh& bvh_B = mesh_B.bvh;
+// The simultaneous descent of A's and B's hierarchies (A at X_BA): a pair of nodes goes on while
+// within(index of A's node, A's node, index of B's node, B's node's box placed in A's frame)
+// holds; for each pair of leaves it reaches,
+// leaves(leaf of A, leaf of B, B's leaf box in A's frame) is called. Stops and returns true as
+// soon as that does. Each node of B the descent meets is placed in A's frame once.
+template <typename Within, typename Leaves>
+bool DescendBoth(const TriangleBvh& bvh_A, const Eigen::Isometry3d& X_BA, const TriangleBvh& bvh_B,
+                 Within within, Leaves leaves) {
   if (bvh_A.empty() || bvh_B.empty()) return false;
   const Eigen::Isometry3d X_AB = X_BA.inverse(Eigen::Isometry);
   const Eigen::Matrix3d R = X_AB.linear();
@@ -111,8 +124,42 @@ bool VisitNearTrianglePairs(const TriangleMesh& mesh_A, const Eigen::Isometry3d&
     if (buffers.is_placed.Insert(j)) buffers.placed[j] = Place(R, T, bvh_B.node(j).box);
     return buffers.placed[j];
   };
-  // A leaf pair's triangles: those of each leaf near the other's box, when there are several.
-  auto visit_leaves = [&](const BvhNode& leaf_A, const BvhNode& leaf_B, const OrientedBox& box_B) {
+  std::vector<std::pair<int, int>>& stack = buffers.stack;
+  stack.assign(1, {0, 0});
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    const BvhNode& node_A = bvh_A.node(i);
+    const BvhNode& node_B = bvh_B.node(j);
+    const OrientedBox& box_B = placed(j);
+    if (!within(i, node_A, j, box_B)) continue;
+    if (node_A.is_leaf() && node_B.is_leaf()) {
+      if (leaves(node_A, node_B, box_B)) return true;
+      continue;
+    }
+    if (!node_A.is_leaf() && (node_B.is_leaf() || node_A.size >= node_B.size)) {
+      stack.emplace_back(node_A.right, j);
+      stack.emplace_back(i + 1, j);
+    } else {
+      stack.emplace_back(i, node_B.right);
+      stack.emplace_back(i, j + 1);
+    }
+  }
+  return false;
+}
+
+// Calls visit(triangle of A, triangle of B) for the triangle pairs of every pair of leaves whose
+// boxes come within `reach` (BoxesWithin); of a leaf of several triangles, only those near the
+// other leaf's box (TriangleNearBox). Stops and returns true as soon as visit does.
+template <typename Visit>
+bool VisitNearTrianglePairs(const TriangleMesh& mesh_A, const Eigen::Isometry3d& X_BA,
+                            const TriangleMesh& mesh_B, double reach, Visit visit) {
+  const TriangleBvh& bvh_A = mesh_A.bvh;
+  const TriangleBvh& bvh_B = mesh_B.bvh;
+  auto within = [reach](int, const BvhNode& node_A, int, const OrientedBox& box_B) {
+    return BoxesWithin(node_A.box, box_B, reach);
+  };
+  auto leaves = [&](const BvhNode& leaf_A, const BvhNode& leaf_B, const OrientedBox& box_B) {
     const int* const begin_A = bvh_A.triangles().data() + leaf_A.begin;
     const int* const begin_B = bvh_B.triangles().data() + leaf_B.begin;
     if (leaf_A.count == 1 && leaf_B.count == 1) return visit(*begin_A, *begin_B);
@@ -137,28 +184,7 @@ bool VisitNearTrianglePairs(const TriangleMesh& mesh_A, const Eigen::Isometry3d&
     }
     return false;
   };
-  std::vector<std::pair<int, int>>& stack = buffers.stack;
-  stack.assign(1, {0, 0});
-  while (!stack.empty()) {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    const BvhNode& node_A = bvh_A.node(i);
-    const BvhNode& node_B = bvh_B.node(j);
-    const OrientedBox& box_B = placed(j);
-    if (!BoxesWithin(node_A.box, box_B, reach)) continue;
-    if (node_A.is_leaf() && node_B.is_leaf()) {
-      if (visit_leaves(node_A, node_B, box_B)) return true;
-      continue;
-    }
-    if (!node_A.is_leaf() && (node_B.is_leaf() || node_A.size >= node_B.size)) {
-      stack.emplace_back(node_A.right, j);
-      stack.emplace_back(i + 1, j);
-    } else {
-      stack.emplace_back(i, node_B.right);
-      stack.emplace_back(i, j + 1);
-    }
-  }
-  return false;
+  return DescendBoth(bvh_A, X_BA, bvh_B, within, leaves);
 }
 
 }  // namespace cfplan::internal

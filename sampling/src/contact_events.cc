@@ -1,40 +1,62 @@
 #include "contact_events.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
+#include "cfplan/core/stamped_set.h"
+#include "cfplan/core/swept_candidates.h"
+#include "cfplan/core/constants.h"
 #include "event_motions.h"
 
 namespace cfplan::sampling_internal {
 namespace {
 
-// The elements of one part that the closures exclude (no storage when there are none).
+// The broad phase lists the element pairs of parts with more edge pairs than this (below it,
+// trying every pair costs less than the descent).
+constexpr double kBroadPhaseEdgePairs = 4096.0;
+// The first window of the motion the broad phase sweeps (radians; for translations, a fraction
+// of A's bounding-box diagonal).
+constexpr double kFirstAngleWindow = 1.0 / 64.0;
+constexpr double kFirstDistanceWindow = 1.0 / 64.0;
+// How many element pairs' bound tests cost as much as one test of two boxes in the broad phase
+// (measured on the generated parts and the Factory round peg).
+constexpr double kPairTestsPerBoxTest = 30.0;
+// The broad phase pays when it lists at most this fraction of all element pairs.
+constexpr double kPaidListFraction = 0.1;
+// Searches of one context with the broad phase before kAuto judges whether it pays.
+constexpr unsigned kBroadPhaseTrials = 16;
+
+// The elements of one part that the closures exclude, marked in sets reused across searches (a
+// search costs the size of the closures, not of the part).
 class Exclusions {
  public:
-  Exclusions(const std::vector<Closure>& closures, const Polyhedron& P) {
-    if (closures.empty()) return;
-    vertex_.assign(P.num_vertices(), 0);
-    edge_.assign(P.num_edges(), 0);
-    face_.assign(P.num_faces(), 0);
+  void Reset(const std::vector<Closure>& closures, const Polyhedron& P,
+             std::array<StampedSet, 3>* sets) {
+    any_ = !closures.empty();
+    sets_ = sets;
+    if (!any_) return;
+    (*sets)[0].Clear(static_cast<std::size_t>(P.num_vertices()));
+    (*sets)[1].Clear(static_cast<std::size_t>(P.num_edges()));
+    (*sets)[2].Clear(static_cast<std::size_t>(P.num_faces()));
     for (const Closure& c : closures) {
-      for (int i : c.vertices) vertex_[i] = 1;
-      for (int i : c.edges) edge_[i] = 1;
-      for (int i : c.faces) face_[i] = 1;
+      for (int i : c.vertices) (*sets)[0].Insert(i);
+      for (int i : c.edges) (*sets)[1].Insert(i);
+      for (int i : c.faces) (*sets)[2].Insert(i);
     }
   }
-  bool vertex(int i) const { return !vertex_.empty() && vertex_[i]; }
-  bool edge(int i) const { return !edge_.empty() && edge_[i]; }
-  bool face(int i) const { return !face_.empty() && face_[i]; }
+  bool vertex(int i) const { return any_ && (*sets_)[0].Contains(i); }
+  bool edge(int i) const { return any_ && (*sets_)[1].Contains(i); }
+  bool face(int i) const { return any_ && (*sets_)[2].Contains(i); }
 
  private:
-  std::vector<char> vertex_, edge_, face_;
+  bool any_ = false;
+  std::array<StampedSet, 3>* sets_ = nullptr;
 };
-
-
 
 // True when p_P (in P's frame) lies on element e of P, boundary included.
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
@@ -104,75 +126,185 @@ bool SkipEdgeEdge(const EventContext& ctx, int ea, int eb, const Eigen::Vector3d
 
 // The elements of both parts at the start of the motion (A's vertices in B), the bounds of each
 // under the motion (two elements can meet during the motion only when their bounds meet), and
-// the elements the context excludes.
-template <typename Bound>
-struct MotionElements {
-  template <typename Motion>
+// the elements the context excludes. Each is computed when first asked for, in per-thread
+// storage reused across searches, so a search costs the elements it looks at.
+template <typename Motion>
+class MotionElements {
+ public:
+  using Bound = typename Motion::Bound;
   MotionElements(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Motion& motion)
-      : A(ctx.pair->moving()), B(ctx.pair->fixed()), out_A(ctx.exclude_A, A),
-        out_B(ctx.exclude_B, B) {
-    q_A.resize(A.num_vertices());
-    for (int i = 0; i < A.num_vertices(); ++i) q_A[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
-    vertex_A.resize(A.num_vertices());
-    edge_A.resize(A.num_edges());
-    face_A.resize(A.num_faces());
-    vertex_B.resize(B.num_vertices());
-    edge_B.resize(B.num_edges());
-    face_B.resize(B.num_faces());
-    for (int i = 0; i < A.num_vertices(); ++i) vertex_A[i] = motion.Point(q_A[i]);
-    for (int i = 0; i < A.num_edges(); ++i) {
-      const Edge& e = A.edge(EdgeIndex(i));
-      edge_A[i] = motion.Segment(q_A[e.v0.value()], q_A[e.v1.value()]);
-    }
-    for (int i = 0; i < A.num_faces(); ++i) {
-      const FacePolygon& poly = ctx.tables_A->faces[i];
-      face_A[i] =
-          motion.FaceBound(A.face(FaceIndex(i)), vertex_A, X_BA * poly.center_P, poly.radius);
-    }
-    for (int i = 0; i < B.num_vertices(); ++i) vertex_B[i] = motion.Point(B.vertex(VertexIndex(i)).p_P);
-    for (int i = 0; i < B.num_edges(); ++i) {
-      const Edge& e = B.edge(EdgeIndex(i));
-      edge_B[i] = motion.Segment(B.vertex(e.v0).p_P, B.vertex(e.v1).p_P);
-    }
-    for (int i = 0; i < B.num_faces(); ++i) {
-      const FacePolygon& poly = ctx.tables_B->faces[i];
-      face_B[i] = motion.FaceBound(B.face(FaceIndex(i)), vertex_B, poly.center_P, poly.radius);
-    }
+      : A(ctx.pair->moving()), B(ctx.pair->fixed()), ctx_(ctx), X_BA_(X_BA), motion_(motion),
+        store_(Spare().in_use ? local_ : Spare()) {
+    store_.in_use = true;
+    out_A.Reset(ctx.exclude_A, A, &store_.excluded_A);
+    out_B.Reset(ctx.exclude_B, B, &store_.excluded_B);
+    Reset(kQ, A.num_vertices());
+    Reset(kVertexA, A.num_vertices());
+    Reset(kEdgeA, A.num_edges());
+    Reset(kFaceA, A.num_faces());
+    Reset(kVertexB, B.num_vertices());
+    Reset(kEdgeB, B.num_edges());
+    Reset(kFaceB, B.num_faces());
   }
+  ~MotionElements() { store_.in_use = false; }
+  // Computes every element's bound now, for a search that pairs all of them (the accessors then
+  // skip the "computed yet?" test).
+  void ComputeAll() {
+    for (int v = 0; v < A.num_vertices(); ++v) vertex_A(v);
+    for (int e = 0; e < A.num_edges(); ++e) edge_A(e);
+    for (int f = 0; f < A.num_faces(); ++f) face_A(f);
+    for (int v = 0; v < B.num_vertices(); ++v) vertex_B(v);
+    for (int e = 0; e < B.num_edges(); ++e) edge_B(e);
+    for (int f = 0; f < B.num_faces(); ++f) face_B(f);
+    all_computed_ = true;
+  }
+  MotionElements(const MotionElements&) = delete;
+  MotionElements& operator=(const MotionElements&) = delete;
+
+  // A's vertex v in B.
+  const Eigen::Vector3d& q_A(int v) {
+    if (!all_computed_ && store_.have[kQ].Insert(v)) {
+      store_.q_A[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+    }
+    return store_.q_A[v];
+  }
+  const Bound& vertex_A(int v) {
+    return Get(kVertexA, v, [&] { return motion_.Point(q_A(v)); });
+  }
+  const Bound& edge_A(int e) {
+    return Get(kEdgeA, e, [&] {
+      const Edge& edge = A.edge(EdgeIndex(e));
+      return motion_.Segment(q_A(edge.v0.value()), q_A(edge.v1.value()));
+    });
+  }
+  const Bound& face_A(int f) {
+    return Get(kFaceA, f, [&] {
+      const FacePolygon& poly = ctx_.tables_A->faces[f];
+      return motion_.FaceBound(A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); },
+                               X_BA_ * poly.center_P, poly.radius);
+    });
+  }
+  const Bound& vertex_B(int v) {
+    return Get(kVertexB, v, [&] { return motion_.Point(B.vertex(VertexIndex(v)).p_P); });
+  }
+  const Bound& edge_B(int e) {
+    return Get(kEdgeB, e, [&] {
+      const Edge& edge = B.edge(EdgeIndex(e));
+      return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P);
+    });
+  }
+  const Bound& face_B(int f) {
+    return Get(kFaceB, f, [&] {
+      const FacePolygon& poly = ctx_.tables_B->faces[f];
+      return motion_.FaceBound(B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); },
+                               poly.center_P, poly.radius);
+    });
+  }
+
   const Polyhedron& A;
   const Polyhedron& B;
-  std::vector<Eigen::Vector3d> q_A;
-  std::vector<Bound> vertex_A, edge_A, face_A, vertex_B, edge_B, face_B;
-  const Exclusions out_A, out_B;
+  Exclusions out_A, out_B;
+
+ private:
+  enum Kind { kQ, kVertexA, kEdgeA, kFaceA, kVertexB, kEdgeB, kFaceB, kKinds };
+  struct Store {
+    std::vector<Eigen::Vector3d> q_A;
+    std::array<std::vector<Bound>, kKinds> bounds;
+    std::array<StampedSet, kKinds> have;
+    std::array<StampedSet, 3> excluded_A, excluded_B;
+    bool in_use = false;
+  };
+  static Store& Spare() {
+    thread_local Store spare;
+    return spare;
+  }
+  void Reset(Kind kind, int size) {
+    const std::size_t n = static_cast<std::size_t>(size);
+    if (kind == kQ) {
+      if (store_.q_A.size() < n) store_.q_A.resize(n);
+    } else if (store_.bounds[kind].size() < n) {
+      store_.bounds[kind].resize(n);
+    }
+    store_.have[kind].Clear(n);
+  }
+  template <typename Compute>
+  const Bound& Get(Kind kind, int i, Compute compute) {
+    if (all_computed_ || store_.have[kind].Contains(i)) return store_.bounds[kind][i];
+    return Fill(kind, i, compute);
+  }
+  template <typename Compute>
+  [[gnu::noinline]] const Bound& Fill(Kind kind, int i, Compute compute) {
+    const Bound b = compute();  // (may fill other entries first)
+    store_.have[kind].Insert(i);
+    return store_.bounds[kind][i] = b;
+  }
+
+  const EventContext& ctx_;
+  const Eigen::Isometry3d X_BA_;
+  const Motion& motion_;
+  // The thread's store, or (for a search inside another) one of its own.
+  Store local_;
+  Store& store_;
+  bool all_computed_ = false;
+};
+
+// The ids 0, ..., n - 1: every element of a kind.
+class AllIds {
+ public:
+  explicit AllIds(int n) : n_(n) {}
+  struct Iterator {
+    int i;
+    int operator*() const { return i; }
+    Iterator& operator++() {
+      ++i;
+      return *this;
+    }
+    bool operator!=(const Iterator& o) const { return i != o.i; }
+  };
+  Iterator begin() const { return {0}; }
+  Iterator end() const { return {n_}; }
+
+ private:
+  int n_;
+};
+
+// The elements of each part the search pairs: all of them (AllIds), or the broad phase's lists.
+template <typename Ids>
+struct SearchedElements {
+  Ids vertices_A, edges_A, faces_A, vertices_B, edges_B, faces_B;
 };
 
 // The events of the three contact kinds (paper §3.1 and §3.2): vertices of A against faces of B,
 // vertices of B against faces of A, edges of A against edges of B. `Motion` (RotationMotion or
 // TranslationMotion, event_motions.h) gives each pair's event equation, where its elements are
 // at a root, and collects the roots.
-template <typename Motion>
-void AddContactEvents(const EventContext& ctx, const MotionElements<typename Motion::Bound>& el,
-                      Motion& motion) {
+template <typename Motion, typename Ids>
+void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
+                      MotionElements<Motion>& el, Motion& motion) {
   using Param = typename Motion::Param;
   const Polyhedron& A = el.A;
   const Polyhedron& B = el.B;
   const double etol = ctx.on_element_tol;
-  for (int v = 0; v < A.num_vertices(); ++v) {
+  for (const int v : ids.vertices_A) {
     if (el.out_A.vertex(v)) continue;
-    for (int f = 0; f < B.num_faces(); ++f) {
-      if (el.out_B.face(f) || !motion.MayMeet(el.vertex_A[v], el.face_B[f])) continue;
-      motion.Add(motion.VertexOnFace(el.q_A[v], B.face(FaceIndex(f))), [&](const Param& t) {
-        const Eigen::Vector3d q = motion.PointOfA(el.q_A[v], t);
+    const Eigen::Vector3d& q_A = el.q_A(v);
+    const typename Motion::Bound& bound_v = el.vertex_A(v);
+    for (const int f : ids.faces_B) {
+      if (el.out_B.face(f) || !motion.MayMeet(bound_v, el.face_B(f))) continue;
+      motion.Add(motion.VertexOnFace(q_A, B.face(FaceIndex(f))), [&](const Param& t) {
+        const Eigen::Vector3d q = motion.PointOfA(q_A, t);
         if (!PointInFace(*ctx.tables_B, f, q, etol, true)) return Verdict::kOff;
         return SkipVertexAFaceB(ctx, v, f, q) ? Verdict::kSkipped : Verdict::kEvent;
       });
     }
   }
-  for (int f = 0; f < A.num_faces(); ++f) {
+  for (const int f : ids.faces_A) {
     if (el.out_A.face(f)) continue;
-    const typename Motion::FaceOfA face = motion.MovingFace(A.face(FaceIndex(f)), ctx.tables_A->faces[f]);
-    for (int v = 0; v < B.num_vertices(); ++v) {
-      if (el.out_B.vertex(v) || !motion.MayMeet(el.face_A[f], el.vertex_B[v])) continue;
+    const typename Motion::FaceOfA face =
+        motion.MovingFace(A.face(FaceIndex(f)), ctx.tables_A->faces[f]);
+    const typename Motion::Bound& bound_f = el.face_A(f);
+    for (const int v : ids.vertices_B) {
+      if (el.out_B.vertex(v) || !motion.MayMeet(bound_f, el.vertex_B(v))) continue;
       const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
       motion.Add(motion.FaceOnVertex(face, p), [&](const Param& t) {
         const Eigen::Vector3d p_A = motion.PointOfBInA(p, t);
@@ -181,14 +313,15 @@ void AddContactEvents(const EventContext& ctx, const MotionElements<typename Mot
       });
     }
   }
-  for (int ea = 0; ea < A.num_edges(); ++ea) {
+  for (const int ea : ids.edges_A) {
     if (el.out_A.edge(ea)) continue;
     const Edge& edge_a = A.edge(EdgeIndex(ea));
-    const Eigen::Vector3d& q0 = el.q_A[edge_a.v0.value()];
-    const Eigen::Vector3d& q1 = el.q_A[edge_a.v1.value()];
+    const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
+    const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
     const Eigen::Vector3d u = motion.EdgeDirection(q0, q1, edge_a.length);
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
-      if (el.out_B.edge(eb) || !motion.MayMeet(el.edge_A[ea], el.edge_B[eb])) continue;
+    const typename Motion::Bound& bound_ea = el.edge_A(ea);
+    for (const int eb : ids.edges_B) {
+      if (el.out_B.edge(eb) || !motion.MayMeet(bound_ea, el.edge_B(eb))) continue;
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
@@ -216,57 +349,127 @@ void AddContactEvents(const EventContext& ctx, const MotionElements<typename Mot
 // it, or with the edge's own end reaching an edge of the other part. `motion.InPlane` selects
 // the edges that can move in such a plane. As for the contact events, a pair is tried only when
 // the bounds of its elements under the motion meet (an edge's bound holds its ends').
-template <typename Motion>
-void AddConcaveEdgeEvents(const MotionElements<typename Motion::Bound>& el, Motion& motion) {
+template <typename Motion, typename Ids>
+void AddConcaveEdgeEvents(const SearchedElements<Ids>& ids, MotionElements<Motion>& el,
+                          Motion& motion) {
   const Polyhedron& A = el.A;
   const Polyhedron& B = el.B;
-  for (int eb = 0; eb < B.num_edges(); ++eb) {
+  for (const int eb : ids.edges_B) {
     const Edge& edge_b = B.edge(EdgeIndex(eb));
     if (edge_b.convex || el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P)) continue;
     const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
     const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
-    for (int v = 0; v < A.num_vertices(); ++v) {
-      if (!el.out_A.vertex(v) && motion.MayMeet(el.vertex_A[v], el.edge_B[eb])) {
-        motion.VertexOfAOnEdgeOfB(el.q_A[v], p0, p1);
+    for (const int v : ids.vertices_A) {
+      if (!el.out_A.vertex(v) && motion.MayMeet(el.vertex_A(v), el.edge_B(eb))) {
+        motion.VertexOfAOnEdgeOfB(el.q_A(v), p0, p1);
       }
     }
-    for (int ea = 0; ea < A.num_edges(); ++ea) {
+    for (const int ea : ids.edges_A) {
       const Edge& edge_a = A.edge(EdgeIndex(ea));
-      const Eigen::Vector3d& q0 = el.q_A[edge_a.v0.value()];
-      const Eigen::Vector3d& q1 = el.q_A[edge_a.v1.value()];
-      if (el.out_A.edge(ea) || !motion.InPlane(q1 - q0) ||
-          !motion.MayMeet(el.edge_A[ea], el.edge_B[eb])) {
-        continue;
-      }
+      if (el.out_A.edge(ea)) continue;
+      const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
+      const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
+      if (!motion.InPlane(q1 - q0) || !motion.MayMeet(el.edge_A(ea), el.edge_B(eb))) continue;
       for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
         if (!el.out_B.vertex(end.value())) motion.VertexOfBOnEdgeOfA(B.vertex(end).p_P, q0, q1);
       }
     }
   }
-  for (int ea = 0; ea < A.num_edges(); ++ea) {
+  for (const int ea : ids.edges_A) {
     const Edge& edge_a = A.edge(EdgeIndex(ea));
-    const Eigen::Vector3d& q0 = el.q_A[edge_a.v0.value()];
-    const Eigen::Vector3d& q1 = el.q_A[edge_a.v1.value()];
-    if (edge_a.convex || el.out_A.edge(ea) || !motion.InPlane(q1 - q0)) continue;
-    for (int v = 0; v < B.num_vertices(); ++v) {
-      if (!el.out_B.vertex(v) && motion.MayMeet(el.edge_A[ea], el.vertex_B[v])) {
+    if (edge_a.convex || el.out_A.edge(ea)) continue;
+    const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
+    const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
+    if (!motion.InPlane(q1 - q0)) continue;
+    for (const int v : ids.vertices_B) {
+      if (!el.out_B.vertex(v) && motion.MayMeet(el.edge_A(ea), el.vertex_B(v))) {
         motion.VertexOfBOnEdgeOfA(B.vertex(VertexIndex(v)).p_P, q0, q1);
       }
     }
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
+    for (const int eb : ids.edges_B) {
       const Edge& edge_b = B.edge(EdgeIndex(eb));
       if (el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P) ||
-          !motion.MayMeet(el.edge_A[ea], el.edge_B[eb])) {
+          !motion.MayMeet(el.edge_A(ea), el.edge_B(eb))) {
         continue;
       }
       for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
         if (!el.out_A.vertex(end.value())) {
-          motion.VertexOfAOnEdgeOfB(el.q_A[end.value()], B.vertex(edge_b.v0).p_P,
+          motion.VertexOfAOnEdgeOfB(el.q_A(end.value()), B.vertex(edge_b.v0).p_P,
                                     B.vertex(edge_b.v1).p_P);
         }
       }
     }
   }
+}
+
+// Every event of the searched element pairs.
+template <typename Motion, typename Ids>
+void AddEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
+               MotionElements<Motion>& el, Motion& motion) {
+  AddContactEvents(ctx, ids, el, motion);
+  AddConcaveEdgeEvents(ids, el, motion);
+}
+
+SearchedElements<AllIds> AllElements(const ContactPair& pair) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  return {AllIds(A.num_vertices()), AllIds(A.num_edges()), AllIds(A.num_faces()),
+          AllIds(B.num_vertices()), AllIds(B.num_edges()), AllIds(B.num_faces())};
+}
+
+// The broad phase's lists.
+using Lists = const std::vector<int>&;
+SearchedElements<Lists> ListedElements(const SweptCandidates& c) {
+  return {c.vertices_A, c.edges_A, c.faces_A, c.vertices_B, c.edges_B, c.faces_B};
+}
+
+// Whether the search lists its element pairs by the broad phase rather than trying all.
+bool UseBroadPhase(const EventContext& ctx) {
+  switch (ctx.broad_phase) {
+    case EventContext::BroadPhase::kNever: return false;
+    case EventContext::BroadPhase::kAlways: return true;
+    case EventContext::BroadPhase::kAuto: break;
+  }
+  const double pairs = static_cast<double>(ctx.pair->moving().num_edges()) *
+                       static_cast<double>(ctx.pair->fixed().num_edges());
+  if (pairs <= kBroadPhaseEdgePairs) return false;
+  const EventContext::BroadPhaseRecord& record = ctx.broad_phase_record;
+  const unsigned tried = record.tried.load(std::memory_order_relaxed);
+  return tried < kBroadPhaseTrials || 2 * record.gave_up.load(std::memory_order_relaxed) < tried;
+}
+
+// Records whether the broad phase listed the pairs (true) or gave up; listing more than a tenth
+// of all pairs counts as giving up (the descent cost more than it saved).
+bool Record(const EventContext& ctx, bool listed, const SweptCandidates& c) {
+  const Polyhedron& A = ctx.pair->moving();
+  const Polyhedron& B = ctx.pair->fixed();
+  const double all_pairs = double(A.num_vertices()) * B.num_faces() +
+                           double(A.num_faces()) * B.num_vertices() +
+                           double(A.num_edges()) * B.num_edges();
+  const double listed_pairs = double(c.vertices_A.size()) * c.faces_B.size() +
+                              double(c.faces_A.size()) * c.vertices_B.size() +
+                              double(c.edges_A.size()) * c.edges_B.size();
+  ctx.broad_phase_record.tried.fetch_add(1, std::memory_order_relaxed);
+  if (!listed || listed_pairs > kPaidListFraction * all_pairs) {
+    ctx.broad_phase_record.gave_up.fetch_add(1, std::memory_order_relaxed);
+  }
+  return listed;
+}
+
+// The reach of the broad phase: an event point is on an element within on_element_tol.
+double BroadPhaseReach(const EventContext& ctx) {
+  return 2.0 * (ctx.on_element_tol + ctx.pair->tolerances().length);
+}
+
+// The box tests the broad phase may spend before the search tries every pair instead (a pair's
+// bound test costs about a tenth of a box test).
+double BroadPhaseBudget(const ContactPair& pair) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  const double all_pairs = double(A.num_vertices()) * B.num_faces() +
+                           double(A.num_faces()) * B.num_vertices() +
+                           double(A.num_edges()) * B.num_edges();
+  return all_pairs / kPairTestsPerBoxTest;
 }
 
 }  // namespace
@@ -285,21 +488,71 @@ double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
 
 Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                               const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B) {
-  RotationMotion motion(ctx, X_BA, r_B, c_B);
-  const MotionElements<Band> elements(ctx, X_BA, motion);
-  AddContactEvents(ctx, elements, motion);
-  AddConcaveEdgeEvents(elements, motion);
-  motion.AddCrossingAnchorEvents();
-  return motion.Result();
+  if (!UseBroadPhase(ctx)) {
+    RotationMotion motion(ctx, X_BA, r_B, c_B);
+    MotionElements<RotationMotion> elements(ctx, X_BA, motion);
+    elements.ComputeAll();
+    AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
+    motion.AddCrossingAnchorEvents();
+    return motion.Result();
+  }
+  // Windows: every event within the window comes from a pair the broad phase lists, so the
+  // nearest event on each side is certain once it lies within the window. A side it does not
+  // certify needs the window out to its nearest event found (the whole turn when there is none).
+  SweptMotion swept{SweptMotion::Kind::kRotation, r_B.normalized(), c_B, kFirstAngleWindow};
+  thread_local SweptCandidates candidates;
+  for (;;) {
+    RotationMotion motion(ctx, X_BA, r_B, c_B);
+    MotionElements<RotationMotion> elements(ctx, X_BA, motion);
+    if (!Record(ctx, FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
+                                         BroadPhaseBudget(*ctx.pair), &candidates),
+                candidates)) {
+      elements.ComputeAll();  // the lists would cost more than trying every pair
+      AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
+      motion.AddCrossingAnchorEvents();
+      return motion.Result();
+    }
+    AddEvents(ctx, ListedElements(candidates), elements, motion);
+    motion.AddCrossingAnchorEvents();
+    const Interval found = motion.Result();
+    if (swept.window >= kPi || (found.hi <= swept.window && found.lo >= -swept.window)) {
+      return found;
+    }
+    swept.window = std::min(kPi, std::max(found.hi, -found.lo));
+  }
 }
 
 TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit) {
-  TranslationMotion motion(ctx, X_BA, v_B, limit);
-  const MotionElements<Slab> elements(ctx, X_BA, motion);
-  AddContactEvents(ctx, elements, motion);
-  AddConcaveEdgeEvents(elements, motion);
-  return motion.Result();
+  if (!UseBroadPhase(ctx)) {
+    TranslationMotion motion(ctx, X_BA, v_B, limit);
+    MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
+    elements.ComputeAll();
+    AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
+    return motion.Result();
+  }
+  const double size = ctx.pair->moving().bounding_box().diagonal().norm();
+  SweptMotion swept{SweptMotion::Kind::kTranslation, v_B.normalized(), Eigen::Vector3d::Zero(),
+                    std::min(limit, kFirstDistanceWindow * size)};
+  thread_local SweptCandidates candidates;
+  for (;;) {
+    TranslationMotion motion(ctx, X_BA, v_B, limit);
+    MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
+    if (!Record(ctx, FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
+                                         BroadPhaseBudget(*ctx.pair), &candidates),
+                candidates)) {
+      elements.ComputeAll();  // the lists would cost more than trying every pair
+      AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
+      return motion.Result();
+    }
+    AddEvents(ctx, ListedElements(candidates), elements, motion);
+    const TranslationIntervals found = motion.Result();
+    if (swept.window >= limit ||
+        (found.anchored.hi <= swept.window && found.anchored.lo >= -swept.window)) {
+      return found;
+    }
+    swept.window = std::min(limit, std::max(found.anchored.hi, -found.anchored.lo));
+  }
 }
 
 }  // namespace cfplan::sampling_internal

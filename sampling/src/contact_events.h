@@ -5,6 +5,7 @@
 // axis each such condition is a·cos t + b·sin t + c = 0; for a translation by d it is linear.
 // The interval around 0 that no event bounds is free of new contacts and of penetration.
 
+#include <atomic>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -36,6 +37,25 @@ struct EventContext {
   std::vector<Anchor> anchors;
   // Adds `pc` as an anchor.
   void AddAnchor(const PrincipalContact& pc);
+  // Whether the search tries only the element pairs the broad phase lists (FindSweptCandidates,
+  // in growing windows of the motion) or every pair. Both give the same intervals; kAuto uses
+  // the broad phase when the parts have many edge pairs.
+  enum class BroadPhase { kAuto, kNever, kAlways };
+  BroadPhase broad_phase = BroadPhase::kAuto;
+  // kAuto's record for this context: searches that used the broad phase, and those where it
+  // gave up (its lists would have cost more than trying every pair); once it mostly gives up,
+  // kAuto stops trying it. (Either way the intervals are the same.)
+  struct BroadPhaseRecord {
+    BroadPhaseRecord() = default;
+    BroadPhaseRecord(const BroadPhaseRecord& o) : tried(o.tried.load()), gave_up(o.gave_up.load()) {}
+    BroadPhaseRecord& operator=(const BroadPhaseRecord& o) {
+      tried = o.tried.load();
+      gave_up = o.gave_up.load();
+      return *this;
+    }
+    mutable std::atomic<unsigned> tried{0}, gave_up{0};
+  };
+  BroadPhaseRecord broad_phase_record;
 };
 
 // An interval [lo, hi] around 0 of the motion parameter, lo <= 0 <= hi.

@@ -21,28 +21,6 @@ Interval RotationAccumulator::Result() const {
   return iv;
 }
 
-Band FaceBand(const Face& face, const std::vector<Band>& vertex_bands, const Band& sphere) {
-  Band b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-         sphere.rho_lo, 0.0};
-  for (VertexIndex v : face.loops.front()) {
-    const Band& vb = vertex_bands[v.value()];
-    b.h_lo = std::min(b.h_lo, vb.h_lo);
-    b.h_hi = std::max(b.h_hi, vb.h_hi);
-    b.rho_hi = std::max(b.rho_hi, vb.rho_hi);
-  }
-  return b;
-}
-
-Slab FaceSlab(const Face& face, const std::vector<Slab>& vertex_slabs) {
-  Slab s{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
-         Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
-  for (VertexIndex v : face.loops.front()) {
-    s.lo = s.lo.cwiseMin(vertex_slabs[v.value()].lo);
-    s.hi = s.hi.cwiseMax(vertex_slabs[v.value()].hi);
-  }
-  return s;
-}
-
 void RotationMotion::VertexOfAOnEdgeOfB(const Eigen::Vector3d& x_B, const Eigen::Vector3d& p0,
                                         const Eigen::Vector3d& p1) {
   if (std::abs(r_.dot(x_B - p0)) > etol_) return;

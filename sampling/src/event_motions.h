@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -167,12 +168,34 @@ class SlabFrame {
   Eigen::Matrix3d R_;
 };
 
-// The band of a face from its vertices' bands (axial extent and largest radius are attained at
-// vertices) and its bounding sphere's band (a lower bound of the smallest radius).
-Band FaceBand(const Face& face, const std::vector<Band>& vertex_bands, const Band& sphere);
+// The band of a face from its vertices' bands, vertex_band(v) (axial extent and largest radius
+// are attained at vertices) and its bounding sphere's band (a lower bound of the smallest
+// radius).
+template <typename VertexBand>
+Band FaceBand(const Face& face, VertexBand&& vertex_band, const Band& sphere) {
+  Band b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+         sphere.rho_lo, 0.0};
+  for (VertexIndex v : face.loops.front()) {
+    const Band& vb = vertex_band(v.value());
+    b.h_lo = std::min(b.h_lo, vb.h_lo);
+    b.h_hi = std::max(b.h_hi, vb.h_hi);
+    b.rho_hi = std::max(b.rho_hi, vb.rho_hi);
+  }
+  return b;
+}
 
-// The slab of a face: the box of its outer loop's vertices.
-Slab FaceSlab(const Face& face, const std::vector<Slab>& vertex_slabs);
+// The slab of a face: the box of its outer loop's vertices' slabs, vertex_slab(v).
+template <typename VertexSlab>
+Slab FaceSlab(const Face& face, VertexSlab&& vertex_slab) {
+  Slab s{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+         Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+  for (VertexIndex v : face.loops.front()) {
+    const Slab& vs = vertex_slab(v.value());
+    s.lo = s.lo.cwiseMin(vs.lo);
+    s.hi = s.hi.cwiseMax(vs.hi);
+  }
+  return s;
+}
 
 // The verdict on an event found along the motion: its point lies on both elements (kEvent), lies
 // on them but an anchor skips it (kSkipped), or misses one of them (kOff).
@@ -232,9 +255,10 @@ class RotationMotion {
   Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
     return axis_.Segment(p0, p1);
   }
-  Band FaceBound(const Face& face, const std::vector<Band>& vertex_bands,
-                 const Eigen::Vector3d& center_B, double radius) const {
-    return FaceBand(face, vertex_bands, axis_.Sphere(center_B, radius));
+  template <typename VertexBand>
+  Band FaceBound(const Face& face, VertexBand&& vertex_band, const Eigen::Vector3d& center_B,
+                 double radius) const {
+    return FaceBand(face, vertex_band, axis_.Sphere(center_B, radius));
   }
   bool MayMeet(const Band& a, const Band& b) const { return a.Meets(b, etol_); }
 
@@ -331,9 +355,10 @@ class TranslationMotion {
   Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
     return frame_.Segment(p0, p1);
   }
-  Slab FaceBound(const Face& face, const std::vector<Slab>& vertex_slabs,
-                 const Eigen::Vector3d& /*center_B*/, double /*radius*/) const {
-    return FaceSlab(face, vertex_slabs);
+  template <typename VertexSlab>
+  Slab FaceBound(const Face& face, VertexSlab&& vertex_slab, const Eigen::Vector3d& /*center_B*/,
+                 double /*radius*/) const {
+    return FaceSlab(face, vertex_slab);
   }
   // Within the anchored interval found so far (a translation beyond it is not looked at).
   bool MayMeet(const Slab& a, const Slab& b) const {

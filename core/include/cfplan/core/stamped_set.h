@@ -1,14 +1,15 @@
 #pragma once
-// Private to cfplan_core: a set of ids emptied in constant time, for the per-query scratch of
-// identification, the broad phase and the penetration tests (reused across queries, so a query
-// costs what it marks, not the size of the part).
+/// @file
+/// A set of ids emptied in constant time, for per-query scratch reused across queries
+/// (identification, the broad phases, the penetration tests, the sampler's event search), so a
+/// query costs what it marks, not the size of the part.
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace cfplan::internal {
+namespace cfplan {
 
 /// Ids in [0, universe): an id belongs to the set when its stamp is the current generation.
 class StampedSet {
@@ -34,4 +35,4 @@ class StampedSet {
   std::uint32_t generation_ = 0;
 };
 
-}  // namespace cfplan::internal
+}  // namespace cfplan
