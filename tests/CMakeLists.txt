@@ -18,7 +18,7 @@ foreach(module core sampling graph planning apps)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
   if(sources)
     add_executable(${module}_tests ${sources})
-    target_link_libraries(${module}_tests PRIVATE cfplan_test_utilities GTest::gtest_main ompl::ompl)
+    target_link_libraries(${module}_tests PRIVATE cfplan_test_utilities GTest::gtest_main)
     if(module STREQUAL "apps")
       add_dependencies(${module}_tests cfplan)
     endif()
@@ -29,6 +29,8 @@ endforeach()
 # sampler's event search (sampling/src/contact_events.h).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(sampling_tests PRIVATE ${PROJECT_SOURCE_DIR}/sampling/src)
+# OMPL only where a test's source includes it (tests/sampling/ompl_sampling_test.cc).
+target_link_libraries(sampling_tests PRIVATE ompl::ompl)
 
 # `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
 add_subdirectory(viewer)
