@@ -2,9 +2,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 foreach(module core sampling graph planning)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/include)
-    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 
 install(TARGETS cfplan_core cfplan_sampling cfplan_graph cfplan_planning cfplan_all

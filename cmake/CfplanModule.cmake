@@ -4,12 +4,6 @@
 function(cfplan_add_module)
   cmake_parse_arguments(M "" "NAME" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-  if(NOT sources)
-    # A module whose sources are still to come builds as an empty library.
-    set(empty ${CMAKE_CURRENT_BINARY_DIR}/cfplan_${M_NAME}_empty.cc)
-    file(WRITE ${empty} "// ${M_NAME}: no sources yet\n")
-    set(sources ${empty})
-  endif()
   add_library(cfplan_${M_NAME} ${sources})
   add_library(cfplan::${M_NAME} ALIAS cfplan_${M_NAME})
   set_target_properties(cfplan_${M_NAME} PROPERTIES EXPORT_NAME ${M_NAME})
