@@ -17,6 +17,7 @@
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/error.h"
+#include "cfplan/core/version.h"
 #include "cli_common.h"
 #include "command_registry.h"
 
@@ -71,7 +72,7 @@ int Main(int argc, char** argv) {
   using cfplan::app::kExitInternalError;
   CLI::App app{"cfplan: contact-motion planning between two rigid polyhedra (Ji & Xiao 2000).",
                "cfplan"};
-  app.set_version_flag("--version", "cfplan 0.1.0");
+  app.set_version_flag("--version", "cfplan " CFPLAN_VERSION);
   app.footer(kExitCodeHelp);
   app.require_subcommand(1);
 

@@ -4,6 +4,8 @@ include(CMakePackageConfigHelpers)
 foreach(module core sampling graph planning)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/cfplan/core/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cfplan/core)
 
 install(TARGETS cfplan_core cfplan_sampling cfplan_graph cfplan_planning cfplan_all
   EXPORT cfplanTargets

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cfplan/core/version.h"
 #include "test_utilities/cli_runner.h"
 
 namespace cfplan {
@@ -66,6 +67,13 @@ TEST(CfplanCli, HelpListsCommandsAndExitCodes) {
     EXPECT_THAT(identify.out, HasSubstr(text));
   }
   EXPECT_EQ(RunCfplan({"bench", "core", "--help"}).exit_code, 0);
+}
+
+// The version is project(cfplan VERSION ...)'s, through the generated cfplan/core/version.h.
+TEST(CfplanCli, VersionIsTheProjectVersion) {
+  const CommandResult result = RunCfplan({"--version"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "cfplan " CFPLAN_VERSION "\n");
 }
 
 TEST(CfplanCli, ParseErrorsExitWithBadInput) {
