@@ -3,6 +3,8 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(cfplan ${app_sources})
 target_link_libraries(cfplan PRIVATE cfplan_all CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `cfplan bench sample`: the paper's Table 2 examples and the OMPL baseline (sampling/bench/).
+target_link_libraries(cfplan PRIVATE cfplan_bench_support)
 # Default of `cfplan bench --data` (the source tree's data folder).
 target_compile_definitions(cfplan PRIVATE CFPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # `cfplan view`: the browser viewer's files (apps/viewer/) embedded as generated source.

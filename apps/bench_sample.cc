@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "bench_support.h"
+#include "cfplan/bench/ompl_projected_sampling.h"
+#include "cfplan/bench/paper_examples.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/sampling/ompl_sampling.h"
-#include "cfplan/sampling/paper_examples.h"
 #include "cli_common.h"
 #include "command_registry.h"
 #include "progress_bar.h"

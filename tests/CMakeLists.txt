@@ -25,8 +25,9 @@ endforeach()
 # sampler's event search (sampling/src/contact_events.h).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(sampling_tests PRIVATE ${PROJECT_SOURCE_DIR}/sampling/src)
-# OMPL only where a test's source includes it (tests/sampling/ompl_sampling_test.cc).
-target_link_libraries(sampling_tests PRIVATE ompl::ompl)
+# tests/sampling/ompl_sampling_test.cc: the OMPL adapter and the benchmark baseline, through OMPL's
+# own headers (the only test source that includes them); two_pc_test.cc: the paper's examples.
+target_link_libraries(sampling_tests PRIVATE cfplan_bench_support ompl::ompl)
 
 # `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
 add_subdirectory(viewer)

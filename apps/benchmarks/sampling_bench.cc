@@ -3,9 +3,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "cfplan/bench/ompl_projected_sampling.h"
+#include "cfplan/bench/paper_examples.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/sampling/ompl_sampling.h"
-#include "cfplan/sampling/paper_examples.h"
 
 namespace {
 

@@ -7,9 +7,10 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
+#include "cfplan/bench/ompl_projected_sampling.h"
+#include "cfplan/bench/paper_examples.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/ompl_sampling.h"
-#include "cfplan/sampling/paper_examples.h"
 #include "test_utilities/expect.h"
 
 namespace cfplan {

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/bench/paper_examples.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/sampling/paper_examples.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/sampling_fixtures.h"
 

@@ -1,4 +1,4 @@
-#include "cfplan/sampling/paper_examples.h"
+#include "cfplan/bench/paper_examples.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,8 @@
 /// The examples of Ji & Xiao (2000), Table 2 (Figs. 10 and 11), realised on cfplan models: the
 /// paper's cube, L-shape and bar from `data/models/paper`, plus three prisms built here for the
 /// CFs those cannot form (a wedge, an L with a slanted wall, an L with a knife edge). Used by
-/// `cfplan bench sample` and the sampling Google Benchmark.
+/// `cfplan bench sample`, the sampling Google Benchmark and the sampling tests (library
+/// cfplan_bench_support, not installed).
 
 #include <memory>
 #include <string>
