@@ -27,7 +27,7 @@ target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_include_directories(sampling_tests PRIVATE ${PROJECT_SOURCE_DIR}/sampling/src)
 # tests/sampling/ompl_sampling_test.cc: the OMPL adapter and the benchmark baseline, through OMPL's
 # own headers (the only test source that includes them); two_pc_test.cc: the paper's examples.
-target_link_libraries(sampling_tests PRIVATE cfplan_bench_support ompl::ompl)
+target_link_libraries(sampling_tests PRIVATE cfplan_sampling_ompl cfplan_bench_support ompl::ompl)
 
 # `cfplan view` (CLI, headless Chromium, page sizes) and the Python bindings (pytest).
 add_subdirectory(viewer)

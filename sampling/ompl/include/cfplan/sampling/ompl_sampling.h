@@ -2,7 +2,9 @@
 /// @file
 /// OMPL integration of the contact sampler, with OMPL headers kept out of this header: a
 /// `ompl::base::ValidStateSampler` over `ompl::base::SE3StateSpace` drawing contact samples of one
-/// CF, so that any OMPL planner can use them.
+/// CF, so that any OMPL planner can use them. Library `cfplan::sampling_ompl`, the package's
+/// optional component `sampling_ompl` (`find_package(cfplan COMPONENTS sampling_ompl)`): only
+/// its users need OMPL.
 
 #include <cstdint>
 #include <memory>
