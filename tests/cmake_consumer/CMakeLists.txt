@@ -1,8 +1,62 @@
 # A tiny embedding project: proves that an installed cfplan is usable with
-# find_package(cfplan) + target_link_libraries(... cfplan::cfplan).
+# find_package(cfplan) + target_link_libraries(... cfplan::cfplan), and that the package pulls in
+# only what the library's public headers and link interfaces need (not the cfplan tool's CLI11
+# and nlohmann-json, not OMPL, not CGAL). With -DCONSUMER_OMPL=ON it asks for the optional
+# component sampling_ompl instead and uses the OMPL adapter.
 cmake_minimum_required(VERSION 3.22)
 project(cfplan_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(cfplan REQUIRED)
-add_executable(consumer main.cc)
-target_link_libraries(consumer PRIVATE cfplan::cfplan)
+option(CONSUMER_OMPL "Use the component sampling_ompl (the OMPL ValidStateSampler adapter)" OFF)
+set(CONSUMER_DATA_DIR "" CACHE PATH "cfplan's data folder (scenarios, models)")
+
+if(NOT CONSUMER_OMPL)
+  find_package(cfplan REQUIRED)
+  # Nothing beyond the link interfaces' needs may be looked for or defined.
+  foreach(target CLI11::CLI11 nlohmann_json nlohmann_json::nlohmann_json ompl::ompl CGAL::CGAL)
+    if(TARGET ${target})
+      message(FATAL_ERROR "find_package(cfplan) defined ${target}")
+    endif()
+  endforeach()
+  foreach(package CLI11 nlohmann_json ompl OMPL CGAL)
+    if(DEFINED ${package}_FOUND)
+      message(FATAL_ERROR "find_package(cfplan) looked for ${package}")
+    endif()
+  endforeach()
+
+  # Every library the consumer's link line gets from cfplan::cfplan, recursively.
+  set(closure "")
+  set(pending cfplan::cfplan)
+  while(pending)
+    list(POP_FRONT pending item)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" item "${item}")
+    if(item IN_LIST closure)
+      continue()
+    endif()
+    list(APPEND closure ${item})
+    if(TARGET ${item})
+      get_target_property(links ${item} INTERFACE_LINK_LIBRARIES)
+      if(links)
+        list(APPEND pending ${links})
+      endif()
+    endif()
+  endwhile()
+  message(STATUS "cfplan::cfplan links: ${closure}")
+  foreach(item ${closure})
+    if(item MATCHES "(^|[/:])(CLI11|nlohmann|libompl|ompl|CGAL)")
+      message(FATAL_ERROR "cfplan::cfplan's link interface names ${item}")
+    endif()
+  endforeach()
+
+  add_executable(consumer main.cc)
+  target_link_libraries(consumer PRIVATE cfplan::cfplan)
+  target_compile_definitions(consumer PRIVATE
+    CONSUMER_DATA_DIR="${CONSUMER_DATA_DIR}" CONSUMER_PACKAGE_VERSION="${cfplan_VERSION}")
+else()
+  find_package(cfplan REQUIRED COMPONENTS sampling_ompl)
+  if(NOT TARGET cfplan::sampling_ompl OR NOT TARGET ompl::ompl)
+    message(FATAL_ERROR "find_package(cfplan COMPONENTS sampling_ompl) defined no cfplan::sampling_ompl")
+  endif()
+  add_executable(consumer ompl_main.cc)
+  target_link_libraries(consumer PRIVATE cfplan::cfplan cfplan::sampling_ompl ompl::ompl)
+  target_compile_definitions(consumer PRIVATE CONSUMER_DATA_DIR="${CONSUMER_DATA_DIR}")
+endif()

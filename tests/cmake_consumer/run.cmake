@@ -1,22 +1,28 @@
 # ctest driver: install the build tree into a scratch prefix, then configure, build and run the
-# consumer project against it. Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR.
+# consumer project against it twice: with the libraries alone (asserting that the package pulls in
+# neither the cfplan tool's dependencies nor OMPL), and with the component sampling_ompl.
+# Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR, DATA_DIR.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "configuring the consumer failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "building the consumer failed: ${rc}")
-endif()
-execute_process(COMMAND "${WORK_DIR}/build/consumer" RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "the consumer failed: ${rc}")
-endif()
+foreach(ompl OFF ON)
+  set(build "${WORK_DIR}/build_ompl_${ompl}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${build}"
+                          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                          -DCONSUMER_OMPL=${ompl} -DCONSUMER_DATA_DIR=${DATA_DIR}
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "configuring the consumer (CONSUMER_OMPL=${ompl}) failed: ${rc}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build "${build}" RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "building the consumer (CONSUMER_OMPL=${ompl}) failed: ${rc}")
+  endif()
+  execute_process(COMMAND "${build}/consumer" RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the consumer (CONSUMER_OMPL=${ompl}) failed: ${rc}")
+  endif()
+endforeach()
