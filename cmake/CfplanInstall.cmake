@@ -3,6 +3,7 @@
 # installed: cfplan_bench_support (sampling/bench/), the tests and the benchmarks.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(CfplanPackageDependencies)
 
 foreach(module core sampling sampling/ompl graph planning)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -30,15 +31,9 @@ set(cfplan_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/cfplan)
 install(EXPORT cfplanTargets NAMESPACE cfplan:: DESTINATION ${cfplan_cmake_dir})
 install(EXPORT cfplanSamplingOmplTargets NAMESPACE cfplan:: DESTINATION ${cfplan_cmake_dir})
 
-# Static libraries (the default, BUILD_SHARED_LIBS=OFF) carry their private dependencies in their
-# link interface: the config then finds those too.
-set(CFPLAN_STATIC_LIBRARIES FALSE)
-foreach(library ${cfplan_libraries})
-  get_target_property(type ${library} TYPE)
-  if(type STREQUAL "STATIC_LIBRARY")
-    set(CFPLAN_STATIC_LIBRARIES TRUE)
-  endif()
-endforeach()
+# The config's find_dependency() calls, from the exported link interfaces (static libraries, the
+# default, carry their private dependencies there too).
+cfplan_package_dependencies(CFPLAN_PACKAGE_DEPENDENCIES ${cfplan_libraries})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cfplanConfig.cmake.in
   ${PROJECT_BINARY_DIR}/cfplanConfig.cmake
   INSTALL_DESTINATION ${cfplan_cmake_dir})
