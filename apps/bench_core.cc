@@ -253,7 +253,8 @@ class BenchCoreCommand final : public Command {
  private:
   // Identification on parts of growing size at a contact pose and a free pose; ratio = time /
   // time of the family's smallest part, measured in this run.
-  nlohmann::json IdentifyGeneratedRows(const CommonOptions& common, std::ostringstream* text) {
+  nlohmann::json IdentifyGeneratedRows(const CommonOptions& common,
+                                       std::ostringstream* text) const {
     nlohmann::json rows = nlohmann::json::array();
     *text << "identify on generated parts resting on a vertex on a slab (CPU us per pose; ratio = "
              "time / time of the family's smallest part)\n";

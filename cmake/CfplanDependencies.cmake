@@ -2,7 +2,8 @@
 # dependencies come from Debian packages (see scripts/setup.sh and README.md). The installed
 # package needs far less: cmake/cfplanConfig.cmake.in finds only what the exported libraries'
 # link interfaces name.
-# Beyond the mandated Eigen, Boost.Graph, OMPL, FCL, spdlog and GoogleTest:
+# Beyond the mandated Eigen, Boost.Graph, OMPL, spdlog and GoogleTest (FCL, also on the list, is
+# not used: the parts' own triangle hierarchies, core/src/triangle_bvh.h, do its job faster):
 # - CGAL (header-only, Debian libcgal-dev 5.5): polygon-soup readers for OBJ, STL, OFF and PLY that
 #   read text coordinates as double, as printed (assimp read them as float32); used by one .cc file;
 # - yaml-cpp: scenario files, with line/column marks for error messages;
@@ -10,7 +11,6 @@
 # - CLI11: subcommands, --help and option validation for the cfplan tool.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED COMPONENTS graph serialization filesystem system)
-find_package(fcl REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(yaml-cpp REQUIRED)

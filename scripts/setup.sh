@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev
   libboost-dev libboost-graph-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libompl-dev libfcl-dev libspdlog-dev libfmt-dev
+  libompl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   # Python bindings (apps/python/) and their pytest suite, for Debian's /usr/bin/python3

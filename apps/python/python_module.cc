@@ -131,6 +131,8 @@ PYBIND11_MODULE(cfplan, m) {
   static py::exception<cfplan::InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<cfplan::python::NoSolutionError> no_solution(m, "NoSolutionError",
                                                                     PyExc_RuntimeError);
+  // (By value: pybind11 takes a plain function pointer of this signature.)
+  // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr error) {
     try {
       if (error) std::rethrow_exception(error);

@@ -123,7 +123,7 @@ class Grower {
 }  // namespace
 
 Plane FitPlane(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& reference) {
-  const Eigen::Vector3d origin = points.front();
+  const Eigen::Vector3d& origin = points.front();
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : points) centroid += p - origin;
   centroid /= static_cast<double>(points.size());

@@ -98,9 +98,8 @@ class ScenarioReader {
         known = known || key == name;
         list += list.empty() ? name : std::string(", ") + name;
       }
-      CFPLAN_THROW_UNLESS(known, Where(file_, entry.first), ": unknown key '",
-                          prefix.empty() ? key : prefix + "." + key, "' (expected one of ", list,
-                          ")");
+      CFPLAN_THROW_UNLESS(known, Where(file_, entry.first), ": unknown key '", prefix,
+                          prefix.empty() ? "" : ".", key, "' (expected one of ", list, ")");
     }
   }
 

@@ -17,9 +17,7 @@
 
 namespace cfplan {
 
-using planning_internal::ContactPlan;
 using planning_internal::Deadline;
-using planning_internal::PlanPieces;
 using planning_internal::QueryRoadmaps;
 using planning_internal::SequencePlanner;
 

@@ -88,7 +88,7 @@ OmplProjectedSampling SampleWithOmplProjectedStateSpace(const ContactPair& pair,
                 ContactConstraintResiduals(pair, cf, PoseOf(xm))) / (2 * h);
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
-  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::VectorXd& sv = svd.singularValues();
   int rank = 0;
   for (int i = 0; i < sv.size(); ++i)
     if (sv[i] > pair.tolerances().rank * sv[0]) ++rank;
