@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, builds cfplan in Release and runs the whole test suite (unit,
-# end-to-end CLI and find_package consumer tests); then runs every libFuzzer target for a short
-# budget (scripts/fuzz.sh; CFPLAN_FUZZ_SECONDS per target, default 15; CFPLAN_FUZZ_TARGETS to
-# choose; CFPLAN_SKIP_FUZZ=1 to skip); then builds with ASan+UBSan and runs the tests again under
+# Installs missing dependencies, builds cfplan in Release, checks the format and clang-tidy
+# (scripts/lint.sh) and runs the whole test suite (unit, end-to-end CLI and find_package consumer
+# tests); then runs every libFuzzer target for a short budget (scripts/fuzz.sh;
+# CFPLAN_FUZZ_SECONDS per target, default 15; CFPLAN_FUZZ_TARGETS to choose; CFPLAN_SKIP_FUZZ=1
+# to skip); then builds with ASan+UBSan and runs the tests again under
 # the sanitizers. Exits non-zero on the first failure. Each stage prints its wall time, so a CI
 # log shows where the budget (30 minutes on 2 cores) goes. The long sweeps run a few seeds here;
 # scripts/plan_sweep.sh and CFPLAN_GRAPH_SEEDS=10 run them whole.
@@ -16,6 +17,9 @@ stage_done() {  # stage_done NAME: prints the stage's wall time
 }
 bash scripts/build.sh
 stage_done "Release build"
+# The format of every C++ file, and clang-tidy on the sources the last commit touched.
+bash scripts/lint.sh
+stage_done "lint"
 ctest --test-dir build --output-on-failure -j"$jobs"
 stage_done "Release tests"
 
