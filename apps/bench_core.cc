@@ -73,20 +73,19 @@ std::vector<GeneratedMesh> GeneratedMeshes() {
   }
   for (const auto& [major, minor] : {std::make_pair(50, 50), std::make_pair(100, 100),
                                      std::make_pair(200, 200), std::make_pair(400, 250)}) {
-    meshes.push_back({"torus " + std::to_string(major) + "x" + std::to_string(minor),
-                      [major = major, minor = minor] {
-                        return GenerateTorus(major, minor, 30.0, 10.0);
-                      }});
+    meshes.push_back(
+        {"torus " + std::to_string(major) + "x" + std::to_string(minor),
+         [major = major, minor = minor] { return GenerateTorus(major, minor, 30.0, 10.0); }});
   }
   return meshes;
 }
 
 // What one import of a generated mesh cost, measured in a child process.
 struct ImportCost {
-  double seconds = 0.0;   // CPU time of the import.
-  double peak_mb = 0.0;   // Peak resident memory of the import above what the soup took.
-  int faces = -1;         // Faces of the result (-1: failed).
-  std::string error;      // The InputError's message when the import failed.
+  double seconds = 0.0;  // CPU time of the import.
+  double peak_mb = 0.0;  // Peak resident memory of the import above what the soup took.
+  int faces = -1;        // Faces of the result (-1: failed).
+  std::string error;     // The InputError's message when the import failed.
 };
 
 // Imports `mesh` once in a forked child, so that its peak resident set is the import's alone.
@@ -168,8 +167,7 @@ class BenchCoreCommand final : public Command {
         nlohmann::json row = {{"model", name}};
         try {
           Polyhedron P;
-          const double seconds =
-              SecondsPerRun([&] { P = LoadPolyhedron(model); }, min_seconds_);
+          const double seconds = SecondsPerRun([&] { P = LoadPolyhedron(model); }, min_seconds_);
           volatile double sink = 0.0;
           const double baseline = SecondsPerRun(
               [&] { sink = sink + TransformVerticesBaseline(P, Eigen::Isometry3d::Identity()); },

@@ -59,8 +59,8 @@ struct Run {
   TaskGraph graph;
 };
 
-Run Measure(const ContactPair& pair, const GraphTask& task, TaskGraphOptions options,
-            int threads, std::uint64_t seed) {
+Run Measure(const ContactPair& pair, const GraphTask& task, TaskGraphOptions options, int threads,
+            std::uint64_t seed) {
   options.graph.threads = threads;
   RandomGenerator rng(seed);
   const double cpu0 = ProcessCpuSeconds();
@@ -113,8 +113,9 @@ class BenchGraphCommand final : public Command {
       for (const BenchScenario& s : BundledScenarios()) known = known || n == s.name;
       CFPLAN_THROW_UNLESS(known, "--scenario: '", n, "' is not a bundled scenario of bench graph");
     }
-    const int cores = threads_ > 0 ? threads_
-                                   : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int cores = threads_ > 0
+                          ? threads_
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     std::ostringstream text;
     text << "cfplan bench graph: seed " << common.seed << ", 1 thread and " << cores
          << " threads; wall time (steady clock) and CPU time (all threads of the process) [s]\n";

@@ -6,6 +6,7 @@
 // sequence; and OMPL's benchmark log format (--log) for ompl_benchmark_statistics and Planner
 // Arena. Not part of the library's API: benchmark code lives here.
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,7 +14,6 @@
 #include <ctime>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -26,8 +26,8 @@
 
 #include "cfplan/core/atomic_file.h"
 #include "cfplan/core/identification.h"
-#include "cfplan/core/pose.h"
 #include "cfplan/core/penetration.h"
+#include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/planning/contact_planner.h"
 #include "cfplan/planning/scenario_plan_pose.h"
@@ -246,8 +246,11 @@ std::string OmplBenchmarkLog(const std::string& experiment, const std::string& s
       << "0 experiment properties\n"
       << "Running on " << host << "\n"
       << "Starting at " << date << "\n"
-      << "<<<|\n" << setup << "|>>>\n"
-      << "<<<|\n" << "one core, CPU time\n" << "|>>>\n"
+      << "<<<|\n"
+      << setup << "|>>>\n"
+      << "<<<|\n"
+      << "one core, CPU time\n"
+      << "|>>>\n"
       << seed << " is the random seed\n"
       << budget << " seconds per run\n"
       << "0 MB per run\n"
@@ -291,7 +294,8 @@ class BenchPlanCommand final : public Command {
     app.add_option("--time-budget", budget_, "Time budget of each run, both planners [s]")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    app.add_option("--start-pose", start_text_, "Start x,y,z,qw,qx,qy,qz (default: the scenario's)");
+    app.add_option("--start-pose", start_text_,
+                   "Start x,y,z,qw,qx,qy,qz (default: the scenario's)");
     app.add_option("--goal-pose", goal_text_, "Goal x,y,z,qw,qx,qy,qz (default: the scenario's)");
     app.add_flag("--compliant", compliant_,
                  "cfplan plans compliant motions (default: the scenario's 'compliant' key)");
@@ -308,12 +312,13 @@ class BenchPlanCommand final : public Command {
     const Scenario scenario = LoadScenario(scenario_path_);
     const ContactPair pair = ScenarioContactPair(scenario);
     const auto given = [](const std::string& text, const char* option) {
-      return text.empty() ? std::nullopt : std::optional<Eigen::Isometry3d>(ParsePose(text, option));
+      return text.empty() ? std::nullopt
+                          : std::optional<Eigen::Isometry3d>(ParsePose(text, option));
     };
     const Eigen::Isometry3d X_start = ScenarioPlanPose(
         scenario, pair, "start", given(start_text_, "--start-pose"), "--start-pose");
-    const Eigen::Isometry3d X_goal = ScenarioPlanPose(
-        scenario, pair, "goal", given(goal_text_, "--goal-pose"), "--goal-pose");
+    const Eigen::Isometry3d X_goal =
+        ScenarioPlanPose(scenario, pair, "goal", given(goal_text_, "--goal-pose"), "--goal-pose");
     PlannerOptions options;
     options.compliant = compliant_ || scenario.compliant;
     options.time_budget_seconds = budget_;
@@ -378,7 +383,8 @@ class BenchPlanCommand final : public Command {
     nlohmann::json rows = nlohmann::json::array();
     for (const PlannerRuns& planner : planners) {
       const Summary s = Summarise(planner);
-      const std::string solved = std::to_string(s.solved) + "/" + std::to_string(planner.runs.size());
+      const std::string solved =
+          std::to_string(s.solved) + "/" + std::to_string(planner.runs.size());
       std::snprintf(line, sizeof(line), "%-22s %8s %10s %8s %14s %5s\n", planner.name.c_str(),
                     solved.c_str(), Fixed(s.median_seconds, 3).c_str(),
                     Fixed(s.p90_seconds, 3).c_str(), Fixed(s.median_length, 4).c_str(),

@@ -5,9 +5,9 @@
 // on generated parts of about 100, 1k and 10k faces on a slab, against the smallest of each
 // family.
 
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -81,8 +81,9 @@ class BenchSampleCommand final : public Command {
     nlohmann::json table = nlohmann::json::array();
     std::ostringstream text;
     text << "cfplan bench sample: " << count_ << " samples per row (CPU time, one core"
-         << (unchecked_ ? ", samples valid by construction unchecked" : ", every sample checked inside the sampler") << "), OMPL ProjectedStateSpace "
-         << ompl_count_ << " samples per row\n";
+         << (unchecked_ ? ", samples valid by construction unchecked"
+                        : ", every sample checked inside the sampler")
+         << "), OMPL ProjectedStateSpace " << ompl_count_ << " samples per row\n";
     text << "CF            strategy  s/1000   paper s/1000  x paper  valid  conv max  resample max"
             "  OMPL samples/s  OMPL valid  OMPL valid/s  cfplan valid/s  x OMPL\n";
     ProgressBar progress("bench sample", static_cast<int>(rows.size()), common.quiet);
@@ -103,7 +104,8 @@ class BenchSampleCommand final : public Command {
       for (const Eigen::Isometry3d& X : result.samples)
         if (CheckConfiguration(*e.pair, e.cf, X).valid) ++valid;
       const double n = static_cast<double>(result.samples.size());
-      const double seconds_per_1000 = n > 0 ? seconds / n * 1000.0 : std::numeric_limits<double>::infinity();
+      const double seconds_per_1000 =
+          n > 0 ? seconds / n * 1000.0 : std::numeric_limits<double>::infinity();
       const double paper = row.strategy == SampleStrategy::kResample ? e.paper_seconds_resample
                                                                      : e.paper_seconds_converge;
       const double valid_fraction = n > 0 ? valid / n : 0.0;
@@ -116,7 +118,8 @@ class BenchSampleCommand final : public Command {
       const OmplProjectedSampling& o = ompl_cache[&e];
       const double ompl_per_second = o.seconds > 0 ? o.samples / o.seconds : 0.0;
       const double ompl_valid_per_second = o.seconds > 0 ? o.valid / o.seconds : 0.0;
-      const double ompl_valid_fraction = o.samples > 0 ? static_cast<double>(o.valid) / o.samples : 0.0;
+      const double ompl_valid_fraction =
+          o.samples > 0 ? static_cast<double>(o.valid) / o.samples : 0.0;
       const double ratio_vs_ompl = ompl_valid_per_second > 0
                                        ? cfplan_valid_per_second / ompl_valid_per_second
                                        : std::numeric_limits<double>::infinity();
@@ -152,8 +155,8 @@ class BenchSampleCommand final : public Command {
                     Fixed(paper / seconds_per_1000, 1).c_str(), Fixed(valid_fraction, 3).c_str(),
                     result.stats.convergent_iterations_max, result.stats.resamplings_max,
                     Fixed(ompl_per_second, 0).c_str(), Fixed(ompl_valid_fraction, 3).c_str(),
-                    Fixed(ompl_valid_per_second, 1).c_str(), Fixed(cfplan_valid_per_second, 0).c_str(),
-                    Fixed(ratio_vs_ompl, 1).c_str());
+                    Fixed(ompl_valid_per_second, 1).c_str(),
+                    Fixed(cfplan_valid_per_second, 0).c_str(), Fixed(ratio_vs_ompl, 1).c_str());
       text << line;
       progress.Advance();
     }

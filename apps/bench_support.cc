@@ -158,8 +158,10 @@ PartOnSlab MakePartOnSlab(const GeneratedMesh& mesh) {
   }
   const Eigen::Vector3d& p0 = A.vertex(VertexIndex(first)).p_P;
   const Face& face = A.face(FaceIndex(0));
-  PartOnSlab part{ContactPair(std::move(A), std::move(B)), resting(p0, p0),
-                  Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+  PartOnSlab part{ContactPair(std::move(A), std::move(B)),
+                  resting(p0, p0),
+                  Eigen::Isometry3d::Identity(),
+                  Eigen::Isometry3d::Identity(),
                   ContactFormation({{ElementRef::Vertex(first), ElementRef::Face(5)}}),
                   ContactFormation({{ElementRef::Face(0), ElementRef::Face(5)}})};
   part.on_face_X_BA = resting(face.n_P, part.pair.moving().vertex(face.loops[0][0]).p_P);

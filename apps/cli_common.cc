@@ -119,9 +119,8 @@ CLI::Option* AddRealOption(CLI::App& app, const std::string& name, double* value
             const bool above = range.open_min ? parsed > range.min : parsed >= range.min;
             const bool below = range.open_max ? parsed < range.max : parsed <= range.max;
             if (!above || !below) {
-              throw CLI::ValidationError(internal::StrCat(option, ": ", text,
-                                                          " is out of range (must be ",
-                                                          RangeText(range), ")"));
+              throw CLI::ValidationError(internal::StrCat(
+                  option, ": ", text, " is out of range (must be ", RangeText(range), ")"));
             }
             *value = parsed;
           },
@@ -191,8 +190,8 @@ void Emit(const OutputOptions& options, OutputTransaction& outputs, StagedFile* 
 
 void PrintToStdout(const std::string& text) {
   errno = 0;
-  const bool written = std::fwrite(text.data(), 1, text.size(), stdout) == text.size() &&
-                       std::fflush(stdout) == 0;
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0;
   CFPLAN_THROW_UNLESS(written, "cannot write to standard output: ",
                       errno != 0 ? std::strerror(errno) : "write error");
 }
@@ -264,8 +263,7 @@ SnappedPose SnapPose(const ContactPair& pair, const Eigen::Isometry3d& X_given, 
     pose.snapped = SnapToContact(pair, X_given, distance, &pose.failure);
   } catch (const InputError& e) {
     const bool from_option = option != nullptr && option->count() > 0;
-    throw InputError((from_option ? std::string("--snap") : scenario.snap_where) + ": " +
-                     e.what());
+    throw InputError((from_option ? std::string("--snap") : scenario.snap_where) + ": " + e.what());
   }
   if (pose.snapped) pose.X_BA = pose.snapped->X_BA;
   return pose;
@@ -309,16 +307,17 @@ std::string InvalidConfigurationReason(const ContactPair& pair, const ContactFor
   if (!report.identified.degenerate.empty()) {
     std::string list;
     for (const Contact& c : report.identified.degenerate) {
-      list += (list.empty() ? "" : ", ") + std::string(ContactTypeName(c.type)) + " " +
-              c.ToString();
+      list +=
+          (list.empty() ? "" : ", ") + std::string(ContactTypeName(c.type)) + " " + c.ToString();
     }
     reasons.push_back("it has degenerate contacts (" + list + ")");
   }
   if (!report.locally_valid) {
     const std::optional<Penetration> local = FindLocalPenetration(pair, cf, X_BA, true);
     reasons.push_back("A penetrates B locally " +
-                      (local ? PenetrationDetail(*local)
-                             : "(through an element of '" + cf.ToString() + "' or one next to it)"));
+                      (local
+                           ? PenetrationDetail(*local)
+                           : "(through an element of '" + cf.ToString() + "' or one next to it)"));
   }
   if (check_global && !report.globally_valid) {
     const std::optional<Penetration> overlap = FindPenetration(pair, X_BA);

@@ -116,7 +116,8 @@ nlohmann::json DofJson(const DegreesOfFreedom& dof);
 std::string DofText(const DegreesOfFreedom& dof);
 
 /// The pose of option `option` (`pose.text`, when given: every text is parsed), else the
-/// scenario's pose `fallback` (named `key` in messages); checked with CheckPoseRange against `pair`.
+/// scenario's pose `fallback` (named `key` in messages); checked with CheckPoseRange against
+/// `pair`.
 /// @throws InputError when neither is given, the text is not a pose or the pose is out of range.
 Eigen::Isometry3d PoseOption(const TextOption& pose, const char* option,
                              const std::optional<Eigen::Isometry3d>& fallback,

@@ -2,4 +2,5 @@
 
 #include "command_registry.h"
 
-CFPLAN_REGISTER_COMMAND_GROUP("bench", "Benchmarks (e.g. 'cfplan bench core'); see 'cfplan bench --help'")
+CFPLAN_REGISTER_COMMAND_GROUP("bench",
+                              "Benchmarks (e.g. 'cfplan bench core'); see 'cfplan bench --help'")

@@ -17,12 +17,11 @@ class DofCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    AddTextOption(
-        app, "--cf", &cf_,
-        "CF such as A.f0-B.f1+A.e3-B.f2; '' is the empty CF, no contact (default: the "
-        "scenario's start.cf, else the CF identified at the pose)");
+    AddTextOption(app, "--cf", &cf_,
+                  "CF such as A.f0-B.f1+A.e3-B.f2; '' is the empty CF, no contact (default: the "
+                  "scenario's start.cf, else the CF identified at the pose)");
     AddTextOption(app, "--pose", &pose_,
-                   "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
+                  "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     AddOutputOptions(app, &output_);
   }
 

@@ -32,8 +32,8 @@ Eigen::AlignedBox3d ParseBox(const std::string& text) {
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) values.push_back(ParseReal(item, "--region-box"));
-  CFPLAN_THROW_UNLESS(values.size() == 6, "--region-box: expected 6 numbers x0,y0,z0,x1,y1,z1, got ",
-                      values.size());
+  CFPLAN_THROW_UNLESS(values.size() == 6,
+                      "--region-box: expected 6 numbers x0,y0,z0,x1,y1,z1, got ", values.size());
   const Eigen::Vector3d lo(values[0], values[1], values[2]), hi(values[3], values[4], values[5]);
   CFPLAN_THROW_UNLESS((lo.array() <= hi.array()).all(), "--region-box: the minimum corner ",
                       lo.transpose(), " exceeds the maximum corner ", hi.transpose());
@@ -70,9 +70,9 @@ class GraphCommand final : public Command {
                   "position",
                   {0.0, std::numeric_limits<double>::max(), true})
         ->default_str("none");
-    AddIntegerOption(app, "-j,--threads", &threads_,
-                     "Worker threads (default 0: every core); the graph is the same for every count",
-                     0, 4096);
+    AddIntegerOption(
+        app, "-j,--threads", &threads_,
+        "Worker threads (default 0: every core); the graph is the same for every count", 0, 4096);
     app.add_flag("--stats", stats_,
                  "Print counts by dof and PC type, unseeded candidates by reason and the "
                  "smallest seed margin");
@@ -104,7 +104,9 @@ class GraphCommand final : public Command {
     const TaskGraph built = [&] {
       // The bar is cleared (destroyed) before any output is written.
       ProgressBar progress("graph: CFs examined", 1, common.quiet);
-      options.graph.on_progress = [&](int examined, int known) { progress.Update(examined, known); };
+      options.graph.on_progress = [&](int examined, int known) {
+        progress.Update(examined, known);
+      };
       return BuildTaskGraph(pair, task, rng, options);
     }();
     const GraphResult& result = built.result;
@@ -122,16 +124,15 @@ class GraphCommand final : public Command {
     document["lmc"] = nullptr;  // the goal's walks, as earlier versions wrote them
     if (built.walks.front().walks > 0) {
       const nlohmann::json& w = roots["walks"][0];
-      document["lmc"] = {{"walks", w["walks"]}, {"motions", w["motions"]}, {"kept", w["kept"]},
-                         {"cfs", w["cfs"]}};
+      document["lmc"] = {
+          {"walks", w["walks"]}, {"motions", w["motions"]}, {"kept", w["kept"]}, {"cfs", w["cfs"]}};
     }
-    document["bounds"] = {{"max_nodes", max_nodes_},
-                          {"max_depth", max_depth_ >= 0 ? nlohmann::json(max_depth_) : nullptr},
-                          {"time_limit", time_limit_ > 0.0 ? nlohmann::json(time_limit_) : nullptr},
-                          {"region_box", box_text_.empty() ? nullptr : nlohmann::json(box_text_)},
-                          {"region_distance", region_distance_ > 0.0
-                                                  ? nlohmann::json(region_distance_)
-                                                  : nullptr}};
+    document["bounds"] = {
+        {"max_nodes", max_nodes_},
+        {"max_depth", max_depth_ >= 0 ? nlohmann::json(max_depth_) : nullptr},
+        {"time_limit", time_limit_ > 0.0 ? nlohmann::json(time_limit_) : nullptr},
+        {"region_box", box_text_.empty() ? nullptr : nlohmann::json(box_text_)},
+        {"region_distance", region_distance_ > 0.0 ? nlohmann::json(region_distance_) : nullptr}};
     const GraphStats stats = SummariseGraph(result, 100.0 * pair.tolerances().length);
     document["stats"] = GraphStatsJson(stats, result);
     if (dot != nullptr) dot->Write(ContactStateGraphToDot(result.graph));
@@ -145,9 +146,9 @@ class GraphCommand final : public Command {
   GraphTask Task(const Scenario& scenario, const ContactPair& pair) const {
     GraphTask task = ScenarioGraphTask(scenario);
     if (pose_.given()) {
-      task.goal = TaskPose{
-          PoseOption(pose_, "--goal-pose", std::nullopt, scenario, "goal.pose", pair),
-          std::nullopt};
+      task.goal =
+          TaskPose{PoseOption(pose_, "--goal-pose", std::nullopt, scenario, "goal.pose", pair),
+                   std::nullopt};
     }
     CFPLAN_THROW_UNLESS(task.goal.has_value(), scenario.path,
                         ": no --goal-pose given and the scenario has no goal.pose");
@@ -161,14 +162,12 @@ class GraphCommand final : public Command {
         task.goal->cf ? *task.goal->cf : Identify(pair, task.goal->X_BA).cf;
     if (!goal_cf.empty()) {
       const std::string reason = InvalidConfigurationReason(pair, goal_cf, task.goal->X_BA, false);
-      const std::string where = cf_.given()       ? "--goal-cf"
-                                : pose_.given()   ? "--goal-pose"
-                                : task.goal->cf   ? scenario.goal.cf_where
-                                                  : scenario.path + ": goal.pose";
-      CFPLAN_THROW_UNLESS(reason.empty(), where,
-                          ": the goal pose ", PoseText(task.goal->X_BA),
-                          " is not a valid configuration of '", goal_cf.ToString(), "': ",
-                          reason);
+      const std::string where = cf_.given()     ? "--goal-cf"
+                                : pose_.given() ? "--goal-pose"
+                                : task.goal->cf ? scenario.goal.cf_where
+                                                : scenario.path + ": goal.pose";
+      CFPLAN_THROW_UNLESS(reason.empty(), where, ": the goal pose ", PoseText(task.goal->X_BA),
+                          " is not a valid configuration of '", goal_cf.ToString(), "': ", reason);
     }
     return task;
   }
@@ -180,17 +179,16 @@ class GraphCommand final : public Command {
       text << w.label << ": " << (w.cf.empty() ? "(no contact)" : w.cf.ToString()) << " at "
            << PoseText(w.X_BA);
       if (w.walks > 0) {
-        text << "; guarded motions from it reached " << w.lmc.cfs.size() << " CFs ("
-             << w.lmc.kept << " of " << w.lmc.motions << " motions kept, " << w.walks
-             << " walks)";
+        text << "; guarded motions from it reached " << w.lmc.cfs.size() << " CFs (" << w.lmc.kept
+             << " of " << w.lmc.motions << " motions kept, " << w.walks << " walks)";
       }
       text << "\n";
     }
     text << "graph: " << result.graph.num_nodes() << " CFs, " << result.graph.num_edges()
          << " edges from " << built.roots.size() << " roots (" << result.candidates
          << " relaxation candidates, " << result.unseeded << " without a seed; "
-         << result.counters.tighten_steps << " tightenings from "
-         << result.counters.guarded_motions << " guarded motions)"
+         << result.counters.tighten_steps << " tightenings from " << result.counters.guarded_motions
+         << " guarded motions)"
          << (result.truncated ? std::string(", cut by ") + GraphBoundName(result.cut_by) : "")
          << "\n";
     if (stats_) text << GraphStatsText(stats, result, tol);
@@ -205,8 +203,7 @@ class GraphCommand final : public Command {
   int RunLoad() {
     CFPLAN_THROW_UNLESS(scenario_path_.empty(), "graph: --load reads a graph; give no SCENARIO");
     const LoadedGraph loaded = LoadGraphDocument(load_path_);
-    const GraphStats stats =
-        SummariseGraph(loaded.result, 100.0 * loaded.contact_tolerance);
+    const GraphStats stats = SummariseGraph(loaded.result, 100.0 * loaded.contact_tolerance);
     nlohmann::json document = {{"graph", load_path_},
                                {"stats", GraphStatsJson(stats, loaded.result)}};
     Emit(output_, document,

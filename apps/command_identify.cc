@@ -9,8 +9,8 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
-#include "cfplan/core/snap.h"
 #include "cfplan/core/scenario.h"
+#include "cfplan/core/snap.h"
 #include "cfplan/core/validity.h"
 #include "cli_common.h"
 #include "command_registry.h"
@@ -35,8 +35,8 @@ std::string PenetrationText(const ContactPair& pair, const std::optional<Penetra
   if (!p) return "none";
   std::ostringstream out;
   out << ElementName("A", p->a) << " and " << ElementName("B", p->b) << " overlap by " << p->depth
-      << " (" << p->depth / pair.tolerances().length << " contact tolerances) at ("
-      << p->p_B.x() << ", " << p->p_B.y() << ", " << p->p_B.z() << ")";
+      << " (" << p->depth / pair.tolerances().length << " contact tolerances) at (" << p->p_B.x()
+      << ", " << p->p_B.y() << ", " << p->p_B.z() << ")";
   return out.str();
 }
 
@@ -45,7 +45,7 @@ class IdentifyCommand final : public Command {
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
     AddTextOption(app, "--pose", &pose_,
-                   "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
+                  "Pose of A in B as x,y,z,qw,qx,qy,qz (default: the scenario's start.pose)");
     snap_option_ = AddRealOption(app, "--snap", &snap_,
                                  "Move the pose onto the CF that holds within this distance "
                                  "[model units] first, and print how far it moved (default: "
@@ -61,8 +61,8 @@ class IdentifyCommand final : public Command {
     const ContactPair pair = ScenarioContactPair(scenario);
     const Eigen::Isometry3d X_given =
         PoseOption(pose_, "--pose", scenario.start.X_BA, scenario, "start.pose", pair);
-    const SnappedPose pose =
-        SnapPose(pair, X_given, SnapDistance(snap_option_, snap_, scenario), snap_option_, scenario);
+    const SnappedPose pose = SnapPose(pair, X_given, SnapDistance(snap_option_, snap_, scenario),
+                                      snap_option_, scenario);
     const Eigen::Isometry3d& X_BA = pose.X_BA;
     const Identification identified = Identify(pair, X_BA);
     const std::optional<Penetration> penetration = FindPenetration(pair, X_BA);
@@ -80,7 +80,8 @@ class IdentifyCommand final : public Command {
     document["pcs"] = pcs;
     document["dof"] = DofJson(dof);
     nlohmann::json degenerate = nlohmann::json::array();
-    for (const Contact& c : identified.degenerate) degenerate.push_back(ContactJson(c.type, c.a, c.b));
+    for (const Contact& c : identified.degenerate)
+      degenerate.push_back(ContactJson(c.type, c.a, c.b));
     document["degenerate"] = degenerate;
     document["locally_valid"] = report.locally_valid;
     document["globally_valid"] = report.globally_valid;

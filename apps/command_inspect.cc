@@ -59,9 +59,8 @@ class InspectCommand final : public Command {
                           {"hole_loops", P.num_hole_loops()}};
     document["genus"] = P.genus();
     document["volume"] = P.volume();
-    document["bounding_box"] = {{"min", VectorJson(box.min())},
-                                {"max", VectorJson(box.max())},
-                                {"diagonal", P.diagonal()}};
+    document["bounding_box"] = {
+        {"min", VectorJson(box.min())}, {"max", VectorJson(box.max())}, {"diagonal", P.diagonal()}};
     nlohmann::json vertices = nlohmann::json::array();
     for (const Vertex& v : P.vertices()) {
       vertices.push_back({{"p", VectorJson(v.p_P)},
@@ -114,8 +113,8 @@ class InspectCommand final : public Command {
     for (int i = 0; i < P.num_edges(); ++i) {
       const Edge& e = P.edges()[i];
       text << "  e" << i << ": v" << e.v0.value() << "-v" << e.v1.value() << ", faces f"
-           << e.left.value() << " f" << e.right.value() << ", "
-           << (e.convex ? "convex" : "concave") << ", length " << e.length << "\n";
+           << e.left.value() << " f" << e.right.value() << ", " << (e.convex ? "convex" : "concave")
+           << ", length " << e.length << "\n";
     }
     Emit(output_, outputs, out, document, text.str());
     return kExitSuccess;

@@ -135,15 +135,15 @@ std::string PlanText(const GrowingGraphPlan& grown, const Eigen::Isometry3d& X_s
   std::ostringstream text;
   const std::string goal_cf = plan.path.back().cf.ToString();
   const std::string start_cf = plan.path.front().cf.ToString();
-  text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
-       << PoseText(X_start) << "\n"
+  text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at " << PoseText(X_start)
+       << "\n"
        << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
        << "\n"
        << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
        << " edges (graph " << grown.graphs << " of growing size)\n"
-       << "plan" << (compliant ? " (compliant)" : "") << ": " << plan.cf_sequence.size()
-       << " CFs, " << plan.waypoints.size() << " waypoints, " << plan.path.size()
-       << " poses in " << seconds << " s including the graphs (" << plan.stats.attempts
+       << "plan" << (compliant ? " (compliant)" : "") << ": " << plan.cf_sequence.size() << " CFs, "
+       << plan.waypoints.size() << " waypoints, " << plan.path.size() << " poses in " << seconds
+       << " s including the graphs (" << plan.stats.attempts
        << " CF sequences searched in the graph, " << plan.stats.roadmap_nodes << " roadmap nodes, "
        << plan.stats.local_paths_checked << " local paths checked)\n";
   for (const PlanSegment& segment : plan.segments) {
@@ -193,8 +193,8 @@ class PlanCommand final : public Command {
     app.add_option("--out", out_path_, "JSON output file (written atomically, only for a plan)")
         ->required();
     app.add_option("--vrml", vrml_path_, "VRML 2.0 output file: B once and A along the plan");
-    AddIntegerOption(app, "--vrml-max", &vrml_max_, "Largest number of A instances in the VRML file",
-                     1);
+    AddIntegerOption(app, "--vrml-max", &vrml_max_,
+                     "Largest number of A instances in the VRML file", 1);
     snap_option_ = AddRealOption(app, "--snap", &snap_,
                                  "Snap the start and goal poses onto the CFs that hold within this "
                                  "distance [model units] first (default: the scenario's snap key, "
@@ -243,8 +243,8 @@ class PlanCommand final : public Command {
     RandomGenerator rng(common.seed);
     const auto t0 = std::chrono::steady_clock::now();
     if (!common.quiet) std::fputs("plan: planning over growing contact-state graphs...\n", stderr);
-    const GrowingGraphPlan grown = PlanWithGrowingGraph(pair, X_start, X_goal, rng, graph_options,
-                                                        options);
+    const GrowingGraphPlan grown =
+        PlanWithGrowingGraph(pair, X_start, X_goal, rng, graph_options, options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const PlanResult& plan = grown.plan;
@@ -270,9 +270,9 @@ class PlanCommand final : public Command {
 
     const std::string snapped =
         snap > 0.0 ? SnapText(start, "start pose: ") + SnapText(goal, "goal pose: ") : "";
-    const std::string text = snapped + PlanText(grown, X_start, X_goal, options.compliant, seconds) +
-                             "wrote " + out_path_ +
-                             (vrml_path_.empty() ? "" : " and " + vrml_path_) + "\n";
+    const std::string text =
+        snapped + PlanText(grown, X_start, X_goal, options.compliant, seconds) + "wrote " +
+        out_path_ + (vrml_path_.empty() ? "" : " and " + vrml_path_) + "\n";
     if (!common.quiet) PrintToStdout(text);
     return kExitSuccess;
   }
@@ -319,5 +319,6 @@ class PlanCommand final : public Command {
 }  // namespace
 }  // namespace cfplan::app
 
-CFPLAN_REGISTER_COMMAND(cfplan::app::PlanCommand, "plan",
-                        "Contact motion from the start to the goal configuration (two-level planner)")
+CFPLAN_REGISTER_COMMAND(
+    cfplan::app::PlanCommand, "plan",
+    "Contact motion from the start to the goal configuration (two-level planner)")

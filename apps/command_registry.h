@@ -68,16 +68,17 @@ std::vector<CommandInfo> RegisteredCommands();
 #define CFPLAN_COMMAND_CONCAT(a, b) CFPLAN_COMMAND_CONCAT_INNER(a, b)
 
 /// Registers `Type` (a cfplan::app::Command with a default constructor) as `path`.
-#define CFPLAN_REGISTER_COMMAND(Type, path, description)                                   \
-  namespace {                                                                              \
-  [[maybe_unused]] const bool CFPLAN_COMMAND_CONCAT(registered_command_, __LINE__) =       \
-      ::cfplan::app::RegisterCommand(                                                      \
-          {path, description, [] { return std::unique_ptr<::cfplan::app::Command>(new Type); }}); \
+#define CFPLAN_REGISTER_COMMAND(Type, path, description)                                          \
+  namespace {                                                                                     \
+  [[maybe_unused]] const bool CFPLAN_COMMAND_CONCAT(registered_command_, __LINE__) =              \
+      ::cfplan::app::RegisterCommand({path, description, [] {                                     \
+                                        return std::unique_ptr<::cfplan::app::Command>(new Type); \
+                                      }});                                                        \
   }
 
 /// Registers a group of sub-commands (e.g. "bench").
-#define CFPLAN_REGISTER_COMMAND_GROUP(path, description)                                   \
-  namespace {                                                                              \
-  [[maybe_unused]] const bool CFPLAN_COMMAND_CONCAT(registered_group_, __LINE__) =         \
-      ::cfplan::app::RegisterCommand({path, description, nullptr});                        \
+#define CFPLAN_REGISTER_COMMAND_GROUP(path, description)                           \
+  namespace {                                                                      \
+  [[maybe_unused]] const bool CFPLAN_COMMAND_CONCAT(registered_group_, __LINE__) = \
+      ::cfplan::app::RegisterCommand({path, description, nullptr});                \
   }

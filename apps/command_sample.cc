@@ -29,11 +29,11 @@ class SampleCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("SCENARIO", scenario_path_, "Scenario file (YAML)")->required();
-    AddTextOption(
-        app, "--cf", &cf_, "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
+    AddTextOption(app, "--cf", &cf_,
+                  "CF to sample, e.g. A.f0-B.f2 (default: the CF identified at the seed pose)");
     AddTextOption(app, "--seed-pose", &pose_,
-                   "Seed configuration x,y,z,qw,qx,qy,qz satisfying the CF (default: the "
-                   "scenario's start.pose)");
+                  "Seed configuration x,y,z,qw,qx,qy,qz satisfying the CF (default: the "
+                  "scenario's start.pose)");
     AddIntegerOption(app, "-n,--count", &count_, "Number of samples", 0)->required();
     app.add_option("--strategy", strategy_text_,
                    "direct (Direct Calculation wherever a range is computable), resample or "
@@ -81,9 +81,9 @@ class SampleCommand final : public Command {
     // bar and bounded memory: the samples go to the file as they come. The result does not
     // depend on the chunk size.
     RandomGenerator rng(common.seed);
-    SamplesJsonWriter writer(*out, request, common.seed,
-                             seed.distance > 0.0 ? nlohmann::json{{"snap", SnapJson(seed)}}
-                                                 : nlohmann::json());
+    SamplesJsonWriter writer(
+        *out, request, common.seed,
+        seed.distance > 0.0 ? nlohmann::json{{"snap", SnapJson(seed)}} : nlohmann::json());
     const std::vector<std::size_t> shown = VrmlInstanceIndices(count_, vrml_max_);
     std::vector<Eigen::Isometry3d> instances;
     SampleStats stats;
@@ -96,7 +96,8 @@ class SampleCommand final : public Command {
         part_request.count = std::min(std::clamp(count_ / 100, 1, kMaxChunk), count_ - done);
         const SampleResult part = SampleContacts(pair, part_request, rng);
         AccumulateStats(part.stats, &stats);
-        if (part.status == SampleStatus::kSeedInvalid) throw InputError("--seed-pose: " + part.message);
+        if (part.status == SampleStatus::kSeedInvalid)
+          throw InputError("--seed-pose: " + part.message);
         if (part.status != SampleStatus::kOk) {
           std::fprintf(stderr, "cfplan: no sample (%s) after %d of %d samples: %s\n",
                        SampleStatusName(part.status).c_str(),
@@ -140,7 +141,8 @@ class SampleCommand final : public Command {
 
   // What to sample: --cf (else the CF identified at the seed pose) from --seed-pose (else the
   // scenario's start.pose, snapped when asked: `seed`), which must be a valid configuration of it.
-  SampleRequest Request(const Scenario& scenario, const ContactPair& pair, SnappedPose* seed) const {
+  SampleRequest Request(const Scenario& scenario, const ContactPair& pair,
+                        SnappedPose* seed) const {
     SampleRequest request;
     *seed = SnapPose(
         pair, PoseOption(pose_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair),
@@ -182,8 +184,8 @@ class SampleCommand final : public Command {
     struct statvfs info;
     if (::statvfs(directory.c_str(), &info) != 0) return;  // staging already vetted the path
     const std::uint64_t free = static_cast<std::uint64_t>(info.f_bavail) * info.f_frsize;
-    CFPLAN_THROW_UNLESS(bytes <= free, "--count: the samples need up to ", bytes >> 20,
-                        " MiB in '", directory, "', which has ", free >> 20, " MiB free");
+    CFPLAN_THROW_UNLESS(bytes <= free, "--count: the samples need up to ", bytes >> 20, " MiB in '",
+                        directory, "', which has ", free >> 20, " MiB free");
   }
 
   std::string scenario_path_;

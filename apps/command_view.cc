@@ -51,7 +51,7 @@ class ViewCommand final : public Command {
     const ContactPair pair = ScenarioContactPair(scenario);
     // Every input is read and checked before anything is written.
     ViewContent content;
-    content.X_BA = scenario.start.X_BA   ? *scenario.start.X_BA
+    content.X_BA = scenario.start.X_BA  ? *scenario.start.X_BA
                    : scenario.goal.X_BA ? *scenario.goal.X_BA
                                         : Eigen::Isometry3d::Identity();
     if (!plan_path_.empty()) content.plan = ReadViewPlan(plan_path_, pair);
@@ -68,9 +68,9 @@ class ViewCommand final : public Command {
       options.seconds_per_frame = 1.0 / fps_;
       options.units = scenario.units;
       options.name = scenario.name;
-      glb = SceneGlb(pair, content.plan ? content.plan->frames
-                                        : std::vector<ViewFrame>{{"", content.X_BA}},
-                     options);
+      glb = SceneGlb(
+          pair, content.plan ? content.plan->frames : std::vector<ViewFrame>{{"", content.X_BA}},
+          options);
     }
     WriteOutputs(html, glb);
 
@@ -81,8 +81,10 @@ class ViewCommand final : public Command {
     if (content.graph) text << "; graph: " << content.graph->nodes.size() << " CFs";
     if (content.samples) text << "; samples: " << content.samples->poses.size();
     text << "\n";
-    if (!out_path_.empty()) text << "wrote " << out_path_ << " (" << Megabytes(html.size()) << ")\n";
-    if (!gltf_path_.empty()) text << "wrote " << gltf_path_ << " (" << Megabytes(glb.size()) << ")\n";
+    if (!out_path_.empty())
+      text << "wrote " << out_path_ << " (" << Megabytes(html.size()) << ")\n";
+    if (!gltf_path_.empty())
+      text << "wrote " << gltf_path_ << " (" << Megabytes(glb.size()) << ")\n";
     if (!common.quiet) std::fputs(text.str().c_str(), stdout);
     return kExitSuccess;
   }
@@ -114,5 +116,6 @@ class ViewCommand final : public Command {
 }  // namespace
 }  // namespace cfplan::app
 
-CFPLAN_REGISTER_COMMAND(cfplan::app::ViewCommand, "view",
-                        "Self-contained HTML viewer of the parts, a plan, a graph, samples; glTF export")
+CFPLAN_REGISTER_COMMAND(
+    cfplan::app::ViewCommand, "view",
+    "Self-contained HTML viewer of the parts, a plan, a graph, samples; glTF export")

@@ -13,9 +13,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
-constexpr std::uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
-constexpr std::uint32_t kChunkBinary = 0x004E4942;   // "BIN\0"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;     // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;    // "JSON"
+constexpr std::uint32_t kChunkBinary = 0x004E4942;  // "BIN\0"
 constexpr int kComponentFloat = 5126;
 constexpr int kTargetArrayBuffer = 34962;
 
@@ -68,21 +68,24 @@ json AddPartMesh(const Polyhedron& P, const char* name, int material, GltfBuffer
       for (const VertexIndex v : triangle) {
         const Eigen::Vector3d& p = P.vertex(v).p_P;
         positions.insert(positions.end(), {float(p.x()), float(p.y()), float(p.z())});
-        normals.insert(normals.end(), {float(face.n_P.x()), float(face.n_P.y()), float(face.n_P.z())});
+        normals.insert(normals.end(),
+                       {float(face.n_P.x()), float(face.n_P.y()), float(face.n_P.z())});
       }
     }
   }
   const int position = buffer->AddFloats(positions, 3, "VEC3", true, true);
   const int normal = buffer->AddFloats(normals, 3, "VEC3", true, false);
-  return {{"name", name},
-          {"primitives",
-           {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}}}, {"material", material}}}}};
+  return {
+      {"name", name},
+      {"primitives",
+       {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}}}, {"material", material}}}}};
 }
 
 json Material(const char* name, double r, double g, double b) {
-  return {{"name", name},
-          {"pbrMetallicRoughness",
-           {{"baseColorFactor", {r, g, b, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}};
+  return {
+      {"name", name},
+      {"pbrMetallicRoughness",
+       {{"baseColorFactor", {r, g, b, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}};
 }
 
 double MetresPerUnit(const std::string& units) {

@@ -44,9 +44,9 @@ class Reader {
   int Integer(const json& v, const std::string& key, const std::string& where, int lo,
               int hi) const {
     const json& x = At(v, key, where);
-    CFPLAN_THROW_UNLESS(x.is_number_integer() && x.get<long long>() >= lo &&
-                            x.get<long long>() < hi,
-                        path_, ": ", where, key, ": expected an integer in [", lo, ", ", hi, ")");
+    CFPLAN_THROW_UNLESS(
+        x.is_number_integer() && x.get<long long>() >= lo && x.get<long long>() < hi, path_, ": ",
+        where, key, ": expected an integer in [", lo, ", ", hi, ")");
     return x.get<int>();
   }
   std::string String(const json& v, const std::string& key, const std::string& where) const {
@@ -158,22 +158,31 @@ json GraphResultJson(const GraphResult& result) {
   json nodes = json::array();
   for (int i = 0; i < result.graph.num_nodes(); ++i) {
     const CfNode& n = result.graph.nodes()[i];
-    nodes.push_back({{"id", i}, {"cf", n.cf.ToString()}, {"types", n.cf.TypeSummary()},
-                     {"dof", DofJson(n.dof)}, {"seed", PoseJson(n.seed_X_BA)}, {"goal", n.goal},
-                     {"roles", RolesJson(n.roles)}, {"depth", n.depth},
+    nodes.push_back({{"id", i},
+                     {"cf", n.cf.ToString()},
+                     {"types", n.cf.TypeSummary()},
+                     {"dof", DofJson(n.dof)},
+                     {"seed", PoseJson(n.seed_X_BA)},
+                     {"goal", n.goal},
+                     {"roles", RolesJson(n.roles)},
+                     {"depth", n.depth},
                      {"margin", Margin(n.margin)}});
   }
   json edges = json::array();
   for (const CfEdge& e : result.graph.edges()) {
-    edges.push_back({{"parent", e.parent}, {"child", e.child}, {"kind", StepKindName(e.kind)},
+    edges.push_back({{"parent", e.parent},
+                     {"child", e.child},
+                     {"kind", StepKindName(e.kind)},
                      {"step", IsTightening(e.kind) ? "tighten" : "relax"},
                      {"from", e.kind == StepKind::kAdd ? "" : e.from.ToString()},
                      {"to", e.kind == StepKind::kDrop ? "" : e.to.ToString()}});
   }
   json unseeded = json::array();
   for (const UnseededCandidate& u : result.unseeded_candidates) {
-    unseeded.push_back({{"parent", u.parent}, {"cf", u.cf.ToString()},
-                        {"kind", StepKindName(u.kind)}, {"reason", UnseededReasonName(u.reason)},
+    unseeded.push_back({{"parent", u.parent},
+                        {"cf", u.cf.ToString()},
+                        {"kind", StepKindName(u.kind)},
+                        {"reason", UnseededReasonName(u.reason)},
                         {"detail", u.detail}});
   }
   const GraphCounters& c = result.counters;
@@ -185,8 +194,10 @@ json GraphResultJson(const GraphResult& result) {
           {"truncated", result.truncated},
           {"cut_by", result.truncated ? json(GraphBoundName(result.cut_by)) : json(nullptr)},
           {"counters",
-           {{"constructed", c.constructed}, {"searched", c.searched},
-            {"guarded_motions", c.guarded_motions}, {"tighten_steps", c.tighten_steps},
+           {{"constructed", c.constructed},
+            {"searched", c.searched},
+            {"guarded_motions", c.guarded_motions},
+            {"tighten_steps", c.tighten_steps},
             {"tighten_not_one_step", c.tighten_not_one_step},
             {"tighten_no_margin", c.tighten_no_margin}}}};
 }
@@ -194,8 +205,8 @@ json GraphResultJson(const GraphResult& result) {
 json TaskRootsJson(const TaskGraph& task) {
   json roots = json::array();
   for (const GraphRoot& r : task.roots) {
-    roots.push_back({{"cf", r.cf.ToString()}, {"pose", PoseJson(r.seed_X_BA)},
-                     {"roles", RolesJson(r.roles)}});
+    roots.push_back(
+        {{"cf", r.cf.ToString()}, {"pose", PoseJson(r.seed_X_BA)}, {"roles", RolesJson(r.roles)}});
   }
   json walks = json::array();
   for (const PoseWalks& w : task.walks) {
@@ -203,8 +214,12 @@ json TaskRootsJson(const TaskGraph& task) {
     for (const GoalCf& g : w.lmc.cfs) {
       cfs.push_back({{"cf", g.cf.ToString()}, {"pose", PoseJson(g.seed_X_BA)}});
     }
-    walks.push_back({{"label", w.label}, {"cf", w.cf.ToString()}, {"pose", PoseJson(w.X_BA)},
-                     {"walks", w.walks}, {"motions", w.lmc.motions}, {"kept", w.lmc.kept},
+    walks.push_back({{"label", w.label},
+                     {"cf", w.cf.ToString()},
+                     {"pose", PoseJson(w.X_BA)},
+                     {"walks", w.walks},
+                     {"motions", w.lmc.motions},
+                     {"kept", w.lmc.kept},
                      {"cfs", cfs}});
   }
   return {{"roots", roots}, {"walks", walks}};
@@ -233,8 +248,8 @@ LoadedGraph LoadGraphDocument(const std::string& path) {
 std::string GraphStatsText(const GraphStats& s, const GraphResult& result,
                            double contact_tolerance) {
   std::ostringstream out;
-  out << "CFs: " << s.nodes << ", edges: " << s.edges << ", connected components: "
-      << s.components << "\n";
+  out << "CFs: " << s.nodes << ", edges: " << s.edges << ", connected components: " << s.components
+      << "\n";
   out << "CFs by dof (total t r):";
   for (const auto& [dof, count] : s.by_dof) {
     out << "  " << std::get<0>(dof) << " (" << std::get<1>(dof) << "t " << std::get<2>(dof)
@@ -267,12 +282,15 @@ std::string GraphStatsText(const GraphStats& s, const GraphResult& result,
 json GraphStatsJson(const GraphStats& s, const GraphResult& result) {
   json by_dof = json::array();
   for (const auto& [dof, count] : s.by_dof) {
-    by_dof.push_back({{"total", std::get<0>(dof)}, {"t", std::get<1>(dof)},
-                      {"r", std::get<2>(dof)}, {"count", count}});
+    by_dof.push_back({{"total", std::get<0>(dof)},
+                      {"t", std::get<1>(dof)},
+                      {"r", std::get<2>(dof)},
+                      {"count", count}});
   }
   json smallest = nullptr;
   if (s.smallest_margin_node >= 0) {
-    smallest = {{"margin", Margin(s.smallest_margin)}, {"node", s.smallest_margin_node},
+    smallest = {{"margin", Margin(s.smallest_margin)},
+                {"node", s.smallest_margin_node},
                 {"cf", result.graph.nodes()[s.smallest_margin_node].cf.ToString()}};
   }
   return {{"nodes", s.nodes},

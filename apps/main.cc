@@ -7,9 +7,9 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
-#include <new>
 #include <map>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 

@@ -125,8 +125,8 @@ std::string SamplesVrml(const ContactPair& pair, const std::vector<Eigen::Isomet
                         std::size_t total) {
   std::ostringstream out;
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
-  out << "#VRML V2.0 utf8\n# cfplan sample: part B once, part A at " << instances.size()
-      << " of " << total << " samples\n";
+  out << "#VRML V2.0 utf8\n# cfplan sample: part B once, part A at " << instances.size() << " of "
+      << total << " samples\n";
   out << "DEF PartB Transform { children [\n" << FaceSet(pair.fixed(), "0.6 0.6 0.6") << "] }\n";
   for (std::size_t j = 0; j < instances.size(); ++j) {
     const Eigen::Isometry3d& X = instances[j];

@@ -115,10 +115,10 @@ ViewPlan ReadViewPlan(const std::string& path, const ContactPair& pair) {
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const std::string name = Indexed(key, i);
     ViewFrame frame;
-    frame.X_BA = file.Pose(file.At(waypoints[i], "pose", name, json::value_t::array),
-                           name + ".pose");
-    frame.cf = file.HoldingCf(file.String(waypoints[i], "cf", name), name + ".cf", pair,
-                              frame.X_BA, name + ".pose");
+    frame.X_BA =
+        file.Pose(file.At(waypoints[i], "pose", name, json::value_t::array), name + ".pose");
+    frame.cf = file.HoldingCf(file.String(waypoints[i], "cf", name), name + ".cf", pair, frame.X_BA,
+                              name + ".pose");
     plan.frames.push_back(frame);
   }
   const json& sequence = file.At(file.root(), "cf_sequence", "", json::value_t::array);
@@ -138,11 +138,11 @@ ViewGraph ReadViewGraph(const std::string& path, const ContactPair& pair) {
   CFPLAN_THROW_UNLESS(!nodes.empty(), path, ": nodes: the graph has no nodes");
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string name = Indexed("nodes", i);
-    CFPLAN_THROW_UNLESS(file.Integer(nodes[i], "id", name) == static_cast<int>(i), path, ": ",
-                        name, ".id: expected ", i, " (nodes are listed by id)");
+    CFPLAN_THROW_UNLESS(file.Integer(nodes[i], "id", name) == static_cast<int>(i), path, ": ", name,
+                        ".id: expected ", i, " (nodes are listed by id)");
     ViewGraphNode node;
-    node.seed.X_BA = file.Pose(file.At(nodes[i], "seed", name, json::value_t::array),
-                               name + ".seed");
+    node.seed.X_BA =
+        file.Pose(file.At(nodes[i], "seed", name, json::value_t::array), name + ".seed");
     node.seed.cf = file.HoldingCf(file.String(nodes[i], "cf", name), name + ".cf", pair,
                                   node.seed.X_BA, name + ".seed");
     node.types = file.String(nodes[i], "types", name);

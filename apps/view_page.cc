@@ -81,8 +81,8 @@ std::string FillTemplate(std::string_view page,
     const std::size_t close = page.find("}}", open);
     CFPLAN_DEMAND(close != std::string_view::npos, "viewer page: unclosed placeholder");
     const std::string_view name = page.substr(open + 2, close - open - 2);
-    const auto value = std::find_if(values.begin(), values.end(),
-                                    [&](const auto& v) { return v.first == name; });
+    const auto value =
+        std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
     CFPLAN_DEMAND(value != values.end(), "viewer page: unknown placeholder ", name);
     out.append(page.substr(at, open - at));
     out.append(value->second);
@@ -110,13 +110,13 @@ std::string EscapeHtml(const std::string& text) {
 
 json ViewerSceneJson(const Scenario& scenario, const ContactPair& pair,
                      const ViewContent& content) {
-  json scene = {{"scenario",
-                 {{"name", scenario.name}, {"units", scenario.units}, {"path", scenario.path}}},
-                {"parts", {{"A", PartJson(pair.moving())}, {"B", PartJson(pair.fixed())}}},
-                {"pose", PoseJson(content.X_BA)},
-                {"plan", nullptr},
-                {"graph", nullptr},
-                {"samples", nullptr}};
+  json scene = {
+      {"scenario", {{"name", scenario.name}, {"units", scenario.units}, {"path", scenario.path}}},
+      {"parts", {{"A", PartJson(pair.moving())}, {"B", PartJson(pair.fixed())}}},
+      {"pose", PoseJson(content.X_BA)},
+      {"plan", nullptr},
+      {"graph", nullptr},
+      {"samples", nullptr}};
   if (content.plan) {
     scene["plan"] = {{"file", FileName(content.plan->path)},
                      {"cf_sequence", content.plan->cf_sequence},

@@ -59,8 +59,8 @@ const bool registered = [] {
                                                        cfplan::SampleStrategy::kResample}
                  : std::vector<cfplan::SampleStrategy>{cfplan::SampleStrategy::kDirect};
     for (cfplan::SampleStrategy s : strategies) {
-      benchmark::RegisterBenchmark(("BM_Sample/" + e.name + "/" + cfplan::SampleStrategyName(s)).c_str(),
-                                   BM_Sample, i, s)
+      benchmark::RegisterBenchmark(
+          ("BM_Sample/" + e.name + "/" + cfplan::SampleStrategyName(s)).c_str(), BM_Sample, i, s)
           ->Unit(benchmark::kMillisecond);
     }
     benchmark::RegisterBenchmark(("BM_OmplProjected/" + e.name).c_str(), BM_OmplProjected, i)

@@ -30,7 +30,8 @@ py::dict PartSummary(const cfplan::Polyhedron& P) {
 
 void BindScenario(py::module_& m) {
   py::class_<PyScenario, std::shared_ptr<PyScenario>> scenario(
-      m, "Scenario", "A scenario file with its two parts imported (what every cfplan command reads).");
+      m, "Scenario",
+      "A scenario file with its two parts imported (what every cfplan command reads).");
   scenario
       .def_static("load", &PyScenario::Load, py::arg("path"),
                   "Loads a scenario file (YAML) and imports its meshes; raises InputError naming "
@@ -38,12 +39,14 @@ void BindScenario(py::module_& m) {
       .def_property_readonly("name", [](const PyScenario& s) { return s.scenario().name; })
       .def_property_readonly("path", [](const PyScenario& s) { return s.scenario().path; })
       .def_property_readonly("units", [](const PyScenario& s) { return s.scenario().units; })
-      .def_property_readonly("start_pose",
-                             [](const PyScenario& s) { return OptionalPose(s.scenario().start.X_BA); })
-      .def_property_readonly("goal_pose",
-                             [](const PyScenario& s) { return OptionalPose(s.scenario().goal.X_BA); })
-      .def_property_readonly("moving", [](const PyScenario& s) { return PartSummary(s.pair().moving()); })
-      .def_property_readonly("fixed", [](const PyScenario& s) { return PartSummary(s.pair().fixed()); })
+      .def_property_readonly(
+          "start_pose", [](const PyScenario& s) { return OptionalPose(s.scenario().start.X_BA); })
+      .def_property_readonly(
+          "goal_pose", [](const PyScenario& s) { return OptionalPose(s.scenario().goal.X_BA); })
+      .def_property_readonly("moving",
+                             [](const PyScenario& s) { return PartSummary(s.pair().moving()); })
+      .def_property_readonly("fixed",
+                             [](const PyScenario& s) { return PartSummary(s.pair().fixed()); })
       .def("identify", &PyScenario::Identify, py::arg("pose") = py::none(),
            "The CF at a pose (default: the scenario's start pose), as `cfplan identify --json`: "
            "dict with cf, pcs, dof, degenerate, locally_valid, globally_valid, pose.")
@@ -126,8 +129,9 @@ void BindScenario(py::module_& m) {
 }  // namespace
 
 PYBIND11_MODULE(cfplan, m) {
-  m.doc() = "cfplan: contact-motion planning between two rigid polyhedra (Ji & Xiao 2000). "
-            "Poses are [x, y, z, qw, qx, qy, qz], CFs the canonical text 'A.v3-B.f1+A.e7-B.f1'.";
+  m.doc() =
+      "cfplan: contact-motion planning between two rigid polyhedra (Ji & Xiao 2000). "
+      "Poses are [x, y, z, qw, qx, qy, qz], CFs the canonical text 'A.v3-B.f1+A.e7-B.f1'.";
   static py::exception<cfplan::InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<cfplan::python::NoSolutionError> no_solution(m, "NoSolutionError",
                                                                     PyExc_RuntimeError);

@@ -75,8 +75,8 @@ Eigen::Isometry3d PoseArgument(const py::handle& value, const std::string& what)
     throw InputError(what + ": expected 7 numbers [x, y, z, qw, qx, qy, qz], got " +
                      std::string(py::str(value)));
   }
-  CFPLAN_THROW_UNLESS(numbers.size() == 7, what, ": expected 7 numbers [x, y, z, qw, qx, qy, qz], got ",
-                      numbers.size());
+  CFPLAN_THROW_UNLESS(numbers.size() == 7, what,
+                      ": expected 7 numbers [x, y, z, qw, qx, qy, qz], got ", numbers.size());
   PoseArray values{};
   std::copy(numbers.begin(), numbers.end(), values.begin());
   return PoseFromArray(values, what);
@@ -101,7 +101,8 @@ py::dict PyScenario::Identify(const py::object& pose) const {
   const Identification identified = cfplan::Identify(pair_, X_BA);
   const ValidityReport report = CheckConfiguration(pair_, identified.cf, X_BA, true);
   py::list pcs, degenerate;
-  for (const PrincipalContact& pc : identified.cf.pcs()) pcs.append(ContactDict(pc.type(), pc.a, pc.b));
+  for (const PrincipalContact& pc : identified.cf.pcs())
+    pcs.append(ContactDict(pc.type(), pc.a, pc.b));
   for (const Contact& c : identified.degenerate) degenerate.append(ContactDict(c.type, c.a, c.b));
   py::dict d;
   d["pose"] = PoseValue(X_BA);
@@ -146,7 +147,8 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
   }
   if (result.status == SampleStatus::kSeedInvalid) throw InputError(result.message);
   if (result.status != SampleStatus::kOk) {
-    throw NoSolutionError("no samples (" + SampleStatusName(result.status) + "): " + result.message);
+    throw NoSolutionError("no samples (" + SampleStatusName(result.status) +
+                          "): " + result.message);
   }
   return PosesValue(result.samples);
 }
@@ -210,10 +212,10 @@ py::dict PyScenario::Plan(const PlanArguments& a) const {
     return value.is_none() ? std::nullopt
                            : std::optional<Eigen::Isometry3d>(PoseArgument(value, option));
   };
-  const Eigen::Isometry3d X_start = ScenarioPlanPose(scenario_, pair_, "start",
-                                                     given(a.start_pose, "start_pose"), "start_pose");
-  const Eigen::Isometry3d X_goal = ScenarioPlanPose(scenario_, pair_, "goal",
-                                                    given(a.goal_pose, "goal_pose"), "goal_pose");
+  const Eigen::Isometry3d X_start =
+      ScenarioPlanPose(scenario_, pair_, "start", given(a.start_pose, "start_pose"), "start_pose");
+  const Eigen::Isometry3d X_goal =
+      ScenarioPlanPose(scenario_, pair_, "goal", given(a.goal_pose, "goal_pose"), "goal_pose");
   PlannerOptions options;
   options.compliant = a.compliant.value_or(scenario_.compliant);
   if (a.max_attempts > 0) options.max_attempts = a.max_attempts;
@@ -236,8 +238,8 @@ py::dict PyScenario::Plan(const PlanArguments& a) const {
   }
   const PlanResult& plan = grown.plan;
   if (!plan.ok()) {
-    throw NoSolutionError(std::string("no plan (") + PlanStatusName(plan.status) + "): " +
-                          plan.message);
+    throw NoSolutionError(std::string("no plan (") + PlanStatusName(plan.status) +
+                          "): " + plan.message);
   }
   py::list sequence, cfs;
   std::vector<Eigen::Isometry3d> poses;

@@ -50,7 +50,6 @@ std::string RealPath(const std::string& path) {
   return out;
 }
 
-
 // Where an output may go: the file replaced (a symbolic link to a regular file resolved) and a
 // key that is the same for two paths naming the same file.
 struct OutputTarget {
@@ -62,8 +61,8 @@ OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix)
   CFPLAN_THROW_UNLESS(!path.empty(), prefix, "cannot write a file with an empty path");
   std::string directory, name;
   SplitPath(path, &directory, &name);
-  CFPLAN_THROW_UNLESS(!name.empty() && name != "." && name != "..", prefix, "cannot write '",
-                      path, "': not a file name");
+  CFPLAN_THROW_UNLESS(!name.empty() && name != "." && name != "..", prefix, "cannot write '", path,
+                      "': not a file name");
   const std::size_t given_name_max = NameMax(directory);
   CFPLAN_THROW_UNLESS(name.size() <= given_name_max, prefix, "cannot write '", path,
                       "': the file name is ", name.size(), " bytes long, more than the ",
@@ -78,7 +77,8 @@ OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix)
                           "); cfplan writes only regular files");
       CFPLAN_THROW_UNLESS(::stat(resolved.c_str(), &info) == 0 && S_ISREG(info.st_mode), prefix,
                           "cannot write '", path, "': a symbolic link to '", resolved, "', ",
-                          internal::FileKindName(info.st_mode), "; cfplan writes only regular files");
+                          internal::FileKindName(info.st_mode),
+                          "; cfplan writes only regular files");
       target.file = resolved;
       SplitPath(resolved, &directory, &name);
     }
@@ -86,12 +86,10 @@ OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix)
                         internal::FileKindName(info.st_mode), "; cfplan writes only regular files");
   } else {
     const int error = errno;
-    CFPLAN_THROW_UNLESS(error == ENOENT, prefix, "cannot write '", path, "': ",
-                        SystemError(error));
+    CFPLAN_THROW_UNLESS(error == ENOENT, prefix, "cannot write '", path, "': ", SystemError(error));
     struct stat directory_info;
-    CFPLAN_THROW_UNLESS(::stat(directory.c_str(), &directory_info) == 0, prefix,
-                        "cannot write '", path, "': directory '", directory, "': ",
-                        SystemError(errno));
+    CFPLAN_THROW_UNLESS(::stat(directory.c_str(), &directory_info) == 0, prefix, "cannot write '",
+                        path, "': directory '", directory, "': ", SystemError(errno));
     CFPLAN_THROW_UNLESS(S_ISDIR(directory_info.st_mode), prefix, "cannot write '", path, "': '",
                         directory, "' is not a directory");
   }
@@ -104,12 +102,8 @@ OutputTarget CheckOutputPath(const std::string& path, const std::string& prefix)
 
 StagedFile::StagedFile(std::string path, std::string what, std::string target,
                        std::string temporary, int fd, int registry_slot)
-    : path_(std::move(path)),
-      what_(std::move(what)),
-      target_(std::move(target)),
-      temporary_(std::move(temporary)),
-      fd_(fd),
-      registry_slot_(registry_slot) {
+    : path_(std::move(path)), what_(std::move(what)), target_(std::move(target)),
+      temporary_(std::move(temporary)), fd_(fd), registry_slot_(registry_slot) {
   buffer_.reserve(kBufferBytes);
 }
 
@@ -179,7 +173,8 @@ StagedFile& OutputTransaction::Stage(const std::string& path, const std::string&
   std::string directory, name;
   SplitPath(target.file, &directory, &name);
   const std::size_t name_max = NameMax(directory);
-  const std::size_t kept = std::min(name.size(), name_max - std::min(name_max, kTemporaryExtraBytes));
+  const std::size_t kept =
+      std::min(name.size(), name_max - std::min(name_max, kTemporaryExtraBytes));
   std::string pattern = directory + "/." + name.substr(0, kept) + kTemporarySuffix;
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
@@ -187,8 +182,8 @@ StagedFile& OutputTransaction::Stage(const std::string& path, const std::string&
   CFPLAN_THROW_UNLESS(fd >= 0, prefix, "cannot write '", path, "': ", SystemError(errno));
   const std::string temporary(buffer.data());
   const int slot = internal::RegisterTemporary(temporary.c_str());
-  files_.push_back(std::unique_ptr<StagedFile>(
-      new StagedFile(path, what, target.file, temporary, fd, slot)));
+  files_.push_back(
+      std::unique_ptr<StagedFile>(new StagedFile(path, what, target.file, temporary, fd, slot)));
   keys_.push_back(target.key);
   // mkstemp creates the file with mode 0600; give it the usual mode for new files.
   const mode_t mask = ::umask(0);

@@ -51,18 +51,19 @@ ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P
                           "' (use v, e or f)");
   }
   const std::string digits = token.substr(3);
-  CFPLAN_THROW_UNLESS(!digits.empty() && digits.size() <= 9 &&
-                          std::all_of(digits.begin(), digits.end(),
-                                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }),
-                      context(), ": '", digits, "' in '", token, "' is not an element index");
+  CFPLAN_THROW_UNLESS(
+      !digits.empty() && digits.size() <= 9 &&
+          std::all_of(digits.begin(), digits.end(),
+                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }),
+      context(), ": '", digits, "' in '", token, "' is not an element index");
   ref.index = std::stoi(digits);
   if (P != nullptr) {
     const int n = ElementCount(*P, ref.kind);
-    CFPLAN_THROW_UNLESS(ref.index < n, context(), ": ", token, " is out of range: part ", part,
-                        " has ", n, " ", KindWord(ref.kind),
-                        n > 0 ? internal::StrCat(" (", KindLetter(ref.kind), "0..",
-                                                 KindLetter(ref.kind), n - 1, ")")
-                              : std::string());
+    CFPLAN_THROW_UNLESS(
+        ref.index<n, context(), ": ", token, " is out of range: part ", part, " has ", n, " ",
+                  KindWord(ref.kind), n> 0
+            ? internal::StrCat(" (", KindLetter(ref.kind), "0..", KindLetter(ref.kind), n - 1, ")")
+            : std::string());
   }
   return ref;
 }
@@ -179,9 +180,8 @@ ContactFormation ContactFormation::Parse(std::string_view text, const Polyhedron
   std::size_t start = 0;
   while (start <= all.size()) {
     const std::size_t plus = all.find('+', start);
-    const std::string pc_text =
-        Trim(std::string_view(all).substr(start, plus == std::string::npos ? std::string::npos
-                                                                            : plus - start));
+    const std::string pc_text = Trim(std::string_view(all).substr(
+        start, plus == std::string::npos ? std::string::npos : plus - start));
     CFPLAN_THROW_UNLESS(!pc_text.empty(), "CF '", text, "': empty PC at position ", start,
                         " (PCs are joined by '+', e.g. A.v3-B.f1+A.e7-B.f1)");
     const std::size_t dash = pc_text.find("-B.");
@@ -243,10 +243,9 @@ std::size_t std::hash<cfplan::ContactFormation>::operator()(
     const cfplan::ContactFormation& cf) const noexcept {
   std::size_t h = 0x9e3779b97f4a7c15ull;
   for (const cfplan::PrincipalContact& pc : cf.pcs()) {
-    const std::size_t parts[4] = {static_cast<std::size_t>(pc.a.kind),
-                                  static_cast<std::size_t>(pc.a.index),
-                                  static_cast<std::size_t>(pc.b.kind),
-                                  static_cast<std::size_t>(pc.b.index)};
+    const std::size_t parts[4] = {
+        static_cast<std::size_t>(pc.a.kind), static_cast<std::size_t>(pc.a.index),
+        static_cast<std::size_t>(pc.b.kind), static_cast<std::size_t>(pc.b.index)};
     for (std::size_t p : parts) h ^= p + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
   }
   return h;

@@ -99,8 +99,7 @@ std::vector<ContactConstraint> ConstraintsOf(const ContactPair& pair, const Prin
       out.push_back(c);
       break;
     }
-    default:
-      CFPLAN_DEMAND(false, "degenerate contact type");
+    default: CFPLAN_DEMAND(false, "degenerate contact type");
   }
   return out;
 }
@@ -211,11 +210,9 @@ Eigen::Vector3d ContactNormal(const ContactPair& pair, const PrincipalContact& p
   switch (pc.type()) {
     case ContactType::kVertexFace:
     case ContactType::kEdgeFace:
-    case ContactType::kFaceFace:
-      return B.face(FaceIndex(pc.b.index)).n_P;
+    case ContactType::kFaceFace: return B.face(FaceIndex(pc.b.index)).n_P;
     case ContactType::kFaceVertex:
-    case ContactType::kFaceEdge:
-      return -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
+    case ContactType::kFaceEdge: return -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
     case ContactType::kEdgeEdgeCross: {
       const Edge& ea = A.edge(EdgeIndex(pc.a.index));
       const Edge& eb = B.edge(EdgeIndex(pc.b.index));
@@ -229,8 +226,7 @@ Eigen::Vector3d ContactNormal(const ContactPair& pair, const PrincipalContact& p
       }
       return unit.dot(X_BA.linear() * ea.n_P) > 0.0 ? Eigen::Vector3d(-unit) : unit;
     }
-    default:
-      break;
+    default: break;
   }
   CFPLAN_DEMAND(false, "degenerate contact type");
   return Eigen::Vector3d::UnitZ();

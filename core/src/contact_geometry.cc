@@ -24,11 +24,7 @@ double DistanceToLine(const Eigen::Vector3d& x, const Eigen::Vector3d& origin,
 }  // namespace
 
 TouchContext::TouchContext(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
-    : pair_(pair),
-      A_(pair.moving()),
-      B_(pair.fixed()),
-      X_BA_(X_BA),
-      tol_(pair.tolerances().length),
+    : pair_(pair), A_(pair.moving()), B_(pair.fixed()), X_BA_(X_BA), tol_(pair.tolerances().length),
       angle_tol_(pair.tolerances().angle),
       area_tol_(pair.tolerances().length * pair.tolerances().scale),
       polygons_A_(pair.collision_data().moving.face_polygons),
@@ -121,8 +117,8 @@ bool TouchContext::FaceEdge(int fA, int eB, ContactRegion* region) const {
   const double d0 = SignedDistanceToPlane(n_BfA(fA), offset_BfA(fA), q0);
   const double d1 = SignedDistanceToPlane(n_BfA(fA), offset_BfA(fA), q1);
   const FacePlanePolygon& fp = PolygonOfA(fA);
-  const auto intervals = SegmentOverFace(fp, Project(fp.basis, X_AB_ * q0),
-                                         Project(fp.basis, X_AB_ * q1), d0, d1);
+  const auto intervals =
+      SegmentOverFace(fp, Project(fp.basis, X_AB_ * q0), Project(fp.basis, X_AB_ * q1), d0, d1);
   if (intervals.empty()) return false;
   if (region != nullptr) {
     region->n_B = -n_BfA(fA);
@@ -196,8 +192,7 @@ bool TouchContext::FaceFace(int fA, int fB, ContactRegion* region) const {
   };
   auto triangle = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                       const Eigen::Vector3d& p2) {
-    std::array<Eigen::Vector2d, 3> t = {Project(basis, p0), Project(basis, p1),
-                                        Project(basis, p2)};
+    std::array<Eigen::Vector2d, 3> t = {Project(basis, p0), Project(basis, p1), Project(basis, p2)};
     if (Orient2d(t[0], t[1], t[2]) < 0.0) std::swap(t[1], t[2]);
     return t;
   };

@@ -34,8 +34,9 @@ void AddPseudonormals(const Polyhedron& P, TriangleMesh& mesh) {
     const Eigen::Vector3d& normal = mesh.triangle_normals[i];
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.triangles[i][k].value(), b = mesh.triangles[i][(k + 1) % 3].value();
-      Eigen::Vector3d& sum = side_sum.try_emplace({std::min(a, b), std::max(a, b)},
-                                                  Eigen::Vector3d::Zero()).first->second;
+      Eigen::Vector3d& sum =
+          side_sum.try_emplace({std::min(a, b), std::max(a, b)}, Eigen::Vector3d::Zero())
+              .first->second;
       sum += normal;
       const Eigen::Vector3d u = t.p_F[(k + 1) % 3] - t.p_F[k];
       const Eigen::Vector3d w = t.p_F[(k + 2) % 3] - t.p_F[k];
@@ -69,7 +70,8 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     fp.basis = PlaneBasis(face.n_P);
     for (const auto& loop : face.loops) {
       fp.polygon.emplace_back();
-      for (VertexIndex v : loop) fp.polygon.back().push_back(ProjectOntoBasis(fp.basis, P.vertex(v).p_P));
+      for (VertexIndex v : loop)
+        fp.polygon.back().push_back(ProjectOntoBasis(fp.basis, P.vertex(v).p_P));
     }
     for (const Eigen::Vector2d& q : fp.polygon.front()) fp.box.extend(q);
     for (const auto& t : face.triangles) {
@@ -116,17 +118,17 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
 
 ContactPair::ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairParams& params)
     : moving_(std::move(moving)), fixed_(std::move(fixed)) {
-  CFPLAN_THROW_UNLESS(params.relative_contact_tolerance > 0.0 &&
-                          params.relative_contact_tolerance < 1e-2,
-                      "contact tolerance ", params.relative_contact_tolerance,
-                      " must be in (0, 0.01) (relative to the bounding-box diagonal)");
+  CFPLAN_THROW_UNLESS(
+      params.relative_contact_tolerance > 0.0 && params.relative_contact_tolerance < 1e-2,
+      "contact tolerance ", params.relative_contact_tolerance,
+      " must be in (0, 0.01) (relative to the bounding-box diagonal)");
   CFPLAN_THROW_UNLESS(params.angular_tolerance > 0.0 && params.angular_tolerance < 1e-2,
                       "angular tolerance ", params.angular_tolerance, " must be in (0, 0.01) rad");
   CFPLAN_THROW_UNLESS(moving_.num_faces() > 0 && fixed_.num_faces() > 0,
                       "a contact pair needs two non-empty polyhedra");
   const double scale = std::max(moving_.diagonal(), fixed_.diagonal());
-  tolerances_ = Tolerances::ForScale(scale, params.relative_contact_tolerance,
-                                     params.angular_tolerance);
+  tolerances_ =
+      Tolerances::ForScale(scale, params.relative_contact_tolerance, params.angular_tolerance);
   collision_ = std::make_unique<CollisionData>();
   collision_->moving = BuildTriangleMesh(moving_);
   collision_->fixed = BuildTriangleMesh(fixed_);

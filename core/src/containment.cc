@@ -30,7 +30,7 @@ PointLocation Locate(const Eigen::Vector3d& q, const Polyhedron& P, const Eigen:
   for (const Face& face : P.faces()) {
     for (const auto& t : face.triangles) {
       const std::array<Eigen::Vector3d, 3> p = {X * P.vertex(t[0]).p_P, X * P.vertex(t[1]).p_P,
-                                     X * P.vertex(t[2]).p_P};
+                                                X * P.vertex(t[2]).p_P};
       if (PointTriangleDistance(q, p) <= tol) return PointLocation::kOnSurface;
       solid_angle += SolidAngle(p[0] - q, p[1] - q, p[2] - q);
     }
@@ -67,6 +67,5 @@ std::optional<Eigen::Vector3d> ClearPointInside(const Polyhedron& inner,
   }
   return std::nullopt;
 }
-
 
 }  // namespace cfplan::internal

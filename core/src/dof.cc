@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include <Eigen/SVD>
 #include <spdlog/spdlog.h>
+#include <Eigen/SVD>
 
 #include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/contact_geometry.h"
@@ -23,8 +23,8 @@ Eigen::Vector3d CheckTouchingAndCentroid(const ContactPair& pair, const ContactF
   for (const PrincipalContact& pc : cf.pcs()) {
     const std::optional<ContactRegion> region = TouchingRegion(pair, pc, X_BA);
     CFPLAN_THROW_UNLESS(region.has_value(), "PC ", pc.ToString(), " of CF '", cf.ToString(),
-                        "' does not touch at the given pose (",
-                        ContactTypeName(pc.type()), " region expected)");
+                        "' does not touch at the given pose (", ContactTypeName(pc.type()),
+                        " region expected)");
     for (const Eigen::Vector3d& p_B : region->points_B) sum += p_B;
     count += static_cast<int>(region->points_B.size());
   }

@@ -23,9 +23,7 @@ bool ElementClosure::HasFace(int f) const { return Holds(faces, f); }
 ElementClosure ClosureOf(const Polyhedron& P, ElementRef e) {
   ElementClosure c;
   switch (e.kind) {
-    case ElementKind::kVertex:
-      c.vertices.push_back(e.index);
-      break;
+    case ElementKind::kVertex: c.vertices.push_back(e.index); break;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
       c.edges.push_back(e.index);

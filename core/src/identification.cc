@@ -19,8 +19,8 @@
 namespace cfplan {
 namespace {
 
-using internal::TouchContext;
 using internal::BvhRootsWithin;
+using internal::TouchContext;
 using internal::VisitNearTrianglePairs;
 
 using IndexPair = std::pair<int, int>;
@@ -72,11 +72,11 @@ class IdSet {
 // by the tolerance: per element its position (vertices) or box (edges, faces) and plane (faces).
 struct NearElements {
   IdSet vertices, edges, faces;
-  std::vector<Eigen::Vector3d> p_B;                // of vertices.ids[k]
-  std::vector<Eigen::AlignedBox3d> edge_boxes;     // of edges.ids[k]
-  std::vector<Eigen::AlignedBox3d> face_boxes;     // of faces.ids[k]
-  std::vector<Eigen::Vector3d> n_B;                // of faces.ids[k]
-  std::vector<double> offsets;                     // of faces.ids[k]
+  std::vector<Eigen::Vector3d> p_B;             // of vertices.ids[k]
+  std::vector<Eigen::AlignedBox3d> edge_boxes;  // of edges.ids[k]
+  std::vector<Eigen::AlignedBox3d> face_boxes;  // of faces.ids[k]
+  std::vector<Eigen::Vector3d> n_B;             // of faces.ids[k]
+  std::vector<double> offsets;                  // of faces.ids[k]
 
   const Eigen::Vector3d& Position(int v) const { return p_B[vertices.Slot(v)]; }
 };
@@ -92,12 +92,9 @@ struct NearElements {
 class TouchFinder {
  public:
   explicit TouchFinder(const TouchContext& context)
-      : context_(context),
-        A_(context.A()),
-        B_(context.B()),
+      : context_(context), A_(context.A()), B_(context.B()),
         mesh_A_(context.pair().collision_data().moving),
-        mesh_B_(context.pair().collision_data().fixed),
-        tol_(context.tol()),
+        mesh_B_(context.pair().collision_data().fixed), tol_(context.tol()),
         reach_(kRelativeCandidateReach * context.tol()) {}
 
   std::vector<Contact> Find() {
@@ -128,13 +125,12 @@ class TouchFinder {
     if (!BvhRootsWithin(mesh_A_, context_.X_BA(), mesh_B_, reach_)) return;
     const std::size_t nA = mesh_A_.triangles.size(), nB = mesh_B_.triangles.size();
     if (nA * nB > kMaxDirectTrianglePairs) {
-      VisitNearTrianglePairs(mesh_A_, context_.X_BA(), mesh_B_, reach_,
-                             [&](int ta, int tb) {
-                               if (!Separated(ta, PlacedTriangle(ta), tb)) {
-                                 near.emplace_back(ta, tb);
-                               }
-                               return false;
-                             });
+      VisitNearTrianglePairs(mesh_A_, context_.X_BA(), mesh_B_, reach_, [&](int ta, int tb) {
+        if (!Separated(ta, PlacedTriangle(ta), tb)) {
+          near.emplace_back(ta, tb);
+        }
+        return false;
+      });
       return;
     }
     // A's triangles placed, then B's triangles near A's box, then the pairs.
@@ -264,8 +260,7 @@ class TouchFinder {
     const double antiparallel = -(1.0 - 0.5 * max_tilt * max_tilt);
     for (std::size_t i = 0; i < A.faces.ids.size(); ++i) {
       for (std::size_t j = 0; j < B.faces.ids.size(); ++j) {
-        if (A.n_B[i].dot(B.n_B[j]) > antiparallel ||
-            !A.face_boxes[i].intersects(B.face_boxes[j])) {
+        if (A.n_B[i].dot(B.n_B[j]) > antiparallel || !A.face_boxes[i].intersects(B.face_boxes[j])) {
           continue;
         }
         Try(ElementRef::Face(A.faces.ids[i]), ElementRef::Face(B.faces.ids[j]));
@@ -383,7 +378,7 @@ Identification Identify(const ContactPair& pair, const Eigen::Isometry3d& X_BA) 
   std::sort(result.degenerate.begin(), result.degenerate.end());
   if (Logger().should_log(spdlog::level::trace)) {
     Logger().trace("Identify: {} touching pairs, CF '{}', {} degenerate", touching.size(),
-                  result.cf.ToString(), result.degenerate.size());
+                   result.cf.ToString(), result.degenerate.size());
   }
   return result;
 }

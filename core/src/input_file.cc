@@ -36,21 +36,19 @@ struct Descriptor {
 std::uint64_t CheckInputFile(const std::string& path, std::uint64_t max_bytes,
                              std::string_view what) {
   struct stat info;
-  CFPLAN_THROW_UNLESS(::stat(path.c_str(), &info) == 0, "cannot read ", what, " '", path, "': ",
-                      std::strerror(errno));
+  CFPLAN_THROW_UNLESS(::stat(path.c_str(), &info) == 0, "cannot read ", what, " '", path,
+                      "': ", std::strerror(errno));
   CheckStat(info, path, max_bytes, what);
   return static_cast<std::uint64_t>(info.st_size);
 }
 
-std::string ReadInputFile(const std::string& path, std::uint64_t max_bytes,
-                          std::string_view what) {
+std::string ReadInputFile(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
   CheckInputFile(path, max_bytes, what);
   const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
-  CFPLAN_THROW_UNLESS(file.fd >= 0, "cannot read ", what, " '", path, "': ",
-                      std::strerror(errno));
+  CFPLAN_THROW_UNLESS(file.fd >= 0, "cannot read ", what, " '", path, "': ", std::strerror(errno));
   struct stat info;
-  CFPLAN_THROW_UNLESS(::fstat(file.fd, &info) == 0, "cannot read ", what, " '", path, "': ",
-                      std::strerror(errno));
+  CFPLAN_THROW_UNLESS(::fstat(file.fd, &info) == 0, "cannot read ", what, " '", path,
+                      "': ", std::strerror(errno));
   CheckStat(info, path, max_bytes, what);  // the file opened is the one checked
   std::string text;
   text.reserve(static_cast<std::size_t>(info.st_size));

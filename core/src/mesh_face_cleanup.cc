@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
 #include <spdlog/spdlog.h>
+#include <Eigen/Eigenvalues>
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"

@@ -45,8 +45,7 @@ int CountOf(const CountedEdges& edges, const DirectedEdge& e) {
 
 // Triangle edges of the group, unmatched ones split at group vertices lying on them
 // (T-junctions), opposite pairs cancelled: the directed boundary edges, sorted.
-std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
-                                        const std::vector<int>& members) {
+std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh, const std::vector<int>& members) {
   std::vector<DirectedEdge> edges;
   std::vector<int> group_vertices;
   for (int t : members) {
@@ -67,8 +66,8 @@ std::vector<DirectedEdge> BoundaryEdges(const TriangleMesh& mesh,
     const auto& [a, b] = entry.first;
     unmatched_length += (mesh.vertices[a] - mesh.vertices[b]).norm();
   }
-  const double cell = GridCellSize(
-      mesh.tolerance, unmatched.empty() ? 0.0 : unmatched_length / unmatched.size());
+  const double cell =
+      GridCellSize(mesh.tolerance, unmatched.empty() ? 0.0 : unmatched_length / unmatched.size());
   PointGrid grid(mesh.vertices, mesh.vertices[group_vertices.front()] - Vector3::Constant(cell),
                  cell);
   for (int v : group_vertices) grid.Insert(v);
@@ -138,8 +137,8 @@ std::vector<Loop> ChainLoops(const TriangleMesh& mesh, const std::vector<Directe
       double best_angle = -1.0;
       const auto [first, last] = outgoing(at);
       for (std::ptrdiff_t candidate = first; candidate < last; ++candidate) {
-        if (used[candidate] && !(candidate == static_cast<std::ptrdiff_t>(start) &&
-                                 at == start_vertex)) {
+        if (used[candidate] &&
+            !(candidate == static_cast<std::ptrdiff_t>(start) && at == start_vertex)) {
           continue;
         }
         const Vector2& next = pts[boundary[candidate].second];
@@ -171,8 +170,8 @@ std::vector<Vector2> LoopPoints(const std::vector<Vector2>& pts, const Loop& loo
 }
 
 // The smallest outer loop containing p (-1 when none does).
-int SmallestOuterContaining(const std::vector<Polygon2d>& outers,
-                            const std::vector<double>& areas, const Vector2& p) {
+int SmallestOuterContaining(const std::vector<Polygon2d>& outers, const std::vector<double>& areas,
+                            const Vector2& p) {
   int best = -1;
   for (std::size_t o = 0; o < outers.size(); ++o) {
     if (LocatePoint(outers[o], p, 0.0) != PointLocation::kInside) continue;

@@ -13,11 +13,11 @@ namespace {
 // The icosahedron's 12 vertices and 20 faces (counter-clockwise seen from outside).
 void Icosahedron(std::vector<Eigen::Vector3d>* vertices, std::vector<std::array<int, 3>>* faces) {
   const double t = 0.5 * (1.0 + std::sqrt(5.0));
-  *vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-               {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  *faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  *vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+               {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  *faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
 }
 
 }  // namespace
@@ -35,8 +35,8 @@ TriangleSoup GenerateIcosphere(int frequency, double radius) {
   auto point = [&](const std::array<int, 3>& face, int i, int j) {
     const int k = frequency - i - j;
     std::vector<std::pair<int, int>> key;
-    for (const auto& [vertex, weight] : {std::make_pair(face[0], k), std::make_pair(face[1], i),
-                                         std::make_pair(face[2], j)}) {
+    for (const auto& [vertex, weight] :
+         {std::make_pair(face[0], k), std::make_pair(face[1], i), std::make_pair(face[2], j)}) {
       if (weight > 0) key.emplace_back(vertex, weight);
     }
     std::sort(key.begin(), key.end());
@@ -63,8 +63,7 @@ TriangleSoup GenerateIcosphere(int frequency, double radius) {
 }
 
 TriangleSoup GenerateTorus(int major, int minor, double major_radius, double minor_radius) {
-  CFPLAN_THROW_UNLESS(major >= 3 && minor >= 3 && major_radius > minor_radius &&
-                          minor_radius > 0.0,
+  CFPLAN_THROW_UNLESS(major >= 3 && minor >= 3 && major_radius > minor_radius && minor_radius > 0.0,
                       "GenerateTorus: needs major, minor >= 3 and major_radius > minor_radius > 0");
   TriangleSoup soup;
   for (int a = 0; a < major; ++a) {

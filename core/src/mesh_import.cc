@@ -86,14 +86,15 @@ class Importer {
     ComputeTriangleGeometry();
     std::vector<std::vector<int>> singles(mesh_.triangles.size());
     for (std::size_t t = 0; t < singles.size(); ++t) singles[t] = {static_cast<int>(t)};
-    atoms_ =
-        internal::GroupByPlane(mesh_, singles, kRelativeImportAtomTolerance * mesh_.diagonal);
+    atoms_ = internal::GroupByPlane(mesh_, singles, kRelativeImportAtomTolerance * mesh_.diagonal);
     internal::PlaneGroups groups = internal::GroupByPlane(mesh_, atoms_.members, mesh_.tolerance);
     std::vector<double> residuals = BuildFaces(groups);
     const int failed = FallBackToAtoms(residuals, &groups);
     if (failed > 0) {
-      Logger().debug("Import '{}': {} faces could not be made planar within the tolerance; their "
-                     "groups fall back to their atoms", mesh_.name, failed);
+      Logger().debug(
+          "Import '{}': {} faces could not be made planar within the tolerance; their "
+          "groups fall back to their atoms",
+          mesh_.name, failed);
       mesh_.vertices = welded_;
       BuildFaces(groups);
     }
@@ -119,8 +120,8 @@ class Importer {
       const double height = Height(tri);
       CFPLAN_THROW_UNLESS(height > mesh_.tolerance, mesh_.name, ": zero-area triangle ", t,
                           " with corners ", DescribePoint(a), ", ", DescribePoint(b), ", ",
-                          DescribePoint(c), " (height ", height, " <= tolerance ",
-                          mesh_.tolerance, ")");
+                          DescribePoint(c), " (height ", height, " <= tolerance ", mesh_.tolerance,
+                          ")");
       mesh_.areas[t] = 0.5 * cross.norm();
       mesh_.normals[t] = cross.normalized();
     }
@@ -172,8 +173,7 @@ class Importer {
     if (failed == 0) return 0;
     internal::PlaneGroups kept;
     for (std::size_t g = 0; g < groups->members.size(); ++g) {
-      const std::vector<int> atoms =
-          group_failed[g] ? groups->units[g] : std::vector<int>{};
+      const std::vector<int> atoms = group_failed[g] ? groups->units[g] : std::vector<int>{};
       if (!group_failed[g]) {
         kept.members.push_back(std::move(groups->members[g]));
         kept.planes.push_back(groups->planes[g]);
@@ -194,9 +194,9 @@ class Importer {
   void OrderFacesAsInFile() {
     auto key = [](const MergedFace& face) {
       const internal::Loop& outer = face.loops[0];
-      return std::make_pair(face.first_triangle < 0 ? std::numeric_limits<int>::max()
-                                                    : face.first_triangle,
-                            *std::min_element(outer.begin(), outer.end()));
+      return std::make_pair(
+          face.first_triangle < 0 ? std::numeric_limits<int>::max() : face.first_triangle,
+          *std::min_element(outer.begin(), outer.end()));
     };
     std::stable_sort(faces_.begin(), faces_.end(),
                      [&](const MergedFace& a, const MergedFace& b) { return key(a) < key(b); });
@@ -274,8 +274,8 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
   mesh.name = name;
   mesh.diagonal = diagonal;
   mesh.tolerance = params.relative_tolerance * diagonal;
-  const std::vector<int> map = internal::Weld(scaled, used, box.min(), mesh.tolerance,
-                                              &mesh.vertices);
+  const std::vector<int> map =
+      internal::Weld(scaled, used, box.min(), mesh.tolerance, &mesh.vertices);
   CFPLAN_THROW_UNLESS(mesh.vertices.size() >= 4, name, ": fewer than 4 vertices (",
                       mesh.vertices.size(), " distinct after welding at ", mesh.tolerance, " = ",
                       params.relative_tolerance, " x the bounding-box diagonal ", diagonal, ")");

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <numeric>
 
-#include <Eigen/Eigenvalues>
 #include <spdlog/spdlog.h>
+#include <Eigen/Eigenvalues>
 
 #include "cfplan/core/logging.h"
 #include "mesh_import_internal.h"

@@ -26,10 +26,10 @@ struct PlyType {
 };
 
 constexpr PlyType kPlyTypes[] = {
-    {"char", "int8", 1, false, true},      {"uchar", "uint8", 1, false, false},
-    {"short", "int16", 2, false, true},    {"ushort", "uint16", 2, false, false},
-    {"int", "int32", 4, false, true},      {"uint", "uint32", 4, false, false},
-    {"float", "float32", 4, true, true},   {"double", "float64", 8, true, true}};
+    {"char", "int8", 1, false, true},    {"uchar", "uint8", 1, false, false},
+    {"short", "int16", 2, false, true},  {"ushort", "uint16", 2, false, false},
+    {"int", "int32", 4, false, true},    {"uint", "uint32", 4, false, false},
+    {"float", "float32", 4, true, true}, {"double", "float64", 8, true, true}};
 
 const PlyType* FindPlyType(std::string_view name) {
   for (const PlyType& type : kPlyTypes) {
@@ -85,8 +85,9 @@ void ParseProperty(const LineContext& at, const std::vector<std::string_view>& t
       *rewritten_line = "property double " + property.name;
     }
   } else {
-    at.Fail("expected 'property <type> <name>' or 'property list <count type> <item type> "
-            "<name>'");
+    at.Fail(
+        "expected 'property <type> <name>' or 'property list <count type> <item type> "
+        "<name>'");
   }
   header->elements.back().properties.push_back(std::move(property));
 }
@@ -184,9 +185,9 @@ void CheckElements(const std::string& path, const PlyHeader& header, const PlyEl
 std::size_t MinimumBytes(const PlyElement& element) {
   std::size_t bytes = 0;
   for (const PlyProperty& p : element.properties) {
-    bytes += p.count_type == nullptr ? p.type->size
-                                     : p.count_type->size + (element.is_face() ? 3 : 0) *
-                                                                p.type->size;
+    bytes += p.count_type == nullptr
+                 ? p.type->size
+                 : p.count_type->size + (element.is_face() ? 3 : 0) * p.type->size;
   }
   return bytes;
 }
@@ -221,10 +222,11 @@ void CheckAsciiInstance(const LineContext& at, const PlyElement& element, long l
       continue;
     }
     const long long count = IntegerOrThrow(at, tokens[next++], "list length");
-    const bool indices = element.is_face() &&
-                         (property.name == "vertex_indices" || property.name == "vertex_index");
+    const bool indices =
+        element.is_face() && (property.name == "vertex_indices" || property.name == "vertex_index");
     if (count < (indices ? 3 : 0)) {
-      at.Fail(element.name, " ", instance, " has ", count, " corners; a surface polygon needs at "
+      at.Fail(element.name, " ", instance, " has ", count,
+              " corners; a surface polygon needs at "
               "least 3");
     }
     if (static_cast<long long>(tokens.size() - next) < count) {
@@ -302,8 +304,9 @@ void CheckBinaryBody(const std::string& path, const PlyHeader& header, std::stri
                      bool big_endian, long long vertices) {
   std::size_t at = 0;
   auto need = [&](std::size_t bytes, const PlyElement& element, long long instance) {
-    CFPLAN_THROW_UNLESS(bytes <= body.size() - at, path, ": cannot read mesh: truncated: ",
-                        element.name, " ", instance, " runs past the end of the file");
+    CFPLAN_THROW_UNLESS(bytes <= body.size() - at, path,
+                        ": cannot read mesh: truncated: ", element.name, " ", instance,
+                        " runs past the end of the file");
   };
   for (const PlyElement& element : header.elements) {
     for (long long instance = 0; instance < element.count; ++instance) {
@@ -319,17 +322,16 @@ void CheckBinaryBody(const std::string& path, const PlyHeader& header, std::stri
         at += property.count_type->size;
         const bool indices = element.is_face() &&
                              (property.name == "vertex_indices" || property.name == "vertex_index");
-        CFPLAN_THROW_UNLESS(count >= (indices ? 3 : 0), path, ": cannot read mesh: ",
-                            element.name, " ", instance, " has ", count, " ",
+        CFPLAN_THROW_UNLESS(count >= (indices ? 3 : 0), path, ": cannot read mesh: ", element.name,
+                            " ", instance, " has ", count, " ",
                             indices ? "corners; a surface polygon needs at least 3" : "values");
         const std::size_t room = (body.size() - at) / property.type->size;
         CFPLAN_THROW_UNLESS(static_cast<std::size_t>(count) <= room, path,
                             ": cannot read mesh: truncated: ", element.name, " ", instance,
                             " declares ", count, " values, more than the file holds");
         for (long long k = 0; indices && k < count; ++k) {
-          const long long index =
-              ReadBinaryInteger(*property.type, body.data() + at + k * property.type->size,
-                                big_endian);
+          const long long index = ReadBinaryInteger(
+              *property.type, body.data() + at + k * property.type->size, big_endian);
           CFPLAN_THROW_UNLESS(index >= 0 && index < vertices, path, ": cannot read mesh: face ",
                               instance, " refers to vertex ", index, ", but there are ", vertices,
                               " vertices");

@@ -23,8 +23,7 @@ class PointGrid {
   /// @param origin cells are counted from here (the bounding box's minimum corner), so that
   ///        their indices stay below diagonal / cell whatever the coordinates' magnitude.
   /// @param cell cell size [model units] > 0, at least the query radius.
-  PointGrid(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin,
-            double cell)
+  PointGrid(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& origin, double cell)
       : points_(points), origin_(origin), cell_(cell) {}
 
   /// Adds point `id`.

@@ -5,10 +5,9 @@
 
 #include "mesh_reader.h"
 
-
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -53,8 +52,7 @@ void ValidateSoup(const std::string& path, MeshFormat format, const ExpectedCoun
                           soup.polygons.size() == expected.polygons,
                       path, ": cannot read mesh: the ", FormatName(format), " reader read ",
                       soup.points.size(), " vertices and ", soup.polygons.size(),
-                      " polygons where the file has ", expected.points, " and ",
-                      expected.polygons);
+                      " polygons where the file has ", expected.points, " and ", expected.polygons);
   for (std::size_t v = 0; v < soup.points.size(); ++v) {
     const Eigen::Vector3d& p = soup.points[v];
     CFPLAN_THROW_UNLESS(p.allFinite(), path, ": cannot read mesh: vertex ", v,
@@ -134,13 +132,10 @@ PolygonSoup ReadPolygonSoup(const std::string& path, std::uint64_t max_bytes) {
       // CGAL skips a face corner "v/vt/vn" up to the next space, not tab.
       std::replace(bytes.begin(), bytes.end(), '\t', ' ');
       break;
-    case MeshFormat::kOff:
-      expected = CheckOffText(path, bytes);
-      break;
+    case MeshFormat::kOff: expected = CheckOffText(path, bytes); break;
     case MeshFormat::kStl:
-      expected = IsBinaryStl(bytes) || FirstWord(bytes) != "solid"
-                     ? CheckBinaryStl(path, bytes)
-                     : CheckAsciiStlText(path, bytes);
+      expected = IsBinaryStl(bytes) || FirstWord(bytes) != "solid" ? CheckBinaryStl(path, bytes)
+                                                                   : CheckAsciiStlText(path, bytes);
       break;
     case MeshFormat::kPly: {
       PlyCheck check = CheckPly(path, bytes);

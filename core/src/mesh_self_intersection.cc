@@ -3,8 +3,8 @@
 // interior), in order of the pair's face indices.
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 
@@ -36,8 +36,7 @@ bool StrictlyInsideFace(const std::vector<Vector3>& points, const PlanarFace& fa
                         const Vector3& x, double tolerance) {
   for (const auto& loop : *face.loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
-      if (DistanceToSegment(x, points[loop[i]], points[loop[(i + 1) % loop.size()]]) <=
-          tolerance) {
+      if (DistanceToSegment(x, points[loop[i]], points[loop[(i + 1) % loop.size()]]) <= tolerance) {
         return false;
       }
     }
@@ -70,8 +69,8 @@ bool SharesVertex(const PlanarFace& f, const PlanarFace& g) {
 }
 
 // Finds a boundary edge of face f crossing face g's interior; returns the crossing point.
-bool EdgeOfFaceCrosses(const std::vector<Vector3>& points, const PlanarFace& f,
-                       const PlanarFace& g, double tolerance, Vector3* crossing) {
+bool EdgeOfFaceCrosses(const std::vector<Vector3>& points, const PlanarFace& f, const PlanarFace& g,
+                       double tolerance, Vector3* crossing) {
   for (const auto& loop : *f.loops) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const Vector3& p0 = points[loop[i]];
@@ -187,8 +186,8 @@ void ThrowIfSelfIntersecting(const std::vector<Eigen::Vector3d>& points,
     Vector3 x;
     const bool crosses = EdgeOfFaceCrosses(points, planar[f], planar[g], tolerance, &x) ||
                          EdgeOfFaceCrosses(points, planar[g], planar[f], tolerance, &x);
-    CFPLAN_THROW_UNLESS(!crosses, name, ": self-intersecting: faces ", f, " and ", g,
-                        " cross at (", x.x(), ", ", x.y(), ", ", x.z(), ")");
+    CFPLAN_THROW_UNLESS(!crosses, name, ": self-intersecting: faces ", f, " and ", g, " cross at (",
+                        x.x(), ", ", x.y(), ", ", x.z(), ")");
   }
 }
 

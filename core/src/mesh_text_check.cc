@@ -45,7 +45,8 @@ bool ParseDecimal(std::string_view token, double* value, bool* overflow) {
     const std::size_t exponent_start = i;
     if (i < token.size() && (token[i] == '+' || token[i] == '-')) ++i;
     if (i == token.size() || !std::isdigit(static_cast<unsigned char>(token[i]))) return false;
-    for (; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i) {}
+    for (; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i) {
+    }
     if (!ParseInteger(token.substr(exponent_start, i - exponent_start), &exponent)) {
       exponent = token[exponent_start] == '-' ? -100000 : 100000;  // Absurdly long exponent.
     }
@@ -53,8 +54,8 @@ bool ParseDecimal(std::string_view token, double* value, bool* overflow) {
   if (i != token.size()) return false;
   const std::string_view mantissa = token.substr(mantissa_start);
   double parsed = 0.0;
-  const auto [end, error] = std::from_chars(mantissa.data(), mantissa.data() + mantissa.size(),
-                                            parsed);
+  const auto [end, error] =
+      std::from_chars(mantissa.data(), mantissa.data() + mantissa.size(), parsed);
   if (error == std::errc::result_out_of_range) {
     // Overflow when the first significant digit stands at 10^k with k > 0, else underflow
     // (which the stream readers round to zero, as does this).
@@ -77,8 +78,8 @@ bool ParseInteger(std::string_view token, long long* value) {
   std::size_t start = 0;
   if (!token.empty() && token[0] == '+') start = 1;
   if (start == token.size()) return false;
-  const auto [end, error] = std::from_chars(token.data() + start, token.data() + token.size(),
-                                            *value);
+  const auto [end, error] =
+      std::from_chars(token.data() + start, token.data() + token.size(), *value);
   return error == std::errc() && end == token.data() + token.size();
 }
 
@@ -97,9 +98,8 @@ std::vector<std::string_view> SplitTokens(std::string_view line) {
 std::string Quoted(std::string_view token) {
   std::string shown;
   for (char c : token.substr(0, 40)) {
-    shown += (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f)
-                 ? c
-                 : '?';
+    shown +=
+        (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f) ? c : '?';
   }
   if (token.size() > 40) shown += "...";
   return "'" + shown + "'";
@@ -138,10 +138,11 @@ namespace {
 // texture and normal vertices it skips.
 bool IsIgnoredObjStatement(std::string_view keyword) {
   static const char* const kIgnored[] = {
-      "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech",
-      "d_interp", "mtllib", "shadow_obj", "trace_obj", "o", "g", "s", "cstype", "deg", "step",
-      "bmat", "con", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "bsp",
-      "bzp", "cdc", "cdp", "res"};
+      "vt",     "vn",     "vp",       "bevel",  "lod",        "ctech",     "c_interp", "usemap",
+      "usemtl", "stech",  "d_interp", "mtllib", "shadow_obj", "trace_obj", "o",        "g",
+      "s",      "cstype", "deg",      "step",   "bmat",       "con",       "curv",     "curv2",
+      "surf",   "parm",   "trim",     "hole",   "scrv",       "sp",        "end",      "bsp",
+      "bzp",    "cdc",    "cdp",      "res"};
   return std::find(std::begin(kIgnored), std::end(kIgnored), keyword) != std::end(kIgnored);
 }
 
@@ -163,8 +164,8 @@ void CheckObjFace(const LineContext& at, const std::vector<std::string_view>& to
     const long long resolved = index < 0 ? defined_so_far + index : index - 1;
     if (index == 0 || resolved < 0 || resolved >= total) {
       at.Fail("face ", face, " refers to vertex ", index, ", but there are ",
-              index < 0 ? defined_so_far : total, " vertices",
-              index < 0 ? " before it" : "", " (OBJ indices start at 1)");
+              index < 0 ? defined_so_far : total, " vertices", index < 0 ? " before it" : "",
+              " (OBJ indices start at 1)");
     }
   }
 }

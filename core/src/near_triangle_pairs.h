@@ -53,8 +53,8 @@ inline bool SweptBoxesWithin(const OrientedBox& box_A, const OrientedBox& box_B,
     for (int j = 0; j < 3; ++j) {
       const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
       const double distance = std::abs(t[i2] * M(i1, j) - t[i1] * M(i2, j));
-      double radius = a[i1] * M_abs(i2, j) + a[i2] * M_abs(i1, j) + b[j1] * M_abs(i, j2) +
-                      b[j2] * M_abs(i, j1);
+      double radius =
+          a[i1] * M_abs(i2, j) + a[i2] * M_abs(i1, j) + b[j1] * M_abs(i, j2) + b[j2] * M_abs(i, j1);
       if constexpr (kSwept) radius += std::abs(s_A[i2] * M(i1, j) - s_A[i1] * M(i2, j));
       if (distance > radius) return false;
     }

@@ -92,16 +92,16 @@ std::int64_t ParseInteger(std::string_view text_in, std::string_view what, std::
                           std::int64_t max) {
   const std::string_view text = Trim(text_in);
   std::size_t first_digit = !text.empty() && (text.front() == '+' || text.front() == '-') ? 1 : 0;
-  const bool shape = text.size() > first_digit &&
-                     std::all_of(text.begin() + first_digit, text.end(), IsDigit);
+  const bool shape =
+      text.size() > first_digit && std::all_of(text.begin() + first_digit, text.end(), IsDigit);
   CFPLAN_THROW_UNLESS(shape, what, ": '", Excerpt(text), "' is not an integer");
   // from_chars takes '-' but no '+'.
   const std::string_view digits = text.front() == '+' ? text.substr(1) : text;
   std::int64_t value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  CFPLAN_THROW_UNLESS(error == std::errc() && end == digits.data() + digits.size() &&
-                          value >= min && value <= max,
-                      what, ": ", Excerpt(text), " is out of range [", min, ", ", max, "]");
+  CFPLAN_THROW_UNLESS(
+      error == std::errc() && end == digits.data() + digits.size() && value >= min && value <= max,
+      what, ": ", Excerpt(text), " is out of range [", min, ", ", max, "]");
   return value;
 }
 

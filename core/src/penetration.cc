@@ -2,9 +2,9 @@
 #include "cfplan/core/logging.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
-#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -62,9 +62,10 @@ NearestSurfacePoint SignedDistanceToSurface(const TriangleMesh& mesh, const Vec3
     const double distance = (c.point - p_P).norm();
     if (distance >= best_distance) continue;
     best_distance = distance;
-    const Vec3& normal = c.feature == 0   ? mesh.triangle_normals[i]
-                         : c.feature <= 3 ? mesh.side_pseudonormals[i][c.feature - 1]
-                                          : mesh.vertex_pseudonormals[mesh.triangles[i][c.feature - 4]];
+    const Vec3& normal = c.feature == 0 ? mesh.triangle_normals[i]
+                         : c.feature <= 3
+                             ? mesh.side_pseudonormals[i][c.feature - 1]
+                             : mesh.vertex_pseudonormals[mesh.triangles[i][c.feature - 4]];
     best.signed_distance = normal.dot(p_P - c.point) < 0.0 ? -distance : distance;
     best.triangle = i;
   }
@@ -301,8 +302,8 @@ struct CrossingDepthSearch {
       if (mesh_A.triangle_edges[ta][k] >= 0) {
         const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
         const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
-        if (const std::optional<Vec3> mid = MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F,
-                                                       mesh_B.triangle_normals[tb])) {
+        if (const std::optional<Vec3> mid =
+                MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F, mesh_B.triangle_normals[tb])) {
           const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
           Consider(DepthInside(in_B, mesh_B, q.star_B),
                    ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
@@ -312,9 +313,9 @@ struct CrossingDepthSearch {
       if (mesh_B.triangle_edges[tb][k] >= 0) {
         const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
         const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
-        if (const std::optional<Vec3> mid = MiddleOver(q.X_AB * q0, q.X_AB * q1,
-                                                       mesh_A.part_triangles[ta].p_F,
-                                                       mesh_A.triangle_normals[ta])) {
+        if (const std::optional<Vec3> mid =
+                MiddleOver(q.X_AB * q0, q.X_AB * q1, mesh_A.part_triangles[ta].p_F,
+                           mesh_A.triangle_normals[ta])) {
           const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
           Consider(DepthInside(in_A, mesh_A, q.star_A),
                    ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
@@ -374,8 +375,8 @@ struct CrossingDepthSearch {
 
 DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
   const ContactPair::CollisionData& data = q.pair.collision_data();
-  CrossingDepthSearch search{q, ta, tb, q.pair.moving(), q.pair.fixed(), data.moving,
-                             data.fixed, {}};
+  CrossingDepthSearch search{q,           ta,         tb, q.pair.moving(), q.pair.fixed(),
+                             data.moving, data.fixed, {}};
   return search.Deepest();
 }
 
@@ -410,8 +411,7 @@ std::optional<DepthFeature> DeepCrossing(FacePlacer& A, FaceIndex fa, FacePlacer
 
 }  // namespace
 
-std::optional<Penetration> FindLocalPenetration(const ContactPair& pair,
-                                                const ContactFormation& cf,
+std::optional<Penetration> FindLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
                                                 const Eigen::Isometry3d& X_BA, bool deepest) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_BA), "pose X_BA is not a finite rigid transform:\n",
                       X_BA.matrix());
@@ -443,9 +443,8 @@ std::optional<Penetration> FindLocalPenetration(const ContactPair& pair,
                  std::binary_search(earlier_B.begin(), earlier_B.end(), fb);
         }
         if (done) continue;
-        const std::optional<DepthFeature> f =
-            DeepCrossing(placer_A, fa, placer_B, fb, query, kRelativeCrossingGate * tol, tol,
-                         !deepest);
+        const std::optional<DepthFeature> f = DeepCrossing(
+            placer_A, fa, placer_B, fb, query, kRelativeCrossingGate * tol, tol, !deepest);
         if (!f || (found && f->depth <= found->depth)) continue;
         found = f;
         if (Logger().should_log(spdlog::level::trace)) {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 #include <numeric>
+#include <unordered_map>
 #include <utility>
 
 #include <spdlog/spdlog.h>
@@ -120,8 +120,8 @@ class PolyhedronBuilder {
           const int i = loop[k];
           CheckPointIndex(f, l, i);
           for (const Corner& c : corners_[i]) {
-            CFPLAN_THROW_UNLESS(c.face != f, model_, ": face ", f, " visits ",
-                                Describe(points_, i), " twice (not manifold)");
+            CFPLAN_THROW_UNLESS(c.face != f, model_, ": face ", f, " visits ", Describe(points_, i),
+                                " twice (not manifold)");
           }
           corners_[i].push_back({f, l, k});
           const int j = loop[(k + 1) % loop.size()];
@@ -201,8 +201,7 @@ class PolyhedronBuilder {
     }
     const double newell_area = 0.5 * area_vector.norm();
     CFPLAN_THROW_UNLESS(newell_area > tolerance_ * diagonal_, model_, ": face ", f,
-                        " has zero area (starts at ", Describe(points_, kept_loops_[f][0][0]),
-                        ")");
+                        " has zero area (starts at ", Describe(points_, kept_loops_[f][0][0]), ")");
     face.n_P = area_vector.normalized();
     double offset_sum = 0.0;
     int count = 0;
@@ -262,8 +261,8 @@ class PolyhedronBuilder {
     try {
       triangles = TriangulatePolygon(loops_2d);
     } catch (const InputError& e) {
-      throw InputError(internal::StrCat(model_, ": face ", f, " cannot be triangulated: ",
-                                        e.what()));
+      throw InputError(
+          internal::StrCat(model_, ": face ", f, " cannot be triangulated: ", e.what()));
     }
     face.area = 0.0;
     for (const auto& t : triangles) {
@@ -385,10 +384,10 @@ class PolyhedronBuilder {
       at = it->second.first;
       ++cycle_length;
     } while (at != corner_by_incoming.begin()->first && cycle_length <= corners_[i].size());
-    CFPLAN_THROW_UNLESS(cycle_length == corners_[i].size() &&
-                            at == corner_by_incoming.begin()->first,
-                        model_, ": not manifold at ", Describe(points_, i),
-                        ": its faces do not form a single fan (vertex link is not a disk)");
+    CFPLAN_THROW_UNLESS(
+        cycle_length == corners_[i].size() && at == corner_by_incoming.begin()->first, model_,
+        ": not manifold at ", Describe(points_, i),
+        ": its faces do not form a single fan (vertex link is not a disk)");
     Vector3 sum = Vector3::Zero();
     for (FaceIndex f : vertex.faces) sum += result_.faces_[f].n_P;
     CFPLAN_THROW_UNLESS(sum.norm() > 0.0, model_, ": the face normals at ", Describe(points_, i),
@@ -421,8 +420,8 @@ class PolyhedronBuilder {
       }
     }
     result_.volume_ = six_volume / 6.0;
-    CFPLAN_THROW_UNLESS(result_.volume_ > 0.0, model_, ": the enclosed volume is ",
-                        result_.volume_, " <= 0: the faces are oriented inward (loops must be ",
+    CFPLAN_THROW_UNLESS(result_.volume_ > 0.0, model_, ": the enclosed volume is ", result_.volume_,
+                        " <= 0: the faces are oriented inward (loops must be ",
                         "counter-clockwise seen from outside)");
   }
 

@@ -10,10 +10,10 @@
 // ~1e-7 of the extent; contact regions need full precision. The point type below lives in an
 // anonymous namespace, so every Boost.Geometry instantiation here is private to this file.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
+#include <spdlog/spdlog.h>
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/register/point.hpp>
-#include <spdlog/spdlog.h>
 
 namespace cfplan {
 namespace {
@@ -312,8 +312,7 @@ Eigen::Vector3d NewellVector(const std::vector<Eigen::Vector3d>& points,
 }
 
 SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                             const Eigen::Vector3d& q0,
-                                             const Eigen::Vector3d& q1) {
+                                             const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
   // Ericson, Real-Time Collision Detection, §5.1.9, without an epsilon: exact zero tests only.
   const Eigen::Vector3d d1 = p1 - p0;
   const Eigen::Vector3d d2 = q1 - q0;

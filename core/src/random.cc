@@ -10,8 +10,8 @@ namespace cfplan {
 std::uint64_t RandomGenerator::UniformIndex(std::uint64_t n) {
   CFPLAN_DEMAND(n > 0, "UniformIndex needs n > 0");
   // Lemire-free plain rejection: accept draws below the largest multiple of n.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
   std::uint64_t x;
   do {
     x = engine_();

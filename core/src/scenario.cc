@@ -41,8 +41,9 @@ class ScenarioReader {
   Scenario Read(const YAML::Node& root) {
     CFPLAN_THROW_UNLESS(root.IsMap(), Where(file_, root),
                         ": a scenario must be a mapping with keys 'moving' and 'fixed'");
-    CheckKeys(root, "", {"name", "description", "units", "moving", "fixed", "start", "goal",
-                         "roots", "compliant", "snap", "tolerance"});
+    CheckKeys(root, "",
+              {"name", "description", "units", "moving", "fixed", "start", "goal", "roots",
+               "compliant", "snap", "tolerance"});
     Scenario scenario;
     scenario.path = fs::absolute(fs::path(file_)).lexically_normal().string();
     scenario.name = root["name"] ? String(root["name"], "name") : fs::path(file_).stem().string();
@@ -60,8 +61,8 @@ class ScenarioReader {
     if (root["goal"]) scenario.goal = State(root["goal"], "goal");
     if (root["compliant"]) scenario.compliant = Bool(root["compliant"], "compliant");
     if (root["snap"]) {
-      scenario.snap = Positive(root["snap"], "snap", std::numeric_limits<double>::max(),
-                               " (model units)");
+      scenario.snap =
+          Positive(root["snap"], "snap", std::numeric_limits<double>::max(), " (model units)");
       scenario.snap_where = Where(file_, root["snap"]) + ": snap";
     }
     if (const YAML::Node roots = root["roots"]) scenario.roots = Roots(roots);
@@ -70,9 +71,9 @@ class ScenarioReader {
                           ": tolerance: expected a mapping with keys contact, import, angle");
       CheckKeys(tolerance, "tolerance", {"contact", "import", "angle"});
       if (tolerance["contact"]) {
-        scenario.relative_contact_tolerance = Positive(
-            tolerance["contact"], "tolerance.contact", kMaxRelativeContactTolerance,
-            " (relative to the larger bounding-box diagonal)");
+        scenario.relative_contact_tolerance =
+            Positive(tolerance["contact"], "tolerance.contact", kMaxRelativeContactTolerance,
+                     " (relative to the larger bounding-box diagonal)");
       }
       if (tolerance["import"]) {
         scenario.relative_import_tolerance =
@@ -238,8 +239,8 @@ void CheckPartPoseRange(const ScenarioPart& part, const Polyhedron& P, const cha
   const double limit = kMaxPoseDistanceInDiagonals * P.diagonal();
   CFPLAN_THROW_UNLESS(moved <= limit, part.pose_where.empty() ? key : part.pose_where,
                       ": moves the mesh by ", CompactNumber(moved), ", more than ",
-                      CompactNumber(kMaxPoseDistanceInDiagonals),
-                      " x its bounding-box diagonal (", CompactNumber(P.diagonal()),
+                      CompactNumber(kMaxPoseDistanceInDiagonals), " x its bounding-box diagonal (",
+                      CompactNumber(P.diagonal()),
                       "); coordinates that large lose the contact tolerance to rounding");
 }
 
@@ -272,9 +273,9 @@ void CheckCfIndices(const Scenario& scenario, const ScenarioState& state, const 
 void CheckStatePose(const ContactPair& pair, const Scenario& scenario, const ScenarioState& state,
                     const char* key) {
   if (!state.X_BA) return;
-  CheckPoseRange(pair, *state.X_BA,
-                 state.pose_where.empty() ? scenario.path + ": " + key + ".pose"
-                                          : state.pose_where);
+  CheckPoseRange(
+      pair, *state.X_BA,
+      state.pose_where.empty() ? scenario.path + ": " + key + ".pose" : state.pose_where);
 }
 
 }  // namespace

@@ -51,9 +51,9 @@ class StructureChecker final : public YAML::EventHandler {
   struct Frame {
     bool map = false;
     bool expect_key = true;
-    std::string path;          // key path of this container ("" at the root)
-    std::string current;       // path of the entry being read
-    std::size_t items = 0;     // sequence items so far
+    std::string path;                         // key path of this container ("" at the root)
+    std::string current;                      // path of the entry being read
+    std::size_t items = 0;                    // sequence items so far
     std::map<std::string, std::string> keys;  // key -> "line:column" of its first occurrence
   };
 
@@ -77,8 +77,7 @@ class StructureChecker final : public YAML::EventHandler {
     const auto [first, inserted] =
         parent.keys.emplace(key, StrCat(mark.line + 1, ":", mark.column + 1));
     CFPLAN_THROW_UNLESS(inserted, Location(file_, mark), ": duplicate key '", parent.current,
-                        "' (first at ", first->second,
-                        "); a key may appear once in a mapping");
+                        "' (first at ", first->second, "); a key may appear once in a mapping");
   }
 
   void Open(const YAML::Mark& mark, bool map) {

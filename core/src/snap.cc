@@ -23,8 +23,7 @@ std::optional<SnapResult> SnapToContact(const ContactPair& pair, const Eigen::Is
     return std::nullopt;
   };
   ContactPairParams wide;
-  wide.relative_contact_tolerance = std::max(distance / scale,
-                                             pair.tolerances().length / scale);
+  wide.relative_contact_tolerance = std::max(distance / scale, pair.tolerances().length / scale);
   wide.angular_tolerance = pair.tolerances().angle;
   const ContactPair loose(pair.moving(), pair.fixed(), wide);
   const ContactFormation cf = Identify(loose, X_BA).cf;

@@ -69,7 +69,8 @@ class ElementLists {
 }  // namespace
 
 void SweptCandidates::Clear() {
-  for (std::vector<int>* list : {&vertices_A, &edges_A, &faces_A, &vertices_B, &edges_B, &faces_B}) {
+  for (std::vector<int>* list :
+       {&vertices_A, &edges_A, &faces_A, &vertices_B, &edges_B, &faces_B}) {
     list->clear();
   }
 }

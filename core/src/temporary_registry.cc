@@ -12,7 +12,7 @@ namespace cfplan {
 namespace internal {
 namespace {
 
-constexpr int kSlots = 64;             // outputs of all live transactions together
+constexpr int kSlots = 64;                // outputs of all live transactions together
 constexpr std::size_t kPathBytes = 4096;  // PATH_MAX
 
 enum SlotState : int { kFree = 0, kFilling = 1, kActive = 2 };
@@ -53,8 +53,8 @@ void UnlinkRegisteredTemporaries() noexcept {
 
 namespace {
 
-constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE,
-                            SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL};
+constexpr int kSignals[] = {SIGINT,  SIGTERM, SIGHUP, SIGQUIT, SIGPIPE,
+                            SIGABRT, SIGSEGV, SIGBUS, SIGFPE,  SIGILL};
 struct sigaction g_previous[NSIG];
 std::atomic<bool> g_installed{false};
 

@@ -128,8 +128,7 @@ TriangleBvh::TriangleBvh(const Triangles& triangles, const std::vector<FaceIndex
   Builder builder{triangles, *this, {}};
   for (std::size_t begin = 0; begin < order_.size();) {
     std::size_t end = begin + 1;
-    while (end < order_.size() &&
-           triangle_face[order_[end]] == triangle_face[order_[begin]]) {
+    while (end < order_.size() && triangle_face[order_[end]] == triangle_face[order_[begin]]) {
       ++end;
     }
     builder.CutFace(static_cast<int>(begin), static_cast<int>(end - begin));

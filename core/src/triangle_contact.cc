@@ -172,9 +172,8 @@ bool CoplanarInteriorsOverlap(const Points& a, const Points& b, const Vec3& n, d
   const std::array<Vec2, 3> b2 = project(b);
   std::vector<Vec2> polygon(a2.begin(), a2.end());
   for (const auto* t : {&a2, &b2}) {
-    const double orientation =
-        ((*t)[1] - (*t)[0]).x() * ((*t)[2] - (*t)[0]).y() -
-        ((*t)[1] - (*t)[0]).y() * ((*t)[2] - (*t)[0]).x();
+    const double orientation = ((*t)[1] - (*t)[0]).x() * ((*t)[2] - (*t)[0]).y() -
+                               ((*t)[1] - (*t)[0]).y() * ((*t)[2] - (*t)[0]).x();
     if (orientation == 0.0) return false;
     const double sign = orientation > 0.0 ? 1.0 : -1.0;
     for (int k = 0; k < 3 && !polygon.empty(); ++k) {
@@ -264,7 +263,9 @@ double TriangleDistance(const Points& a, const Points& b) {
   return best;
 }
 
-Eigen::Vector3d TriangleUnitNormal(const std::array<Eigen::Vector3d, 3>& t) { return UnitNormal(t); }
+Eigen::Vector3d TriangleUnitNormal(const std::array<Eigen::Vector3d, 3>& t) {
+  return UnitNormal(t);
+}
 
 bool TrianglesCross(const OrientedTriangle& a, const OrientedTriangle& b, double tolerance) {
   return TrianglesCross(a, UnitNormal(a.p_F), b, UnitNormal(b.p_F), tolerance);

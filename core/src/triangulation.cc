@@ -35,7 +35,8 @@ bool SegmentsTouch(const Point2& a, const Point2& b, const Point2& c, const Poin
 }
 
 // True when the direction from `apex` toward `target` lies strictly inside the interior wedge at
-// `apex`, whose boundary neighbours are `prev` and `next` (interior to the left of prev->apex->next).
+// `apex`, whose boundary neighbours are `prev` and `next` (interior to the left of
+// prev->apex->next).
 bool InCone(const Point2& prev, const Point2& apex, const Point2& next, const Point2& target) {
   if (Orient(prev, apex, next) >= 0.0) {  // Convex (or straight) corner.
     return Orient(apex, next, target) > 0.0 && Orient(prev, apex, target) > 0.0;
@@ -56,9 +57,8 @@ class EarClipper {
       for (int i : hole) best = std::max(best, points_[i].x());
       return best;
     };
-    std::stable_sort(holes.begin(), holes.end(), [&](const auto& a, const auto& b) {
-      return max_x(a) > max_x(b);
-    });
+    std::stable_sort(holes.begin(), holes.end(),
+                     [&](const auto& a, const auto& b) { return max_x(a) > max_x(b); });
     for (std::size_t h = 0; h < holes.size(); ++h) {
       const std::vector<int>& hole = holes[h];
       const int n_hole = static_cast<int>(hole.size());
@@ -83,8 +83,7 @@ class EarClipper {
           best_poly_pos = pp;
         }
       }
-      CFPLAN_THROW_UNLESS(best_hole_pos >= 0,
-                          "TriangulatePolygon: hole ", h,
+      CFPLAN_THROW_UNLESS(best_hole_pos >= 0, "TriangulatePolygon: hole ", h,
                           " cannot be connected to the outer boundary (holes overlap or lie "
                           "outside the outer loop)");
       std::vector<int> spliced;
@@ -124,8 +123,7 @@ class EarClipper {
             break;
           }
         }
-        CFPLAN_THROW_UNLESS(best >= 0,
-                            "TriangulatePolygon: no ear found with ", remaining,
+        CFPLAN_THROW_UNLESS(best >= 0, "TriangulatePolygon: no ear found with ", remaining,
                             " corners left; the polygon is self-intersecting");
       } else {
         triangles.push_back({ring_[prev_[best]], ring_[best], ring_[next_[best]]});
@@ -200,7 +198,8 @@ class EarClipper {
       const Point2& p = P(j);
       if (Orient(a, b, p) >= 0.0 && Orient(b, c, p) >= 0.0 && Orient(c, a, p) >= 0.0) return -1.0;
     }
-    // The new diagonal a-c must not cross any boundary edge (bridges make the polygon weakly simple).
+    // The new diagonal a-c must not cross any boundary edge (bridges make the polygon weakly
+    // simple).
     for (int j = ic; next_[j] != ia; j = next_[j]) {
       const int k = next_[j];
       const int vj = ring_[j], vk = ring_[k];
@@ -245,8 +244,10 @@ std::vector<std::array<int, 3>> TriangulatePolygon(
     }
     const double area = SignedArea(loop);
     if (l == 0) {
-      CFPLAN_THROW_UNLESS(area > 0.0, "TriangulatePolygon: outer loop is not counter-clockwise "
-                          "(signed area ", area, ")");
+      CFPLAN_THROW_UNLESS(area > 0.0,
+                          "TriangulatePolygon: outer loop is not counter-clockwise "
+                          "(signed area ",
+                          area, ")");
     } else {
       CFPLAN_THROW_UNLESS(area < 0.0, "TriangulatePolygon: hole loop ", l,
                           " is not clockwise (signed area ", area, ")");

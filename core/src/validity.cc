@@ -20,7 +20,7 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
   }
   if (Logger().should_log(spdlog::level::trace)) {
     Logger().trace("CheckConfiguration '{}': identified '{}', local {}, global {}", cf.ToString(),
-                  report.identified.cf.ToString(), report.locally_valid, report.globally_valid);
+                   report.identified.cf.ToString(), report.locally_valid, report.globally_valid);
   }
   return report;
 }

@@ -88,7 +88,8 @@ bool ContactStateGraph::AddEdge(const CfEdge& edge) {
   CFPLAN_DEMAND(edge.parent >= 0 && edge.parent < num_nodes() && edge.child >= 0 &&
                     edge.child < num_nodes() && edge.parent != edge.child,
                 "edge between invalid nodes");
-  if (!joined_.insert({std::min(edge.parent, edge.child), std::max(edge.parent, edge.child)}).second) {
+  if (!joined_.insert({std::min(edge.parent, edge.child), std::max(edge.parent, edge.child)})
+           .second) {
     return false;
   }
   edges_.push_back(edge);
@@ -120,8 +121,8 @@ struct VertexLabel {
 struct EdgeLabel {
   std::string label, from, to;
 };
-using ExportGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                          VertexLabel, EdgeLabel>;
+using ExportGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, VertexLabel, EdgeLabel>;
 
 // `line_break` separates the label's lines ("\\n" for GraphViz).
 ExportGraph ToBoost(const ContactStateGraph& graph, const std::string& line_break,
@@ -133,7 +134,8 @@ ExportGraph ToBoost(const ContactStateGraph& graph, const std::string& line_brea
     v.cf = n.cf.ToString();
     v.dof = std::to_string(n.dof.total) + " (" + std::to_string(n.dof.translational) + "t" +
             std::to_string(n.dof.rotational) + "r)";
-    v.label = n.cf.TypeSummary() + line_break + v.cf + line_break + "dof " + v.dof;
+    v.label = n.cf.TypeSummary();
+    v.label.append(line_break).append(v.cf).append(line_break).append("dof ").append(v.dof);
     v.seed = PoseToText(n.seed_X_BA);
     v.goal = n.goal;
   }

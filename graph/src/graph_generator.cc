@@ -10,10 +10,10 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/pose.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/contact_state_graph.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/core/projection.h"
 #include "parallel_for.h"
 #include "tightening.h"
 
@@ -63,7 +63,7 @@ std::string RoleName(unsigned roles) {
 struct Expansion {
   int node = 0;
   std::vector<Eigen::Isometry3d> starts;
-  std::vector<int> candidates;  // indices into the layer's candidates
+  std::vector<int> candidates;             // indices into the layer's candidates
   std::vector<UnseededCandidate> outside;  // candidates out of the region's reach
   std::vector<TighteningStep> tightenings;
   std::vector<double> tightening_margins;
@@ -113,9 +113,10 @@ class Generator {
                            }),
             u.end());
     result_.unseeded = static_cast<int>(u.size());
-    Logger().debug("contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed, cut by {}",
-                   result_.graph.num_nodes(), result_.graph.num_edges(), result_.candidates,
-                   result_.unseeded, GraphBoundName(result_.cut_by));
+    Logger().debug(
+        "contact-state graph: {} CFs, {} edges, {} candidates, {} without a seed, cut by {}",
+        result_.graph.num_nodes(), result_.graph.num_edges(), result_.candidates, result_.unseeded,
+        GraphBoundName(result_.cut_by));
     return std::move(result_);
   }
 
@@ -226,7 +227,8 @@ class Generator {
     if (options_.region.unbounded()) return true;
     for (const PrincipalContact& pc : cf.pcs()) {
       double reach = 0.0;
-      for (const Eigen::Vector3d& p : ElementPoints(pair_.moving(), pc.a)) reach = std::max(reach, p.norm());
+      for (const Eigen::Vector3d& p : ElementPoints(pair_.moving(), pc.a))
+        reach = std::max(reach, p.norm());
       Eigen::AlignedBox3d box;
       for (const Eigen::Vector3d& p : ElementPoints(pair_.fixed(), pc.b)) box.extend(p);
       if (!options_.region.Reaches(box, reach + pair_.tolerances().length)) return false;
@@ -258,8 +260,8 @@ class Generator {
                           " CF must have at least one PC");
       const ValidityReport report = CheckConfiguration(pair_, root.cf, root.seed_X_BA, true);
       CFPLAN_THROW_UNLESS(report.valid, RoleName(root.roles), " seed does not satisfy CF '",
-                          root.cf.ToString(), "' at ", PoseToText(root.seed_X_BA),
-                          ": identified '", report.identified.cf.ToString(), "'",
+                          root.cf.ToString(), "' at ", PoseToText(root.seed_X_BA), ": identified '",
+                          report.identified.cf.ToString(), "'",
                           report.globally_valid || !report.locally_valid ? "" : ", overlap");
       if (const std::optional<int> known = result_.graph.Find(root.cf)) {
         result_.graph.AddRoles(*known, root.roles);
@@ -324,8 +326,10 @@ class Generator {
     params.max_distance =
         options_.tighten_distance * (pair_.moving().diagonal() + pair_.fixed().diagonal());
     const std::vector<Eigen::Isometry3d> from(
-        e.starts.begin(), e.starts.begin() + std::min<std::size_t>(e.starts.size(), options_.tighten_starts));
-    for (TighteningStep& step : graph_internal::Tighten(motions_, node.cf, from, params, &e.counters)) {
+        e.starts.begin(),
+        e.starts.begin() + std::min<std::size_t>(e.starts.size(), options_.tighten_starts));
+    for (TighteningStep& step :
+         graph_internal::Tighten(motions_, node.cf, from, params, &e.counters)) {
       const std::optional<int> known = result_.graph.Find(step.cf);
       if (known && result_.graph.Joined(e.node, *known)) continue;
       double margin = 0.0;
@@ -370,7 +374,8 @@ class Generator {
     for (std::size_t i = 0; i < tries && !c.seed; ++i) {
       const ConstructedSeed built =
           ConstructNeighbourSeed(motions_, node.cf, e.starts[i], target, options_.construction);
-      if (i == 0) c.detail = std::string(ConstructionOutcomeName(built.outcome)) + ": " + built.detail;
+      if (i == 0)
+        c.detail = std::string(ConstructionOutcomeName(built.outcome)) + ": " + built.detail;
       only_impossible = only_impossible && (built.outcome == ConstructionOutcome::kBlocked ||
                                             built.outcome == ConstructionOutcome::kNoMotion ||
                                             built.outcome == ConstructionOutcome::kApart);
@@ -389,8 +394,8 @@ class Generator {
       }
     }
     if (!c.seed) {
-      c.reason = no_margin     ? UnseededReason::kNoMargin
-                 : outside     ? UnseededReason::kOutsideRegion
+      c.reason = no_margin         ? UnseededReason::kNoMargin
+                 : outside         ? UnseededReason::kOutsideRegion
                  : only_impossible ? UnseededReason::kImpossibleByConstruction
                                    : UnseededReason::kBudgetSpent;
     }
@@ -449,9 +454,8 @@ class Generator {
     std::vector<std::vector<Candidate>> per_node(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) expansions[i].node = layer[i];
     const Clock::time_point t0 = Clock::now();
-    graph_internal::ParallelFor(static_cast<int>(layer.size()), threads_, [&](int i) {
-      Expand(expansions[i], &per_node[i]);
-    });
+    graph_internal::ParallelFor(static_cast<int>(layer.size()), threads_,
+                                [&](int i) { Expand(expansions[i], &per_node[i]); });
     const Clock::time_point t1 = Clock::now();
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < layer.size(); ++i) {
@@ -467,9 +471,8 @@ class Generator {
     const Clock::time_point t2 = Clock::now();
     std::vector<int> next;
     for (const Expansion& e : expansions) {
-      const bool complete =
-          e.ran && std::all_of(e.candidates.begin(), e.candidates.end(),
-                               [&](int i) { return candidates[i].ran; });
+      const bool complete = e.ran && std::all_of(e.candidates.begin(), e.candidates.end(),
+                                                 [&](int i) { return candidates[i].ran; });
       if (!complete) {
         Cut(GraphBound::kTimeLimit);
         return {};
@@ -481,10 +484,11 @@ class Generator {
     auto seconds = [](Clock::time_point a, Clock::time_point b) {
       return std::chrono::duration<double>(b - a).count();
     };
-    Logger().debug("graph layer {}: {} CFs expanded in {:.3f} s, {} candidates realised in {:.3f} s, "
-                   "merged in {:.3f} s ({} threads)",
-                   depth, layer.size(), seconds(t0, t1), candidates.size(), seconds(t1, t2),
-                   seconds(t2, Clock::now()), threads_);
+    Logger().debug(
+        "graph layer {}: {} CFs expanded in {:.3f} s, {} candidates realised in {:.3f} s, "
+        "merged in {:.3f} s ({} threads)",
+        depth, layer.size(), seconds(t0, t1), candidates.size(), seconds(t1, t2),
+        seconds(t2, Clock::now()), threads_);
     return next;
   }
 

@@ -9,8 +9,7 @@ namespace cfplan {
 
 GraphGoals FindGraphGoals(const ContactPair& pair, const GoalCf& goal, RandomGenerator& rng,
                           const GraphGoalsOptions& options) {
-  CFPLAN_THROW_UNLESS(options.lmc_walks >= -1, "lmc walks: ", options.lmc_walks,
-                      " is negative");
+  CFPLAN_THROW_UNLESS(options.lmc_walks >= -1, "lmc walks: ", options.lmc_walks, " is negative");
   GraphGoals result;
   result.walks = options.lmc_walks >= 0 ? options.lmc_walks : (goal.cf.empty() ? 16 : 0);
   if (!goal.cf.empty()) result.goals.push_back(goal);

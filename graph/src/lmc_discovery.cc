@@ -40,8 +40,8 @@ LmcSearchResult DiscoverLmcCfs(const ContactPair& pair, const ContactFormation& 
                       " must be >= 1");
   CFPLAN_THROW_UNLESS(options.directions_per_step >= 1, "LMC search: directions_per_step ",
                       options.directions_per_step, " must be >= 1");
-  CFPLAN_THROW_UNLESS(options.max_distance > 0.0, "LMC search: max_distance ",
-                      options.max_distance, " must be positive");
+  CFPLAN_THROW_UNLESS(options.max_distance > 0.0, "LMC search: max_distance ", options.max_distance,
+                      " must be positive");
   // Without a contact there is nothing local to judge: a start in free space must not overlap B
   // anywhere.
   CFPLAN_THROW_UNLESS(IsValidConfiguration(pair, cf, X_BA, cf.empty()), "LMC search: the pose ",

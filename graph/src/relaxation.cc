@@ -54,8 +54,7 @@ std::vector<PrincipalContact> TopologicalNeighbours(const Polyhedron& A, const P
       for (EdgeIndex e : ConvexFaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
       break;
     }
-    default:
-      break;  // point PCs: no principal contact of lower dimension
+    default: break;  // point PCs: no principal contact of lower dimension
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

@@ -83,8 +83,8 @@ TaskGraph BuildTaskGraph(const ContactPair& pair, const GraphTask& task, RandomG
       }
     }
     const bool reached = !walks.cf.empty() || !walks.lmc.cfs.empty();
-    CFPLAN_THROW_UNLESS(reached || p.role != kGoalRoot || options.allow_free_goal, "the ",
-                        p.label, " pose ", PoseToText(walks.X_BA),
+    CFPLAN_THROW_UNLESS(reached || p.role != kGoalRoot || options.allow_free_goal, "the ", p.label,
+                        " pose ", PoseToText(walks.X_BA),
                         " has no contact and no guarded motion from it (", walks.walks,
                         " walks) reached one; give a goal pose in contact or a goal CF");
     out.walks.push_back(std::move(walks));

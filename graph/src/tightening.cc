@@ -49,8 +49,7 @@ std::vector<TighteningStep> Tighten(const GuardedMotions& motions, const Contact
       const std::optional<GuardedContact> stop =
           motions.MoveToContact(cf, X, motion, limit, params.max_events);
       if (!stop) continue;
-      const std::optional<TighteningStep> step =
-          ClassifyTightening(pair, cf, stop->identified.cf);
+      const std::optional<TighteningStep> step = ClassifyTightening(pair, cf, stop->identified.cf);
       if (!step) {
         ++counters->tighten_not_one_step;
         continue;

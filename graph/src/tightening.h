@@ -14,7 +14,7 @@ namespace cfplan::graph_internal {
 
 // A more constrained neighbour reached by a guarded motion.
 struct TighteningStep {
-  ContactFormation cf;   // the neighbour
+  ContactFormation cf;  // the neighbour
   StepKind kind = StepKind::kAdd;
   PrincipalContact from, to;  // as CfEdge, with the neighbour as parent
   Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();  // where the motion stopped
@@ -28,9 +28,9 @@ std::optional<TighteningStep> ClassifyTightening(const ContactPair& pair,
 
 // Options of Tighten.
 struct TighteningParams {
-  int max_events = 6;           // events passed per motion (GuardedMotions::MoveToContact)
-  double max_distance = 1.0;    // longest translation [model units]
-  bool globally_valid = true;   // the stop must overlap nowhere
+  int max_events = 6;          // events passed per motion (GuardedMotions::MoveToContact)
+  double max_distance = 1.0;   // longest translation [model units]
+  bool globally_valid = true;  // the stop must overlap nowhere
 };
 
 // Guarded motions along every FreeMotion of `cf` from each start (valid configurations of it):

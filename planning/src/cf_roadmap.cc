@@ -6,8 +6,8 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
-#include "cfplan/sampling/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
+#include "cfplan/sampling/seed_search.h"
 #include "weighted_graph.h"
 
 namespace cfplan {
@@ -71,8 +71,8 @@ int CfRoadmap::AddSamples(const Eigen::Isometry3d& seed_X_BA, int count, RandomG
   request.globally_valid = options_.path.check_global;
   const SampleResult result = SampleContacts(pair_, request, rng);
   if (result.status != SampleStatus::kOk) {
-    Logger().debug("roadmap {}: sampler: {} ({})", cf_.ToString(),
-                   SampleStatusName(result.status), result.message);
+    Logger().debug("roadmap {}: sampler: {} ({})", cf_.ToString(), SampleStatusName(result.status),
+                   result.message);
   }
   for (const Eigen::Isometry3d& X : result.samples) AddNode(X, cf_, true);
   return static_cast<int>(result.samples.size());
@@ -138,9 +138,8 @@ std::pair<int, int> CfRoadmap::JoinEnds(const RoadmapEnd& entry, const RoadmapEn
   }
   const int entry_node = AddNode(entry.X_BA, entry.cf, false);
   const int exit_node = AddNode(exit.X_BA, exit.cf, false);
-  const int per_seed =
-      std::max(1, (sampled_ ? options_.growth_samples : options_.initial_samples) /
-                      std::max<int>(1, static_cast<int>(seeds.size())));
+  const int per_seed = std::max(1, (sampled_ ? options_.growth_samples : options_.initial_samples) /
+                                       std::max<int>(1, static_cast<int>(seeds.size())));
   sampled_ = true;
   for (const Eigen::Isometry3d& seed : seeds) AddSamples(seed, per_seed, rng);
   // The ends joined the roadmap before these samples existed: join them to their nearest again.
@@ -158,9 +157,9 @@ bool CfRoadmap::Grow(int entry_node, int exit_node, RandomGenerator& rng) {
     for (int n = 0; n < num_nodes(); ++n) {
       if (node_cfs_[n] == cf_) sampled.push_back(n);
     }
-    const Eigen::Isometry3d from =
-        sampled.empty() ? sample_seeds_[rng.UniformIndex(sample_seeds_.size())]
-                        : nodes_[sampled[rng.UniformIndex(sampled.size())]];
+    const Eigen::Isometry3d from = sampled.empty()
+                                       ? sample_seeds_[rng.UniformIndex(sample_seeds_.size())]
+                                       : nodes_[sampled[rng.UniformIndex(sampled.size())]];
     AddSamples(from, options_.growth_samples, rng);
     JoinToNearest(entry_node);
     JoinToNearest(exit_node);
@@ -187,10 +186,11 @@ RoadmapQueryResult CfRoadmap::PathThrough(const RoadmapEnd& entry,
     }
     result.node_waypoints.push_back(static_cast<int>(result.waypoints.size()) - 1);
   }
-  Logger().debug("roadmap {}: connected through {} nodes, {} waypoints ({} nodes, {} edges "
-                 "checked, {} invalid)",
-                 cf_.ToString(), nodes.size(), result.waypoints.size(), num_nodes(),
-                 stats_.edges_checked, stats_.edges_invalid);
+  Logger().debug(
+      "roadmap {}: connected through {} nodes, {} waypoints ({} nodes, {} edges "
+      "checked, {} invalid)",
+      cf_.ToString(), nodes.size(), result.waypoints.size(), num_nodes(), stats_.edges_checked,
+      stats_.edges_invalid);
   return result;
 }
 
@@ -220,10 +220,10 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
     const std::optional<std::vector<int>> nodes = ShortestPath(entry_node, exit_node);
     if (!nodes) {
       if (!Grow(entry_node, exit_node, rng)) {
-        result.message = internal::StrCat("roadmap ", cf_.ToString(), ": entry and exit not ",
-                                          "connected with ", samples_, " samples (",
-                                          stats_.edges_invalid, " of ", stats_.edges_checked,
-                                          " local paths invalid)");
+        result.message =
+            internal::StrCat("roadmap ", cf_.ToString(), ": entry and exit not ", "connected with ",
+                             samples_, " samples (", stats_.edges_invalid, " of ",
+                             stats_.edges_checked, " local paths invalid)");
         return result;
       }
       continue;

@@ -12,8 +12,9 @@
 namespace cfplan {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                    boost::no_property, boost::property<boost::edge_weight_t, double>>;
+using Graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 using GraphVertex = Graph::vertex_descriptor;
 
 // Thrown by the visitor to end the search when the goal is examined (Boost.Graph's idiom).
@@ -49,8 +50,7 @@ CfSequenceSearch::CfSequenceSearch(const ContactStateGraph& graph, const PoseMet
   for (const double value : {cost.distance_weight, cost.pc_change_cost, cost.failure_penalty}) {
     CFPLAN_THROW_UNLESS(value >= 0.0 && std::isfinite(value), "CF sequence cost: distance_weight ",
                         cost.distance_weight, ", pc_change_cost ", cost.pc_change_cost,
-                        " and failure_penalty ", cost.failure_penalty,
-                        " must be finite and >= 0");
+                        " and failure_penalty ", cost.failure_penalty, " must be finite and >= 0");
   }
   configurations_.reserve(graph.num_nodes());
   for (const CfNode& node : graph.nodes()) configurations_.push_back(node.seed_X_BA);
@@ -87,7 +87,8 @@ std::optional<std::vector<int>> CfSequenceSearch::Find(int from, int to) const {
                       from, " and ", to, " must be in the graph (", n, " nodes)");
   if (from == to) return std::vector<int>{from};
   Graph g(n);
-  for (const CfEdge& e : graph_.edges()) boost::add_edge(e.parent, e.child, EdgeCost(e.parent, e.child), g);
+  for (const CfEdge& e : graph_.edges())
+    boost::add_edge(e.parent, e.child, EdgeCost(e.parent, e.child), g);
   std::vector<double> h(n);
   for (int v = 0; v < n; ++v) {
     h[v] = cost_.distance_weight * metric_.Distance(configurations_[v], configurations_[to]);

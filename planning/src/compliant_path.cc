@@ -4,18 +4,18 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/pose.h"
-#include "cfplan/core/validity.h"
-#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/projection.h"
+#include "cfplan/core/validity.h"
 
 namespace cfplan {
 
 PathResolution DefaultPathResolution(const ContactPair& pair, double relative) {
-  CFPLAN_THROW_UNLESS(relative > 0.0 && std::isfinite(relative),
-                      "path resolution: relative step ", relative, " is not positive");
+  CFPLAN_THROW_UNLESS(relative > 0.0 && std::isfinite(relative), "path resolution: relative step ",
+                      relative, " is not positive");
   const double diagonal = pair.moving().diagonal();
   PathResolution resolution;
   resolution.max_translation_step = relative * diagonal;
@@ -187,16 +187,15 @@ std::string EndpointProblem(const ContactPair& pair, const ContactFormation& cf,
   if (own != cf) {
     const double residual = ContactConstraintResiduals(pair, cf, X).cwiseAbs().maxCoeff();
     if (residual > kEndpointResidualFactor * pair.tolerances().length) {
-      return internal::StrCat("is off the contact equations of ", cf.ToString(), " by ",
-                              residual);
+      return internal::StrCat("is off the contact equations of ", cf.ToString(), " by ", residual);
     }
   }
   return "";
 }
 
-
 // The options with zero resolution fields defaulted, checked.
-CompliantPathOptions CompleteOptions(const ContactPair& pair, const CompliantPathOptions& options_in) {
+CompliantPathOptions CompleteOptions(const ContactPair& pair,
+                                     const CompliantPathOptions& options_in) {
   CompliantPathOptions options = options_in;
   const PathResolution fallback = DefaultPathResolution(pair);
   if (options.resolution.max_translation_step == 0.0) {
@@ -205,13 +204,12 @@ CompliantPathOptions CompleteOptions(const ContactPair& pair, const CompliantPat
   if (options.resolution.max_rotation_step == 0.0) {
     options.resolution.max_rotation_step = fallback.max_rotation_step;
   }
-  CFPLAN_THROW_UNLESS(options.resolution.max_translation_step > 0.0 &&
-                          options.resolution.max_rotation_step > 0.0,
-                      "compliant path: resolution ", options.resolution.max_translation_step,
-                      " / ", options.resolution.max_rotation_step, " rad is not positive");
-  CFPLAN_THROW_UNLESS(options.max_subdivision_depth >= 0,
-                      "compliant path: max_subdivision_depth ", options.max_subdivision_depth,
-                      " < 0");
+  CFPLAN_THROW_UNLESS(
+      options.resolution.max_translation_step > 0.0 && options.resolution.max_rotation_step > 0.0,
+      "compliant path: resolution ", options.resolution.max_translation_step, " / ",
+      options.resolution.max_rotation_step, " rad is not positive");
+  CFPLAN_THROW_UNLESS(options.max_subdivision_depth >= 0, "compliant path: max_subdivision_depth ",
+                      options.max_subdivision_depth, " < 0");
   return options;
 }
 
@@ -288,11 +286,13 @@ CompliantPathResult PlanFreePath(const ContactPair& pair, const Eigen::Isometry3
   result.waypoints.push_back(X_start);
   for (int i = 1; i <= result.steps; ++i) {
     const Eigen::Isometry3d X =
-        i == result.steps ? X_end : metric.Interpolate(X_start, X_end, static_cast<double>(i) / result.steps);
+        i == result.steps
+            ? X_end
+            : metric.Interpolate(X_start, X_end, static_cast<double>(i) / result.steps);
     ++result.checks;
     if (!IsValidConfiguration(pair, free, X, true)) {
-      result.status = i == result.steps ? CompliantPathStatus::kEndpointInvalid
-                                        : CompliantPathStatus::kInvalid;
+      result.status =
+          i == result.steps ? CompliantPathStatus::kEndpointInvalid : CompliantPathStatus::kInvalid;
       result.failure_index = i;
       result.message = internal::StrCat("free path: step ", i, " of ", result.steps,
                                         " touches or overlaps B (pose ", PoseToText(X), ")");

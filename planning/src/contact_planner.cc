@@ -107,10 +107,10 @@ PlanResult ContactPlanner::Plan(const ContactStateGraph& graph, const Eigen::Iso
   PlanStats stats;
   SequencePlanner sequences(pair_, graph, options_, &roadmaps, rng, deadline, &stats);
   planning_internal::PlannerState state{pair_, graph, options_, sequences, deadline};
-  PlanResult result = options_.compliant
-                          ? planning_internal::PlanCompliant(state, X_start, start_cf, X_goal, goal_cf)
-                          : planning_internal::PlanWithFreeMotions(state, X_start, start_cf, X_goal,
-                                                                   goal_cf);
+  PlanResult result =
+      options_.compliant
+          ? planning_internal::PlanCompliant(state, X_start, start_cf, X_goal, goal_cf)
+          : planning_internal::PlanWithFreeMotions(state, X_start, start_cf, X_goal, goal_cf);
   roadmaps.AddStats(&stats);
   result.stats = stats;
   Logger().debug("plan: {} ({} poses, {} segments, {} attempts)", PlanStatusName(result.status),

@@ -29,8 +29,8 @@ PlanResult Failure(PlanStatus status, std::string message) {
 // The guarded contacts of a pose without contact whose CF is in the graph (at most
 // transition_candidates), or {nullopt} for a pose in contact.
 std::vector<std::optional<FirstContact>> Ends(PlannerState& state, const Eigen::Isometry3d& X,
-                                                const ContactFormation& cf,
-                                                const Eigen::Isometry3d& X_towards) {
+                                              const ContactFormation& cf,
+                                              const Eigen::Isometry3d& X_towards) {
   if (!cf.empty()) return {std::nullopt};
   std::vector<std::optional<FirstContact>> ends;
   for (FirstContact& c :
@@ -90,7 +90,8 @@ PlanResult PlanCompliant(PlannerState& state, const Eigen::Isometry3d& X_start,
       }
       if (move) {
         pieces.AddSegment(SegmentKind::kGuardedMove, ContactFormation{},
-                          GuardedPoses(state, *move, false), ContactFormation{}, ContactFormation{});
+                          GuardedPoses(state, *move, false), ContactFormation{},
+                          ContactFormation{});
       }
       return Finish(state, contact, std::move(pieces));
     }
@@ -129,10 +130,10 @@ PlanResult ToFreeGoal(PlannerState& state, const Eigen::Isometry3d& X_start,
                       const ContactFormation& start_cf, const Eigen::Isometry3d& X_goal) {
   const std::vector<Eigen::Isometry3d> escapes =
       EscapePoints(state.pair, X_goal, state.options.roadmap.path.resolution);
-  PlanResult failure = Failure(
-      PlanStatus::kBudgetExhausted,
-      internal::StrCat("no free motion to the goal from the start (straight or through ",
-                       escapes.size(), " escape points of the goal)"));
+  PlanResult failure =
+      Failure(PlanStatus::kBudgetExhausted,
+              internal::StrCat("no free motion to the goal from the start (straight or through ",
+                               escapes.size(), " escape points of the goal)"));
   const std::vector<int> nodes = NodesNearest(state, X_goal);
   for (int d = -1; d < static_cast<int>(nodes.size()) && !state.deadline.Passed(); ++d) {
     const Eigen::Isometry3d& X_depart = d < 0 ? X_start : state.graph.nodes()[nodes[d]].seed_X_BA;
@@ -144,7 +145,8 @@ PlanResult ToFreeGoal(PlannerState& state, const Eigen::Isometry3d& X_start,
     ContactPlan contact;
     if (d < 0) {
       contact.pieces.Begin(start_cf, X_start);
-      if (const std::optional<int> node = state.graph.Find(start_cf)) contact.node_sequence = {*node};
+      if (const std::optional<int> node = state.graph.Find(start_cf))
+        contact.node_sequence = {*node};
     } else {
       contact = state.sequences.Run(X_start, start_cf, X_depart, depart_cf);
       if (!contact.ok()) {
@@ -173,15 +175,17 @@ PlanResult FromFreeStart(PlannerState& state, const Eigen::Isometry3d& X_start,
     if (!free) {
       return Failure(PlanStatus::kBudgetExhausted,
                      internal::StrCat("no free motion from the start to the goal (straight or "
-                                      "through ", escapes.size(), " escape points)"));
+                                      "through ",
+                                      escapes.size(), " escape points)"));
     }
     PlanPieces pieces;
     pieces.Begin(ContactFormation{}, X_start);
     AddFree(&pieces, *free, ContactFormation{});
     return Finish(state, ContactPlan{}, std::move(pieces));
   }
-  PlanResult failure = Failure(PlanStatus::kBudgetExhausted,
-                               "no free motion from the start to the goal or to a seed of the graph");
+  PlanResult failure =
+      Failure(PlanStatus::kBudgetExhausted,
+              "no free motion from the start to the goal or to a seed of the graph");
   const std::vector<int> nodes = NodesNearest(state, X_start);
   for (int d = -1; d < static_cast<int>(nodes.size()) && !state.deadline.Passed(); ++d) {
     const Eigen::Isometry3d& X_arrive = d < 0 ? X_goal : state.graph.nodes()[nodes[d]].seed_X_BA;
@@ -194,7 +198,8 @@ PlanResult FromFreeStart(PlannerState& state, const Eigen::Isometry3d& X_start,
     ContactPlan contact;
     if (d < 0) {
       contact.pieces.Begin(goal_cf, X_goal);
-      if (const std::optional<int> node = state.graph.Find(goal_cf)) contact.node_sequence = {*node};
+      if (const std::optional<int> node = state.graph.Find(goal_cf))
+        contact.node_sequence = {*node};
     } else {
       contact = state.sequences.Run(X_arrive, arrive_cf, X_goal, goal_cf);
       if (!contact.ok()) {

@@ -17,9 +17,9 @@ void AddDirection(const Eigen::Vector3d& v, std::vector<Eigen::Vector3d>* direct
   const double norm = v.norm();
   if (!(norm > 0.0)) return;
   const Eigen::Vector3d u = v / norm;
-  const bool known = std::any_of(directions->begin(), directions->end(), [&](const Eigen::Vector3d& w) {
-    return w.dot(u) > kDirectionDuplicateCosine;
-  });
+  const bool known =
+      std::any_of(directions->begin(), directions->end(),
+                  [&](const Eigen::Vector3d& w) { return w.dot(u) > kDirectionDuplicateCosine; });
   if (!known) directions->push_back(u);
 }
 
@@ -42,10 +42,9 @@ double Reach(const ContactPair& pair) {
 
 }  // namespace
 
-std::vector<FirstContact> GuardedContacts(const ContactPair& pair,
-                                            const Eigen::Isometry3d& X_free,
-                                            const Eigen::Isometry3d& X_towards,
-                                            const PathResolution& resolution) {
+std::vector<FirstContact> GuardedContacts(const ContactPair& pair, const Eigen::Isometry3d& X_free,
+                                          const Eigen::Isometry3d& X_towards,
+                                          const PathResolution& resolution) {
   CFPLAN_THROW_UNLESS(IsRigidTransform(X_free) && IsRigidTransform(X_towards),
                       "guarded contacts: a pose is not a rigid transform");
   const PoseMetric metric(pair);
@@ -68,11 +67,10 @@ std::vector<FirstContact> GuardedContacts(const ContactPair& pair,
     if (!path.ok()) continue;
     contacts.push_back({X_free, stop->X_BA, cf, v, stop->distance});
   }
-  std::stable_sort(contacts.begin(), contacts.end(),
-                   [&](const FirstContact& a, const FirstContact& b) {
-                     return metric.Distance(a.X_contact, X_towards) <
-                            metric.Distance(b.X_contact, X_towards);
-                   });
+  std::stable_sort(
+      contacts.begin(), contacts.end(), [&](const FirstContact& a, const FirstContact& b) {
+        return metric.Distance(a.X_contact, X_towards) < metric.Distance(b.X_contact, X_towards);
+      });
   return contacts;
 }
 

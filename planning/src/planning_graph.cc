@@ -58,8 +58,8 @@ GrowingGraphPlan PlanWithGrowingGraph(ContactPlanner& planner, const Eigen::Isom
   while (true) {
     GraphOptions options_now = graph_options.graph;
     options_now.max_nodes = static_cast<int>(nodes);
-    result.graph = GeneratePlanningGraph(planner.pair(), X_start, X_goal, rng, options_now, compliant,
-                                         planner.options().transition_candidates);
+    result.graph = GeneratePlanningGraph(planner.pair(), X_start, X_goal, rng, options_now,
+                                         compliant, planner.options().transition_candidates);
     ++result.graphs;
     result.plan = planner.Plan(result.graph.graph, X_start, X_goal, rng);
     Logger().debug("growing graph: {} CFs: {}", result.graph.graph.num_nodes(),

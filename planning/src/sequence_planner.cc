@@ -5,8 +5,8 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/sampling/seed_search.h"
 #include "cfplan/sampling/contact_sampler.h"
+#include "cfplan/sampling/seed_search.h"
 
 namespace cfplan::planning_internal {
 namespace {
@@ -18,14 +18,8 @@ std::pair<int, int> EdgeKey(int a, int b) { return {std::min(a, b), std::max(a, 
 SequencePlanner::SequencePlanner(const ContactPair& pair, const ContactStateGraph& graph,
                                  const PlannerOptions& options, QueryRoadmaps* roadmaps,
                                  RandomGenerator& rng, const Deadline& deadline, PlanStats* stats)
-    : pair_(pair),
-      graph_(graph),
-      options_(options),
-      roadmaps_(roadmaps),
-      rng_(rng),
-      deadline_(deadline),
-      stats_(stats),
-      metric_(pair) {
+    : pair_(pair), graph_(graph), options_(options), roadmaps_(roadmaps), rng_(rng),
+      deadline_(deadline), stats_(stats), metric_(pair) {
   for (const CfEdge& e : graph_.edges()) parent_of_[EdgeKey(e.parent, e.child)] = e.parent;
 }
 
@@ -33,20 +27,17 @@ bool SequencePlanner::Valid(const ContactFormation& cf, const Eigen::Isometry3d&
   return IsValidConfiguration(pair_, cf, X, options_.roadmap.path.check_global);
 }
 
-ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start,
-                                 const ContactFormation& start_cf,
-                                 const Eigen::Isometry3d& X_goal,
-                                 const ContactFormation& goal_cf) {
+ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
+                                 const Eigen::Isometry3d& X_goal, const ContactFormation& goal_cf) {
   ContactPlan result;
   const std::optional<int> start_node = graph_.Find(start_cf);
   const std::optional<int> goal_node = graph_.Find(goal_cf);
   if (!start_node || !goal_node) {
     result.status = start_node ? PlanStatus::kGoalNotInGraph : PlanStatus::kStartNotInGraph;
-    result.message = internal::StrCat("the ", start_node ? "goal" : "start", " CF ",
-                                      (start_node ? goal_cf : start_cf).ToString(),
-                                      " is not a node of the contact-state graph (",
-                                      graph_.num_nodes(), " CFs)",
-                                      start_node ? "" : "; grow the graph from the start");
+    result.message = internal::StrCat(
+        "the ", start_node ? "goal" : "start", " CF ", (start_node ? goal_cf : start_cf).ToString(),
+        " is not a node of the contact-state graph (", graph_.num_nodes(), " CFs)",
+        start_node ? "" : "; grow the graph from the start");
     return result;
   }
   goal_X_ = X_goal;
@@ -60,9 +51,10 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start,
     const std::optional<std::vector<int>> sequence = search.Find(*start_node, *goal_node);
     if (!sequence) {
       result.status = PlanStatus::kNoCfSequence;
-      result.message = internal::StrCat("no CF sequence joins the start CF ", start_cf.ToString(),
-                                        " to the goal CF ", goal_cf.ToString(), " in the graph (",
-                                        graph_.num_nodes(), " CFs, ", graph_.num_edges(), " edges)");
+      result.message =
+          internal::StrCat("no CF sequence joins the start CF ", start_cf.ToString(),
+                           " to the goal CF ", goal_cf.ToString(), " in the graph (",
+                           graph_.num_nodes(), " CFs, ", graph_.num_edges(), " edges)");
       return result;
     }
     if (stats_->attempts >= options_.max_attempts || deadline_.Passed()) {
@@ -212,8 +204,8 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
     *failed_edge = m - 1;
     return false;
   }
-  pieces->AddSegment(SegmentKind::kCompliant, CfOf(sequence[m]), query.waypoints,
-                     CfOf(sequence[m]), goal_cf_, query.node_waypoints);
+  pieces->AddSegment(SegmentKind::kCompliant, CfOf(sequence[m]), query.waypoints, CfOf(sequence[m]),
+                     goal_cf_, query.node_waypoints);
   return true;
 }
 

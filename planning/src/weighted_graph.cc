@@ -12,8 +12,9 @@ std::optional<std::vector<int>> ShortestPath(const WeightedGraph& graph, int fro
   const std::size_t n = boost::num_vertices(graph);
   std::vector<Vertex> predecessor(n);
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  boost::dijkstra_shortest_paths(graph, static_cast<Vertex>(from),
-                                 boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
+  boost::dijkstra_shortest_paths(
+      graph, static_cast<Vertex>(from),
+      boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
   // Boost marks unreached vertices by predecessor == itself (and distance DBL_MAX).
   if (to != from && predecessor[to] == static_cast<Vertex>(to)) return std::nullopt;
   std::vector<int> path{to};

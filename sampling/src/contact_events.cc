@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "cfplan/core/constants.h"
 #include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/predicates.h"
 #include "cfplan/core/stamped_set.h"
 #include "cfplan/core/swept_candidates.h"
-#include "cfplan/core/constants.h"
 #include "event_motions.h"
 
 namespace cfplan::sampling_internal {
@@ -62,15 +62,15 @@ class Exclusions {
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
                     const Eigen::Vector3d& p_P, double tol) {
   switch (e.kind) {
-    case ElementKind::kVertex:
-      return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
+    case ElementKind::kVertex: return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
       return DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
     }
     case ElementKind::kFace: {
       const Face& face = P.face(FaceIndex(e.index));
-      return std::abs(face.n_P.dot(p_P) - face.offset) <= tol && PointInFace(T, e.index, p_P, tol, true);
+      return std::abs(face.n_P.dot(p_P) - face.offset) <= tol &&
+             PointInFace(T, e.index, p_P, tol, true);
     }
   }
   return false;
@@ -180,8 +180,9 @@ class MotionElements {
   const Bound& face_A(int f) {
     return Get(kFaceA, f, [&] {
       const FacePolygon& poly = ctx_.tables_A->faces[f];
-      return motion_.FaceBound(A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); },
-                               X_BA_ * poly.center_P, poly.radius);
+      return motion_.FaceBound(
+          A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); }, X_BA_ * poly.center_P,
+          poly.radius);
     });
   }
   const Bound& vertex_B(int v) {
@@ -196,8 +197,8 @@ class MotionElements {
   const Bound& face_B(int f) {
     return Get(kFaceB, f, [&] {
       const FacePolygon& poly = ctx_.tables_B->faces[f];
-      return motion_.FaceBound(B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); },
-                               poly.center_P, poly.radius);
+      return motion_.FaceBound(
+          B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); }, poly.center_P, poly.radius);
     });
   }
 
@@ -334,8 +335,7 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
           return Verdict::kOff;
         }
         if (ctx.anchors.empty()) return Verdict::kEvent;
-        return SkipEdgeEdge(ctx, ea, eb, q, motion.PoseAt(t)) ? Verdict::kSkipped
-                                                               : Verdict::kEvent;
+        return SkipEdgeEdge(ctx, ea, eb, q, motion.PoseAt(t)) ? Verdict::kSkipped : Verdict::kEvent;
       });
     }
   }
@@ -504,8 +504,9 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   for (;;) {
     RotationMotion motion(ctx, X_BA, r_B, c_B);
     MotionElements<RotationMotion> elements(ctx, X_BA, motion);
-    if (!Record(ctx, FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
-                                         BroadPhaseBudget(*ctx.pair), &candidates),
+    if (!Record(ctx,
+                FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
+                                    BroadPhaseBudget(*ctx.pair), &candidates),
                 candidates)) {
       elements.ComputeAll();  // the lists would cost more than trying every pair
       AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
@@ -522,7 +523,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   }
 }
 
-TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+TranslationIntervals FreeTranslationIntervals(const EventContext& ctx,
+                                              const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit) {
   if (!UseBroadPhase(ctx)) {
     TranslationMotion motion(ctx, X_BA, v_B, limit);
@@ -538,8 +540,9 @@ TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eig
   for (;;) {
     TranslationMotion motion(ctx, X_BA, v_B, limit);
     MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
-    if (!Record(ctx, FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
-                                         BroadPhaseBudget(*ctx.pair), &candidates),
+    if (!Record(ctx,
+                FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
+                                    BroadPhaseBudget(*ctx.pair), &candidates),
                 candidates)) {
       elements.ComputeAll();  // the lists would cost more than trying every pair
       AddEvents(ctx, AllElements(*ctx.pair), elements, motion);

@@ -47,7 +47,8 @@ struct EventContext {
   // kAuto stops trying it. (Either way the intervals are the same.)
   struct BroadPhaseRecord {
     BroadPhaseRecord() = default;
-    BroadPhaseRecord(const BroadPhaseRecord& o) : tried(o.tried.load()), gave_up(o.gave_up.load()) {}
+    BroadPhaseRecord(const BroadPhaseRecord& o)
+        : tried(o.tried.load()), gave_up(o.gave_up.load()) {}
     BroadPhaseRecord& operator=(const BroadPhaseRecord& o) {
       tried = o.tried.load();
       gave_up = o.gave_up.load();
@@ -76,7 +77,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 struct TranslationIntervals {
   Interval strict, anchored;
 };
-TranslationIntervals FreeTranslationIntervals(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+TranslationIntervals FreeTranslationIntervals(const EventContext& ctx,
+                                              const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit);
 
 // Distance between segments [p0, p1] and [q0, q1]; *mid (when given) is the midpoint of the

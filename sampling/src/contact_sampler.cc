@@ -72,14 +72,13 @@ void ValidateRequest(const ContactPair& pair, const SampleRequest& request) {
   // Re-parse checks every element index against the two parts.
   (void)ContactFormation::Parse(request.cf.ToString(), &pair.moving(), &pair.fixed());
   CFPLAN_THROW_UNLESS(request.count >= 0, "sample count ", request.count, " must be >= 0");
-  CFPLAN_THROW_UNLESS(request.k > 0.0 && request.k < 1.0, "convergent-iteration factor k = ",
-                      request.k, " must be in (0, 1)");
+  CFPLAN_THROW_UNLESS(request.k > 0.0 && request.k < 1.0,
+                      "convergent-iteration factor k = ", request.k, " must be in (0, 1)");
   CFPLAN_THROW_UNLESS(request.max_tries_per_sample >= 1, "try budget ",
                       request.max_tries_per_sample, " must be >= 1");
   CFPLAN_THROW_UNLESS(request.max_hybrid_iterations >= 1, "hybrid iteration budget ",
                       request.max_hybrid_iterations, " must be >= 1");
-  CFPLAN_THROW_UNLESS(IsRigidTransform(request.seed_X_BA),
-                      "seed pose is not a rigid transform");
+  CFPLAN_THROW_UNLESS(IsRigidTransform(request.seed_X_BA), "seed pose is not a rigid transform");
 }
 
 }  // namespace
@@ -128,9 +127,10 @@ SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& reques
       } else {
         candidate = sampling_internal::RandomSample2PC(state, previous, pc1, pc2);
       }
-      const bool trusted = candidate && (candidate->validated ||
-                                         (candidate->by_construction && !request.verify_direct &&
-                                          !request.globally_valid));
+      const bool trusted =
+          candidate &&
+          (candidate->validated ||
+           (candidate->by_construction && !request.verify_direct && !request.globally_valid));
       if (!candidate || (!trusted && !state.IsValid(candidate->X_BA))) {
         ++result.stats.rejections;
         state.last_rejected = true;

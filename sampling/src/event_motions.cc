@@ -61,8 +61,7 @@ void RotationMotion::AddCrossingAnchorEvents() {
     }
     for (FaceIndex fa : {edge_a.left, edge_a.right}) {
       TrigTerms g;
-      g.AddDotRotated(edge_b.length * edge_b.direction_P, X_BA_.linear() * A.face(fa).n_P, r_,
-                      0.0);
+      g.AddDotRotated(edge_b.length * edge_b.direction_P, X_BA_.linear() * A.face(fa).n_P, r_, 0.0);
       acc_.AddRoots(g, [](const RootDirection&) { return true; });
     }
   }
@@ -77,8 +76,7 @@ void TranslationMotion::VertexOnEdge(const Eigen::Vector3d& x, const Eigen::Vect
   if (std::abs(n_plane.dot(x - p0)) > etol_) return;
   const Eigen::Vector3d n_e = n_plane.cross(w);
   acc_.AddRoot({n_e.dot(x - p0), sign * n_e.dot(v_)}, [&](double d) {
-    return PointInsideSegment(x + sign * d * v_, p0, p1, etol_) ? Verdict::kEvent
-                                                                : Verdict::kOff;
+    return PointInsideSegment(x + sign * d * v_, p0, p1, etol_) ? Verdict::kEvent : Verdict::kOff;
   });
 }
 

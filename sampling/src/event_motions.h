@@ -55,7 +55,7 @@ class RotationAccumulator {
     if (c_margin > 0.0 && c_margin * c_margin > R2) return;  // |c| > R + tol: never zero
     const double R = std::sqrt(R2);
     if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
-    if (R <= 0.0) return;                                        // never zero
+    if (R <= 0.0) return;                                      // never zero
     // Roots at phi +- delta, (cos phi, sin phi) = (a, b) / R, cos delta = -c / R.
     const double cos_phi = f.a / R, sin_phi = f.b / R;
     const double cos_delta = std::clamp(-f.c / R, -1.0, 1.0);
@@ -125,8 +125,7 @@ class AxisFrame {
   }
   Band Sphere(const Eigen::Vector3d& centre, double radius) const {
     const Band b = Point(centre);
-    return {b.h_lo - radius, b.h_hi + radius, std::max(0.0, b.rho_lo - radius),
-            b.rho_hi + radius};
+    return {b.h_lo - radius, b.h_hi + radius, std::max(0.0, b.rho_lo - radius), b.rho_hi + radius};
   }
 
  private:
@@ -222,9 +221,15 @@ class TranslationAccumulator {
     if (d >= anchored_.hi || d <= anchored_.lo) return;
     const Verdict verdict = judge(d);
     if (verdict == Verdict::kOff) return;
-    if (d > 0.0) strict_.hi = std::min(strict_.hi, d); else strict_.lo = std::max(strict_.lo, d);
+    if (d > 0.0)
+      strict_.hi = std::min(strict_.hi, d);
+    else
+      strict_.lo = std::max(strict_.lo, d);
     if (verdict == Verdict::kSkipped) return;
-    if (d > 0.0) anchored_.hi = d; else anchored_.lo = d;
+    if (d > 0.0)
+      anchored_.hi = d;
+    else
+      anchored_.lo = d;
   }
   const Interval& anchored() const { return anchored_; }
   TranslationIntervals Result() const { return {strict_, anchored_}; }
@@ -245,11 +250,11 @@ class RotationMotion {
     Eigen::Vector3d n, point;  // A's face normal and a point of the face, in B.
   };
 
-  RotationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
-                 const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B)
+  RotationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
+                 const Eigen::Vector3d& c_B)
       : ctx_(ctx), X_BA_(X_BA), X_AB_(X_BA.inverse()), r_(r_B.normalized()), c_(c_B),
-        axis_(r_, c_B), etol_(ctx.on_element_tol),
-        sin_tol_(std::sin(ctx.pair->tolerances().angle)), acc_(ctx.pair->tolerances().length) {}
+        axis_(r_, c_B), etol_(ctx.on_element_tol), sin_tol_(std::sin(ctx.pair->tolerances().angle)),
+        acc_(ctx.pair->tolerances().length) {}
 
   Band Point(const Eigen::Vector3d& p) const { return axis_.Point(p); }
   Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {

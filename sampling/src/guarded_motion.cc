@@ -39,8 +39,8 @@ void CheckElements(const ContactPair& pair, const ContactFormation& cf) {
 
 // The largest distance from the axis (unit r through c) of A's bounding sphere at X_BA: turns an
 // angle into the largest displacement of a point of A.
-double RadiusAbout(const ContactPair& pair, const Eigen::Isometry3d& X_BA,
-                   const Eigen::Vector3d& r, const Eigen::Vector3d& c) {
+double RadiusAbout(const ContactPair& pair, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r,
+                   const Eigen::Vector3d& c) {
   const Eigen::Vector3d centre = X_BA * pair.moving().bounding_box().center();
   const Eigen::Vector3d x = centre - c;
   return (x - x.dot(r) * r).norm() + 0.5 * pair.moving().diagonal();
@@ -52,11 +52,10 @@ bool KeepsAll(const ContactPair& pair, const ContactFormation& outer,
               const ContactFormation& inner) {
   for (const PrincipalContact& pc : inner.pcs()) {
     if (outer.Contains(pc)) continue;
-    const bool raised = std::any_of(outer.pcs().begin(), outer.pcs().end(),
-                                    [&](const PrincipalContact& q) {
-                                      return InClosure(pair.moving(), pc.a, q.a) &&
-                                             InClosure(pair.fixed(), pc.b, q.b);
-                                    });
+    const bool raised =
+        std::any_of(outer.pcs().begin(), outer.pcs().end(), [&](const PrincipalContact& q) {
+          return InClosure(pair.moving(), pc.a, q.a) && InClosure(pair.fixed(), pc.b, q.b);
+        });
     if (!raised) return false;
   }
   return true;
@@ -159,8 +158,8 @@ MotionRange GuardedMotions::FreeRange(const ContactFormation& cf, const Eigen::I
     range.lo = interval.lo;
     range.hi = interval.hi;
   } else {
-    const sampling_internal::Interval found = sampling_internal::FreeRotationInterval(
-        events, X_BA, motion.direction_B, motion.point_B);
+    const sampling_internal::Interval found =
+        sampling_internal::FreeRotationInterval(events, X_BA, motion.direction_B, motion.point_B);
     range.lo = std::max(found.lo, -limit);
     range.hi = std::min(found.hi, limit);
   }
@@ -169,8 +168,8 @@ MotionRange GuardedMotions::FreeRange(const ContactFormation& cf, const Eigen::I
 
 std::optional<GuardedContact> GuardedMotions::MoveToContact(const ContactFormation& cf,
                                                             const Eigen::Isometry3d& X_BA,
-                                                            const RigidMotion& motion,
-                                                            double limit, int max_events) const {
+                                                            const RigidMotion& motion, double limit,
+                                                            int max_events) const {
   const double tol = pair_->tolerances().length;
   // Amounts below this cause displacements within the contact tolerance: no motion.
   const double blocked = motion.kind == RigidMotion::Kind::kTranslation

@@ -53,8 +53,8 @@ void AddVertexEdges(const Polyhedron& P, int vertex, const Eigen::Matrix3d& R_BP
   for (EdgeIndex e : P.vertex(VertexIndex(vertex)).edges) {
     const Eigen::Vector3d d = R_BP * P.edge(e).direction_P;
     axes->Add(d);
-    axes->Add(n_B.cross(d));                   // in the contact plane, across the edge
-    axes->Add(d - d.dot(n_B) * n_B);           // the edge's shadow in the contact plane
+    axes->Add(n_B.cross(d));          // in the contact plane, across the edge
+    axes->Add(d - d.dot(n_B) * n_B);  // the edge's shadow in the contact plane
   }
 }
 
@@ -77,7 +77,8 @@ void AddPcAxes(const ContactPair& pair, const PrincipalContact& pc, const Contac
       } else if (pc.b.kind == ElementKind::kVertex) {
         AddVertexEdges(pair.fixed(), pc.b.index, I, n, axes);
       } else {  // e-e-c: both edges and the directions across them in the contact plane
-        const Eigen::Vector3d da = X_BA.linear() * pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
+        const Eigen::Vector3d da =
+            X_BA.linear() * pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
         const Eigen::Vector3d db = pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
         for (const Eigen::Vector3d& d : {da, db}) {
           axes->Add(d);
@@ -85,8 +86,7 @@ void AddPcAxes(const ContactPair& pair, const PrincipalContact& pc, const Contac
         }
       }
       break;
-    case ContactClass::kPlane:
-      break;
+    case ContactClass::kPlane: break;
   }
 }
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "cfplan/core/error.h"
 #include "cfplan/core/element_topology.h"
+#include "cfplan/core/error.h"
 #include "cfplan/core/predicates.h"
 #include "guarded_motion_tables.h"
 
@@ -50,8 +50,8 @@ class OwnPairs {
 // Distance from p_P to face f of P (tables in P's frame) when p's foot on the face's plane lies
 // in the face (boundary included); +infinity otherwise (the nearest point is then on the face's
 // boundary, which the edge pairs measure). *foot receives the foot.
-double DistanceToFace(const Polyhedron& P, const sampling_internal::PolyhedronTables& tables,
-                      int f, const Eigen::Vector3d& p_P, double bound, Eigen::Vector3d* foot) {
+double DistanceToFace(const Polyhedron& P, const sampling_internal::PolyhedronTables& tables, int f,
+                      const Eigen::Vector3d& p_P, double bound, Eigen::Vector3d* foot) {
   const Face& face = P.face(FaceIndex(f));
   const double h = face.n_P.dot(p_P) - face.offset;
   if (std::abs(h) >= bound) return std::numeric_limits<double>::infinity();

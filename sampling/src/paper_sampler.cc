@@ -8,9 +8,9 @@
 #include <Eigen/SVD>
 
 #include "cfplan/core/constants.h"
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/polyhedron.h"
-#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/projection.h"
 #include "cfplan/sampling/sampling_tolerances.h"
 
@@ -57,8 +57,7 @@ int RotationalDofs(const PrincipalContact& pc) {
 // stands for the whole line when the line is parallel to the axis). nullopt for plane PCs, which
 // a guarded rotation never restores.
 std::optional<TrigTerms> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
-                                           const Eigen::Isometry3d& X_BA,
-                                           const Eigen::Vector3d& r,
+                                           const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r,
                                            const Eigen::Vector3d& c_B) {
   if (pc.contact_class() == ContactClass::kPlane) return std::nullopt;
   return ConstraintRotationTerms(pair, ConstraintsOf(pair, pc).front(), X_BA, r, c_B);
@@ -216,8 +215,7 @@ Eigen::Vector3d UniformInWidenedBox(const FacePolygon& face, double margin, Rand
 
 bool MeasureMatters(const PrincipalContact& pc) {
   const ContactType t = pc.type();
-  return t == ContactType::kFaceFace || t == ContactType::kEdgeFace ||
-         t == ContactType::kFaceEdge;
+  return t == ContactType::kFaceFace || t == ContactType::kEdgeFace || t == ContactType::kFaceEdge;
 }
 
 Eigen::Isometry3d UniformTrans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA,
@@ -244,10 +242,8 @@ Eigen::Vector3d GetAxis(SamplerState& s, const Eigen::Isometry3d& X_BA, int l,
     switch (pc.type()) {
       case ContactType::kEdgeFace:
         return X_BA.linear() * s.pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
-      case ContactType::kFaceEdge:
-        return s.pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
-      default:
-        return RandomOrthogonal(n, s.rng);
+      case ContactType::kFaceEdge: return s.pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
+      default: return RandomOrthogonal(n, s.rng);
     }
   }
   return n.cross(previous_axis_B).normalized();
@@ -317,8 +313,8 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
 // ---------------------------------------------------------------------------------------------
 // Two PCs (§3.2)
 
-TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
-                        const PrincipalContact& pc1, const PrincipalContact& pc2) {
+TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA, const PrincipalContact& pc1,
+                        const PrincipalContact& pc2) {
   const ContactClass c1 = pc1.contact_class(), c2 = pc2.contact_class();
   const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X_BA);
   const Eigen::Vector3d n2 = ContactNormal(s.pair, pc2, X_BA);
@@ -374,7 +370,7 @@ std::vector<int> AxesOf(TwoPcKind kind) {
   switch (kind) {
     case TwoPcKind::kParallelTwoPoints:
     case TwoPcKind::kParallelCollinear: return {1, 3};
-    case TwoPcKind::kParallelOther: return {1};
+    case TwoPcKind::kParallelOther:
     case TwoPcKind::kPointPlane: return {1};
     case TwoPcKind::kTwoParallelLines: return {2};
     case TwoPcKind::kPointLine: return {1, 2};
@@ -482,9 +478,10 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
     // d keeps PC1 (the paper's Direct Calculation with PC1 only) and lets the guarded
     // rotation restore PC2 (computed directly, RestorableTranslations); the rest is checked.
     const Interval iv = FindTransRange(s.Events(nullptr, nullptr, &pc2), X, v, s.limit);
-    const std::vector<Segment> restorable = RestorableTranslations(s.pair, pc2, X, v, r, g1.p_B, iv);
-    const SampleStrategy hybrid =
-        strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge : SampleStrategy::kResample;
+    const std::vector<Segment> restorable =
+        RestorableTranslations(s.pair, pc2, X, v, r, g1.p_B, iv);
+    const SampleStrategy hybrid = strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge
+                                                                        : SampleStrategy::kResample;
     return HybridLoop(
         s, hybrid, [&] { return UniformInUnion(restorable, s.rng); },
         [&](double d) -> std::optional<Eigen::Isometry3d> {
@@ -517,8 +514,7 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
 }
 
 std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
-                                         const PrincipalContact& pc1,
-                                         const PrincipalContact& pc2) {
+                                         const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const TwoPcKind kind = ClassifyTwoPc(s, X_seed, pc1, pc2);
   const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X_seed);
   Eigen::Vector3d v;
@@ -557,8 +553,8 @@ std::optional<Candidate> ProjectionSample(SamplerState& s, const Eigen::Isometry
     return Candidate{*X, true};
   }
   // Shrink, but never below a thousandth of the initial step.
-  s.projection_translation = std::max(1e-3 * kProjectionInitialTranslation * scale,
-                                      0.8 * s.projection_translation);
+  s.projection_translation =
+      std::max(1e-3 * kProjectionInitialTranslation * scale, 0.8 * s.projection_translation);
   s.projection_rotation = std::max(1e-3 * kProjectionInitialRotation, 0.8 * s.projection_rotation);
   return std::nullopt;
 }

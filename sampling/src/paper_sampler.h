@@ -42,7 +42,8 @@ struct SamplerState {
   // The event context anchored on `anchor1` and `anchor2` (each optional), ignoring every pair
   // touching the closure of `exclude` (both of its elements) and of `exclude_b`'s element of B.
   // Built once per request and kept (closures are computed once, not per sample).
-  const EventContext& Events(const PrincipalContact* anchor1, const PrincipalContact* anchor2 = nullptr,
+  const EventContext& Events(const PrincipalContact* anchor1,
+                             const PrincipalContact* anchor2 = nullptr,
                              const PrincipalContact* exclude = nullptr,
                              const PrincipalContact* exclude_b = nullptr);
   PcGeometry Geometry(const PrincipalContact& pc, const Eigen::Isometry3d& X_BA);
@@ -85,26 +86,25 @@ Interval FindAngleRange(const EventContext& events, const Eigen::Isometry3d& X_B
 
 // Kinds of two-PC CFs (paper §2.2 and Table 1).
 enum class TwoPcKind {
-  kParallelTwoPoints,      // CP1 || CP2, two point PCs: rotations X, Z
-  kParallelCollinear,      // CP1 || CP2, collinear contact points/lines: X, Z
-  kParallelOther,          // CP1 || CP2, otherwise: X
-  kTwoPlanes,              // non-parallel CPs: no rotation
-  kLinePlane,              // no rotation
-  kTwoNonParallelLines,    // no rotation
-  kPointPlane,             // X
-  kTwoParallelLines,       // Y
-  kPointLine,              // X, Y
-  kTwoPoints,              // X, Y, Z
+  kParallelTwoPoints,    // CP1 || CP2, two point PCs: rotations X, Z
+  kParallelCollinear,    // CP1 || CP2, collinear contact points/lines: X, Z
+  kParallelOther,        // CP1 || CP2, otherwise: X
+  kTwoPlanes,            // non-parallel CPs: no rotation
+  kLinePlane,            // no rotation
+  kTwoNonParallelLines,  // no rotation
+  kPointPlane,           // X
+  kTwoParallelLines,     // Y
+  kPointLine,            // X, Y
+  kTwoPoints,            // X, Y, Z
 };
 
 // Classifies {pc1, pc2} at X_BA (pc1 the PC with fewer dofs).
-TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA,
-                        const PrincipalContact& pc1, const PrincipalContact& pc2);
+TwoPcKind ClassifyTwoPc(SamplerState& s, const Eigen::Isometry3d& X_BA, const PrincipalContact& pc1,
+                        const PrincipalContact& pc2);
 
 // §3.2: a random configuration of {pc1, pc2} from a valid configuration.
 std::optional<Candidate> RandomSample2PC(SamplerState& s, const Eigen::Isometry3d& X_seed,
-                                         const PrincipalContact& pc1,
-                                         const PrincipalContact& pc2);
+                                         const PrincipalContact& pc1, const PrincipalContact& pc2);
 // §3.2: random translation along unit v_B within FindTransRange; beyond the paper, also over
 // the PCs' regions sliding across convex rims (those values checked, redrawn when invalid).
 Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& v_B,

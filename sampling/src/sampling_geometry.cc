@@ -77,8 +77,7 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
 Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables& tables,
                                      const ElementRef& e, RandomGenerator& rng) {
   switch (e.kind) {
-    case ElementKind::kVertex:
-      return P.vertex(VertexIndex(e.index)).p_P;
+    case ElementKind::kVertex: return P.vertex(VertexIndex(e.index)).p_P;
     case ElementKind::kEdge: {
       const Edge& edge = P.edge(EdgeIndex(e.index));
       const double s = rng.Uniform01();
@@ -90,8 +89,8 @@ Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables
       CFPLAN_DEMAND(!cum.empty(), "face without triangles");
       const double u = rng.Uniform01() * cum.back();
       const auto it = std::upper_bound(cum.begin(), cum.end(), u);
-      const int t = std::min<int>(static_cast<int>(it - cum.begin()),
-                                  static_cast<int>(cum.size()) - 1);
+      const int t =
+          std::min<int>(static_cast<int>(it - cum.begin()), static_cast<int>(cum.size()) - 1);
       const auto& tri = face.triangles[t];
       const double r1 = std::sqrt(rng.Uniform01());
       const double r2 = rng.Uniform01();
@@ -140,12 +139,8 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
   g.witness_found = true;
   g.n_B = ContactNormal(pair, pc, X_BA);
   switch (pc.type()) {
-    case ContactType::kVertexFace:
-      g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P;
-      break;
-    case ContactType::kFaceVertex:
-      g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P;
-      break;
+    case ContactType::kVertexFace: g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P; break;
+    case ContactType::kFaceVertex: g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P; break;
     case ContactType::kFaceFace: {
       auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
       g.witness_found = w.has_value();
@@ -191,8 +186,7 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
       g.p_B = 0.5 * ((a0 + sa * da) + (b0 + sb * db));
       break;
     }
-    default:
-      CFPLAN_DEMAND(false, "degenerate PC type in sampler");
+    default: CFPLAN_DEMAND(false, "degenerate PC type in sampler");
   }
   return g;
 }

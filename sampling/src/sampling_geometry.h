@@ -16,13 +16,13 @@ namespace cfplan::sampling_internal {
 
 // One face as a 2D polygon in its face frame F (origin loops[0][0], Z the outward normal).
 struct FacePolygon {
-  Eigen::Matrix3d R_PF;       // rotation of the face frame in the polyhedron frame P
-  Eigen::Vector3d p_PF;       // origin of the face frame in P
+  Eigen::Matrix3d R_PF;  // rotation of the face frame in the polyhedron frame P
+  Eigen::Vector3d p_PF;  // origin of the face frame in P
   std::vector<std::vector<Eigen::Vector2d>> loops;  // outer then holes, in F
-  Eigen::AlignedBox2d box_F;  // bounding box of the outer loop, in F
-  Eigen::Vector3d center_P;   // centre of the face's bounding sphere, in P
-  double radius = 0.0;        // radius of that sphere
-  std::vector<double> cumulative_area;  // of `triangles`, for area-uniform sampling
+  Eigen::AlignedBox2d box_F;                        // bounding box of the outer loop, in F
+  Eigen::Vector3d center_P;                         // centre of the face's bounding sphere, in P
+  double radius = 0.0;                              // radius of that sphere
+  std::vector<double> cumulative_area;              // of `triangles`, for area-uniform sampling
 };
 
 // Per-polyhedron tables, built once per request.
@@ -48,11 +48,11 @@ using Closure = ElementClosure;
 
 // The geometry of a PC at a pose, in B.
 struct PcGeometry {
-  Eigen::Vector3d n_B;          // unit normal of the contact plane, out of B
-  Eigen::Vector3d p_B;          // a point of the contact region (a witness)
-  bool has_line = false;        // line PC: the contact line's direction
+  Eigen::Vector3d n_B;    // unit normal of the contact plane, out of B
+  Eigen::Vector3d p_B;    // a point of the contact region (a witness)
+  bool has_line = false;  // line PC: the contact line's direction
   Eigen::Vector3d line_B = Eigen::Vector3d::Zero();
-  bool witness_found = false;   // false when no point of the region was found
+  bool witness_found = false;  // false when no point of the region was found
 };
 
 // Contact plane, contact line and a witness point of `pc` at X_BA (random interior point for

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <vector>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/core/contact_constraints.h"
-#include "cfplan/core/projection.h"
 
 namespace cfplan {
 namespace {
@@ -84,9 +84,9 @@ SeedSearchResult FindSeedNear(const ContactPair& pair, const std::vector<Eigen::
     for (int i = 0; i < options.tries_per_start; ++i) {
       const double step = std::exp(rng.Uniform(log_min, log_max));
       const Eigen::Isometry3d X = Perturbed(pair, start, step * diagonal, step, rng);
-      const std::optional<Eigen::Isometry3d> P =
-          target.empty() ? std::optional<Eigen::Isometry3d>(X)
-                         : ProjectOntoContactFormation(pair, target, X);
+      const std::optional<Eigen::Isometry3d> P = target.empty()
+                                                     ? std::optional<Eigen::Isometry3d>(X)
+                                                     : ProjectOntoContactFormation(pair, target, X);
       if (!P) continue;
       ++result.tries;
       if (IsValidConfiguration(pair, target, *P, options.globally_valid)) {
@@ -103,8 +103,8 @@ SeedSearchResult FindNeighbourSeed(const ContactPair& pair, const ContactFormati
                                    const Eigen::Isometry3d& parent_seed,
                                    const ContactFormation& target, RandomGenerator& rng,
                                    const SeedSearchOptions& options) {
-  return FindSeedNear(pair, SeedSearchStarts(pair, parent, parent_seed, rng, options), target,
-                      rng, options);
+  return FindSeedNear(pair, SeedSearchStarts(pair, parent, parent_seed, rng, options), target, rng,
+                      options);
 }
 
 }  // namespace cfplan

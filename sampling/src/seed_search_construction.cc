@@ -9,8 +9,8 @@
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/dof.h"
 #include "cfplan/core/error.h"
-#include "cfplan/core/validity.h"
 #include "cfplan/core/projection.h"
+#include "cfplan/core/validity.h"
 #include "cfplan/sampling/seed_search.h"
 #include "guarded_motion_tables.h"
 
@@ -84,8 +84,8 @@ std::optional<Eigen::Vector3d> Alignment(const GuardedMotions& motions, const Pr
     return *y - m_B;
   };
   auto onto_A = [&](const Eigen::Vector3d& m_B) -> std::optional<Eigen::Vector3d> {
-    const std::optional<Eigen::Vector3d> y = InteriorPointNear(
-        A, tables.A, q.a.index, X_BA.inverse() * m_B, inset(A, q.a.index), tol);
+    const std::optional<Eigen::Vector3d> y =
+        InteriorPointNear(A, tables.A, q.a.index, X_BA.inverse() * m_B, inset(A, q.a.index), tol);
     if (!y) return std::nullopt;
     return m_B - X_BA * *y;
   };
@@ -160,8 +160,7 @@ std::optional<RigidMotion> FirstOrderLift(const ContactPair& pair, const Contact
 // The exact motion of `target` that best lifts p (its region at X_BA), translations first; else
 // the first-order lift.
 std::optional<RigidMotion> SeparatingMotion(const GuardedMotions& motions,
-                                            const ContactFormation& target,
-                                            const ContactRegion& p,
+                                            const ContactFormation& target, const ContactRegion& p,
                                             const Eigen::Isometry3d& X_BA) {
   std::vector<RigidMotion> candidates;
   try {
@@ -206,7 +205,8 @@ std::optional<ConstructedSeed> SlideToTouch(const GuardedMotions& motions,
   const std::optional<Eigen::Vector3d> t = Alignment(motions, q, *X);
   if (!t) return Fail(ConstructionOutcome::kApart, "no point of " + q.ToString() + " to meet");
   Eigen::Vector3d slide = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& b : FreeTranslationDirections(pair, parent, *X)) slide += t->dot(b) * b;
+  for (const Eigen::Vector3d& b : FreeTranslationDirections(pair, parent, *X))
+    slide += t->dot(b) * b;
   if ((slide - *t).norm() > 1e3 * tol) {
     return Fail(ConstructionOutcome::kApart,
                 "no slide that keeps the parent brings " + q.ToString() + " together");
@@ -216,8 +216,8 @@ std::optional<ConstructedSeed> SlideToTouch(const GuardedMotions& motions,
     const RigidMotion motion = RigidMotion::Translation(slide);
     const MotionRange range = motions.FreeRange(parent, *X, motion, length, true);
     if (range.hi < length - tol) {
-      return Fail(ConstructionOutcome::kBlocked, "the slide that brings " + q.ToString() +
-                                                     " together meets another contact");
+      return Fail(ConstructionOutcome::kBlocked,
+                  "the slide that brings " + q.ToString() + " together meets another contact");
     }
     *X = motion.Apply(*X, length);
   }
@@ -270,9 +270,10 @@ ConstructedSeed ConstructNeighbourSeed(const GuardedMotions& motions,
       turning ? params.max_rotation : params.max_translation * pair.moving().diagonal();
   const MotionRange range = motions.FreeRange(target, X, *motion, limit);
   double amount = std::min(0.5 * range.hi, limit);
-  const double radius = turning ? (X * pair.moving().bounding_box().center() - motion->point_B).norm() +
-                                      pair.moving().diagonal()
-                                : 1.0;
+  const double radius = turning
+                            ? (X * pair.moving().bounding_box().center() - motion->point_B).norm() +
+                                  pair.moving().diagonal()
+                            : 1.0;
   if (amount * radius <= 10.0 * pair.tolerances().length) {
     return Fail(ConstructionOutcome::kBlocked,
                 "the motion that lifts " + p.ToString() + " meets another contact at once");

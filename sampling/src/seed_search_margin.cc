@@ -5,9 +5,9 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/pose.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/core/projection.h"
 #include "cfplan/sampling/seed_search.h"
 
 namespace cfplan {

@@ -43,7 +43,8 @@ std::vector<std::string> Lines(const std::string& text) {
   const auto ends_with = [&](const std::string& suffix) {
     if (i >= l.size()) return false;
     const std::string& s = l[i++];
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   if (!expect_prefix("OMPL version ") || !expect_prefix("Experiment ") ||
       !ends_with(" experiment properties") || !expect_prefix("Running on ") ||
@@ -92,9 +93,9 @@ std::vector<std::string> Lines(const std::string& text) {
 TEST(CfplanBenchPlan, PrintsBothPlannersAndWritesAnOmplLog) {
   TemporaryDirectory dir;
   const std::string log = dir.File("bench.log");
-  const auto run = RunCfplan({"bench", "plan", testing::CubeOnLScenarioPath(), "--runs", "2",
-                              "--time-budget", "5", "--compliant", "--log", log, "--json",
-                              "--quiet"});
+  const auto run =
+      RunCfplan({"bench", "plan", testing::CubeOnLScenarioPath(), "--runs", "2", "--time-budget",
+                 "5", "--compliant", "--log", log, "--json", "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json doc = nlohmann::json::parse(run.out);
   ASSERT_EQ(doc["planners"].size(), 2u);
@@ -107,7 +108,8 @@ TEST(CfplanBenchPlan, PrintsBothPlannersAndWritesAnOmplLog) {
   ASSERT_FALSE(text.empty());
   EXPECT_TRUE(FollowsOmplLogFormat(text, 2)) << text;
   if (!std::filesystem::exists(kOmplStatistics)) {
-    GTEST_SKIP() << kOmplStatistics << " not installed: the log was checked against the format only";
+    GTEST_SKIP() << kOmplStatistics
+                 << " not installed: the log was checked against the format only";
   }
   const std::string db = dir.File("bench.db");
   const auto stats = RunCommand({kOmplStatistics, log, "-d", db});
@@ -120,7 +122,8 @@ TEST(CfplanBenchPlan, PrintsBothPlannersAndWritesAnOmplLog) {
        "print(c.execute('select count(*) from runs').fetchone()[0])\n"
        "print(','.join(r[0] for r in c.execute('select name from plannerConfigs order by id')))\n"
        "print(c.execute(\"select sum(solved) from runs join plannerConfigs on "
-       "runs.plannerid=plannerConfigs.id where plannerConfigs.name like '%cfplan%'\").fetchone()[0])\n",
+       "runs.plannerid=plannerConfigs.id where plannerConfigs.name like "
+       "'%cfplan%'\").fetchone()[0])\n",
        db});
   ASSERT_EQ(count.exit_code, 0) << count.err;
   const std::vector<std::string> lines = Lines(count.out);

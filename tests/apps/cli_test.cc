@@ -21,8 +21,8 @@ using cfplan::testing::ReadTextFile;
 using cfplan::testing::RunCfplan;
 using cfplan::testing::TemporaryDirectory;
 using cfplan::testing::WriteTextFile;
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 std::string Data(const std::string& relative) {
   return (fs::path(CFPLAN_DATA_DIR) / relative).string();
@@ -77,9 +77,13 @@ TEST(CfplanCli, VersionIsTheProjectVersion) {
 }
 
 TEST(CfplanCli, ParseErrorsExitWithBadInput) {
-  for (const std::vector<std::string>& arguments :
-       {std::vector<std::string>{}, {"frobnicate"}, {"identify"}, {"inspect", "--bogus", "x"},
-        {"identify", kCubeOnL, "--seed", "minus-one"}, {"bench"}, {"inspect", "-v", "--quiet", "x"}}) {
+  for (const std::vector<std::string>& arguments : {std::vector<std::string>{},
+                                                    {"frobnicate"},
+                                                    {"identify"},
+                                                    {"inspect", "--bogus", "x"},
+                                                    {"identify", kCubeOnL, "--seed", "minus-one"},
+                                                    {"bench"},
+                                                    {"inspect", "-v", "--quiet", "x"}}) {
     const CommandResult result = RunCfplan(arguments);
     EXPECT_EQ(result.exit_code, 2) << ::testing::PrintToString(arguments);
     EXPECT_THAT(result.err, HasSubstr("cfplan: error: ")) << ::testing::PrintToString(arguments);
@@ -246,7 +250,8 @@ TEST(CfplanIdentify, BadScenariosAndPosesExitWithBadInputNamingTheProblem) {
     std::string expected;
   };
   const std::vector<Case> cases = {
-      {parts + "start: {pose: [50, 40, 30, 1, 0, 0, 0]}\nshape: round\n", ":4:1: unknown key 'shape'"},
+      {parts + "start: {pose: [50, 40, 30, 1, 0, 0, 0]}\nshape: round\n",
+       ":4:1: unknown key 'shape'"},
       {parts + "start: {pose: [50, 40, 30, 1, 0, 0]}\n", "start.pose: expected a list of 7"},
       {parts + "start: {pose: [50, 40, 30, 2, 0, 0, 0]}\n", "start.pose: quaternion"},
       {parts + "start: {pose: [50, 40, x, 1, 0, 0, 0]}\n", "start.pose[2]: 'x' is not a number"},
@@ -283,9 +288,9 @@ TEST(CfplanIdentify, ScenarioWithAnInvalidMeshExitsWithBadInput) {
                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                 "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
   const std::string path = dir.File("scenario.yaml");
-  WriteTextFile(path, "moving: {mesh: open_cube.obj}\nfixed: {mesh: " +
-                          Data("models/paper/l_shape.obj") +
-                          "}\nstart: {pose: [0, 0, 100, 1, 0, 0, 0]}\n");
+  WriteTextFile(path,
+                "moving: {mesh: open_cube.obj}\nfixed: {mesh: " + Data("models/paper/l_shape.obj") +
+                    "}\nstart: {pose: [0, 0, 100, 1, 0, 0, 0]}\n");
   const CommandResult result = RunCfplan({"identify", path});
   EXPECT_EQ(result.exit_code, 2) << result.out;
   EXPECT_THAT(result.err, HasSubstr("open_cube.obj"));
@@ -349,8 +354,8 @@ TEST(CfplanOut, NothingIsWrittenOnFailure) {
 }
 
 TEST(CfplanBench, CoreReportsImportAndIdentifyRows) {
-  const json result = RunJson({"bench", "core", "--min-time", "0.001", "--json", "--quiet",
-                               "--scenario", kCubeOnL});
+  const json result = RunJson(
+      {"bench", "core", "--min-time", "0.001", "--json", "--quiet", "--scenario", kCubeOnL});
   ASSERT_TRUE(result["import"].is_array());
   bool saw_cube = false;
   for (const json& row : result["import"]) {

@@ -27,9 +27,9 @@ const std::string kCubeOnL = std::string(CFPLAN_DATA_DIR) + "/scenarios/cube_on_
 
 TEST(CfplanGraph, WritesAGraphWhoseSeedsSatisfyTheirCfs) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"graph", kCubeOnL, "--max-nodes", "30", "--seed", "3", "--out",
-                              dir.File("g.json"), "--dot", dir.File("g.dot"), "--graphml",
-                              dir.File("g.graphml"), "--quiet"});
+  const auto run =
+      RunCfplan({"graph", kCubeOnL, "--max-nodes", "30", "--seed", "3", "--out", dir.File("g.json"),
+                 "--dot", dir.File("g.dot"), "--graphml", dir.File("g.graphml"), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("g.json")));
   const ContactPair pair = ScenarioContactPair(LoadScenario(kCubeOnL));
@@ -38,8 +38,8 @@ TEST(CfplanGraph, WritesAGraphWhoseSeedsSatisfyTheirCfs) {
   EXPECT_TRUE(doc["nodes"][0]["goal"].get<bool>());
   EXPECT_EQ(doc["nodes"][0]["cf"], doc["goal"]["cf"]);
   for (const auto& node : doc["nodes"]) {
-    const ContactFormation cf = ContactFormation::Parse(node["cf"].get<std::string>(),
-                                                        &pair.moving(), &pair.fixed());
+    const ContactFormation cf =
+        ContactFormation::Parse(node["cf"].get<std::string>(), &pair.moving(), &pair.fixed());
     const Eigen::Isometry3d X = PoseFromArray(node["seed"].get<PoseArray>());
     EXPECT_TRUE(CheckConfiguration(pair, cf, X).valid) << node.dump();
   }
@@ -69,8 +69,8 @@ TEST(CfplanGraph, GoalWithoutContactStartsFromGuardedMotions) {
   ASSERT_FALSE(doc["lmc"]["cfs"].empty());
   EXPECT_EQ(doc["lmc"]["walks"].get<int>(), 16);
   for (const auto& found : doc["lmc"]["cfs"]) {
-    const ContactFormation cf = ContactFormation::Parse(found["cf"].get<std::string>(),
-                                                        &pair.moving(), &pair.fixed());
+    const ContactFormation cf =
+        ContactFormation::Parse(found["cf"].get<std::string>(), &pair.moving(), &pair.fixed());
     EXPECT_TRUE(CheckConfiguration(pair, cf, PoseFromArray(found["pose"].get<PoseArray>())).valid)
         << found.dump();
     bool is_goal_node = false;
@@ -84,13 +84,12 @@ TEST(CfplanGraph, GoalWithoutContactStartsFromGuardedMotions) {
 // Without guarded motions, a goal pose without contact is bad input; nothing is written.
 TEST(CfplanGraph, GoalWithoutContactAndNoWalksIsBadInput) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"graph", kCubeOnL, "--goal-pose", "50,40,60,1,0,0,0",
-                              "--lmc-walks", "0", "--out", dir.File("g.json")});
+  const auto run = RunCfplan({"graph", kCubeOnL, "--goal-pose", "50,40,60,1,0,0,0", "--lmc-walks",
+                              "0", "--out", dir.File("g.json")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("has no contact"), std::string::npos) << run.err;
   EXPECT_TRUE(dir.Entries().empty());  // nothing half-written
 }
-
 
 // The document does not depend on the thread count: byte-identical JSON for -j1 and -j2.
 TEST(CfplanGraph, OneAndTwoThreadsWriteTheSameDocument) {
@@ -133,11 +132,12 @@ TEST(CfplanGraph, LoadStatsCountsTheWrittenGraph) {
       << text.out;
   for (const auto& [types, count] : by_types) {
     EXPECT_NE(text.out.find("  " + types + ": " + std::to_string(count)), std::string::npos)
-        << types << "\n" << text.out;
+        << types << "\n"
+        << text.out;
   }
-  EXPECT_NE(text.out.find("unseeded candidates: " +
-                          std::to_string(doc["unseeded_candidates"].size())),
-            std::string::npos)
+  EXPECT_NE(
+      text.out.find("unseeded candidates: " + std::to_string(doc["unseeded_candidates"].size())),
+      std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("smallest margin: "), std::string::npos) << text.out;
 
@@ -185,16 +185,16 @@ TEST(CfplanGraph, BadBoundsAreBadInputNamingTheOption) {
 // `cfplan bench graph` on one small scenario: one row with its columns, and the same graph on
 // one thread and on two.
 TEST(CfplanBenchGraph, PrintsTimesCountsAndSpeedUpPerScenario) {
-  const auto text = RunCfplan({"bench", "graph", "--scenario", "cube_on_slab", "-j", "2",
-                               "--quiet"});
+  const auto text =
+      RunCfplan({"bench", "graph", "--scenario", "cube_on_slab", "-j", "2", "--quiet"});
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  for (const char* column : {"scenario", "CFs", "edges", "cut", "1t wall", "1t CPU", "2t wall",
-                             "speed-up", "same"}) {
+  for (const char* column :
+       {"scenario", "CFs", "edges", "cut", "1t wall", "1t CPU", "2t wall", "speed-up", "same"}) {
     EXPECT_NE(text.out.find(column), std::string::npos) << column << "\n" << text.out;
   }
   EXPECT_NE(text.out.find("cube_on_slab"), std::string::npos) << text.out;
-  const auto json = RunCfplan({"bench", "graph", "--scenario", "cube_on_slab", "-j", "2",
-                               "--json", "--quiet"});
+  const auto json =
+      RunCfplan({"bench", "graph", "--scenario", "cube_on_slab", "-j", "2", "--json", "--quiet"});
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const nlohmann::json rows = nlohmann::json::parse(json.out);
   ASSERT_EQ(rows.size(), 1u);

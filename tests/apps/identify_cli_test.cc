@@ -39,8 +39,8 @@ TEST(IdentifyCli, SnapMovesThePoseOntoTheCfItAlmostHasAndSaysHowFar) {
   EXPECT_NEAR(j["pose"][2].get<double>(), 30.0, 1e-9);
   EXPECT_TRUE(j["penetration"].is_null());
   // Too far to snap: the pose is identified as given, and the reason is printed.
-  const auto far = RunCfplan(
-      {"identify", kScenario, "--pose", "50,40,30.01,1,0,0,0", "--snap", "1e-5"});
+  const auto far =
+      RunCfplan({"identify", kScenario, "--pose", "50,40,30.01,1,0,0,0", "--snap", "1e-5"});
   ASSERT_EQ(far.exit_code, 0) << far.err;
   EXPECT_NE(far.out.find("not snapped: no contact within"), std::string::npos) << far.out;
   // A distance out of range is bad input.

@@ -32,8 +32,8 @@ std::string Data(const std::string& relative) {
   return (fs::path(CFPLAN_DATA_DIR) / relative).string();
 }
 const std::string kCubeOnL = Data("scenarios/cube_on_l.yaml");
-const std::string kParts = "moving: {mesh: " + Data("models/paper/cube.obj") + "}\nfixed: {mesh: " +
-                           Data("models/paper/l_shape.obj") + "}\n";
+const std::string kParts = "moving: {mesh: " + Data("models/paper/cube.obj") +
+                           "}\nfixed: {mesh: " + Data("models/paper/l_shape.obj") + "}\n";
 const std::string kStart = "start: {pose: [50, 40, 30, 1, 0, 0, 0]}\n";
 
 // True when `text` has a run of 40 or more digits (the largest double printed in full has 309).
@@ -74,7 +74,8 @@ TEST(CfplanInput, ScenarioMustBeARegularFileUnderTheSizeLimit) {
 
   const std::string big = dir.File("big.yaml");
   WriteTextFile(big, kParts + kStart + "# " + std::string(300 << 10, 'x') + "\n");
-  ExpectBadInput({"identify", big}, {big, "more than the limit of 262144 bytes", "--max-file-size"});
+  ExpectBadInput({"identify", big},
+                 {big, "more than the limit of 262144 bytes", "--max-file-size"});
   const CommandResult raised = RunCfplan({"identify", big, "--max-file-size", "1M", "--json"});
   EXPECT_EQ(raised.exit_code, 0) << raised.err;
   EXPECT_EQ(nlohmann::json::parse(raised.out)["cf"], "A.f0-B.f4");
@@ -117,9 +118,9 @@ TEST(CfplanInput, SeedOutOfRangeOrSignedIsRefusedNamingTheOption) {
     ExpectBadInput({"identify", kCubeOnL, "--seed", seed}, {"--seed"});
   }
   TemporaryDirectory dir;
-  const CommandResult largest = RunCfplan({"sample", kCubeOnL, "-n", "2", "--seed",
-                                           "18446744073709551615", "--out", dir.File("s.json"),
-                                           "--quiet"});
+  const CommandResult largest =
+      RunCfplan({"sample", kCubeOnL, "-n", "2", "--seed", "18446744073709551615", "--out",
+                 dir.File("s.json"), "--quiet"});
   ASSERT_EQ(largest.exit_code, 0) << largest.err;
   const std::string text = ReadTextFile(dir.File("s.json"));
   EXPECT_THAT(text, HasSubstr("\"seed\": 18446744073709551615"));
@@ -231,7 +232,8 @@ TEST(CfplanInput, PenetratingGoalSaysItPenetrates) {
   TemporaryDirectory dir;
   const std::string path = dir.File("s.yaml");
   WriteTextFile(path, kParts + kStart + "goal: {pose: [25, 40, 30, 1, 0, 0, 0], cf: A.f0-B.f4}\n");
-  ExpectBadInput({"plan", path}, {path + ":4:44: goal.cf: 'A.f0-B.f4' is not a valid", "penetrates"});
+  ExpectBadInput({"plan", path},
+                 {path + ":4:44: goal.cf: 'A.f0-B.f4' is not a valid", "penetrates"});
   ExpectBadInput({"graph", path}, {path + ":4:44: goal.cf", "penetrates"});
 }
 
@@ -287,8 +289,8 @@ TEST(CfplanInput, LongCfTextIsParsedInLinearTime) {
   TemporaryDirectory dir;
   std::string cf;
   for (int i = 0; i < 400000; ++i) cf += "A.f0-B.f4+";
-  WriteTextFile(dir.File("s.yaml"), kParts + "start: {pose: [50, 40, 30, 1, 0, 0, 0], cf: \"" +
-                                        cf + "A.f0-B.f4\"}\n");
+  WriteTextFile(dir.File("s.yaml"),
+                kParts + "start: {pose: [50, 40, 30, 1, 0, 0, 0], cf: \"" + cf + "A.f0-B.f4\"}\n");
   const auto start = std::chrono::steady_clock::now();
   const CommandResult result =
       RunCfplan({"dof", dir.File("s.yaml"), "--max-file-size", "8M", "--json"});

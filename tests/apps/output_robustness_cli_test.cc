@@ -41,8 +41,8 @@ TEST(CfplanOutput, PathsThatAreNotUtf8StillGiveValidJson) {
   const std::string folder = dir.File("d\xff\xfe");
   ASSERT_TRUE(fs::create_directory(folder));
   const std::string scenario = folder + "/s\xc3.yaml";
-  WriteTextFile(scenario, "moving: {mesh: " + Data("models/paper/cube.obj") + "}\nfixed: {mesh: " +
-                              Data("models/paper/l_shape.obj") +
+  WriteTextFile(scenario, "moving: {mesh: " + Data("models/paper/cube.obj") +
+                              "}\nfixed: {mesh: " + Data("models/paper/l_shape.obj") +
                               "}\nstart: {pose: [50, 40, 30, 1, 0, 0, 0]}\n");
   const std::string out = folder + "/o\xff.json";
   const CommandResult identify = RunCfplan({"identify", scenario, "--json", "--out", out});
@@ -56,14 +56,15 @@ TEST(CfplanOutput, PathsThatAreNotUtf8StillGiveValidJson) {
   fs::copy_file(Data("models/paper/cube.obj"), mesh);
   const CommandResult inspect = RunCfplan({"inspect", mesh, "--json"});
   ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
-  EXPECT_THAT(nlohmann::json::parse(inspect.out)["mesh"].get<std::string>(), HasSubstr("cube\xef\xbf\xbd"));
+  EXPECT_THAT(nlohmann::json::parse(inspect.out)["mesh"].get<std::string>(),
+              HasSubstr("cube\xef\xbf\xbd"));
   const CommandResult graph = RunCfplan({"graph", scenario, "--max-nodes", "2", "--goal-pose",
                                          "30,40,30,1,0,0,0", "--json", "--quiet"});
   ASSERT_EQ(graph.exit_code, 0) << graph.err;
   EXPECT_EQ(nlohmann::json::parse(graph.out)["nodes"].size(), 2u);
-  const CommandResult plan = RunCfplan({"plan", scenario, "--goal-pose", "30,40,30,1,0,0,0",
-                                        "--max-nodes", "12", "--out", folder + "/p.json",
-                                        "--quiet"});
+  const CommandResult plan =
+      RunCfplan({"plan", scenario, "--goal-pose", "30,40,30,1,0,0,0", "--max-nodes", "12", "--out",
+                 folder + "/p.json", "--quiet"});
   ASSERT_EQ(plan.exit_code, 0) << plan.err;
   EXPECT_EQ(nlohmann::json::parse(ReadTextFile(folder + "/p.json"))["status"], "ok");
 }
@@ -144,9 +145,9 @@ TEST(CfplanOutput, AllOfACommandsFilesOrNone) {
   EXPECT_EQ(no_plan.exit_code, 3);
   EXPECT_TRUE(dir.Entries().empty());
   // All good: every file.
-  const CommandResult good = RunCfplan({"graph", kCubeOnL, "--max-nodes", "3", "--dot",
-                                        dir.File("g.dot"), "--graphml", dir.File("g.graphml"),
-                                        "--out", dir.File("g.json"), "--quiet"});
+  const CommandResult good =
+      RunCfplan({"graph", kCubeOnL, "--max-nodes", "3", "--dot", dir.File("g.dot"), "--graphml",
+                 dir.File("g.graphml"), "--out", dir.File("g.json"), "--quiet"});
   ASSERT_EQ(good.exit_code, 0) << good.err;
   EXPECT_EQ(dir.Entries(), (std::vector<std::string>{"g.dot", "g.graphml", "g.json"}));
 }
@@ -169,10 +170,10 @@ TEST(CfplanOutput, SignalWhileWritingRemovesTheTemporaries) {
       }
       return false;
     };
-    const int status = testing::RunCfplanAndSignal(
-        {"sample", kCubeOnL, "-n", "1000000", "--out", folder + "/s.json", "--vrml",
-         folder + "/s.wrl", "--quiet"},
-        writing, signal_number);
+    const int status =
+        testing::RunCfplanAndSignal({"sample", kCubeOnL, "-n", "1000000", "--out",
+                                     folder + "/s.json", "--vrml", folder + "/s.wrl", "--quiet"},
+                                    writing, signal_number);
     ASSERT_NE(status, -1) << "sample never started writing";
     ASSERT_TRUE(WIFSIGNALED(status)) << status;
     EXPECT_EQ(WTERMSIG(status), signal_number);
@@ -189,9 +190,9 @@ TEST(CfplanOutput, LongestFileNameIsWrittenAndLongerIsRefused) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(dir.Entries(), std::vector<std::string>{name});
   EXPECT_EQ(nlohmann::json::parse(ReadTextFile(dir.File(name)))["cf"], "A.f0-B.f4");
-  const CommandResult sample = RunCfplan({"sample", kCubeOnL, "-n", "3", "--out",
-                                          dir.File(std::string(250, 's') + ".json"), "--vrml",
-                                          dir.File(std::string(251, 's') + ".wrl"), "--quiet"});
+  const CommandResult sample =
+      RunCfplan({"sample", kCubeOnL, "-n", "3", "--out", dir.File(std::string(250, 's') + ".json"),
+                 "--vrml", dir.File(std::string(251, 's') + ".wrl"), "--quiet"});
   ASSERT_EQ(sample.exit_code, 0) << sample.err;
   EXPECT_EQ(dir.Entries().size(), 3u);
   const std::string longer = dir.File(std::string(251, 'b') + ".json");  // 256 bytes
@@ -207,9 +208,9 @@ TEST(CfplanOutput, LongestFileNameIsWrittenAndLongerIsRefused) {
 TEST(CfplanOutput, StdoutThatCannotBeWrittenIsAnError) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   for (const char* json : {"", "--json"}) {
-    const CommandResult result = testing::RunCommand(
-        {"/bin/sh", "-c", "exec \"$0\" identify \"$1\" $2 > /dev/full", CFPLAN_BINARY, kCubeOnL,
-         json});
+    const CommandResult result =
+        testing::RunCommand({"/bin/sh", "-c", "exec \"$0\" identify \"$1\" $2 > /dev/full",
+                             CFPLAN_BINARY, kCubeOnL, json});
     EXPECT_EQ(result.exit_code, 2) << json;
     EXPECT_THAT(result.err, HasSubstr("cfplan: error: cannot write to standard output: No space"));
   }

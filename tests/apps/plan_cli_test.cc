@@ -23,9 +23,9 @@ using testing::TemporaryDirectory;
 
 TEST(CfplanPlan, WritesACompliantPlanFromStartToGoal) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed", "4",
-                              "--compliant", "--out", dir.File("p.json"), "--vrml",
-                              dir.File("p.wrl"), "--quiet"});
+  const auto run =
+      RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed", "4", "--compliant",
+                 "--out", dir.File("p.json"), "--vrml", dir.File("p.wrl"), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;  // --quiet
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
@@ -49,8 +49,8 @@ TEST(CfplanPlan, WritesACompliantPlanFromStartToGoal) {
   EXPECT_TRUE(doc["motions_without_contact"].empty());
   EXPECT_NE(ReadTextFile(dir.File("p.wrl")).find("#VRML V2.0"), std::string::npos);
   // Same seed, byte-identical plan.
-  const auto again = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed",
-                                "4", "--compliant", "--out", dir.File("q.json"), "--quiet"});
+  const auto again = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "12", "--seed", "4",
+                                "--compliant", "--out", dir.File("q.json"), "--quiet"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(ReadTextFile(dir.File("p.json")), ReadTextFile(dir.File("q.json")));
 }
@@ -81,9 +81,9 @@ TEST(CfplanPlan, FreeStartIsPlannedFromAFreeMotion) {
 
 TEST(CfplanPlan, CompliantFreeStartNamesItsGuardedApproach) {
   TemporaryDirectory dir;
-  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,45,1,0,0,0",
-                              "--compliant", "--max-nodes", "12", "--out", dir.File("p.json"),
-                              "--quiet"});
+  const auto run =
+      RunCfplan({"plan", CubeOnLScenarioPath(), "--start-pose", "50,40,45,1,0,0,0", "--compliant",
+                 "--max-nodes", "12", "--out", dir.File("p.json"), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
   const ContactPair pair = testing::CubeOnLPair();
@@ -103,13 +103,12 @@ TEST(CfplanPlan, CompliantFreeStartNamesItsGuardedApproach) {
 TEST(CfplanPlan, CompliantScenarioKeyIsReadAndABadValueNamesTheKey) {
   TemporaryDirectory dir;
   const std::string models = std::string(CFPLAN_DATA_DIR) + "/models/paper/";
-  const std::string body = "moving: {mesh: " + models + "cube.obj}\n" + "fixed: {mesh: " +
-                           models + "l_shape.obj}\n" +
-                           "start: {pose: [50, 40, 45, 1, 0, 0, 0]}\n" +
+  const std::string body = "moving: {mesh: " + models + "cube.obj}\n" + "fixed: {mesh: " + models +
+                           "l_shape.obj}\n" + "start: {pose: [50, 40, 45, 1, 0, 0, 0]}\n" +
                            "goal: {pose: [30, 40, 30, 1, 0, 0, 0]}\n";
   testing::WriteTextFile(dir.File("s.yaml"), body + "compliant: true\n");
-  const auto run = RunCfplan({"plan", dir.File("s.yaml"), "--max-nodes", "12", "--out",
-                              dir.File("p.json"), "--quiet"});
+  const auto run = RunCfplan(
+      {"plan", dir.File("s.yaml"), "--max-nodes", "12", "--out", dir.File("p.json"), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("p.json")));
   EXPECT_TRUE(doc["compliant"].get<bool>());
@@ -155,8 +154,8 @@ TEST(CfplanPlan, StartCfThatDoesNotHoldIsBadInputAndWritesNothing) {
 TEST(CfplanPlan, NoPlanIsExitThreeAndWritesNothing) {
   TemporaryDirectory dir;
   // A one-CF graph holds the goal's CF only: the start's CF is not in it.
-  const auto run = RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "1", "--out",
-                              dir.File("p.json")});
+  const auto run =
+      RunCfplan({"plan", CubeOnLScenarioPath(), "--max-nodes", "1", "--out", dir.File("p.json")});
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_NE(run.err.find("no plan"), std::string::npos) << run.err;
   EXPECT_TRUE(dir.Entries().empty());

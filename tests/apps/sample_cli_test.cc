@@ -10,20 +10,20 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_robustness.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
-#include "apps/cli_robustness.h"
 #include "test_utilities/cli_runner.h"
 
 namespace cfplan {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::ReadTextFile;
 using testing::RunCfplan;
 using testing::TemporaryDirectory;
-using ::testing::HasSubstr;
 
 const std::string kCubeOnL = std::string(CFPLAN_DATA_DIR) + "/scenarios/cube_on_l.yaml";
 
@@ -43,8 +43,8 @@ TEST(CfplanSample, TheConfigurationMeasureGivesValidSamplesAndNamesItself) {
     EXPECT_TRUE(CheckConfiguration(pair, cf, X, false).locally_valid);
     EXPECT_EQ(Identify(pair, X).cf, cf);
   }
-  const auto bad = RunCfplan({"sample", kCubeOnL, "-n", "2", "--measure", "area", "--out",
-                              dir.File("t.json")});
+  const auto bad =
+      RunCfplan({"sample", kCubeOnL, "-n", "2", "--measure", "area", "--out", dir.File("t.json")});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("--measure"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("t.json")));
@@ -52,17 +52,17 @@ TEST(CfplanSample, TheConfigurationMeasureGivesValidSamplesAndNamesItself) {
 
 TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
   TemporaryDirectory dir;
-  const auto a = RunCfplan({"sample", kCubeOnL, "-n", "300", "--seed", "5", "--strategy",
-                            "converge", "--out", dir.File("a.json"), "--vrml", dir.File("a.wrl"),
-                            "--vrml-max", "20", "--quiet"});
+  const auto a =
+      RunCfplan({"sample", kCubeOnL, "-n", "300", "--seed", "5", "--strategy", "converge", "--out",
+                 dir.File("a.json"), "--vrml", dir.File("a.wrl"), "--vrml-max", "20", "--quiet"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const auto b = RunCfplan({"sample", kCubeOnL, "-n", "300", "--seed", "5", "--strategy",
                             "converge", "--out", dir.File("b.json"), "--quiet"});
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const std::string text = ReadTextFile(dir.File("a.json"));
   EXPECT_EQ(text, ReadTextFile(dir.File("b.json")));
-  const auto c = RunCfplan({"sample", kCubeOnL, "-n", "300", "--seed", "6", "--out",
-                            dir.File("c.json"), "--quiet"});
+  const auto c = RunCfplan(
+      {"sample", kCubeOnL, "-n", "300", "--seed", "6", "--out", dir.File("c.json"), "--quiet"});
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_NE(text, ReadTextFile(dir.File("c.json")));
 
@@ -83,8 +83,10 @@ TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
   const std::string vrml = ReadTextFile(dir.File("a.wrl"));
   EXPECT_EQ(vrml.rfind("#VRML V2.0 utf8\n", 0), 0u);
   std::size_t uses = 0;
-  for (std::size_t p = vrml.find("USE PartA"); p != std::string::npos; p = vrml.find("USE PartA", p + 1)) ++uses;
-  EXPECT_EQ(uses, 19u);  // 20 instances: one DEF, 19 USE
+  for (std::size_t p = vrml.find("USE PartA"); p != std::string::npos;
+       p = vrml.find("USE PartA", p + 1))
+    ++uses;
+  EXPECT_EQ(uses, 19u);                 // 20 instances: one DEF, 19 USE
   EXPECT_EQ(dir.Entries().size(), 4u);  // a.json a.wrl b.json c.json, no temporaries
 }
 
@@ -92,31 +94,31 @@ TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
 // with --quiet), and nothing is written.
 TEST(CfplanSample, SeedNotSatisfyingTheCfIsBadInputThatSaysWhy) {
   TemporaryDirectory dir;
-  const auto apart = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f2", "--seed-pose",
-                                "50,40,35,1,0,0,0", "-n", "10", "--out", dir.File("s.json"),
-                                "--quiet"});
+  const auto apart =
+      RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f2", "--seed-pose", "50,40,35,1,0,0,0", "-n",
+                 "10", "--out", dir.File("s.json"), "--quiet"});
   EXPECT_EQ(apart.exit_code, 2);
   EXPECT_THAT(apart.err, HasSubstr("cfplan: error: --seed-pose: the seed pose 50,40,35,1,0,0,0 "
                                    "is not a valid configuration of 'A.f0-B.f2': A does not "
                                    "touch B there"));
   // Two PCs that cannot hold together (the floor with two faces of the cube), from the
   // scenario's start pose: the error names the scenario's key.
-  const auto impossible = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4+A.f1-B.f4", "-n",
-                                     "10", "--out", dir.File("s.json"), "--quiet"});
+  const auto impossible = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4+A.f1-B.f4", "-n", "10",
+                                     "--out", dir.File("s.json"), "--quiet"});
   EXPECT_EQ(impossible.exit_code, 2);
   EXPECT_THAT(impossible.err, HasSubstr(kCubeOnL + ":"));
   EXPECT_THAT(impossible.err, HasSubstr("start.pose: the seed pose"));
   EXPECT_THAT(impossible.err, HasSubstr("'A.f0-B.f4+A.f1-B.f4': the CF that holds there is "
                                         "'A.f0-B.f4'"));
   // Sunk into the floor.
-  const auto sunk = RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4", "--seed-pose",
-                               "50,40,25,1,0,0,0", "-n", "10", "--out", dir.File("s.json"),
-                               "--vrml", dir.File("s.wrl"), "--quiet"});
+  const auto sunk =
+      RunCfplan({"sample", kCubeOnL, "--cf", "A.f0-B.f4", "--seed-pose", "50,40,25,1,0,0,0", "-n",
+                 "10", "--out", dir.File("s.json"), "--vrml", dir.File("s.wrl"), "--quiet"});
   EXPECT_EQ(sunk.exit_code, 2);
   EXPECT_THAT(sunk.err, HasSubstr("--seed-pose: "));
   EXPECT_THAT(sunk.err, HasSubstr("A penetrates B"));
-  const auto global = RunCfplan({"sample", kCubeOnL, "--seed-pose", "25,40,30,1,0,0,0", "-n",
-                                 "10", "--global", "--out", dir.File("s.json"), "--quiet"});
+  const auto global = RunCfplan({"sample", kCubeOnL, "--seed-pose", "25,40,30,1,0,0,0", "-n", "10",
+                                 "--global", "--out", dir.File("s.json"), "--quiet"});
   EXPECT_EQ(global.exit_code, 2);
   EXPECT_THAT(global.err, HasSubstr("(--global)"));
   EXPECT_THAT(global.err, HasSubstr("A and B overlap"));
@@ -138,27 +140,30 @@ TEST(CfplanSample, NoSampleWithinTheBudgetIsExitThreeAndWritesNothing) {
 // runs 1000 samples in a given address space runs 200000 in it too (holding the samples took
 // ~750 bytes each, 150 MB more here).
 TEST(CfplanSample, MemoryDoesNotGrowWithTheCount) {
-  if (testing::SanitizerBuild()) GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
+  if (testing::SanitizerBuild())
+    GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
   TemporaryDirectory dir;
   constexpr long kLimitKib = 150000;
   const auto small = testing::RunCfplanWithMemoryLimit(
       kLimitKib, {"sample", kCubeOnL, "-n", "1000", "--out", dir.File("small.json"), "--quiet"});
   ASSERT_EQ(small.exit_code, 0) << small.err;
   const auto large = testing::RunCfplanWithMemoryLimit(
-      kLimitKib, {"sample", kCubeOnL, "-n", "200000", "--out", dir.File("large.json"),
-                  "--vrml", dir.File("large.wrl"), "--quiet"});
+      kLimitKib, {"sample", kCubeOnL, "-n", "200000", "--out", dir.File("large.json"), "--vrml",
+                  dir.File("large.wrl"), "--quiet"});
   ASSERT_EQ(large.exit_code, 0) << large.err;
   const nlohmann::json doc = nlohmann::json::parse(ReadTextFile(dir.File("large.json")));
   EXPECT_EQ(doc["samples"].size(), 200000u);
-  EXPECT_EQ(doc["stats"]["paper_samples"].get<int>() + doc["stats"]["projection_samples"].get<int>(),
-            200000);
+  EXPECT_EQ(
+      doc["stats"]["paper_samples"].get<int>() + doc["stats"]["projection_samples"].get<int>(),
+      200000);
   EXPECT_EQ(dir.Entries().size(), 3u);
 }
 
 // Row 10 of issue 13: running out of memory is exit 3 with a message, never an abort, and leaves
 // no file.
 TEST(CfplanSample, OutOfMemoryIsExitThreeWithAMessage) {
-  if (testing::SanitizerBuild()) GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
+  if (testing::SanitizerBuild())
+    GTEST_SKIP() << "ulimit -v does not apply to sanitizer shadow memory";
   TemporaryDirectory dir;
   // A scenario of 1 MB of tiny YAML nodes takes yaml-cpp ~250 MB.
   std::string yaml = "moving: {mesh: " + std::string(CFPLAN_DATA_DIR) +
@@ -182,8 +187,7 @@ TEST(CfplanSample, CountThatCannotFitOnTheDiskIsRefusedUpFront) {
   const double free_bytes = static_cast<double>(info.f_bavail) * info.f_frsize;
   if (free_bytes > 2147483647.0 * 240) GTEST_SKIP() << "more than 480 GB free";
   const auto start = std::chrono::steady_clock::now();
-  const auto run =
-      RunCfplan({"sample", kCubeOnL, "-n", "2147483647", "--out", dir.File("s.json")});
+  const auto run = RunCfplan({"sample", kCubeOnL, "-n", "2147483647", "--out", dir.File("s.json")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("cfplan: error: --count: the samples need up to "));
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
@@ -195,23 +199,23 @@ TEST(CfplanSample, BadOptionsAreBadInput) {
   EXPECT_EQ(RunCfplan({"sample", kCubeOnL, "-n", "10", "--k", "1.5", "--out", dir.File("s.json")})
                 .exit_code,
             2);
-  EXPECT_EQ(RunCfplan({"sample", kCubeOnL, "-n", "10", "--cf", "A.f99-B.f2", "--out",
-                       dir.File("s.json")})
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      RunCfplan({"sample", kCubeOnL, "-n", "10", "--cf", "A.f99-B.f2", "--out", dir.File("s.json")})
+          .exit_code,
+      2);
   EXPECT_TRUE(dir.Entries().empty());
 }
 
 TEST(CfplanBenchSample, JsonRowsHaveTheRequiredKeys) {
-  const auto r = RunCfplan({"bench", "sample", "--json", "--count", "50", "--ompl-count", "20",
-                            "--quiet"});
+  const auto r =
+      RunCfplan({"bench", "sample", "--json", "--count", "50", "--ompl-count", "20", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json rows = nlohmann::json::parse(r.out);
   ASSERT_EQ(rows.size(), 14u);  // 6 direct rows, 4 hybrid rows x 2 strategies
   for (const auto& row : rows) {
-    for (const char* key : {"cf", "strategy", "seconds_per_1000", "paper_seconds_per_1000",
-                            "ratio_vs_paper", "valid_fraction", "ompl_valid_per_second",
-                            "cfplan_valid_per_second"})
+    for (const char* key :
+         {"cf", "strategy", "seconds_per_1000", "paper_seconds_per_1000", "ratio_vs_paper",
+          "valid_fraction", "ompl_valid_per_second", "cfplan_valid_per_second"})
       EXPECT_TRUE(row.contains(key)) << key;
     EXPECT_EQ(row["valid_fraction"], 1.0) << row["cf"];
   }

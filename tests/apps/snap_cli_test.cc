@@ -28,9 +28,14 @@ using testing::WriteTextFile;
 
 // A box of half sides (hx, hy, hz) about the origin as a binary STL (float32 by format).
 void WriteBoxStl(const std::string& path, double hx, double hy, double hz) {
-  const std::array<std::array<double, 3>, 8> v = {{{-hx, -hy, -hz}, {hx, -hy, -hz}, {hx, hy, -hz},
-                                                   {-hx, hy, -hz}, {-hx, -hy, hz}, {hx, -hy, hz},
-                                                   {hx, hy, hz}, {-hx, hy, hz}}};
+  const std::array<std::array<double, 3>, 8> v = {{{-hx, -hy, -hz},
+                                                   {hx, -hy, -hz},
+                                                   {hx, hy, -hz},
+                                                   {-hx, hy, -hz},
+                                                   {-hx, -hy, hz},
+                                                   {hx, -hy, hz},
+                                                   {hx, hy, hz},
+                                                   {-hx, hy, hz}}};
   const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                             {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   std::string bytes(80, ' ');
@@ -59,7 +64,7 @@ class SnapCli : public ::testing::Test {
     return "moving: {mesh: " + dir_.File("block.stl") + "}\n" +
            "fixed: {mesh: " + std::string(CFPLAN_DATA_DIR) + "/models/paper/l_shape.obj}\n" +
            snap_line + "start: {pose: [50.2, 40.1, 30.15, 1, 0, 0, 0]}\n" +  // 20 + 10.15
-           "goal: {pose: [30.15, 40.1, 30.15, 1, 0, 0, 0]}\n";                 // wall x = 20
+           "goal: {pose: [30.15, 40.1, 30.15, 1, 0, 0, 0]}\n";               // wall x = 20
   }
   TemporaryDirectory dir_;
   std::string snap_key_ = "snap: 1e-5\n";
@@ -126,8 +131,8 @@ TEST_F(SnapCli, BadSnapDistancesNameTheKeyOrOption) {
   EXPECT_EQ(big.exit_code, 2);
   EXPECT_NE(big.err.find("big.yaml:3"), std::string::npos) << big.err;
   EXPECT_NE(big.err.find("snap"), std::string::npos) << big.err;
-  const auto option = RunCfplan({"sample", scenario_, "-n", "1", "--snap", "nan", "--out",
-                                 dir_.File("s.json")});
+  const auto option =
+      RunCfplan({"sample", scenario_, "-n", "1", "--snap", "nan", "--out", dir_.File("s.json")});
   EXPECT_EQ(option.exit_code, 2);
   EXPECT_NE(option.err.find("--snap"), std::string::npos) << option.err;
 }

@@ -117,7 +117,6 @@ TEST(WriteFileAtomically, EmptyPathThrows) {
   CFPLAN_EXPECT_THROWS_MESSAGE(WriteFileAtomically("", "x"), "empty path");
 }
 
-
 TEST(OutputTransaction, WritesEveryFileOnlyAtCommit) {
   TemporaryDirectory dir;
   WriteTextFile(dir.File("b.txt"), "old b");

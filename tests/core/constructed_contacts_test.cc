@@ -35,7 +35,8 @@ std::string Disagreement(const ConstructedCaseGenerator& g, const ConstructedCas
     if (!global) return "penetrating pose without global overlap (CF '" + id.cf.ToString() + "')";
     return "";
   }
-  if (id.cf != c.cf) return "identified '" + id.cf.ToString() + "', expected '" + c.cf.ToString() + "'";
+  if (id.cf != c.cf)
+    return "identified '" + id.cf.ToString() + "', expected '" + c.cf.ToString() + "'";
   if (!id.degenerate.empty()) return "degenerate contact " + id.degenerate[0].ToString();
   if (HasLocalPenetration(pair, c.cf, c.X_BA)) return "local penetration";
   if (global) return "global overlap";
@@ -89,14 +90,15 @@ TEST(ConstructedContacts, EveryCaseAgreesWithIdentificationPenetrationAndDofs) {
       required.push_back(std::string(type) + "/" + where + " tilted");
     }
   }
-  for (const char* family : {"f-f+f-f/concave edge", "e-f+f-f/concave edge",
-                             "f-f+v-f/concave edge", "v-f+v-f/concave edge",
-                             "e-f+v-f/concave edge", "f-f+f-f+f-f/concave corner",
-                             "e-f+e-f+f-f/concave corner", "v-f+v-f+v-f/concave corner"}) {
+  for (const char* family :
+       {"f-f+f-f/concave edge", "e-f+f-f/concave edge", "f-f+v-f/concave edge",
+        "v-f+v-f/concave edge", "e-f+v-f/concave edge", "f-f+f-f+f-f/concave corner",
+        "e-f+e-f+f-f/concave corner", "v-f+v-f+v-f/concave corner"}) {
     required.push_back(family);
   }
   for (const std::string& family : required) EXPECT_GE(count[family], 40) << family;
-  for (const auto& [key, n] : failed) std::cout << "FAIL " << key << " x" << n << ": " << example[key] << "\n";
+  for (const auto& [key, n] : failed)
+    std::cout << "FAIL " << key << " x" << n << ": " << example[key] << "\n";
   std::cout << cases.size() << " cases, " << disagreements << " disagreements\n";
   EXPECT_EQ(disagreements, 0);
 }

@@ -35,8 +35,8 @@ TEST(ContactFormation, EmptyTextIsTheEmptyCf) {
 }
 
 TEST(ContactFormation, EveryPrincipalTypeRoundTrips) {
-  const char* texts[] = {"A.f0-B.f1", "A.f2-B.e3", "A.e4-B.f5", "A.f6-B.v7", "A.v8-B.f9",
-                         "A.e10-B.e11"};
+  const char* texts[] = {"A.f0-B.f1", "A.f2-B.e3", "A.e4-B.f5",
+                         "A.f6-B.v7", "A.v8-B.f9", "A.e10-B.e11"};
   const ContactType types[] = {ContactType::kFaceFace,   ContactType::kFaceEdge,
                                ContactType::kEdgeFace,   ContactType::kFaceVertex,
                                ContactType::kVertexFace, ContactType::kEdgeEdgeCross};
@@ -97,8 +97,7 @@ namespace cfplan {
 namespace {
 
 TEST(ContactFormation, TypeSummaryListsSortedTypes) {
-  EXPECT_EQ(ContactFormation::Parse("A.f0-B.f2+A.e3-B.f1+A.v1-B.f0").TypeSummary(),
-            "e-f+f-f+v-f");
+  EXPECT_EQ(ContactFormation::Parse("A.f0-B.f2+A.e3-B.f1+A.v1-B.f0").TypeSummary(), "e-f+f-f+v-f");
   EXPECT_EQ(ContactFormation::Parse("A.e1-B.e2").TypeSummary(), "e-e-c");
   EXPECT_EQ(ContactFormation().TypeSummary(), "");
 }

@@ -80,8 +80,7 @@ TEST_F(OnL, FaceFaceHasThreeDof) {
 
 TEST_F(OnL, EdgeFaceHasFourDof) {
   const ContactPair pair = With("paper/cube.obj");
-  const ElementRef edge =
-      EdgeBetween(pair.moving(), Vector3d(10, -10, -10), Vector3d(10, 10, -10));
+  const ElementRef edge = EdgeBetween(pair.moving(), Vector3d(10, -10, -10), Vector3d(10, 10, -10));
   const Eigen::Isometry3d X =
       MakePose(Rotation(45 * kDeg, Vector3d::UnitY()), Vector3d(50, 40, 20 + 10 * std::sqrt(2.0)));
   EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(edge, FloorTop())}), X), Dof(4, 2, 2));
@@ -92,8 +91,8 @@ TEST_F(OnL, FaceEdgeHasFourDof) {
   const ContactPair pair = With("paper/cube.obj");
   const ElementRef bottom = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -10));
   const double t = 30 * kDeg;
-  const Eigen::Isometry3d X = MakePose(
-      Rotation(t, Vector3d::UnitY()), Vector3d(80 + 10 * std::sin(t), 40, 20 + 10 * std::cos(t)));
+  const Eigen::Isometry3d X = MakePose(Rotation(t, Vector3d::UnitY()),
+                                       Vector3d(80 + 10 * std::sin(t), 40, 20 + 10 * std::cos(t)));
   EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(bottom, SlabEdge())}), X), Dof(4, 2, 2));
 }
 
@@ -103,9 +102,9 @@ TEST_F(OnL, VertexFaceHasFiveDof) {
   const Matrix3d R =
       Eigen::Quaterniond::FromTwoVectors(corner, -Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Isometry3d X = MakePose(R, Vector3d(50, 40, 20) - R * corner);
-  EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(VertexAt(pair.moving(), corner), FloorTop())}),
-                        X),
-            Dof(5, 2, 3));
+  EXPECT_EQ(
+      VerifiedDof(pair, ContactFormation({Pc(VertexAt(pair.moving(), corner), FloorTop())}), X),
+      Dof(5, 2, 3));
 }
 
 TEST_F(OnL, FaceVertexHasFiveDof) {
@@ -184,13 +183,12 @@ TEST_F(OnL, TwoNonParallelLinesHaveTwoDofNotOne) {
   // Paper Fig. 3b claims 1 dof (1t). Two line PCs are four point constraints, so the rank is at
   // most 4 and at least 2 dofs remain (dof.h): 1t along the floor-wall edge and 1r.
   const ContactPair pair = With("paper/dof_tetra_skew_edges.obj");
-  const ElementRef floor_edge =
-      EdgeBetween(pair.moving(), Vector3d(10, 0, 0), Vector3d(10, 20, 0));
+  const ElementRef floor_edge = EdgeBetween(pair.moving(), Vector3d(10, 0, 0), Vector3d(10, 20, 0));
   const ElementRef wall_edge = EdgeBetween(pair.moving(), Vector3d(0, 5, 10), Vector3d(0, 15, 20));
   const Eigen::Isometry3d X = MakePose(Matrix3d::Identity(), Vector3d(20, 30, 20));
-  EXPECT_EQ(VerifiedDof(pair,
-                        ContactFormation({Pc(floor_edge, FloorTop()), Pc(wall_edge, Wall())}), X),
-            Dof(2, 1, 1));
+  EXPECT_EQ(
+      VerifiedDof(pair, ContactFormation({Pc(floor_edge, FloorTop()), Pc(wall_edge, Wall())}), X),
+      Dof(2, 1, 1));
 }
 
 TEST_F(OnL, PointAndLineHaveThreeDof) {
@@ -199,17 +197,17 @@ TEST_F(OnL, PointAndLineHaveThreeDof) {
   const ContactPair pair = With("paper/cube.obj");
   const ElementRef edge = EdgeBetween(pair.moving(), Vector3d(10, -10, -10), Vector3d(10, 10, -10));
   const Vector3d corner(-10, 10, -10);
-  const Matrix3d R = Rotation(20 * kDeg, Vector3d::UnitZ()) * Rotation(45 * kDeg, Vector3d::UnitY());
+  const Matrix3d R =
+      Rotation(20 * kDeg, Vector3d::UnitZ()) * Rotation(45 * kDeg, Vector3d::UnitY());
   double min_x = 1e9;
   for (const Vertex& v : pair.moving().vertices()) min_x = std::min(min_x, (R * v.p_P).x());
   ASSERT_DOUBLE_EQ((R * corner).x(), min_x);
-  const Eigen::Isometry3d X =
-      MakePose(R, Vector3d(20 - min_x, 40, 20 + 10 * std::sqrt(2.0)));
-  EXPECT_EQ(VerifiedDof(pair,
-                        ContactFormation({Pc(edge, FloorTop()),
-                                          Pc(VertexAt(pair.moving(), corner), Wall())}),
-                        X),
-            Dof(3, 1, 2));
+  const Eigen::Isometry3d X = MakePose(R, Vector3d(20 - min_x, 40, 20 + 10 * std::sqrt(2.0)));
+  EXPECT_EQ(
+      VerifiedDof(
+          pair,
+          ContactFormation({Pc(edge, FloorTop()), Pc(VertexAt(pair.moving(), corner), Wall())}), X),
+      Dof(3, 1, 2));
 }
 
 TEST_F(OnL, TwoPointsHaveFourDof) {
@@ -247,7 +245,8 @@ TEST_F(OnL, VerticalEdgeOnWallWithFaceOnFloorHasTwoDofNotOne) {
 }
 
 // ---- Two-PC CFs with parallel contact planes: B is the U-channel. Inner walls x = 20 (normal
-// +x) and x = 40 (normal -x) for z in [20, 60]; wall tops z = 60 over x in [0, 20] and [40, 60]. ----
+// +x) and x = 40 (normal -x) for z in [20, 60]; wall tops z = 60 over x in [0, 20] and [40, 60].
+// ----
 
 class OnU : public ::testing::Test {
  protected:
@@ -283,8 +282,8 @@ TEST_F(OnU, CollinearLinesHaveFourDof) {
   const ContactPair pair(testing::LoadModel("paper/bar.obj"), B_);
   const ElementRef edge =
       EdgeBetween(pair.moving(), Vector3d(-50, -10, -10), Vector3d(50, -10, -10));
-  const Eigen::Isometry3d X = MakePose(Rotation(45 * kDeg, Vector3d::UnitX()),
-                                       Vector3d(30, 40, 60 + 10 * std::sqrt(2.0)));
+  const Eigen::Isometry3d X =
+      MakePose(Rotation(45 * kDeg, Vector3d::UnitX()), Vector3d(30, 40, 60 + 10 * std::sqrt(2.0)));
   EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(edge, LeftTop()), Pc(edge, RightTop())}), X),
             Dof(4, 2, 2));
 }
@@ -294,9 +293,8 @@ TEST_F(OnU, OppositePlanesHaveThreeDof) {
   const ElementRef left = FaceAt(pair.moving(), -Vector3d::UnitX(), Vector3d(-10, 0, 0));
   const ElementRef right = FaceAt(pair.moving(), Vector3d::UnitX(), Vector3d(10, 0, 0));
   const Eigen::Isometry3d X = MakePose(Matrix3d::Identity(), Vector3d(30, 40, 40));
-  EXPECT_EQ(
-      VerifiedDof(pair, ContactFormation({Pc(left, LeftWall()), Pc(right, RightWall())}), X),
-      Dof(3, 2, 1));
+  EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(left, LeftWall()), Pc(right, RightWall())}), X),
+            Dof(3, 2, 1));
 }
 
 TEST_F(OnU, CoplanarPlanesHaveThreeDof) {
@@ -304,8 +302,7 @@ TEST_F(OnU, CoplanarPlanesHaveThreeDof) {
   const ContactPair pair(testing::LoadModel("paper/bar.obj"), B_);
   const ElementRef bottom = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -10));
   const Eigen::Isometry3d X = MakePose(Matrix3d::Identity(), Vector3d(30, 40, 70));
-  EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(bottom, LeftTop()), Pc(bottom, RightTop())}),
-                        X),
+  EXPECT_EQ(VerifiedDof(pair, ContactFormation({Pc(bottom, LeftTop()), Pc(bottom, RightTop())}), X),
             Dof(3, 2, 1));
 }
 

@@ -71,7 +71,8 @@ Eigen::Vector3d PointOf(const Polyhedron& P, ElementRef u, RandomGenerator& rand
     case ElementKind::kVertex: return P.vertex(VertexIndex(u.index)).p_P;
     case ElementKind::kEdge: {
       const Edge& e = P.edge(EdgeIndex(u.index));
-      return P.vertex(e.v0).p_P + random.Uniform(0.1, 0.9) * (P.vertex(e.v1).p_P - P.vertex(e.v0).p_P);
+      return P.vertex(e.v0).p_P +
+             random.Uniform(0.1, 0.9) * (P.vertex(e.v1).p_P - P.vertex(e.v0).p_P);
     }
     case ElementKind::kFace: break;
   }
@@ -93,9 +94,12 @@ void ExpectIdentifyMatchesDefinition(const ContactPair& pair, int poses, std::ui
     const ElementRef a = elements_A[random.UniformIndex(elements_A.size())];
     const ElementRef b = elements_B[random.UniformIndex(elements_B.size())];
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
-    X_BA.linear() = Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(),
-                                       random.Normal()).normalized().toRotationMatrix();
-    X_BA.translation() = PointOf(pair.fixed(), b, random) - X_BA.linear() * PointOf(pair.moving(), a, random);
+    X_BA.linear() =
+        Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(), random.Normal())
+            .normalized()
+            .toRotationMatrix();
+    X_BA.translation() =
+        PointOf(pair.fixed(), b, random) - X_BA.linear() * PointOf(pair.moving(), a, random);
     SCOPED_TRACE("pose " + std::to_string(k) + ": " + a.ToString() + " at " + b.ToString());
     const std::string by_definition = IdentifyByDefinition(pair, X_BA);
     // A vertex at a point of b, or two edges through one point, touch; an edge or a face
@@ -145,8 +149,7 @@ TEST(IdentificationBroadPhase, IcosphereRestingOnASlabTouchesWithTheLowestElemen
         u.kind == ElementKind::kFace ? A.face(FaceIndex(u.index)).n_P : middle;
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
     X_BA.linear() = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).matrix();
-    X_BA.translation() =
-        -(X_BA.linear() * A.vertex(VertexIndex(closure.vertices.front())).p_P);
+    X_BA.translation() = -(X_BA.linear() * A.vertex(VertexIndex(closure.vertices.front())).p_P);
     const ContactFormation cf = Identify(pair, X_BA).cf;
     ASSERT_EQ(cf.size(), 1u) << u.ToString() << ": " << cf.ToString();
     EXPECT_EQ(cf.pcs()[0].a, u) << cf.ToString();

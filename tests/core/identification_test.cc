@@ -1,6 +1,5 @@
 #include "cfplan/core/identification.h"
 
-
 #include <gtest/gtest.h>
 
 #include "cfplan/core/constants.h"
@@ -161,8 +160,8 @@ TEST_F(CubeLShape, RandomVertexDownPosesAreVertexFace) {
   // A random orientation has one strictly lowest vertex; put it on the floor.
   RandomGenerator rng(7);
   const Polyhedron& A = pair_.moving();
-  const ElementRef floor_top = testing::FaceAt(pair_.fixed(), Eigen::Vector3d::UnitZ(),
-                                               Eigen::Vector3d(50, 40, 20));
+  const ElementRef floor_top =
+      testing::FaceAt(pair_.fixed(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d(50, 40, 20));
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Matrix3d R = RandomRotation(rng);
     int lowest = 0;
@@ -172,8 +171,7 @@ TEST_F(CubeLShape, RandomVertexDownPosesAreVertexFace) {
       }
     }
     const Eigen::Vector3d target(rng.Uniform(50, 75), rng.Uniform(20, 60), 20);
-    const Eigen::Isometry3d X =
-        testing::PoseTaking(R, A.vertex(VertexIndex(lowest)).p_P, target);
+    const Eigen::Isometry3d X = testing::PoseTaking(R, A.vertex(VertexIndex(lowest)).p_P, target);
     const ContactFormation expected({{ElementRef::Vertex(lowest), floor_top}});
     const Identification id = Identify(pair_, X);
     EXPECT_EQ(id.cf, expected) << "trial " << trial << ": " << id.cf.ToString();
@@ -218,15 +216,14 @@ TEST_F(CubeLShape, RandomEdgeCrossings) {
   int checked = 0;
   for (int trial = 0; trial < 50; ++trial) {
     const double spin = rng.Uniform(-kPi, kPi);
-    const Eigen::Matrix3d R = testing::RotationTaking(V(-1, -1, 0).normalized(),
-                                                      -V(1, 0, 1).normalized(), spin);
+    const Eigen::Matrix3d R =
+        testing::RotationTaking(V(-1, -1, 0).normalized(), -V(1, 0, 1).normalized(), spin);
     // Skip spins that make the edges nearly parallel (then the cube meets the L elsewhere).
     if (std::abs((R * V::UnitZ()).dot(V::UnitY())) > 0.9) continue;
-    const Eigen::Isometry3d X = testing::PoseTaking(R, V(-10, -10, rng.Uniform(-9, 9)),
-                                                    V(80, rng.Uniform(25, 55), 20));
+    const Eigen::Isometry3d X =
+        testing::PoseTaking(R, V(-10, -10, rng.Uniform(-9, 9)), V(80, rng.Uniform(25, 55), 20));
     const Identification id = Identify(pair_, X);
-    EXPECT_EQ(id.cf, ContactFormation({expected})) << "trial " << trial << ": "
-                                                    << id.cf.ToString();
+    EXPECT_EQ(id.cf, ContactFormation({expected})) << "trial " << trial << ": " << id.cf.ToString();
     EXPECT_TRUE(PrincipalContactHolds(pair_, expected, X));
     ++checked;
   }
@@ -291,8 +288,8 @@ TEST(Identify, TinyCubeOnEveryFaceOfEveryDataModel) {
           testing::RotationTaking(V(-1, -1, -1).normalized(), -n, spin), V(-h, -h, -h), c);
       const Eigen::Isometry3d X_edge = testing::PoseTaking(
           testing::RotationTaking(V(0, -1, -1).normalized(), -n, spin), V(0, -h, -h), c);
-      const Eigen::Isometry3d X_face = testing::PoseTaking(
-          testing::RotationTaking(-V::UnitZ(), -n, spin), V(0, 0, -h), c);
+      const Eigen::Isometry3d X_face =
+          testing::PoseTaking(testing::RotationTaking(-V::UnitZ(), -n, spin), V(0, 0, -h), c);
       EXPECT_EQ(Identify(pair, X_vertex).cf, ContactFormation({{corner, face}})) << "face " << f;
       EXPECT_EQ(Identify(pair, X_edge).cf, ContactFormation({{edge, face}})) << "face " << f;
       EXPECT_EQ(Identify(pair, X_face).cf, ContactFormation({{bottom, face}})) << "face " << f;
@@ -309,11 +306,13 @@ TEST(Identify, CubeInUChannelGapTouchesThreeFaces) {
   const Polyhedron& B = pair.fixed();
   using V = Eigen::Vector3d;
   // The gap x in [20, 40] is exactly the cube's side: both walls and the base touch.
-  const Eigen::Isometry3d X = testing::PoseTaking(Eigen::Matrix3d::Identity(), V::Zero(),
-                                                  V(30, 40, 30));
+  const Eigen::Isometry3d X =
+      testing::PoseTaking(Eigen::Matrix3d::Identity(), V::Zero(), V(30, 40, 30));
   const ContactFormation expected({
-      {testing::FaceAt(A, -V::UnitZ(), V(0, 0, -10)), testing::FaceAt(B, V::UnitZ(), V(30, 40, 20))},
-      {testing::FaceAt(A, -V::UnitX(), V(-10, 0, 0)), testing::FaceAt(B, V::UnitX(), V(20, 40, 40))},
+      {testing::FaceAt(A, -V::UnitZ(), V(0, 0, -10)),
+       testing::FaceAt(B, V::UnitZ(), V(30, 40, 20))},
+      {testing::FaceAt(A, -V::UnitX(), V(-10, 0, 0)),
+       testing::FaceAt(B, V::UnitX(), V(20, 40, 40))},
       {testing::FaceAt(A, V::UnitX(), V(10, 0, 0)), testing::FaceAt(B, -V::UnitX(), V(40, 40, 40))},
   });
   const Identification id = Identify(pair, X);
@@ -326,8 +325,7 @@ TEST(Identify, HoleBlockFaceExcludesItsHole) {
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   using V = Eigen::Vector3d;
-  const Eigen::Matrix3d R =
-      testing::RotationTaking(V(-1, -1, -1).normalized(), -V::UnitZ(), 0.3);
+  const Eigen::Matrix3d R = testing::RotationTaking(V(-1, -1, -1).normalized(), -V::UnitZ(), 0.3);
   const V corner(-10, -10, -10);
   const ElementRef vertex = testing::VertexAt(A, corner);
   const ElementRef top = testing::FaceAt(B, V::UnitZ(), V(10, 10, 20));

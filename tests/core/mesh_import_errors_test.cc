@@ -5,8 +5,8 @@
 #include <sys/stat.h>
 
 #include <cstring>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -53,8 +53,7 @@ TEST(LoadPolyhedron, BadMeshesGetClearErrors) {
        "coordinates)"},
       {"off_index_out_of_range.off",
        "line 10: face 2 refers to vertex 77, but there are 4 vertices"},
-      {"obj_overflowing_coordinate.obj",
-       "line 5: coordinate '1e400' is too large for a double"},
+      {"obj_overflowing_coordinate.obj", "line 5: coordinate '1e400' is too large for a double"},
       {"obj_huge_coordinate.obj",
        "fewer than 4 vertices (2 distinct after welding at 5e+34 = 5e-05 x the bounding-box "
        "diagonal 1e+39)"},
@@ -87,7 +86,8 @@ TEST(LoadPolyhedron, MalformedTextNamesTheLine) {
       {{"zero_index.obj", tetra_v + "f 0 1 2\n"}, {"", "line 5: face 0 refers to vertex 0"}},
       {{"word.obj", "v 0 0 zero\n" + tetra_f}, {"", "line 1: coordinate 'zero' is not a number"}},
       {{"short_vertex.off", "OFF\n4 4 0\n0 0\n1 0 0\n0 1 0\n0 0 1\n"},
-       {"", "line 3: vertex 0 has 2 values where the keyword OFF asks for 3 to 7 (x y z, a colour)"}},
+       {"",
+        "line 3: vertex 0 has 2 values where the keyword OFF asks for 3 to 7 (x y z, a colour)"}},
       {{"trailing.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n"},
        {"", "line 8: unexpected data after the last of the 1 faces"}},
       {{"not_off.off", "OFX\n4 4 0\n"}, {"", "does not start with the OFF keyword"}},
@@ -97,14 +97,16 @@ TEST(LoadPolyhedron, MalformedTextNamesTheLine) {
        {"", "the file ends after 1 of the 4 'face' elements"}},
       {{"nan.ply", ply_header + "0 0 nan\n" + ply_vertices.substr(6)},
        {"", "line 10: non-finite coordinate 'nan'"}},
-      {{"int_x.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\n"
-                     "property float y\nproperty float z\nelement face 4\n"
-                     "property list uchar int vertex_indices\nend_header\n"},
+      {{"int_x.ply",
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\n"
+        "property float y\nproperty float z\nelement face 4\n"
+        "property list uchar int vertex_indices\nend_header\n"},
        {"", "line 3: vertex property 'x' must be a float or double scalar"}},
       {{"truncated.stl", "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"},
        {"", "line 4: facet 0 has 1 vertices; STL facets are triangles"}},
-      {{"quad.stl", "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-                    "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n"},
+      {{"quad.stl",
+        "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+        "vertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid q\n"},
        {"", "line 8: facet 0 has 4 vertices; STL facets are triangles"}},
   };
   const testing::TemporaryDirectory dir;
@@ -125,19 +127,20 @@ TEST(LoadPolyhedron, TruncatedBinaryFilesAreRefusedBeforeReading) {
   const std::string stl_path = WriteFile(dir, "claims.stl", stl);
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(stl_path),
                                "binary STL truncated: it declares 2147483648 triangles");
-  const std::string ply_path = WriteFile(
-      dir, "claims.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
-                    "property float x\nproperty float y\nproperty float z\nelement face 1\n"
-                    "property list uchar int vertex_indices\nend_header\n" +
-                        std::string(64, '\0'));
+  const std::string ply_path =
+      WriteFile(dir, "claims.ply",
+                "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n"
+                "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                "property list uchar int vertex_indices\nend_header\n" +
+                    std::string(64, '\0'));
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(ply_path),
                                "truncated: the header declares 1000000000 'vertex' elements");
   // A face list claiming 4 billion indices (CGAL would resize the list to that first).
   std::string list_ply =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
       "property float y\nproperty float z\nelement face 1\n"
-      "property list uint int vertex_indices\nend_header\n" + std::string(48, '\0') +
-      std::string("\xff\xff\xff\xff", 4) + std::string(12, '\0');
+      "property list uint int vertex_indices\nend_header\n" +
+      std::string(48, '\0') + std::string("\xff\xff\xff\xff", 4) + std::string(12, '\0');
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(WriteFile(dir, "list.ply", list_ply)),
                                "face 0 declares 4294967295 values, more than the file holds");
   // A binary STL triangle with a NaN corner (CGAL merges points through an ordered map).
@@ -158,16 +161,15 @@ TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {
   const std::string fifo = dir.File("fifo.obj");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // Would block forever if opened for reading.
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo), "cannot read mesh '" + fifo + "': it is a FIFO, not a regular file");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo),
+                               "cannot read mesh '" + fifo + "': it is a FIFO, not a regular file");
   ImportParams params;
   params.max_file_bytes = 100;
   const std::string cube = testing::ModelPath("paper/cube.obj");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params),
-                               "more than the limit of 100 bytes");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params), "more than the limit of 100 bytes");
   params.max_file_bytes = 1000;
   EXPECT_EQ(LoadPolyhedron(cube, params).num_faces(), 6);
 }
-
 
 TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -192,9 +194,9 @@ TEST(LoadPolyhedron, DamagedFilesThrowOrLoadButNeverCrash) {
   RandomGenerator random(20261215);
   const char kReplacements[] = "0123456789-+. \n\t#e";
   int loaded = 0, rejected = 0;
-  for (const char* name : {"formats/l_shape.off", "formats/l_shape_ascii.ply",
-                           "formats/l_shape_binary.ply", "formats/l_shape_ascii.stl",
-                           "formats/l_shape_binary.stl", "paper/l_shape.obj"}) {
+  for (const char* name :
+       {"formats/l_shape.off", "formats/l_shape_ascii.ply", "formats/l_shape_binary.ply",
+        "formats/l_shape_ascii.stl", "formats/l_shape_binary.stl", "paper/l_shape.obj"}) {
     std::ifstream in(testing::ModelPath(name), std::ios::binary);
     std::ostringstream buffer;
     buffer << in.rdbuf();
@@ -204,15 +206,9 @@ TEST(LoadPolyhedron, DamagedFilesThrowOrLoadButNeverCrash) {
       std::string damaged = original;
       const std::size_t at = random.UniformIndex(damaged.size());
       switch (random.UniformIndex(4)) {
-        case 0:
-          damaged[at] = kReplacements[random.UniformIndex(sizeof(kReplacements) - 1)];
-          break;
-        case 1:
-          damaged[at] = static_cast<char>(random.UniformIndex(256));
-          break;
-        case 2:
-          damaged.resize(at);
-          break;
+        case 0: damaged[at] = kReplacements[random.UniformIndex(sizeof(kReplacements) - 1)]; break;
+        case 1: damaged[at] = static_cast<char>(random.UniformIndex(256)); break;
+        case 2: damaged.resize(at); break;
         default: {
           const std::size_t start = damaged.rfind('\n', at);
           const std::size_t end = damaged.find('\n', at);

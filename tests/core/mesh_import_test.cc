@@ -6,7 +6,6 @@
 #include <limits>
 #include <sstream>
 
-
 #include <gtest/gtest.h>
 
 #include "cfplan/core/constants.h"
@@ -97,15 +96,15 @@ TEST(LoadPolyhedron, FacesAndVerticesFollowFileOrder) {
   for (int f = 0; f < 6; ++f) {
     EXPECT_TRUE(cube.face(FaceIndex(f)).n_P.isApprox(normals[f])) << f;
   }
-  const Eigen::Vector3d first_vertices[4] = {{-10, -10, -10}, {-10, 10, -10}, {10, 10, -10},
-                                             {10, -10, -10}};
+  const Eigen::Vector3d first_vertices[4] = {
+      {-10, -10, -10}, {-10, 10, -10}, {10, 10, -10}, {10, -10, -10}};
   for (int v = 0; v < 4; ++v) {
     EXPECT_TRUE(cube.vertex(VertexIndex(v)).p_P.isApprox(first_vertices[v])) << v;
   }
   // For every paper model (one polygon per face), face i has exactly the corners of the file's
   // i-th polygon, in the same cyclic order. This includes the U-channel's two coplanar wall tops.
-  for (const char* name : {"paper/cube.obj", "paper/bar.obj", "paper/l_shape.obj",
-                           "paper/u_channel.obj"}) {
+  for (const char* name :
+       {"paper/cube.obj", "paper/bar.obj", "paper/l_shape.obj", "paper/u_channel.obj"}) {
     SCOPED_TRACE(name);
     std::ifstream file(testing::ModelPath(name));
     std::vector<Eigen::Vector3d> v;
@@ -128,14 +127,12 @@ TEST(LoadPolyhedron, FacesAndVerticesFollowFileOrder) {
     for (int f = 0; f < P.num_faces(); ++f) {
       const auto& loop = P.face(FaceIndex(f)).loops[0];
       ASSERT_EQ(loop.size(), polygons[f].size()) << "face " << f;
-      const auto start = std::find_if(polygons[f].begin(), polygons[f].end(), [&](int i) {
-        return v[i].isApprox(P.vertex(loop[0]).p_P);
-      });
+      const auto start = std::find_if(polygons[f].begin(), polygons[f].end(),
+                                      [&](int i) { return v[i].isApprox(P.vertex(loop[0]).p_P); });
       ASSERT_NE(start, polygons[f].end()) << "face " << f;
       const std::size_t offset = start - polygons[f].begin();
       for (std::size_t k = 0; k < loop.size(); ++k) {
-        EXPECT_TRUE(P.vertex(loop[k]).p_P.isApprox(
-            v[polygons[f][(offset + k) % loop.size()]]))
+        EXPECT_TRUE(P.vertex(loop[k]).p_P.isApprox(v[polygons[f][(offset + k) % loop.size()]]))
             << "face " << f << " corner " << k;
       }
     }
@@ -199,12 +196,13 @@ TEST(LoadPolyhedron, TextCoordinatesArriveAsPrinted) {
        start = end + 1) {
     obj_vertices += "v " + vertices.substr(start, end - start + 1);
   }
-  const std::string files[][2] = {
-      {"box.obj", obj_vertices + obj},
-      {"box.off", "OFF\n8 6 0\n" + vertices + off_faces},
-      {"box.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
-                  "property float y\nproperty float z\nelement face 6\n"
-                  "property list uchar int vertex_indices\nend_header\n" + vertices + off_faces}};
+  const std::string files[][2] = {{"box.obj", obj_vertices + obj},
+                                  {"box.off", "OFF\n8 6 0\n" + vertices + off_faces},
+                                  {"box.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n"
+                                   "property float y\nproperty float z\nelement face 6\n"
+                                   "property list uchar int vertex_indices\nend_header\n" +
+                                       vertices + off_faces}};
   const testing::TemporaryDirectory dir;
   for (const auto& file : files) {
     SCOPED_TRACE(file[0]);
@@ -309,17 +307,17 @@ TEST(PolyhedronFromTriangles, TJunctionsDoNotMatter) {
   // Unit cube; the top face is split at x = 0.5, and its right half is a fan around (0.5, 0.5, 1),
   // a T-junction on the left half's edge. The front and back faces do not use the points
   // (0.5, 0, 1) and (0.5, 1, 1) that the top's boundary runs through.
-  const std::vector<Eigen::Vector3d> points = {
-      {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1},
-      {0.5, 0, 1}, {0.5, 1, 1}, {0.5, 0.5, 1}};
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0},   {1, 0, 0},   {1, 1, 0},    {0, 1, 0},
+                                               {0, 0, 1},   {1, 0, 1},   {1, 1, 1},    {0, 1, 1},
+                                               {0.5, 0, 1}, {0.5, 1, 1}, {0.5, 0.5, 1}};
   const Triangles triangles = {
-      {0, 3, 2}, {0, 2, 1},                          // bottom
-      {0, 1, 5}, {0, 5, 4},                          // front y = 0
-      {2, 3, 7}, {2, 7, 6},                          // back y = 1
-      {3, 0, 4}, {3, 4, 7},                          // left x = 0
-      {1, 2, 6}, {1, 6, 5},                          // right x = 1
-      {4, 8, 9}, {4, 9, 7},                          // top, left half
-      {8, 5, 10}, {5, 6, 10}, {6, 9, 10},            // top, right half fan
+      {0, 3, 2},  {0, 2, 1},               // bottom
+      {0, 1, 5},  {0, 5, 4},               // front y = 0
+      {2, 3, 7},  {2, 7, 6},               // back y = 1
+      {3, 0, 4},  {3, 4, 7},               // left x = 0
+      {1, 2, 6},  {1, 6, 5},               // right x = 1
+      {4, 8, 9},  {4, 9, 7},               // top, left half
+      {8, 5, 10}, {5, 6, 10}, {6, 9, 10},  // top, right half fan
   };
   const Polyhedron cube = PolyhedronFromTriangles(points, triangles, "t-junction cube");
   EXPECT_EQ(cube.num_vertices(), 8);
@@ -438,7 +436,6 @@ TEST(PolyhedronFromTriangles, RandomSoupsThrowOrSucceedButNeverCrash) {
   EXPECT_EQ(succeeded + rejected, 300);
 }
 
-
 // Volume of a closed, outward-oriented triangle soup (divergence theorem).
 double SoupVolume(const TriangleSoup& soup) {
   double six_volume = 0.0;
@@ -491,9 +488,9 @@ TEST(LoadPolyhedron, EveryFormatGivesTheSamePolyhedron) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
   };
   std::sort(reference_points.begin(), reference_points.end(), less);
-  for (const char* name : {"formats/l_shape.off", "formats/l_shape_ascii.ply",
-                           "formats/l_shape_binary.ply", "formats/l_shape_ascii.stl",
-                           "formats/l_shape_binary.stl"}) {
+  for (const char* name :
+       {"formats/l_shape.off", "formats/l_shape_ascii.ply", "formats/l_shape_binary.ply",
+        "formats/l_shape_ascii.stl", "formats/l_shape_binary.stl"}) {
     SCOPED_TRACE(name);
     const Polyhedron p = LoadModel(name);
     EXPECT_EQ(p.num_vertices(), reference.num_vertices());

@@ -33,8 +33,8 @@ TEST(ParseReal, AcceptsSubnormalsAndRoundsUnderflowToZero) {
 
 TEST(ParseReal, RejectsNonFiniteOverflowAndJunkNamingTheValue) {
   for (const char* text : {"nan", "NaN", "inf", "-inf", "infinity", ".inf", "-.Inf", ".nan"}) {
-    CFPLAN_EXPECT_THROWS_MESSAGE(ParseReal(text, "--k"), std::string("--k: '") + text +
-                                                             "' is not a finite number");
+    CFPLAN_EXPECT_THROWS_MESSAGE(ParseReal(text, "--k"),
+                                 std::string("--k: '") + text + "' is not a finite number");
   }
   CFPLAN_EXPECT_THROWS_MESSAGE(ParseReal("1e400", "--k"), "--k: '1e400' is out of range");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParseReal("-1e400", "--k"), "the largest number is 1.79769e+308");
@@ -60,7 +60,8 @@ TEST(ParseInteger, ReadsDigitsWithinTheRange) {
   EXPECT_EQ(ParseInteger("-3", "-n", -5, 5), -3);
   EXPECT_EQ(ParseInteger("9223372036854775807", "-n", 0, std::numeric_limits<std::int64_t>::max()),
             std::numeric_limits<std::int64_t>::max());
-  CFPLAN_EXPECT_THROWS_MESSAGE(ParseInteger("101", "-n", 0, 100), "-n: 101 is out of range [0, 100]");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ParseInteger("101", "-n", 0, 100),
+                               "-n: 101 is out of range [0, 100]");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParseInteger("-1", "-n", 0, 100), "out of range [0, 100]");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParseInteger("99999999999999999999", "-n", 0, 100), "out of range");
   for (const char* text : {"", "1e3", "1.0", "+-1", "-", "+", "0x1", "1 2", "nan"}) {

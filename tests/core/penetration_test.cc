@@ -71,14 +71,14 @@ TEST_F(CubeOnL, AdjacentFaceDippingBelowFloorIsLocalPenetration) {
   const ElementRef edge = EdgeBetween(A(), Vector3d(-10, -10, -10), Vector3d(-10, 10, -10));
   const ContactFormation cf({PrincipalContact{edge, FloorTop()}});
   const Vector3d pivot(40, 40, 20);
-  const Eigen::Isometry3d on_edge = RotatedAbout(Resting(), -10 * kPi / 180, pivot,
-                                                 Vector3d::UnitY());
+  const Eigen::Isometry3d on_edge =
+      RotatedAbout(Resting(), -10 * kPi / 180, pivot, Vector3d::UnitY());
   ASSERT_EQ(Identify(pair_, on_edge).cf, cf);
   EXPECT_FALSE(HasLocalPenetration(pair_, cf, on_edge));
   EXPECT_FALSE(HasGlobalOverlap(pair_, on_edge));
 
-  const Eigen::Isometry3d dipping = RotatedAbout(Resting(), 10 * kPi / 180, pivot,
-                                                 Vector3d::UnitY());
+  const Eigen::Isometry3d dipping =
+      RotatedAbout(Resting(), 10 * kPi / 180, pivot, Vector3d::UnitY());
   EXPECT_TRUE(HasLocalPenetration(pair_, cf, dipping));
   EXPECT_TRUE(HasGlobalOverlap(pair_, dipping));
 }
@@ -103,8 +103,7 @@ TEST_F(CubeOnL, VertexOnFloorFromAboveIsValidAndFromBelowPenetrates) {
           .toRotationMatrix();
   const Vector3d contact(50, 40, 20);
   const Eigen::Isometry3d X = MakePose(R, contact - R * Vector3d(-10, -10, -10));
-  const ContactFormation cf(
-      {PrincipalContact{VertexAt(A(), Vector3d(-10, -10, -10)), FloorTop()}});
+  const ContactFormation cf({PrincipalContact{VertexAt(A(), Vector3d(-10, -10, -10)), FloorTop()}});
   ASSERT_EQ(Identify(pair_, X).cf, cf);
   EXPECT_FALSE(HasLocalPenetration(pair_, cf, X));
   EXPECT_FALSE(HasGlobalOverlap(pair_, X));
@@ -176,10 +175,10 @@ TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
   for (int k = 0; k < 200; ++k) {
     const Vector3d axis(rng.Normal(), rng.Normal(), rng.Normal());
     const Eigen::Isometry3d X =
-        k % 2 == 0 ? MakePose(Rotation(rng.Uniform(0, kPi), axis),
-                              Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90),
-                                       rng.Uniform(0, 100)))
-                   : Resting(rng.Uniform(-3, 3) * tol());
+        k % 2 == 0
+            ? MakePose(Rotation(rng.Uniform(0, kPi), axis),
+                       Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90), rng.Uniform(0, 100)))
+            : Resting(rng.Uniform(-3, 3) * tol());
     bool brute = false;
     for (const Face& face : A().faces()) {
       for (const auto& t : face.triangles) {
@@ -234,8 +233,7 @@ TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
 TEST(HasGlobalOverlap, DetectsFixedPartInsideMovingPart) {
   const ContactPair pair(testing::MakeBox(Vector3d(300, 300, 300)),
                          testing::LoadModel("paper/l_shape.obj"));
-  EXPECT_TRUE(
-      HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 40))));
+  EXPECT_TRUE(HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 40))));
   EXPECT_FALSE(
       HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(40, 40, 500))));
 }
@@ -245,8 +243,7 @@ TEST(HasGlobalOverlap, IdenticalPartsOverlap) {
                          testing::LoadModel("paper/l_shape.obj"));
   EXPECT_TRUE(HasGlobalOverlap(pair, Eigen::Isometry3d::Identity()));
   // Side by side along y, sharing the profile face: touching only.
-  EXPECT_FALSE(
-      HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 80, 0))));
+  EXPECT_FALSE(HasGlobalOverlap(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 80, 0))));
 }
 
 }  // namespace
@@ -334,7 +331,8 @@ TEST_F(CubeOnL, PenetrationIsReportedWithItsDepthAndElements) {
 
 TEST_F(CubeOnL, ContainmentIsReportedAsPenetration) {
   // A small box wholly inside the L's floor slab: no surfaces cross.
-  const ContactPair pair(testing::MakeBox(Vector3d(2, 2, 2)), testing::LoadModel("paper/l_shape.obj"));
+  const ContactPair pair(testing::MakeBox(Vector3d(2, 2, 2)),
+                         testing::LoadModel("paper/l_shape.obj"));
   const std::optional<Penetration> p =
       FindPenetration(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 10)));
   ASSERT_TRUE(p.has_value());

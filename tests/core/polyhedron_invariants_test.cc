@@ -59,7 +59,7 @@ int ExpectedGenus(const std::string& name) {
     return 0;
   }
   return (name.find("hole") != std::string::npos || name.find("_box_") != std::string::npos) ? 1
-                                                                                               : 0;
+                                                                                             : 0;
 }
 
 TEST_P(PolyhedronInvariants, ClosedAndEulerPoincare) {
@@ -160,8 +160,8 @@ TEST_P(PolyhedronInvariants, EdgesConsistentWithFaces) {
     const Vector3d& n_left = P.face(edge.left).n_P;
     const Vector3d& n_right = P.face(edge.right).n_P;
     const Vector3d sum = n_left + n_right;
-    EXPECT_TRUE(edge.n_P.isApprox(
-        (sum - sum.dot(edge.direction_P) * edge.direction_P).normalized(), 1e-12));
+    EXPECT_TRUE(edge.n_P.isApprox((sum - sum.dot(edge.direction_P) * edge.direction_P).normalized(),
+                                  1e-12));
     // The sum itself is perpendicular to the edge up to the faces' planarity.
     EXPECT_NEAR(sum.normalized().dot(edge.direction_P), 0.0, 1e-9);
     EXPECT_EQ(edge.convex, n_left.cross(n_right).dot(edge.direction_P) > 0.0);
@@ -230,8 +230,8 @@ TEST(AllModelNames, FindsEveryDataModelSorted) {
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
   EXPECT_TRUE(std::adjacent_find(names.begin(), names.end()) == names.end());
   for (const char* expected :
-       {"formats/l_shape.off", "formats/l_shape_binary.stl", "paper/cube.obj", "paper/u_channel.obj",
-        "third_party/agh-scene-props/holes/4gon_box_t5mm.stl",
+       {"formats/l_shape.off", "formats/l_shape_binary.stl", "paper/cube.obj",
+        "paper/u_channel.obj", "third_party/agh-scene-props/holes/4gon_box_t5mm.stl",
         "third_party/agh-scene-props/pegs/12gon_peg.stl",
         "third_party/isaacgymenvs-factory/factory_rectangular_hole_16mm_subdiv_3x.obj"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;

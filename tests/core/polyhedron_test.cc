@@ -42,7 +42,8 @@ TEST(PolyhedronFromPolygons, BoxCountsAndGeometry) {
     EXPECT_EQ(vertex.faces.size(), 3u);
     EXPECT_EQ(vertex.edges.size(), 3u);
     // Normalised sum of three axis normals: (±1, ±1, ±1)/sqrt(3), pointing away from the centre.
-    const Eigen::Vector3d expected = (vertex.p_P - Eigen::Vector3d(1, 1, 1)).cwiseSign() / std::sqrt(3.0);
+    const Eigen::Vector3d expected =
+        (vertex.p_P - Eigen::Vector3d(1, 1, 1)).cwiseSign() / std::sqrt(3.0);
     EXPECT_TRUE(vertex.n_P.isApprox(expected));
   }
 }
@@ -88,7 +89,8 @@ TEST(PolyhedronFromPolygons, LShapeHasOneConcaveEdge) {
     EXPECT_DOUBLE_EQ(p0.x(), 20.0);
     EXPECT_DOUBLE_EQ(p0.z(), 20.0);
     EXPECT_NEAR(std::abs(edge.direction_P.y()), 1.0, 1e-15);
-    // The outward normal of a concave edge points out of the solid: (-1, 0, -1)... no: toward +x,+z.
+    // The outward normal of a concave edge points out of the solid: (-1, 0, -1)... no: toward
+    // +x,+z.
     EXPECT_TRUE(edge.n_P.isApprox(Eigen::Vector3d(1, 0, 1).normalized()));
   }
   EXPECT_EQ(concave, 1);
@@ -126,9 +128,9 @@ TEST(PolyhedronFromPolygons, FramesFollowPaperSection22) {
 
 TEST(PolyhedronFromPolygons, DropsCollinearMidEdgePoints) {
   // Unit cube whose bottom front edge carries a mid-edge point (index 8), used by both faces.
-  const Points points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1},
+  const Points points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},  {0, 0, 1},
                          {1, 0, 1}, {0, 1, 1}, {1, 1, 1}, {0.5, 0, 0}};
-  const Faces faces = {{{0, 4, 6, 2}}, {{1, 3, 7, 5}}, {{0, 8, 1, 5, 4}},
+  const Faces faces = {{{0, 4, 6, 2}}, {{1, 3, 7, 5}},    {{0, 8, 1, 5, 4}},
                        {{2, 6, 7, 3}}, {{0, 2, 3, 1, 8}}, {{4, 5, 7, 6}}};
   const Polyhedron cube = Polyhedron::FromPolygons(points, faces, "cube with mid-edge point");
   EXPECT_EQ(cube.num_vertices(), 8);
@@ -153,8 +155,8 @@ TEST(PolyhedronFromPolygons, FaceWithHoleGivesGenusOne) {
   faces.push_back({{0, 3, 2, 1}, {4, 5, 6, 7}});        // bottom (normal -z)
   for (int i = 0; i < 4; ++i) {
     const int j = (i + 1) % 4;
-    faces.push_back({{i, j, j + 8, i + 8}});              // outer walls
-    faces.push_back({{j + 4, i + 4, i + 12, j + 12}});    // hole walls, facing inward
+    faces.push_back({{i, j, j + 8, i + 8}});            // outer walls
+    faces.push_back({{j + 4, i + 4, i + 12, j + 12}});  // hole walls, facing inward
   }
   const Polyhedron frame = Polyhedron::FromPolygons(points, faces, "frame");
   EXPECT_EQ(frame.num_vertices(), 16);
@@ -242,7 +244,7 @@ TEST(PolyhedronFromPolygons, RejectsZeroAreaFace) {
 
 TEST(PolyhedronFromPolygons, RejectsNonManifoldVertex) {
   // Two tetrahedra sharing only one vertex (point 0): the link of point 0 is two disks.
-  const Points points = {{0, 0, 0},  {1, 0, 0},  {0, 1, 0},  {0, 0, 1},
+  const Points points = {{0, 0, 0},  {1, 0, 0},  {0, 1, 0}, {0, 0, 1},
                          {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
   const Faces faces = {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}},
                        {{0, 5, 4}}, {{0, 4, 6}}, {{0, 6, 5}}, {{4, 5, 6}}};
@@ -252,8 +254,8 @@ TEST(PolyhedronFromPolygons, RejectsNonManifoldVertex) {
 
 TEST(PolyhedronFromPolygons, RejectsCoplanarNeighbours) {
   // The top of a box split into two coplanar faces.
-  const Points points = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {2, 1, 0}, {0, 0, 1}, {2, 0, 1},
-                         {0, 1, 1}, {2, 1, 1}, {1, 0, 1}, {1, 1, 1}};
+  const Points points = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {2, 1, 0}, {0, 0, 1},
+                         {2, 0, 1}, {0, 1, 1}, {2, 1, 1}, {1, 0, 1}, {1, 1, 1}};
   const Faces faces = {{{0, 4, 6, 2}}, {{1, 3, 7, 5}}, {{0, 1, 5, 8, 4}}, {{2, 6, 9, 7, 3}},
                        {{0, 2, 3, 1}}, {{4, 8, 9, 6}}, {{8, 5, 7, 9}}};
   CFPLAN_EXPECT_THROWS_MESSAGE(Polyhedron::FromPolygons(points, faces, "split-top"), "coplanar");

@@ -44,7 +44,8 @@ TEST(ParsePose, BadInputNamesTheValue) {
   CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("1,2,x,1,0,0,0", "--pose"), "'x' is not a number");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("0,0,0,2,0,0,0", "goal.pose"), "goal.pose: quaternion");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("0,0,0,0,0,0,0", "p"), "not unit");
-  CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("nan,0,0,1,0,0,0", "p"), "p[0]: 'nan' is not a finite number");
+  CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("nan,0,0,1,0,0,0", "p"),
+                               "p[0]: 'nan' is not a finite number");
   CFPLAN_EXPECT_THROWS_MESSAGE(ParsePose("inf,0,0,1,0,0,0", "p"), "not a finite number");
 }
 

@@ -59,7 +59,7 @@ TEST(LocatePoint, PointsInHoleAreOutside) {
 
 TEST(DistanceToBoundary, NearestLoopEdge) {
   EXPECT_NEAR(DistanceToBoundary(SquareWithHole(), {1.0, 2.0}), 0.5, 1e-15);
-    // Nearest: the reflex corner (1, 1).
+  // Nearest: the reflex corner (1, 1).
   EXPECT_NEAR(DistanceToBoundary(LPolygon(), {0.9, 0.9}), 0.1 * std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(DistanceToBoundary(LPolygon(), {0.5, 2.0}), 0.5, 1e-15);
 }
@@ -88,8 +88,8 @@ TEST(ClipSegmentToPolygonInterior, SegmentAlongBoundaryIsNotInside) {
   EXPECT_NEAR(iv[0][0], 0.0, 1e-12);
   EXPECT_NEAR(iv[0][1], 1.0 / 3.0, 1e-12);
   // Just inside by 2 tol: all of it is inside.
-  const auto in = ClipSegmentToPolygonInterior(LPolygon(), {1.5, 1 - 2 * kTol},
-                                               {2.5, 1 - 2 * kTol}, kTol);
+  const auto in =
+      ClipSegmentToPolygonInterior(LPolygon(), {1.5, 1 - 2 * kTol}, {2.5, 1 - 2 * kTol}, kTol);
   ASSERT_EQ(in.size(), 1u);
   EXPECT_DOUBLE_EQ(in[0][1] - in[0][0], 1.0);
 }
@@ -191,8 +191,8 @@ TEST(NewellVector, TwiceTheAreaAlongTheNormal) {
                                             {1, 1, 0.5}, {1, 3, 0.5}, {0, 3, 0.5}};
   const std::vector<int> loop{0, 1, 2, 3, 4, 5};
   for (const Eigen::Vector3d& origin : {points[0], Eigen::Vector3d(-2.5, 7.0, 1.2)}) {
-    EXPECT_TRUE(testing::MatricesNear(NewellVector(points, loop, origin),
-                                      Eigen::Vector3d(0, 0, 10), 1e-12));
+    EXPECT_TRUE(testing::MatricesNear(NewellVector(points, loop, origin), Eigen::Vector3d(0, 0, 10),
+                                      1e-12));
   }
   const std::vector<int> reversed(loop.rbegin(), loop.rend());
   EXPECT_TRUE(testing::MatricesNear(NewellVector(points, reversed, points[0]),

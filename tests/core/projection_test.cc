@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "cfplan/core/contact_constraints.h"
-#include "cfplan/core/projection.h"
 #include "test_utilities/model_fixtures.h"
 #include "test_utilities/sampling_fixtures.h"
 
@@ -47,8 +47,8 @@ SampleResult SampleAndCheck(const ContactPair& pair, const Eigen::Isometry3d& se
 TEST(SampleContactsProjection, ThreePlanePcsInUChannel) {
   // The cube on the floor of the paper's U-channel, between both walls (gap = side): 3 f-f.
   ContactPair pair(testing::LoadModel("paper/cube.obj"), testing::LoadModel("paper/u_channel.obj"));
-  const SampleResult r = SampleAndCheck(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(30, 40, 30)),
-                                        SampleMethod::kAuto, 3);
+  const SampleResult r = SampleAndCheck(
+      pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(30, 40, 30)), SampleMethod::kAuto, 3);
   EXPECT_EQ(r.stats.projection_samples, static_cast<std::int64_t>(r.samples.size()));
 }
 
@@ -81,8 +81,8 @@ TEST(SampleContactsProjection, ProjectionMethodOnTwoPointPcs) {
     mx = std::min(mx, (R * v.p_P).x());
     mz = std::min(mz, (R * v.p_P).z());
   }
-  const SampleResult r =
-      SampleAndCheck(pair, MakePose(R, Vector3d(20 - mx, 40, 20 - mz)), SampleMethod::kProjection, 2);
+  const SampleResult r = SampleAndCheck(pair, MakePose(R, Vector3d(20 - mx, 40, 20 - mz)),
+                                        SampleMethod::kProjection, 2);
   EXPECT_EQ(r.stats.paper_samples, 0);
 }
 

@@ -63,7 +63,8 @@ TEST(LoadScenario, LoadsEveryField) {
   EXPECT_DOUBLE_EQ(s.fixed.scale, 1.0);
   EXPECT_TRUE(s.moving.X_PM.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
   // Quaternion (0, 1, 0, 0): half turn about x.
-  EXPECT_TRUE(s.moving.X_PM.linear().isApprox(Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()));
+  EXPECT_TRUE(
+      s.moving.X_PM.linear().isApprox(Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()));
   EXPECT_TRUE(s.fixed.X_PM.isApprox(Eigen::Isometry3d::Identity()));
   ASSERT_TRUE(s.start.X_BA.has_value());
   EXPECT_DOUBLE_EQ(s.start.X_BA->translation().z(), 0.5);
@@ -96,8 +97,8 @@ TEST(LoadScenario, UnknownKeyNamesTheKeyAndLine) {
 
 TEST(LoadScenario, UnknownNestedKeyNamesTheKeyPath) {
   ScenarioFiles files;
-  const std::string path = files.Write(
-      "moving: {mesh: models/a.obj}\nfixed:\n  mesh: models/b.stl\n  posture: [0]\n");
+  const std::string path =
+      files.Write("moving: {mesh: models/a.obj}\nfixed:\n  mesh: models/b.stl\n  posture: [0]\n");
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":4:3: unknown key 'fixed.posture'");
   const std::string tolerance =
       files.Write(std::string(kParts) + "tolerance: {contact: 1e-9, lenght: 2}\n");
@@ -117,8 +118,8 @@ TEST(LoadScenario, MissingMeshFileIsNamedWithItsResolvedPath) {
   ScenarioFiles files;
   const std::string path =
       files.Write("moving: {mesh: models/a.obj}\nfixed: {mesh: models/nope.stl}\n");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path), ":2:15: fixed.mesh: no such file '" +
-                                                       files.Model("nope.stl") + "'");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path),
+                               ":2:15: fixed.mesh: no such file '" + files.Model("nope.stl") + "'");
 }
 
 TEST(LoadScenario, BadPoseLengthIsNamed) {
@@ -159,10 +160,9 @@ TEST(LoadScenario, NonPositiveToleranceOrScaleIsNamed) {
   CFPLAN_EXPECT_THROWS_MESSAGE(
       LoadScenario(files.Write(std::string(kParts) + "tolerance:\n  import: 0\n")),
       "tolerance.import: 0 must be positive");
-  CFPLAN_EXPECT_THROWS_MESSAGE(
-      LoadScenario(files.Write("moving: {mesh: models/a.obj, scale: -2}\n"
-                               "fixed: {mesh: models/b.stl}\n")),
-      "moving.scale: -2 is outside [1e-06, 1e+06]");
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write("moving: {mesh: models/a.obj, scale: -2}\n"
+                                                        "fixed: {mesh: models/b.stl}\n")),
+                               "moving.scale: -2 is outside [1e-06, 1e+06]");
 }
 
 TEST(LoadScenario, BadUnitsCfOrTypeIsNamed) {
@@ -202,7 +202,9 @@ TEST(ScenarioContactPair, AppliesPartPoseScaleAndTolerances) {
   const std::string path = dir.File("scenario.yaml");
   WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") +
                           ", pose: [1, 2, 3, 1, 0, 0, 0], scale: 0.5}\n"
-                          "fixed: {mesh: " + PaperModel("l_shape.obj") + "}\n"
+                          "fixed: {mesh: " +
+                          PaperModel("l_shape.obj") +
+                          "}\n"
                           "tolerance: {contact: 1e-7}\n");
   const ContactPair pair = ScenarioContactPair(LoadScenario(path));
   // Scaled cube: [-5, 5]^3, then moved by (1, 2, 3).
@@ -251,13 +253,14 @@ TEST(ScenarioContactPair, CfIndexOutOfRangeIsNamed) {
 TEST(LoadScenario, DuplicateKeysAtEveryLevelNameTheKeyAndBothLines) {
   ScenarioFiles files;
   const std::string start = "start: {pose: [0, 0, 1, 1, 0, 0, 0]}\n";
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) +
-                                                        "moving: {mesh: models/b.stl}\n")),
-                               ":3:1: duplicate key 'moving' (first at 1:1)");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      LoadScenario(files.Write(std::string(kParts) + "moving: {mesh: models/b.stl}\n")),
+      ":3:1: duplicate key 'moving' (first at 1:1)");
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(files.Write(std::string(kParts) + start + start)),
                                ":4:1: duplicate key 'start' (first at 3:1)");
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      LoadScenario(files.Write(std::string(kParts) + "tolerance: {contact: 1e-9, contact: 1e-8}\n")),
+      LoadScenario(
+          files.Write(std::string(kParts) + "tolerance: {contact: 1e-9, contact: 1e-8}\n")),
       ":3:28: duplicate key 'tolerance.contact' (first at 3:13)");
   CFPLAN_EXPECT_THROWS_MESSAGE(
       LoadScenario(files.Write(std::string(kParts) + "tolerance:\n  angle: 1e-9\n  angle: 2e-9\n")),
@@ -281,8 +284,8 @@ TEST(LoadScenario, DuplicateKeysAtEveryLevelNameTheKeyAndBothLines) {
 
 TEST(LoadScenario, AliasesAreAcceptedAndAreNotExpandedExponentially) {
   ScenarioFiles files;
-  const Scenario s = LoadScenario(
-      files.Write(std::string(kParts) + "name: &n twin\ndescription: *n\n"));
+  const Scenario s =
+      LoadScenario(files.Write(std::string(kParts) + "name: &n twin\ndescription: *n\n"));
   EXPECT_EQ(s.description, "twin");
   // "Billion laughs": checking is linear in the text, and the unknown key is reported.
   std::string laughs = std::string(kParts) + "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
@@ -349,8 +352,8 @@ TEST(LoadScenario, OnlyRegularFilesWithinTheSizeLimitAreRead) {
 TEST(ScenarioContactPair, MeshesOverTheSizeLimitAreRefused) {
   TemporaryDirectory dir;
   const std::string path = dir.File("scenario.yaml");
-  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") + "}\nfixed: {mesh: " +
-                          PaperModel("l_shape.obj") + "}\n");
+  WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") +
+                          "}\nfixed: {mesh: " + PaperModel("l_shape.obj") + "}\n");
   ScenarioLoadParams params;
   params.max_mesh_file_bytes = 10;
   CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path, params)),
@@ -377,7 +380,8 @@ TEST(ScenarioContactPair, PosesFarOutsideTheModelsAreNamedNotBlamedOnTheMesh) {
   const Eigen::Vector3d c_B = pair.fixed().bounding_box().center();
   const Eigen::Vector3d c_A = pair.moving().bounding_box().center();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = c_B - c_A + Eigen::Vector3d(0.99 * kMaxPoseDistanceInDiagonals * diagonal, 0, 0);
+  X.translation() =
+      c_B - c_A + Eigen::Vector3d(0.99 * kMaxPoseDistanceInDiagonals * diagonal, 0, 0);
   CheckPoseRange(pair, X, "--pose");
   X.translation().x() *= 1.02;
   CFPLAN_EXPECT_THROWS_MESSAGE(CheckPoseRange(pair, X, "--pose"), "--pose: puts A ");

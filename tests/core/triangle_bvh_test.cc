@@ -33,7 +33,8 @@ using Corners = std::array<Eigen::Vector3d, 3>;
 using testing::LoadModel;
 
 const char* const kRoundPeg = "third_party/isaacgymenvs-factory/factory_round_peg_8mm_loose.obj";
-const char* const kRoundHole = "third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj";
+const char* const kRoundHole =
+    "third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj";
 
 Polyhedron Icosphere(int frequency, double radius) {
   const TriangleSoup soup = GenerateIcosphere(frequency, radius);
@@ -112,8 +113,8 @@ void ExpectBoxesHoldTheirCorners(const TriangleMesh& mesh, int i, std::vector<in
     ExpectBoxesHoldTheirCorners(mesh, node.right, &triangles);
   }
   subtree->insert(subtree->end(), triangles.begin(), triangles.end());
-  EXPECT_NEAR((node.box.axes.transpose() * node.box.axes - Eigen::Matrix3d::Identity()).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR((node.box.axes.transpose() * node.box.axes - Eigen::Matrix3d::Identity()).norm(), 0.0,
+              1e-12);
   EXPECT_DOUBLE_EQ(node.size, node.box.extent.squaredNorm());
   for (const int t : triangles) {
     for (const Eigen::Vector3d& p : mesh.part_triangles[t].p_F) {
@@ -188,8 +189,10 @@ void ExpectNearPairsFound(const Polyhedron& A, const Polyhedron& B, double reach
     const int v = static_cast<int>(random.UniformIndex(static_cast<std::size_t>(A.num_vertices())));
     const Corners& target = mesh_B.part_triangles[random.UniformIndex(mesh_B.triangles.size())].p_F;
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
-    X_BA.linear() = Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(),
-                                       random.Normal()).normalized().toRotationMatrix();
+    X_BA.linear() =
+        Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(), random.Normal())
+            .normalized()
+            .toRotationMatrix();
     const Eigen::Vector3d on_B = (target[0] + target[1] + target[2]) / 3.0;
     X_BA.translation() = on_B - X_BA.linear() * A.vertex(VertexIndex(v)).p_P;
     std::set<std::pair<int, int>> proposed;
@@ -227,8 +230,8 @@ TEST(NearTrianglePairs, TheDescentFindsEveryPairWithinReach) {
   const int poses = testing::SweepCount(12, 4);
   ExpectNearPairsFound(Icosphere(5, 2.5), Torus(16, 12, 3.0, 1.2), 0.01, poses, 1);
   ExpectNearPairsFound(LoadModel(kRoundPeg), LoadModel(kRoundHole), 1e-6, poses, 2);
-  ExpectNearPairsFound(Torus(12, 8, 3.0, 1.2), MakeBox({6.2, 4.8, 1.25}, {0.0, 0.0, -0.625}),
-                       0.05, poses, 3);
+  ExpectNearPairsFound(Torus(12, 8, 3.0, 1.2), MakeBox({6.2, 4.8, 1.25}, {0.0, 0.0, -0.625}), 0.05,
+                       poses, 3);
 }
 
 }  // namespace

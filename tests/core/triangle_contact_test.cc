@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "cfplan/core/random.h"
 #include "cfplan/core/tolerances.h"
@@ -142,7 +142,7 @@ TEST(ClassifyTrianglePair, TransversalCrossing) {
 
 TEST(ClassifyTrianglePair, CrossingPlanesWithDisjointSectionsAreSeparateOrTouching) {
   // Both triangles cross the other's plane, but their intersection segments do not overlap.
-  const OrientedTriangle a = Tri(Vec3(0, -1, -1), Vec3(0, 1, -1), Vec3(0, 0, 1));  // x = 0
+  const OrientedTriangle a = Tri(Vec3(0, -1, -1), Vec3(0, 1, -1), Vec3(0, 0, 1));     // x = 0
   const OrientedTriangle far = Tri(Vec3(0.5, 0, -1), Vec3(3, 0, -1), Vec3(2, 0, 1));  // y = 0
   EXPECT_EQ(Classify(a, far), TriangleContact::kSeparate);
   // Sections meeting end to end at a point (overlap length 0): edges cross, touching.
@@ -200,7 +200,9 @@ TEST(ClassifyTrianglePair, ZeroAreaTriangleNeverCrosses) {
 
 TEST(ClassifyTrianglePair, InvariantUnderRigidMotionAndSymmetricOnRandomPairs) {
   RandomGenerator rng(7);
-  auto random_point = [&] { return Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)); };
+  auto random_point = [&] {
+    return Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+  };
   const Eigen::Isometry3d X =
       Eigen::Translation3d(0.3, -0.2, 0.1) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
   int crossing = 0, separate = 0;
@@ -227,7 +229,9 @@ TEST(ClassifyTrianglePair, InvariantUnderRigidMotionAndSymmetricOnRandomPairs) {
 // touching cases at the tolerance boundary.
 TEST(TrianglesCross, PrecomputedRotatedNormalsGiveTheSameVerdict) {
   RandomGenerator rng(11);
-  auto random_point = [&] { return Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)); };
+  auto random_point = [&] {
+    return Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+  };
   const Eigen::Isometry3d X =
       Eigen::Translation3d(0.3, -0.2, 0.1) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
   auto placed = [&](OrientedTriangle t) {
@@ -261,13 +265,11 @@ TEST(TriangleDistance, KnownDistances) {
   EXPECT_DOUBLE_EQ(PointTriangleDistance(Vec3(0.2, 0.2, 3), t), 3.0);
   EXPECT_DOUBLE_EQ(PointTriangleDistance(Vec3(-3, -4, 0), t), 5.0);
   EXPECT_NEAR(PointTriangleDistance(Vec3(1, 1, 0), t), std::sqrt(0.5), 1e-15);
-  EXPECT_DOUBLE_EQ(SegmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 2),
-                                          Vec3(0.5, 1, 2)),
-                   2.0);
+  EXPECT_DOUBLE_EQ(
+      SegmentSegmentDistance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, -1, 2), Vec3(0.5, 1, 2)), 2.0);
   // Parallel, overlapping segments.
-  EXPECT_DOUBLE_EQ(SegmentSegmentDistance(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0),
-                                          Vec3(3, 1, 0)),
-                   1.0);
+  EXPECT_DOUBLE_EQ(
+      SegmentSegmentDistance(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 1, 0), Vec3(3, 1, 0)), 1.0);
   // A triangle piercing another: distance 0 although no vertex or edge pair is close.
   const std::array<Vec3, 3> big = {Vec3(-5, -5, 0), Vec3(5, -5, 0), Vec3(0, 5, 0)};
   const std::array<Vec3, 3> pierce = {Vec3(0, 0, -1), Vec3(0.1, 0, 1), Vec3(0, 0.1, 1)};

@@ -51,8 +51,9 @@ void ExpectExactCover(const std::vector<Loop>& loops) {
     for (const Loop& loop : loops) {
       for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
         if ((loop[i].y() > p.y()) != (loop[j].y() > p.y()) &&
-            p.x() < (loop[j].x() - loop[i].x()) * (p.y() - loop[i].y()) /
-                            (loop[j].y() - loop[i].y()) + loop[i].x()) {
+            p.x() <
+                (loop[j].x() - loop[i].x()) * (p.y() - loop[i].y()) / (loop[j].y() - loop[i].y()) +
+                    loop[i].x()) {
           inside = !inside;
         }
       }
@@ -71,8 +72,8 @@ void ExpectExactCover(const std::vector<Loop>& loops) {
   const int n = 37;  // Irrational-ish grid offsets avoid hitting edges exactly.
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector2d p = box.min() + Eigen::Vector2d((i + 0.5123) / n, (j + 0.4871) / n)
-                                                .cwiseProduct(box.sizes());
+      const Eigen::Vector2d p =
+          box.min() + Eigen::Vector2d((i + 0.5123) / n, (j + 0.4871) / n).cwiseProduct(box.sizes());
       int count = 0;
       for (const auto& t : triangles) count += in_triangle(t, p) ? 1 : 0;
       EXPECT_EQ(count, inside_polygon(p) ? 1 : 0) << p.transpose();

@@ -104,8 +104,8 @@ TEST_F(CheckConfigurationTest, PushedInAlongTheContactNormalIsLocalPenetration) 
 TEST_F(CheckConfigurationTest, CubeSunkIntoTheWallIsNotValid) {
   // Bottom face on the floor, but the cube overlaps the wall by 5.
   const auto& c = Case("f-f floor");
-  const Eigen::Isometry3d X = testing::PoseTaking(Eigen::Matrix3d::Identity(), V(0, 0, -10),
-                                                  V(25, 40, 20));
+  const Eigen::Isometry3d X =
+      testing::PoseTaking(Eigen::Matrix3d::Identity(), V(0, 0, -10), V(25, 40, 20));
   const ValidityReport r = CheckConfiguration(pair_, c.cf, X, true);
   EXPECT_FALSE(r.globally_valid);
   EXPECT_FALSE(r.valid);

@@ -121,8 +121,8 @@ void CfInput(std::string_view text) {
   const Polyhedron& B = PaperModel("l_shape");
   for (const bool with_parts : {false, true}) {
     Refusable([&] {
-      const ContactFormation cf = with_parts ? ContactFormation::Parse(text, &A, &B)
-                                             : ContactFormation::Parse(text);
+      const ContactFormation cf =
+          with_parts ? ContactFormation::Parse(text, &A, &B) : ContactFormation::Parse(text);
       const std::string canonical = cf.ToString();
       const ContactFormation again = ContactFormation::Parse(canonical);
       Demand(again == cf && again.ToString() == canonical);
@@ -152,10 +152,14 @@ void PoseInput(std::string_view text) {
 
 const std::vector<Target>& Targets() {
   static const std::vector<Target> targets = {
-      {"scenario", ScenarioInput},       {"mesh_obj", ObjInput},
-      {"mesh_stl_ascii", StlAsciiInput}, {"mesh_stl_binary", StlBinaryInput},
-      {"mesh_off", OffInput},            {"mesh_ply", PlyInput},
-      {"cf", CfInput},                   {"pose", PoseInput},
+      {"scenario", ScenarioInput},
+      {"mesh_obj", ObjInput},
+      {"mesh_stl_ascii", StlAsciiInput},
+      {"mesh_stl_binary", StlBinaryInput},
+      {"mesh_off", OffInput},
+      {"mesh_ply", PlyInput},
+      {"cf", CfInput},
+      {"pose", PoseInput},
   };
   return targets;
 }

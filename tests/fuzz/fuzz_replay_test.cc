@@ -55,8 +55,7 @@ TEST_P(FuzzReplay, CorpusAndRegressionInputsAreHandled) {
 
 INSTANTIATE_TEST_SUITE_P(EveryTarget, FuzzReplay,
                          ::testing::Values("scenario", "mesh_obj", "mesh_stl_ascii",
-                                           "mesh_stl_binary", "mesh_off", "mesh_ply", "cf",
-                                           "pose"),
+                                           "mesh_stl_binary", "mesh_off", "mesh_ply", "cf", "pose"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(FuzzTargets, EveryTargetIsReplayed) {

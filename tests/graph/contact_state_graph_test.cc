@@ -55,7 +55,8 @@ TEST_F(ContactStateGraphTest, CornerGraphIsConsistent) {
   for (const CfNode& n : g.nodes()) {
     EXPECT_TRUE(cfs.insert(n.cf).second) << "repeated " << n.cf.ToString();
     const ValidityReport v = CheckConfiguration(pair_, n.cf, n.seed_X_BA);
-    EXPECT_TRUE(v.valid) << n.cf.ToString() << ": identified '" << v.identified.cf.ToString() << "'";
+    EXPECT_TRUE(v.valid) << n.cf.ToString() << ": identified '" << v.identified.cf.ToString()
+                         << "'";
     EXPECT_EQ(n.dof, ComputeDof(pair_, n.cf, n.seed_X_BA)) << n.cf.ToString();
   }
   for (const CfEdge& e : g.edges()) {
@@ -65,7 +66,8 @@ TEST_F(ContactStateGraphTest, CornerGraphIsConsistent) {
     for (const Relaxation& r : LessConstrainedNeighbours(A(), B(), parent.cf))
       listed = listed || r.cf == child.cf;
     EXPECT_TRUE(listed) << parent.cf.ToString() << " -> " << child.cf.ToString();
-    EXPECT_GE(child.dof.total, parent.dof.total) << parent.cf.ToString() << " -> " << child.cf.ToString();
+    EXPECT_GE(child.dof.total, parent.dof.total)
+        << parent.cf.ToString() << " -> " << child.cf.ToString();
   }
   EXPECT_TRUE(g.Find(ContactFormation({FloorPc()})).has_value());
   EXPECT_TRUE(g.Find(ContactFormation({WallPc()})).has_value());

@@ -37,8 +37,8 @@ void ExpectValidAndUnique(const ContactPair& pair, const LmcSearchResult& result
         Eigen::Isometry3d X = path[k];
         X.translation() += (t / 16.0) * (path[k + 1].translation() - path[k].translation());
         EXPECT_TRUE(IsValidConfiguration(pair, start_cf, X, true))
-            << "segment " << k << " of the path to " << result.cfs[i].cf.ToString() << " at "
-            << t << "/16: identified '" << Identify(pair, X).cf.ToString() << "'";
+            << "segment " << k << " of the path to " << result.cfs[i].cf.ToString() << " at " << t
+            << "/16: identified '" << Identify(pair, X).cf.ToString() << "'";
       }
     }
   }
@@ -85,8 +85,8 @@ TEST(DiscoverLmcCfs, PegSeatedInItsHoleFindsTheWalls) {
   RandomGenerator rng(2);
   LmcSearchOptions options;
   options.walks = 6;
-  const LmcSearchResult result = DiscoverLmcCfs(pair, ContactFormation(), *scenario.goal.X_BA,
-                                                rng, options);
+  const LmcSearchResult result =
+      DiscoverLmcCfs(pair, ContactFormation(), *scenario.goal.X_BA, rng, options);
   ExpectValidAndUnique(pair, result);
   ASSERT_FALSE(result.cfs.empty());
   int two_walls = 0;

@@ -95,7 +95,8 @@ TEST_F(RelaxationTest, PointContactsOnlyDrop) {
   EXPECT_TRUE(TopologicalNeighbours(A(), B(), vf).empty());
   EXPECT_TRUE(TopologicalNeighbours(A(), B(), eec).empty());
   EXPECT_TRUE(LessConstrainedNeighbours(A(), B(), ContactFormation({vf})).empty());
-  const std::vector<Relaxation> n = LessConstrainedNeighbours(A(), B(), ContactFormation({vf, eec}));
+  const std::vector<Relaxation> n =
+      LessConstrainedNeighbours(A(), B(), ContactFormation({vf, eec}));
   ASSERT_EQ(n.size(), 2u);
   for (const Relaxation& r : n) EXPECT_EQ(r.kind, RelaxationKind::kDropPc);
 }
@@ -123,8 +124,8 @@ TEST_F(RelaxationTest, CornerNeighboursKeepTheOtherPc) {
     }
   }
   EXPECT_EQ(drops, 2);
-  const size_t replacements = TopologicalNeighbours(A(), B(), floor).size() +
-                              TopologicalNeighbours(A(), B(), wall).size();
+  const size_t replacements =
+      TopologicalNeighbours(A(), B(), floor).size() + TopologicalNeighbours(A(), B(), wall).size();
   EXPECT_EQ(n.size(), 2 + replacements);
 }
 

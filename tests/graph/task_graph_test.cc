@@ -145,9 +145,7 @@ std::vector<int> ShortestPath(const ContactStateGraph& g, int from, int to) {
 
 // True when X is one of the task's given poses (kept as seeds, whatever their margin).
 bool GivenPose(const GraphTask& task, const Eigen::Isometry3d& X) {
-  auto same = [&](const std::optional<TaskPose>& p) {
-    return p && p->X_BA.matrix() == X.matrix();
-  };
+  auto same = [&](const std::optional<TaskPose>& p) { return p && p->X_BA.matrix() == X.matrix(); };
   bool given = same(task.goal) || same(task.start);
   for (const TaskPose& p : task.roots) given = given || p.X_BA.matrix() == X.matrix();
   return given;
@@ -376,7 +374,7 @@ TEST(TaskGraph, CubeOnLGivesTheSameCfSetForEverySeed) {
 struct PegCase {
   std::string scenario;
   Eigen::AlignedBox3d box;
-  V top_point;  // a point of the hole block's top face, in B
+  V top_point;         // a point of the hole block's top face, in B
   V peg_bottom_point;  // a point of the peg's bottom face, in A
 };
 
@@ -434,9 +432,10 @@ void ExpectPegReachesTheTop(const PegCase& c, std::uint64_t seed) {
 const PegCase kAghPeg{"agh_4gon", {V(-1, -1, -5), V(16, 1, 76)}, V(25, 25, 25), V(0, 0, -50)};
 const PegCase kFactoryPeg{"factory_8mm_tight_blind",
                           {V(-0.0005, -0.0005, 0), V(0.005, 0.0005, 0.0095)},
-                          V(0.01, 0.01, 0.008992), V(0, 0, 0)};
-const PegCase kBlindPeg{"blind_hole_peg", {V(29, 24.5, 7.85), V(52, 26.2, 31)},
-                        V(50, 45, 20.1), V(0, 0, 0)};
+                          V(0.01, 0.01, 0.008992),
+                          V(0, 0, 0)};
+const PegCase kBlindPeg{
+    "blind_hole_peg", {V(29, 24.5, 7.85), V(52, 26.2, 31)}, V(50, 45, 20.1), V(0, 0, 0)};
 
 // One test per seed: 0-2 in ctest (each a few seconds; ctest runs them in parallel), seed 0 alone
 // in the sanitizer build (the Factory pair takes ~12 s of one core per seed in Release);
@@ -451,8 +450,7 @@ class PegReachesTheTop : public ::testing::TestWithParam<int> {};
 TEST_P(PegReachesTheTop, AghSquarePeg) { ExpectPegReachesTheTop(kAghPeg, GetParam()); }
 TEST_P(PegReachesTheTop, FactoryPegWithFloor) { ExpectPegReachesTheTop(kFactoryPeg, GetParam()); }
 TEST_P(PegReachesTheTop, BlindHolePeg) { ExpectPegReachesTheTop(kBlindPeg, GetParam()); }
-INSTANTIATE_TEST_SUITE_P(Seeds, PegReachesTheTop,
-                         ::testing::Range(0, GraphSeedCount()));
+INSTANTIATE_TEST_SUITE_P(Seeds, PegReachesTheTop, ::testing::Range(0, GraphSeedCount()));
 
 // The graph does not depend on the thread count: same CFs in the same order, same seeds and
 // edges, same unseeded candidates.

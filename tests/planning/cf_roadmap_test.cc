@@ -20,8 +20,8 @@ using testing::PathIsCompliant;
 using testing::PoseAt;
 
 struct FloorQuery {
-  Eigen::Isometry3d X_entry = PoseAt(30.5, 10, 30);           // 0.5 from the wall
-  Eigen::Isometry3d X_exit = PoseAt(35, 70, 30, kPi / 4);   // turned, 0.86 from the wall
+  Eigen::Isometry3d X_entry = PoseAt(30.5, 10, 30);        // 0.5 from the wall
+  Eigen::Isometry3d X_exit = PoseAt(35, 70, 30, kPi / 4);  // turned, 0.86 from the wall
 };
 
 RoadmapOptions SmallRoadmap() {

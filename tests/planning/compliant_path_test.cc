@@ -125,7 +125,8 @@ TEST(PlanFreePath, StopsWhereTheCubeReachesTheFloor) {
   CompliantPathOptions options;
   options.resolution = {0.5, 0.05};
   // Up, away from everything: free all along.
-  const CompliantPathResult up = PlanFreePath(pair, PoseAt(50, 40, 50), PoseAt(60, 40, 70), options);
+  const CompliantPathResult up =
+      PlanFreePath(pair, PoseAt(50, 40, 50), PoseAt(60, 40, 70), options);
   ASSERT_TRUE(up.ok()) << up.message;
   EXPECT_EQ(up.waypoints.size(), static_cast<std::size_t>(up.steps) + 1);
   // Straight down through the floor (top z = 20): 80 steps of 0.5; the cube's bottom (z - 10)

@@ -234,8 +234,8 @@ TEST_P(CompliantScenario, EverySeedGivesASoundCompliantPlan) {
       for (int i = next++; i < static_cast<int>(outcomes.size()); i = next++) {
         outcomes[i] = PlanAndJudge(pair, scenario, X_start, X_goal, first + i);
         std::printf("%s seed %d: %s, %.3f s CPU, %zu poses, %zu CFs\n", c.name, first + i,
-                    outcomes[i].ok ? "sound" : "FAILED", outcomes[i].cpu_seconds,
-                    outcomes[i].poses, outcomes[i].cfs);
+                    outcomes[i].ok ? "sound" : "FAILED", outcomes[i].cpu_seconds, outcomes[i].poses,
+                    outcomes[i].cfs);
         std::fflush(stdout);
       }
     });

@@ -63,8 +63,8 @@ SmallGraphPlan PlanOverSmallGraph(const ContactPair& pair, const Eigen::Isometry
 // waypoint and step judged independently (global overlap included).
 void ExpectCompliantPlanWithFreeMotion(const ContactPair& pair, const PlanResult& plan,
                                        const Eigen::Isometry3d& X_start,
-                                       const Eigen::Isometry3d& X_goal,
-                                       const PathResolution& r, bool compliant = false) {
+                                       const Eigen::Isometry3d& X_goal, const PathResolution& r,
+                                       bool compliant = false) {
   ASSERT_TRUE(plan.ok()) << PlanStatusName(plan.status) << ": " << plan.message;
   ASSERT_FALSE(plan.path.empty());
   EXPECT_TRUE(testing::PlanIsSound(pair, testing::ClaimsOf(plan), X_start, X_goal,
@@ -88,8 +88,8 @@ void ExpectSoundPlan(const ContactPair& pair, const ContactStateGraph& graph,
   std::size_t at = 0;
   for (const PlanWaypoint& w : plan.path) {
     while (at < plan.cf_sequence.size() && plan.cf_sequence[at] != w.cf) ++at;
-    ASSERT_LT(at, plan.cf_sequence.size()) << "waypoint CF " << w.cf.ToString()
-                                           << " out of the sequence's order";
+    ASSERT_LT(at, plan.cf_sequence.size())
+        << "waypoint CF " << w.cf.ToString() << " out of the sequence's order";
   }
 }
 
@@ -111,7 +111,8 @@ TEST(PlanContactMotion, TurnedStartNextToTheWallGoesThroughTheRoadmap) {
   const Eigen::Isometry3d X_start = PoseAt(36, 10, 30, kPi / 4);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
   const ContactFormation floor = Identify(pair, X_start).cf;
-  const CompliantPathRequest direct{floor, X_start, std::nullopt, X_goal, Identify(pair, X_goal).cf};
+  const CompliantPathRequest direct{floor, X_start, std::nullopt, X_goal,
+                                    Identify(pair, X_goal).cf};
   ASSERT_FALSE(PlanCompliantPath(pair, direct).ok());
   const auto [graph, plan] = PlanOverSmallGraph(pair, X_start, X_goal, 3);
   ExpectSoundPlan(pair, graph.graph, plan, X_start, X_goal, DefaultPathResolution(pair));
@@ -124,7 +125,8 @@ Eigen::Isometry3d TiltedOnEdge(const ContactPair& pair, double x, double angle) 
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
   double lowest = std::numeric_limits<double>::infinity();
-  for (const Vertex& v : pair.moving().vertices()) lowest = std::min(lowest, (X.linear() * v.p_P).z());
+  for (const Vertex& v : pair.moving().vertices())
+    lowest = std::min(lowest, (X.linear() * v.p_P).z());
   X.translation() = Eigen::Vector3d(x, 40, 20 - lowest);
   return X;
 }
@@ -161,7 +163,8 @@ TEST(PlanContactMotion, PegOnThePlateBesideTheHoleIsInserted) {
   const ContactPair pair = ScenarioContactPair(scenario);
   const Eigen::Isometry3d X_goal = *scenario.goal.X_BA;
   Eigen::Isometry3d X_start = Eigen::Isometry3d::Identity();
-  X_start.linear() = Eigen::AngleAxisd(0.5235987755982988, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_start.linear() =
+      Eigen::AngleAxisd(0.5235987755982988, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X_start.translation() = Eigen::Vector3d(-15, 5, 75);  // peg bottom (z = -50 in A) on z = 25
   const ContactFormation start_cf = Identify(pair, X_start).cf;
   ASSERT_EQ(start_cf.size(), 1);
@@ -226,7 +229,8 @@ TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   const Eigen::Isometry3d X_start = PoseAt(50, 40, 30);
   const Eigen::Isometry3d X_goal = PoseAt(30, 40, 30);
   const double turn = 0.3;
-  const Eigen::Isometry3d X_edge = PoseAt(20 + 10 * (std::cos(turn) + std::sin(turn)), 40, 30, turn);
+  const Eigen::Isometry3d X_edge =
+      PoseAt(20 + 10 * (std::cos(turn) + std::sin(turn)), 40, 30, turn);
   const ContactFormation floor = Identify(pair, X_start).cf;
   const ContactFormation edge_on_wall = Identify(pair, X_edge).cf;
   const ContactFormation corner = Identify(pair, X_goal).cf;
@@ -253,10 +257,11 @@ TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
   RandomGenerator rng(0);
   GraphOptions graph_options;
   graph_options.max_nodes = 1;  // the goal CF only
-  const GraphResult graph =
-      GenerateContactStateGraph(pair, std::vector<GoalCf>{{Identify(pair, X_goal).cf, X_goal}}, rng, graph_options);
+  const GraphResult graph = GenerateContactStateGraph(
+      pair, std::vector<GoalCf>{{Identify(pair, X_goal).cf, X_goal}}, rng, graph_options);
   ASSERT_EQ(graph.graph.num_nodes(), 1);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const PlanResult plan =
+      PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
   EXPECT_EQ(plan.status, PlanStatus::kStartNotInGraph);
   EXPECT_NE(plan.message.find(Identify(pair, X_start).cf.ToString()), std::string::npos)
       << plan.message;
@@ -306,7 +311,8 @@ TEST(PlanContactMotion, PegHeldAboveThePlateIsInsertedByAFreeMotion) {
   ASSERT_FALSE(PlanFreePath(pair, X_start, X_goal).ok());
   RandomGenerator rng(0);
   const GraphResult graph = GeneratePlanningGraph(pair, X_start, X_goal, rng);
-  const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
+  const PlanResult plan =
+      PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, SmallPlanner());
   ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair));
   ASSERT_EQ(plan.cf_sequence.size(), 1u);
 }
@@ -329,7 +335,8 @@ TEST(PlanContactMotion, CompliantCubeSlidesIntoTheCornerForEverySeed) {
     const GraphResult graph =
         GeneratePlanningGraph(pair, X_start, X_goal, rng, graph_options, /*compliant=*/true);
     const PlanResult plan = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng, Compliant());
-    ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair), true);
+    ExpectCompliantPlanWithFreeMotion(pair, plan, X_start, X_goal, DefaultPathResolution(pair),
+                                      true);
     EXPECT_EQ(plan.cf_sequence.front(), Identify(pair, X_start).cf);
     EXPECT_EQ(plan.cf_sequence.back(), Identify(pair, X_goal).cf);
   }
@@ -359,7 +366,8 @@ TEST(PlanContactMotion, CompliantPlanFromAboveAndToAboveUsesOneGuardedApproachAn
   }
   // The same query without --compliant flies: its free motion is one straight segment, no contact.
   RandomGenerator rng2(1);
-  const PlanResult free = PlanContactMotion(pair, graph.graph, X_start, X_goal, rng2, SmallPlanner());
+  const PlanResult free =
+      PlanContactMotion(pair, graph.graph, X_start, X_goal, rng2, SmallPlanner());
   ExpectCompliantPlanWithFreeMotion(pair, free, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_EQ(free.segments.size(), 1u);
   EXPECT_EQ(free.segments.front().kind, SegmentKind::kFree);

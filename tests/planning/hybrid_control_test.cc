@@ -35,8 +35,8 @@ TEST(ComputeHybridControlDirections, FreeTwistsKeepEveryConstraintAndCountTheDof
       EXPECT_LT((d.constrained * twist).cwiseAbs().maxCoeff(), 1e-9 * r);
       for (Eigen::Index l = 0; l < d.free.rows(); ++l) {
         const Eigen::Matrix<double, 6, 1> other = d.free.row(l).transpose();
-        const double dot = twist.head<3>().dot(other.head<3>()) +
-                           r * r * twist.tail<3>().dot(other.tail<3>());
+        const double dot =
+            twist.head<3>().dot(other.head<3>()) + r * r * twist.tail<3>().dot(other.tail<3>());
         EXPECT_NEAR(dot, k == l ? 1.0 : 0.0, 1e-9);
       }
     }
@@ -55,7 +55,8 @@ TEST(ComputeHybridControlDirections, CubeFlatOnTheFloorSlidesAndTurnsAboutTheVer
   EXPECT_EQ(d.dof.rotational, 1);
   // Every constraint is a unit force along the floor's normal: a wrench (0, 0, 1, m).
   for (Eigen::Index i = 0; i < d.constrained.rows(); ++i) {
-    EXPECT_TRUE(d.constrained.row(i).head<3>().transpose().isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+    EXPECT_TRUE(
+        d.constrained.row(i).head<3>().transpose().isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
     EXPECT_NEAR(d.constrained(i, 5), 0.0, 1e-12);  // no moment about the vertical
   }
   // The free twists span x, y translations and the rotation about z: no z, no tilt.

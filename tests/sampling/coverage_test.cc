@@ -54,7 +54,8 @@ double KsStatistic(std::vector<double> a, std::vector<double> b) {
     const double x = std::min(a[i], b[j]);
     while (i < a.size() && a[i] <= x) ++i;
     while (j < b.size() && b[j] <= x) ++j;
-    d = std::max(d, std::abs(static_cast<double>(i) / a.size() - static_cast<double>(j) / b.size()));
+    d = std::max(d,
+                 std::abs(static_cast<double>(i) / a.size() - static_cast<double>(j) / b.size()));
   }
   return d;
 }
@@ -105,14 +106,16 @@ TEST(SampleContactsCoverage, FaceFaceContactPointAndRotationAreUniform) {
     // quarter-turn symmetry is not needed: the sampler does not know the symmetry.
     const Vector3d x_axis = X.linear().col(0);
     const double angle = std::atan2(x_axis.y(), x_axis.x());
-    ++angles[std::clamp(static_cast<int>((angle + kPi) / (2 * kPi) * kAngleBins), 0, kAngleBins - 1)];
+    ++angles[std::clamp(static_cast<int>((angle + kPi) / (2 * kPi) * kAngleBins), 0,
+                        kAngleBins - 1)];
   }
   EXPECT_LT(ChiSquare(cells), ChiSquareCritical(kGrid * kGrid - 1));
   EXPECT_LT(ChiSquare(angles), ChiSquareCritical(kAngleBins - 1));
 }
 
 // The free variables of a sample: position of A's origin and rotation vector.
-std::vector<std::vector<double>> Variables(const std::vector<Eigen::Isometry3d>& samples, int thin) {
+std::vector<std::vector<double>> Variables(const std::vector<Eigen::Isometry3d>& samples,
+                                           int thin) {
   std::vector<std::vector<double>> vars(6);
   for (std::size_t i = 0; i < samples.size(); i += thin) {
     const Eigen::AngleAxisd aa(samples[i].linear());
@@ -130,7 +133,8 @@ struct HybridCase {
 };
 
 // The range of free variable k over every run (vars[run][variable][sample]).
-std::pair<double, double> PooledRange(const std::vector<std::vector<std::vector<double>>>& vars, int k) {
+std::pair<double, double> PooledRange(const std::vector<std::vector<std::vector<double>>>& vars,
+                                      int k) {
   double lo = vars[0][k].front(), hi = lo;
   for (const auto& run : vars) {
     for (double x : run[k]) {
@@ -144,7 +148,8 @@ std::pair<double, double> PooledRange(const std::vector<std::vector<std::vector<
 // Counts of `v` in `bins` equal bins over [lo, hi].
 std::vector<int> Histogram(const std::vector<double>& v, double lo, double hi, int bins) {
   std::vector<int> counts(bins, 0);
-  for (double x : v) ++counts[std::clamp(static_cast<int>((x - lo) / (hi - lo) * bins), 0, bins - 1)];
+  for (double x : v)
+    ++counts[std::clamp(static_cast<int>((x - lo) / (hi - lo) * bins), 0, bins - 1)];
   return counts;
 }
 
@@ -199,7 +204,8 @@ void ExpectStrategiesAgree(const HybridCase& c) {
     const SampleResult result = SampleContacts(pair, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << c.name << ": " << result.message;
     ASSERT_EQ(result.samples.size(), static_cast<std::size_t>(n));
-    const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair, cf, result.samples);
+    const sampling_testing::BatchVerdict verdict =
+        sampling_testing::CheckBatch(pair, cf, result.samples);
     EXPECT_EQ(verdict.invalid, 0) << c.name << " " << SampleStrategyName(strategy) << ": "
                                   << verdict.first_failure;
     vars.push_back(Variables(result.samples, 1));
@@ -215,8 +221,8 @@ void ExpectStrategiesAgree(const HybridCase& c) {
     for (int b = 0; b < kBins; ++b) {
       const double bin_lo = lo + (hi - lo) * b / kBins, bin_hi = lo + (hi - lo) * (b + 1) / kBins;
       EXPECT_FALSE(resample[b] >= kFilled && converge[b] == 0)
-          << c.name << " " << names[k] << " in [" << bin_lo << ", " << bin_hi << "]: resampling has "
-          << resample[b] << " samples, convergent iteration none";
+          << c.name << " " << names[k] << " in [" << bin_lo << ", " << bin_hi
+          << "]: resampling has " << resample[b] << " samples, convergent iteration none";
       EXPECT_FALSE(converge[b] >= kFilled && resample[b] == 0)
           << c.name << " " << names[k] << " in [" << bin_lo << ", " << bin_hi
           << "]: convergent iteration has " << converge[b] << " samples, resampling none";
@@ -279,11 +285,17 @@ TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoParallelLines) {
   ExpectStrategiesAgree(TwoParallelLinesCase());
 }
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreePointLine) { ExpectStrategiesAgree(PointLineCase()); }
+TEST(SampleContactsCoverage, HybridStrategiesAgreePointLine) {
+  ExpectStrategiesAgree(PointLineCase());
+}
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoPoints) { ExpectStrategiesAgree(TwoPointsCase()); }
+TEST(SampleContactsCoverage, HybridStrategiesAgreeTwoPoints) {
+  ExpectStrategiesAgree(TwoPointsCase());
+}
 
-TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) { ExpectStrategiesAgree(PointPlaneCase()); }
+TEST(SampleContactsCoverage, HybridStrategiesAgreePointPlane) {
+  ExpectStrategiesAgree(PointPlaneCase());
+}
 
 // Direct Calculation reaches every region of the CF that the independent projection sampler
 // fills (the binned support test of ExpectStrategiesAgree, one direction), e.g. contact regions
@@ -312,7 +324,8 @@ void ExpectDirectCoversProjection(const HybridCase& c,
     RandomGenerator rng(11);
     const SampleResult result = SampleContacts(pair, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << c.name << ": " << result.message;
-    const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair, cf, result.samples);
+    const sampling_testing::BatchVerdict verdict =
+        sampling_testing::CheckBatch(pair, cf, result.samples);
     EXPECT_EQ(verdict.invalid, 0) << c.name << ": " << verdict.first_failure;
     vars.push_back(Variables(result.samples, 1));
   }
@@ -421,7 +434,8 @@ TEST(SampleContactsCoverage, TheConfigurationMeasureReachesSmallOverlapsMoreOfte
   const ContactFormation cf = Identify(pair, seed).cf;
   ASSERT_EQ(cf.size(), 1);
   std::vector<double> small_fraction;
-  for (const SampleMeasure measure : {SampleMeasure::kContactPoint, SampleMeasure::kConfiguration}) {
+  for (const SampleMeasure measure :
+       {SampleMeasure::kContactPoint, SampleMeasure::kConfiguration}) {
     SampleRequest request;
     request.cf = cf;
     request.seed_X_BA = seed;
@@ -444,9 +458,9 @@ TEST(SampleContactsCoverage, TheConfigurationMeasureReachesSmallOverlapsMoreOfte
 }
 
 TEST(SampleContactsCoverage, DirectCoversProjectionEdgeOnFloor) {
-  ExpectDirectCoversProjection({"e-f (floor)", Cube(), LShape(),
-                                MakePose(Rot(Vector3d::UnitX(), 45),
-                                         Vector3d(50, 40, 20 + 10 * std::sqrt(2.0)))});
+  ExpectDirectCoversProjection(
+      {"e-f (floor)", Cube(), LShape(),
+       MakePose(Rot(Vector3d::UnitX(), 45), Vector3d(50, 40, 20 + 10 * std::sqrt(2.0)))});
 }
 
 TEST(SampleContactsCoverage, SameSeedSameSamples) {

@@ -73,7 +73,8 @@ int ExpectSameIntervals(EventContext ctx, const Eigen::Isometry3d& X_BA, const E
 // (the parts may cross elsewhere), and A's lowest vertex resting on B's top at the origin: the
 // rotations turn about the contact point. Half the searches exclude the contact's closures.
 void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uint64_t seed) {
-  const sampling_internal::PolyhedronTables tables_A = sampling_internal::BuildTables(pair.moving());
+  const sampling_internal::PolyhedronTables tables_A =
+      sampling_internal::BuildTables(pair.moving());
   const sampling_internal::PolyhedronTables tables_B = sampling_internal::BuildTables(pair.fixed());
   EventContext ctx;
   ctx.pair = &pair;
@@ -92,8 +93,10 @@ void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uin
     const Eigen::Vector3d on_B =
         (B.vertex(t[0]).p_P + B.vertex(t[1]).p_P + B.vertex(t[2]).p_P) / 3.0;
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
-    X_BA.linear() = Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(),
-                                       random.Normal()).normalized().toRotationMatrix();
+    X_BA.linear() =
+        Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(), random.Normal())
+            .normalized()
+            .toRotationMatrix();
     X_BA.translation() = on_B - X_BA.linear() * A.vertex(VertexIndex(v)).p_P;
     EventContext excluding = ctx;
     excluding.exclude_A.push_back(ClosureOf(A, ElementRef::Vertex(v)));

@@ -69,14 +69,15 @@ TEST(MakeContactValidStateSampler, RejectsOtherStateSpaces) {
   const std::vector<PaperExample> examples = PaperTable2Examples(CFPLAN_DATA_DIR);
   SampleRequest request;
   request.cf = examples[0].cf;
-  CFPLAN_EXPECT_THROWS_MESSAGE(MakeContactValidStateSampler(si.get(), *examples[0].pair, request, 1),
-                               "SE3StateSpace");
+  CFPLAN_EXPECT_THROWS_MESSAGE(
+      MakeContactValidStateSampler(si.get(), *examples[0].pair, request, 1), "SE3StateSpace");
 }
 
 TEST(SampleWithOmplProjectedStateSpace, CountersAreConsistent) {
   const std::vector<PaperExample> examples = PaperTable2Examples(CFPLAN_DATA_DIR);
   const PaperExample& e = examples[0];  // {f-f}
-  const OmplProjectedSampling o = SampleWithOmplProjectedStateSpace(*e.pair, e.cf, e.seed_X_BA, 100, 1);
+  const OmplProjectedSampling o =
+      SampleWithOmplProjectedStateSpace(*e.pair, e.cf, e.seed_X_BA, 100, 1);
   EXPECT_EQ(o.samples, 100);
   EXPECT_LE(o.valid, o.projected);
   EXPECT_LE(o.projected, o.samples);

@@ -29,7 +29,8 @@ void ExpectScenarioSamplesValid(const std::string& name, const Eigen::Vector3d& 
   RandomGenerator rng(11);
   const SampleResult result = SampleContacts(pair, request, rng);
   ASSERT_EQ(result.status, SampleStatus::kOk) << result.message;
-  const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair, cf, result.samples);
+  const sampling_testing::BatchVerdict verdict =
+      sampling_testing::CheckBatch(pair, cf, result.samples);
   EXPECT_EQ(verdict.invalid, 0) << name << " " << cf.ToString() << ": " << verdict.first_failure;
   std::printf("[ stats    ] %s %s: tries %lld rejections %lld\n", name.c_str(),
               cf.ToString().c_str(), static_cast<long long>(result.stats.tries),

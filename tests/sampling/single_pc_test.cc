@@ -46,7 +46,8 @@ class SinglePcTest : public ::testing::Test {
     const SampleResult result = SampleContacts(pair_, request, rng);
     ASSERT_EQ(result.status, SampleStatus::kOk) << result.message;
     ASSERT_EQ(static_cast<int>(result.samples.size()), request.count);
-    const sampling_testing::BatchVerdict verdict = sampling_testing::CheckBatch(pair_, cf, result.samples);
+    const sampling_testing::BatchVerdict verdict =
+        sampling_testing::CheckBatch(pair_, cf, result.samples);
     EXPECT_EQ(verdict.invalid, 0) << cf.ToString() << ": " << verdict.first_failure;
     // The samples move: not all equal to the seed.
     double spread = 0.0;
@@ -87,7 +88,8 @@ TEST_F(SinglePcTest, FaceVertex) {
   const ElementRef fa = FaceAt(A(), -Vector3d::UnitZ(), Vector3d(0, 0, -10));
   const ElementRef vb = VertexAt(B(), Vector3d(80, 80, 20));
   const Vector3d up = Vector3d(1, 1, 1).normalized();
-  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), up).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), up).toRotationMatrix();
   const ContactFormation cf({{fa, vb}});
   ExpectAllValid(cf, MakePose(R, Vector3d(80, 80, 20) - R * Vector3d(0, 0, -10)));
 }

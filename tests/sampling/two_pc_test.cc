@@ -40,7 +40,6 @@ Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, const Vector3d& l
 
 const double kFree = std::numeric_limits<double>::quiet_NaN();
 
-
 // Samples the CF identified at `seed` (which must have the PC types `expected_types`) with each
 // strategy and checks every sample.
 void ExpectKindSamplesValid(const ContactPair& pair, const Eigen::Isometry3d& seed,
@@ -62,8 +61,8 @@ void ExpectKindSamplesValid(const ContactPair& pair, const Eigen::Isometry3d& se
     request.strategy = strategy;
     RandomGenerator rng(7);
     const SampleResult result = SampleContacts(pair, request, rng);
-    ASSERT_EQ(result.status, SampleStatus::kOk) << cf.ToString() << " " << SampleStrategyName(strategy)
-                                                << ": " << result.message;
+    ASSERT_EQ(result.status, SampleStatus::kOk)
+        << cf.ToString() << " " << SampleStrategyName(strategy) << ": " << result.message;
     const sampling_testing::BatchVerdict verdict =
         sampling_testing::CheckBatch(pair, cf, result.samples);
     EXPECT_EQ(verdict.invalid, 0) << cf.ToString() << " " << SampleStrategyName(strategy) << ": "
@@ -112,8 +111,8 @@ TEST(RandomSample2PC, TwoPlanePcs) {
 
 TEST(RandomSample2PC, LinePcAndPlanePc) {
   ContactPair pair(Cube(), LShape());
-  ExpectKindSamplesValid(pair, MakePose(Rot(Vector3d::UnitX(), 45), Vector3d(30, 40, 20 + 10 * kSqrt2)),
-                         "e-f+f-f", 1);
+  ExpectKindSamplesValid(
+      pair, MakePose(Rot(Vector3d::UnitX(), 45), Vector3d(30, 40, 20 + 10 * kSqrt2)), "e-f+f-f", 1);
 }
 
 TEST(RandomSample2PC, TwoParallelLinePcs) {
@@ -146,30 +145,34 @@ TEST(RandomSample2PC, TwoNonParallelLinePcs) {
 TEST(RandomSample2PC, PointPcAndPlanePc) {
   ContactPair pair(Wedge(), LShape());
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
-  ExpectKindSamplesValid(pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 30, 0))),
-                         "f-f+v-f", 2);
+  ExpectKindSamplesValid(
+      pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 30, 0))),
+      "f-f+v-f", 2);
 }
 
 TEST(RandomSample2PC, EdgeEdgeCrossAndPlanePc) {
   ContactPair pair(Cube(), KnifeL());
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 30);
-  ExpectKindSamplesValid(pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(30, kFree, 20), Vector3d(0, 40, 0))),
-                         "e-e-c+f-f", 2);
+  ExpectKindSamplesValid(
+      pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(30, kFree, 20), Vector3d(0, 40, 0))),
+      "e-e-c+f-f", 2);
 }
 
 TEST(RandomSample2PC, PointPcAndLinePc) {
   ContactPair pair(Cube(), LShape());
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 45);
-  ExpectKindSamplesValid(pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 40, 0))),
-                         "e-f+v-f", 3);
+  ExpectKindSamplesValid(
+      pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 40, 0))),
+      "e-f+v-f", 3);
 }
 
 TEST(RandomSample2PC, TwoPointPcs) {
   ContactPair pair(Cube(), LShape());
   const Eigen::Matrix3d R =
       Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 30) * Rot(Vector3d::UnitY(), 15);
-  ExpectKindSamplesValid(pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 40, 0))),
-                         "v-f+v-f", 4);
+  ExpectKindSamplesValid(
+      pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 20), Vector3d(0, 40, 0))),
+      "v-f+v-f", 4);
 }
 
 TEST(RandomSample2PC, LinePcAndReversedLinePc) {
@@ -196,15 +199,16 @@ TEST(RandomSample2PC, ParallelPlanesTwoPointPcs) {
     hi = std::max(hi, (R * v.p_P).x());
   }
   ContactPair pair(Cube(), UChannel(hi - lo));
-  ExpectKindSamplesValid(pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 35), Vector3d(0, 40, 0))),
-                         "v-f+v-f", 4);
+  ExpectKindSamplesValid(
+      pair, MakePose(R, PushTo(pair.moving(), R, Vector3d(20, kFree, 35), Vector3d(0, 40, 0))),
+      "v-f+v-f", 4);
 }
 
 TEST(RandomSample2PC, ParallelPlanesCollinearLinePcs) {
   // The bar on its edge across both wall tops of the paper's U-channel.
   ContactPair pair(testing::LoadModel("paper/bar.obj"), testing::LoadModel("paper/u_channel.obj"));
-  ExpectKindSamplesValid(pair, MakePose(Rot(Vector3d::UnitX(), 45), Vector3d(30, 40, 60 + 10 * kSqrt2)),
-                         "e-f+e-f", 4);
+  ExpectKindSamplesValid(
+      pair, MakePose(Rot(Vector3d::UnitX(), 45), Vector3d(30, 40, 60 + 10 * kSqrt2)), "e-f+e-f", 4);
 }
 
 TEST(RandomSample2PC, ParallelPlanesOther) {

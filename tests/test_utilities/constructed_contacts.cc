@@ -77,11 +77,11 @@ using DomainSource = std::function<Domain(RandomGenerator&)>;
 struct Family {
   int pair = 0;
   DomainSource domain;
-  std::vector<int> touch;           // patches A touches, primary first
-  std::vector<ElementKind> kinds;   // A's element on each; kinds[0] sets the rotation
-  bool align_second = false;        // a face of A flat on the second patch
-  std::vector<Where> targets;       // where on the primary patch to aim
-  std::string where_label;          // multi-PC families: one label
+  std::vector<int> touch;          // patches A touches, primary first
+  std::vector<ElementKind> kinds;  // A's element on each; kinds[0] sets the rotation
+  bool align_second = false;       // a face of A flat on the second patch
+  std::vector<Where> targets;      // where on the primary patch to aim
+  std::string where_label;         // multi-PC families: one label
 };
 
 // What a placement found, before displacement.
@@ -143,7 +143,8 @@ PatchIn2d ProjectPatch(const SurfacePatch& patch, const std::vector<const PlaneF
       const Vec3& p = loop[i];
       const Vec3& q = loop[(i + 1) % n];
       if (n == 2 && i == 1) break;
-      if (!(on_other(p) && on_other(q))) out.segments.emplace_back(polygon[i], polygon[(i + 1) % n]);
+      if (!(on_other(p) && on_other(q)))
+        out.segments.emplace_back(polygon[i], polygon[(i + 1) % n]);
     }
     for (int i = 0; i < n; ++i) {
       if (!on_other(loop[i])) out.corners.push_back(polygon[i]);
@@ -188,7 +189,8 @@ Touch TouchFace(const std::vector<Vec2>& a, const PatchIn2d& patch) {
   const ConvexPolygon2& outer = patch.loops[0];
   if (n == 1) {
     bool inside = InsideConvex(outer, a[0]);
-    for (std::size_t h = 1; h < patch.loops.size(); ++h) inside = inside && !InsideConvex(patch.loops[h], a[0]);
+    for (std::size_t h = 1; h < patch.loops.size(); ++h)
+      inside = inside && !InsideConvex(patch.loops[h], a[0]);
     if (inside) t.type = ContactType::kVertexFace;
   } else if (n == 2) {
     double length = SegmentLengthInside(a[0], a[1], outer);
@@ -228,8 +230,8 @@ Touch TouchEdge(const std::vector<Vec2>& a, const Vec2& c, const Vec2& d) {
     if (!cross) return {std::nullopt, false, {}, {}};
     const double la = (a[1] - a[0]).norm(), lb = (d - c).norm();
     const double s = cross->first * la, u = cross->second * lb;
-    const bool crosses = cross->first >= 0 && cross->first <= 1 && cross->second >= 0 &&
-                         cross->second <= 1;
+    const bool crosses =
+        cross->first >= 0 && cross->first <= 1 && cross->second >= 0 && cross->second <= 1;
     if (crosses) {
       t.generic = s >= kMargin && la - s >= kMargin && u >= kMargin && lb - u >= kMargin;
       t.type = ContactType::kEdgeEdgeCross;
@@ -264,7 +266,8 @@ Touch TouchVertex(const std::vector<Vec2>& a, const Vec2& c) {
   if (a.size() < 3) return {std::nullopt, false, {}, {}};
   const ConvexPolygon2 polygon = CounterClockwise(a);
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    t.generic = t.generic && DistanceToSegment(c, polygon[i], polygon[(i + 1) % polygon.size()]) >= kMargin;
+    t.generic =
+        t.generic && DistanceToSegment(c, polygon[i], polygon[(i + 1) % polygon.size()]) >= kMargin;
   }
   if (t.generic && InsideConvex(polygon, c)) {
     t.type = ContactType::kFaceVertex;
@@ -483,7 +486,7 @@ Where LabelOf(const SurfacePatch& patch, Where target) {
 }  // namespace
 
 std::optional<Base> ConstructedCaseGenerator::Impl::Place(const Family& family, Where target,
-                                                         RandomGenerator& rng) const {
+                                                          RandomGenerator& rng) const {
   const Entry& entry = pairs[family.pair];
   const ConvexShape& S = *entry.shape;
   const Polyhedron& PA = entry.pair->moving();
@@ -539,8 +542,10 @@ std::optional<Base> ConstructedCaseGenerator::Impl::Place(const Family& family, 
     for (int i = 0; i < static_cast<int>(P.size()); ++i) {
       const double h = patch.frame.Height(P[i]);
       if (h < -kInPlane) return std::nullopt;
-      if (h <= kInPlane) on_plane.push_back(i);
-      else if (h < (it == family.touch.end() ? kMargin : kGap)) return std::nullopt;
+      if (h <= kInPlane)
+        on_plane.push_back(i);
+      else if (h < (it == family.touch.end() ? kMargin : kGap))
+        return std::nullopt;
     }
     if (it == family.touch.end()) {
       if (!on_plane.empty()) return std::nullopt;
@@ -600,7 +605,8 @@ std::optional<Base> ConstructedCaseGenerator::Impl::Place(const Family& family, 
   // Reorder to the touch order (patches were visited by index).
   std::vector<int> order(family.touch.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return family.touch[x] < family.touch[y]; });
+  std::sort(order.begin(), order.end(),
+            [&](int x, int y) { return family.touch[x] < family.touch[y]; });
   Base sorted = base;
   for (std::size_t i = 0; i < order.size(); ++i) {
     sorted.pcs[order[i]] = base.pcs[i];
@@ -678,9 +684,10 @@ struct HoledBlock {
       Domain d;
       std::vector<Vec3> hole = Rectangle(b.hx0, b.hy0, b.hx1, b.hy1, b.z1);
       std::reverse(hole.begin(), hole.end());  // clockwise about +z, as a face's hole
-      d.patches.push_back(FacePatch(*b.B, Vec3::UnitZ(), {Rectangle(b.x0, b.y0, b.x1, b.y1, b.z1), hole},
-                                    {std::vector<W>(4, W::kOuterBoundary), std::vector<W>(4, W::kHoleRim)},
-                                    {std::vector<W>(4, W::kConvexCorner), std::vector<W>(4, W::kMixedVertex)}));
+      d.patches.push_back(
+          FacePatch(*b.B, Vec3::UnitZ(), {Rectangle(b.x0, b.y0, b.x1, b.y1, b.z1), hole},
+                    {std::vector<W>(4, W::kOuterBoundary), std::vector<W>(4, W::kHoleRim)},
+                    {std::vector<W>(4, W::kConvexCorner), std::vector<W>(4, W::kMixedVertex)}));
       return d;
     };
   }
@@ -695,9 +702,9 @@ struct HoledBlock {
       const Where bottom = b.floor ? W::kConcaveEdge : W::kOuterBoundary;
       const Where bottom_corner = b.floor ? W::kConcaveCorner : W::kMixedVertex;
       if (b.floor) {
-        d.patches.push_back(FacePatch(*b.B, Vec3::UnitZ(), {Rectangle(b.hx0, b.hy0, b.hx1, b.hy1, zb)},
-                                      {std::vector<W>(4, W::kConcaveEdge)},
-                                      {std::vector<W>(4, W::kConcaveCorner)}));
+        d.patches.push_back(FacePatch(
+            *b.B, Vec3::UnitZ(), {Rectangle(b.hx0, b.hy0, b.hx1, b.hy1, zb)},
+            {std::vector<W>(4, W::kConcaveEdge)}, {std::vector<W>(4, W::kConcaveCorner)}));
       }
       const Vec3 c0(b.hx0, b.hy0, 0), c1(b.hx1, b.hy0, 0), c2(b.hx1, b.hy1, 0), c3(b.hx0, b.hy1, 0);
       const std::array<std::pair<Vec3, Vec3>, 4> walls = {{{c3, c0}, {c0, c1}, {c1, c2}, {c2, c3}}};
@@ -706,7 +713,8 @@ struct HoledBlock {
         auto at = [&](const Vec3& xy, double z) { return Vec3(xy.x(), xy.y(), z); };
         // Counter-clockwise about n: bottom p -> bottom q -> top q -> top p.
         std::vector<Vec3> loop = {at(p, zb), at(q, zb), at(q, b.z1), at(p, b.z1)};
-        if ((loop[1] - loop[0]).cross(loop[2] - loop[1]).dot(n) < 0) std::reverse(loop.begin(), loop.end());
+        if ((loop[1] - loop[0]).cross(loop[2] - loop[1]).dot(n) < 0)
+          std::reverse(loop.begin(), loop.end());
         std::vector<W> segments, corners;
         for (std::size_t i = 0; i < 4; ++i) {
           const Vec3& s = loop[i];
@@ -727,7 +735,8 @@ struct HoledBlock {
   DomainSource Rim(int i) const {
     const HoledBlock b = *this;
     return [b, i](RandomGenerator& rng) {
-      const Vec3 c[4] = {{b.hx0, b.hy0, b.z1}, {b.hx1, b.hy0, b.z1}, {b.hx1, b.hy1, b.z1}, {b.hx0, b.hy1, b.z1}};
+      const Vec3 c[4] = {
+          {b.hx0, b.hy0, b.z1}, {b.hx1, b.hy0, b.z1}, {b.hx1, b.hy1, b.z1}, {b.hx0, b.hy1, b.z1}};
       const Vec3 p = c[(i + 3) % 4], q = c[i];
       const Vec3 along = (q - p).normalized();
       const Vec3 into_hole = Vec3::UnitZ().cross(along);
@@ -746,7 +755,8 @@ struct HoledBlock {
   DomainSource OuterEdge(int i) const {
     const HoledBlock b = *this;
     return [b, i](RandomGenerator& rng) {
-      const Vec3 c[4] = {{b.x0, b.y0, b.z1}, {b.x1, b.y0, b.z1}, {b.x1, b.y1, b.z1}, {b.x0, b.y1, b.z1}};
+      const Vec3 c[4] = {
+          {b.x0, b.y0, b.z1}, {b.x1, b.y0, b.z1}, {b.x1, b.y1, b.z1}, {b.x0, b.y1, b.z1}};
       const Vec3 p = c[i], q = c[(i + 1) % 4];
       const Vec3 out = (q - p).normalized().cross(Vec3::UnitZ());
       Domain d;
@@ -759,8 +769,10 @@ struct HoledBlock {
   DomainSource OuterCorner(int i) const {
     const HoledBlock b = *this;
     return [b, i](RandomGenerator& rng) {
-      const Vec3 c[4] = {{b.x0, b.y0, b.z1}, {b.x1, b.y0, b.z1}, {b.x1, b.y1, b.z1}, {b.x0, b.y1, b.z1}};
-      const Vec3 sx = Vec3(c[i].x() == b.x0 ? -1 : 1, 0, 0), sy = Vec3(0, c[i].y() == b.y0 ? -1 : 1, 0);
+      const Vec3 c[4] = {
+          {b.x0, b.y0, b.z1}, {b.x1, b.y0, b.z1}, {b.x1, b.y1, b.z1}, {b.x0, b.y1, b.z1}};
+      const Vec3 sx = Vec3(c[i].x() == b.x0 ? -1 : 1, 0, 0),
+                 sy = Vec3(0, c[i].y() == b.y0 ? -1 : 1, 0);
       Domain d;
       d.patches.push_back(VertexPatch(*b.B, c[i], InCone({Vec3::UnitZ(), sx, sy}, rng)));
       return d;
@@ -777,7 +789,8 @@ std::vector<DomainSource> ConvexSites(const Polyhedron& B, const ConvexShape& hu
     for (int v : f.loop) loop.push_back(hull.points[v]);
     sites.push_back([b, f, loop](RandomGenerator&) {
       Domain d;
-      d.patches.push_back(FacePatch(*b, f.n, {loop}, {std::vector<Where>(loop.size(), Where::kOuterBoundary)},
+      d.patches.push_back(FacePatch(*b, f.n, {loop},
+                                    {std::vector<Where>(loop.size(), Where::kOuterBoundary)},
                                     {std::vector<Where>(loop.size(), Where::kConvexCorner)}));
       return d;
     });
@@ -787,8 +800,8 @@ std::vector<DomainSource> ConvexSites(const Polyhedron& B, const ConvexShape& hu
     const Vec3 n1 = hull.faces[hull.edge_faces[e][0]].n, n2 = hull.faces[hull.edge_faces[e][1]].n;
     sites.push_back([b, p, q, n1, n2](RandomGenerator& rng) {
       Domain d;
-      d.patches.push_back(EdgePatch(*b, p, q, InCone({n1, n2}, rng), Where::kOuterBoundary,
-                                    Where::kConvexCorner));
+      d.patches.push_back(
+          EdgePatch(*b, p, q, InCone({n1, n2}, rng), Where::kOuterBoundary, Where::kConvexCorner));
       return d;
     });
   }
@@ -808,14 +821,15 @@ std::vector<DomainSource> ConvexSites(const Polyhedron& B, const ConvexShape& hu
 }  // namespace
 
 void ConstructedCaseGenerator::Impl::AddFamilies(int pair, const std::vector<DomainSource>& sites,
-                                                bool /*convex_b*/) {
+                                                 bool /*convex_b*/) {
   RandomGenerator probe(0);
   for (const DomainSource& site : sites) {
     const Domain d = site(probe);
     for (int k = 0; k < static_cast<int>(d.patches.size()); ++k) {
       const SurfacePatch& patch = d.patches[k];
       std::vector<ElementKind> kinds;
-      if (patch.kind == ElementKind::kFace) kinds = {ElementKind::kVertex, ElementKind::kEdge, ElementKind::kFace};
+      if (patch.kind == ElementKind::kFace)
+        kinds = {ElementKind::kVertex, ElementKind::kEdge, ElementKind::kFace};
       if (patch.kind == ElementKind::kEdge) kinds = {ElementKind::kEdge, ElementKind::kFace};
       if (patch.kind == ElementKind::kVertex) kinds = {ElementKind::kFace};
       for (ElementKind kind : kinds) {
@@ -832,7 +846,7 @@ void ConstructedCaseGenerator::Impl::AddFamilies(int pair, const std::vector<Dom
 }
 
 void ConstructedCaseGenerator::Impl::AddHoleFamilies(int pair, const DomainSource& hole,
-                                                    bool has_floor) {
+                                                     bool has_floor) {
   using K = ElementKind;
   RandomGenerator probe(0);
   const int walls_begin = has_floor ? 1 : 0;
@@ -841,9 +855,10 @@ void ConstructedCaseGenerator::Impl::AddHoleFamilies(int pair, const DomainSourc
     std::vector<K> kinds;
     bool align;
   };
-  const std::vector<Variant> two = {{{K::kFace, K::kFace}, true}, {{K::kFace, K::kEdge}, false},
-                                    {{K::kVertex, K::kVertex}, false}, {{K::kEdge, K::kVertex}, false},
-                                    {{K::kFace, K::kVertex}, false}, {{K::kEdge, K::kEdge}, false}};
+  const std::vector<Variant> two = {
+      {{K::kFace, K::kFace}, true},      {{K::kFace, K::kEdge}, false},
+      {{K::kVertex, K::kVertex}, false}, {{K::kEdge, K::kVertex}, false},
+      {{K::kFace, K::kVertex}, false},   {{K::kEdge, K::kEdge}, false}};
   auto add = [&](std::vector<int> touch, const Variant& v, const char* label) {
     Family family;
     family.pair = pair;
@@ -873,8 +888,9 @@ void ConstructedCaseGenerator::Impl::AddHoleFamilies(int pair, const DomainSourc
 void ConstructedCaseGenerator::Impl::AddQuadrantFamilies(int pair, const DomainSource& quadrant) {
   using K = ElementKind;
   const std::vector<std::pair<std::vector<K>, bool>> two = {
-      {{K::kFace, K::kFace}, true}, {{K::kFace, K::kEdge}, false}, {{K::kVertex, K::kVertex}, false},
-      {{K::kEdge, K::kVertex}, false}, {{K::kFace, K::kVertex}, false}, {{K::kEdge, K::kEdge}, false}};
+      {{K::kFace, K::kFace}, true},      {{K::kFace, K::kEdge}, false},
+      {{K::kVertex, K::kVertex}, false}, {{K::kEdge, K::kVertex}, false},
+      {{K::kFace, K::kVertex}, false},   {{K::kEdge, K::kEdge}, false}};
   for (const auto& [kinds, align] : two) {
     for (const std::vector<int>& touch : {std::vector<int>{0, 1}, std::vector<int>{1, 0}}) {
       Family family;
@@ -890,17 +906,15 @@ void ConstructedCaseGenerator::Impl::AddQuadrantFamilies(int pair, const DomainS
   }
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Impl>()) {
   Impl& g = *impl_;
   using V = Vec3;
   g.shapes.push_back(ConvexShape::FromPoints(
-      "box 6.2 x 4.3 x 9.1", {V(-3.1, -2.15, -4.55), V(3.1, -2.15, -4.55), V(3.1, 2.15, -4.55),
-                              V(-3.1, 2.15, -4.55), V(-3.1, -2.15, 4.55), V(3.1, -2.15, 4.55),
-                              V(3.1, 2.15, 4.55), V(-3.1, 2.15, 4.55)}));
+      "box 6.2 x 4.3 x 9.1",
+      {V(-3.1, -2.15, -4.55), V(3.1, -2.15, -4.55), V(3.1, 2.15, -4.55), V(-3.1, 2.15, -4.55),
+       V(-3.1, -2.15, 4.55), V(3.1, -2.15, 4.55), V(3.1, 2.15, 4.55), V(-3.1, 2.15, 4.55)}));
   g.shapes.push_back(ConvexShape::FromPoints(
       "tetrahedron", {V(0, 0, 0), V(7.3, 0.4, 0.2), V(1.1, 6.7, -0.3), V(2.2, 1.9, 5.9)}));
   // A parallelepiped whose top overhangs its bottom: standing on its bottom face, a top corner
@@ -909,8 +923,8 @@ ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Im
       "sheared block", {V(0, 0, 0), V(4.1, 0, 0), V(4.1, 3.3, 0), V(0, 3.3, 0), V(2.7, 0.4, 5.2),
                         V(6.8, 0.4, 5.2), V(6.8, 3.7, 5.2), V(2.7, 3.7, 5.2)}));
   g.shapes.push_back(ConvexShape::FromPoints(
-      "triangular prism", {V(0, 0, 0), V(5.3, 1.2, 0), V(1.4, 4.6, 0), V(0, 0, 6.8), V(5.3, 1.2, 6.8),
-                           V(1.4, 4.6, 6.8)}));
+      "triangular prism", {V(0, 0, 0), V(5.3, 1.2, 0), V(1.4, 4.6, 0), V(0, 0, 6.8),
+                           V(5.3, 1.2, 6.8), V(1.4, 4.6, 6.8)}));
 
   struct Model {
     std::string name;
@@ -920,7 +934,8 @@ ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Im
   models.push_back({"blind-hole block", LoadModel("constructed/blind_hole_block.obj")});
   models.push_back({"wedge", LoadModel("constructed/wedge.obj")});
   models.push_back({"L-shape", LoadModel("paper/l_shape.obj")});
-  models.push_back({"AGH square hole block", LoadModel("third_party/agh-scene-props/holes/4gon_box_t5mm.stl")});
+  models.push_back(
+      {"AGH square hole block", LoadModel("third_party/agh-scene-props/holes/4gon_box_t5mm.stl")});
   models.push_back({"paper cube", LoadModel("paper/cube.obj")});
 
   for (std::size_t s = 0; s < g.shapes.size(); ++s) {
@@ -947,21 +962,23 @@ ConstructedCaseGenerator::ConstructedCaseGenerator() : impl_(std::make_unique<Im
     g.AddFamilies(pair_of(0), sites, false);
     g.AddHoleFamilies(pair_of(0), block.Hole(), true);
     // Wedge: data/models/constructed/wedge.obj.
-    const ConvexShape wedge = ConvexShape::FromPoints(
-        "wedge", {V(0, 0, 0), V(35.5, 0, 0), V(12.25, 0, 14.7), V(0, 22.6, 0), V(35.5, 22.6, 0),
-                  V(12.25, 22.6, 14.7)});
+    const ConvexShape wedge =
+        ConvexShape::FromPoints("wedge", {V(0, 0, 0), V(35.5, 0, 0), V(12.25, 0, 14.7),
+                                          V(0, 22.6, 0), V(35.5, 22.6, 0), V(12.25, 22.6, 14.7)});
     g.AddFamilies(pair_of(1), ConvexSites(B_of(1), wedge), true);
     // L-shape: the free quadrant x >= 20, z >= 20 over the floor and beside the wall.
     const Polyhedron* L = &B_of(2);
     const DomainSource quadrant = [L](RandomGenerator&) {
       using W = Where;
       Domain d;
-      d.patches.push_back(FacePatch(*L, V::UnitZ(), {{V(20, 0, 20), V(80, 0, 20), V(80, 80, 20), V(20, 80, 20)}},
-                                    {{W::kOuterBoundary, W::kOuterBoundary, W::kOuterBoundary, W::kConcaveEdge}},
-                                    {{W::kMixedVertex, W::kConvexCorner, W::kConvexCorner, W::kMixedVertex}}));
-      d.patches.push_back(FacePatch(*L, V::UnitX(), {{V(20, 0, 20), V(20, 80, 20), V(20, 80, 80), V(20, 0, 80)}},
-                                    {{W::kConcaveEdge, W::kOuterBoundary, W::kOuterBoundary, W::kOuterBoundary}},
-                                    {{W::kMixedVertex, W::kMixedVertex, W::kConvexCorner, W::kConvexCorner}}));
+      d.patches.push_back(
+          FacePatch(*L, V::UnitZ(), {{V(20, 0, 20), V(80, 0, 20), V(80, 80, 20), V(20, 80, 20)}},
+                    {{W::kOuterBoundary, W::kOuterBoundary, W::kOuterBoundary, W::kConcaveEdge}},
+                    {{W::kMixedVertex, W::kConvexCorner, W::kConvexCorner, W::kMixedVertex}}));
+      d.patches.push_back(
+          FacePatch(*L, V::UnitX(), {{V(20, 0, 20), V(20, 80, 20), V(20, 80, 80), V(20, 0, 80)}},
+                    {{W::kConcaveEdge, W::kOuterBoundary, W::kOuterBoundary, W::kOuterBoundary}},
+                    {{W::kMixedVertex, W::kMixedVertex, W::kConvexCorner, W::kConvexCorner}}));
       return d;
     };
     g.AddFamilies(pair_of(2), {quadrant}, false);
@@ -992,7 +1009,7 @@ const std::string& ConstructedCaseGenerator::pair_name(int i) const { return imp
 int ConstructedCaseGenerator::num_pairs() const { return static_cast<int>(impl_->pairs.size()); }
 
 std::vector<ConstructedCase> ConstructedCaseGenerator::Generate(int per_family,
-                                                               std::uint64_t seed) const {
+                                                                std::uint64_t seed) const {
   std::vector<ConstructedCase> cases;
   RandomGenerator rng(seed);
   for (const Family& family : impl_->families) {

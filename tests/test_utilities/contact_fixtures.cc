@@ -41,9 +41,9 @@ Polyhedron MakeExtrusion(const std::vector<std::vector<Eigen::Vector2d>>& loops,
 }
 
 Polyhedron MakeHoleBlock() {
-  return MakeExtrusion({{{0, 0}, {80, 0}, {80, 80}, {0, 80}},
-                        {{30, 30}, {30, 50}, {50, 50}, {50, 30}}},
-                       0.0, 20.0, "hole_block");
+  return MakeExtrusion(
+      {{{0, 0}, {80, 0}, {80, 80}, {0, 80}}, {{30, 30}, {30, 50}, {50, 50}, {50, 30}}}, 0.0, 20.0,
+      "hole_block");
 }
 
 int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
@@ -124,8 +124,8 @@ std::vector<ContactCase> CubeLShapeCases(const Polyhedron& A, const Polyhedron& 
   const ElementRef outer_edge = EdgeAt(B, V(80, 0, 20), V(80, 80, 20));
   const ElementRef outer_corner = VertexAt(B, V(80, 0, 20));
   const ElementRef end_cap = FaceAt(B, -y, V(10, 0, 10));
-  const V n_edge = V(1, 0, 1).normalized();       // outward normal of outer_edge
-  const V n_corner = V(1, -1, 1).normalized();    // outward normal of outer_corner
+  const V n_edge = V(1, 0, 1).normalized();     // outward normal of outer_edge
+  const V n_corner = V(1, -1, 1).normalized();  // outward normal of outer_corner
   // A's elements (cube [-10, 10]^3).
   const ElementRef cube_bottom = FaceAt(A, -z, V(0, 0, -10));
   const ElementRef cube_left = FaceAt(A, -x, V(-10, 0, 0));
@@ -137,47 +137,65 @@ std::vector<ContactCase> CubeLShapeCases(const Polyhedron& A, const Polyhedron& 
   auto pcs = [](std::vector<PrincipalContact> list) { return ContactFormation(std::move(list)); };
 
   std::vector<ContactCase> cases;
-  cases.push_back({"f-f floor", PoseTaking(I, V(0, 0, -10), V(50, 40, 20)),
-                   pcs({{cube_bottom, floor_top}}), {}});
-  cases.push_back({"f-f floor + f-f wall", PoseTaking(I, V(-10, 0, -10), V(20, 40, 20)),
-                   pcs({{cube_bottom, floor_top}, {cube_left, wall_face}}), {}});
+  cases.push_back({"f-f floor",
+                   PoseTaking(I, V(0, 0, -10), V(50, 40, 20)),
+                   pcs({{cube_bottom, floor_top}}),
+                   {}});
+  cases.push_back({"f-f floor + f-f wall",
+                   PoseTaking(I, V(-10, 0, -10), V(20, 40, 20)),
+                   pcs({{cube_bottom, floor_top}, {cube_left, wall_face}}),
+                   {}});
   // Edge on the floor, the cube tilted 30 degrees about the edge.
-  cases.push_back({"e-f",
-                   PoseTaking(Eigen::AngleAxisd(-kPi / 6, y).toRotationMatrix(),
-                              V(-10, 0, -10), V(50, 40, 20)),
-                   pcs({{edge_y, floor_top}}), {}});
-  cases.push_back({"v-f", PoseTaking(RotationTaking(n_corner_A, -z, 0.3), V(-10, -10, -10),
-                                     V(50, 40, 20)),
-                   pcs({{corner, floor_top}}), {}});
+  cases.push_back(
+      {"e-f",
+       PoseTaking(Eigen::AngleAxisd(-kPi / 6, y).toRotationMatrix(), V(-10, 0, -10), V(50, 40, 20)),
+       pcs({{edge_y, floor_top}}),
+       {}});
+  cases.push_back({"v-f",
+                   PoseTaking(RotationTaking(n_corner_A, -z, 0.3), V(-10, -10, -10), V(50, 40, 20)),
+                   pcs({{corner, floor_top}}),
+                   {}});
   // Cube edge crossing the outer edge: edge normals opposite, spun in the contact plane.
-  cases.push_back({"e-e-c", PoseTaking(RotationTaking(n_edge_z, -n_edge, 0.7), V(-10, -10, 2),
-                                       V(80, 40, 20)),
-                   pcs({{edge_z, outer_edge}}), {}});
-  cases.push_back({"f-e", PoseTaking(RotationTaking(-z, -n_edge, 0.2), V(1, -2, -10),
-                                     V(80, 40, 20)),
-                   pcs({{cube_bottom, outer_edge}}), {}});
-  cases.push_back({"f-v", PoseTaking(RotationTaking(-z, -n_corner, 0.1), V(2, -3, -10),
-                                     V(80, 0, 20)),
-                   pcs({{cube_bottom, outer_corner}}), {}});
-  cases.push_back({"v-v", PoseTaking(RotationTaking(n_corner_A, -n_corner, 0.4),
-                                     V(-10, -10, -10), V(80, 0, 20)),
-                   {}, {{corner, outer_corner, ContactType::kVertexVertex}}});
-  cases.push_back({"v-e", PoseTaking(RotationTaking(n_corner_A, -n_edge, 0.4), V(-10, -10, -10),
-                                     V(80, 40, 20)),
-                   {}, {{corner, outer_edge, ContactType::kVertexEdge}}});
-  cases.push_back({"e-v", PoseTaking(RotationTaking(n_edge_z, -n_corner, 0.3), V(-10, -10, 3),
-                                     V(80, 0, 20)),
-                   {}, {{edge_z, outer_corner, ContactType::kEdgeVertex}}});
+  cases.push_back(
+      {"e-e-c",
+       PoseTaking(RotationTaking(n_edge_z, -n_edge, 0.7), V(-10, -10, 2), V(80, 40, 20)),
+       pcs({{edge_z, outer_edge}}),
+       {}});
+  cases.push_back({"f-e",
+                   PoseTaking(RotationTaking(-z, -n_edge, 0.2), V(1, -2, -10), V(80, 40, 20)),
+                   pcs({{cube_bottom, outer_edge}}),
+                   {}});
+  cases.push_back({"f-v",
+                   PoseTaking(RotationTaking(-z, -n_corner, 0.1), V(2, -3, -10), V(80, 0, 20)),
+                   pcs({{cube_bottom, outer_corner}}),
+                   {}});
+  cases.push_back(
+      {"v-v",
+       PoseTaking(RotationTaking(n_corner_A, -n_corner, 0.4), V(-10, -10, -10), V(80, 0, 20)),
+       {},
+       {{corner, outer_corner, ContactType::kVertexVertex}}});
+  cases.push_back(
+      {"v-e",
+       PoseTaking(RotationTaking(n_corner_A, -n_edge, 0.4), V(-10, -10, -10), V(80, 40, 20)),
+       {},
+       {{corner, outer_edge, ContactType::kVertexEdge}}});
+  cases.push_back(
+      {"e-v",
+       PoseTaking(RotationTaking(n_edge_z, -n_corner, 0.3), V(-10, -10, 3), V(80, 0, 20)),
+       {},
+       {{edge_z, outer_corner, ContactType::kEdgeVertex}}});
   // Cube edge along the outer edge, cube turned 0.3 rad about it (no face coplanar).
-  cases.push_back({"e-e-t",
-                   PoseTaking(Eigen::AngleAxisd(0.3, y).toRotationMatrix(), V(-10, 0, -10),
-                              V(80, 40, 20)),
-                   {}, {{edge_y, outer_edge, ContactType::kEdgeEdgeTouch}}});
+  cases.push_back(
+      {"e-e-t",
+       PoseTaking(Eigen::AngleAxisd(0.3, y).toRotationMatrix(), V(-10, 0, -10), V(80, 40, 20)),
+       {},
+       {{edge_y, outer_edge, ContactType::kEdgeEdgeTouch}}});
   // Vertex on the non-convex end cap y = 0, just inside its reflex corner (20, 0, 20).
-  cases.push_back({"v-f non-convex end cap",
-                   PoseTaking(RotationTaking(-n_corner_A, -y, 0.2), V(-10, -10, -10),
-                              V(19.9, 0, 19.9)),
-                   pcs({{corner, end_cap}}), {}});
+  cases.push_back(
+      {"v-f non-convex end cap",
+       PoseTaking(RotationTaking(-n_corner_A, -y, 0.2), V(-10, -10, -10), V(19.9, 0, 19.9)),
+       pcs({{corner, end_cap}}),
+       {}});
   cases.push_back({"none", PoseTaking(I, V(0, 0, -10), V(50, 40, 25)), {}, {}});
   return cases;
 }

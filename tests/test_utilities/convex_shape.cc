@@ -31,9 +31,12 @@ ConvexShape ConvexShape::FromPoints(std::string name, std::vector<Eigen::Vector3
         std::vector<int> on;
         for (int q = 0; q < n; ++q) {
           const double d = normal.dot(shape.points[q] - p);
-          if (d > eps) ++above;
-          else if (d < -eps) ++below;
-          else on.push_back(q);
+          if (d > eps)
+            ++above;
+          else if (d < -eps)
+            ++below;
+          else
+            on.push_back(q);
         }
         if (above > 0 && below > 0) continue;
         if (above > 0) normal = -normal;

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "cfplan/core/contact.h"
 #include "cfplan/core/polyhedron.h"

@@ -68,8 +68,10 @@ std::optional<std::pair<double, double>> ClipSegment(const Eigen::Vector2d& a,
       continue;
     }
     const double t = -s0 / ds;
-    if (ds > 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (ds > 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return std::nullopt;
   }
   return std::make_pair(t0, t1);

@@ -21,7 +21,9 @@ struct PlaneFrame {
   double offset = 0.0;
   static PlaneFrame Of(const Eigen::Vector3d& n, double offset);
   Eigen::Vector2d To2d(const Eigen::Vector3d& p) const { return {u.dot(p), v.dot(p)}; }
-  Eigen::Vector3d To3d(const Eigen::Vector2d& q) const { return u * q.x() + v * q.y() + n * offset; }
+  Eigen::Vector3d To3d(const Eigen::Vector2d& q) const {
+    return u * q.x() + v * q.y() + n * offset;
+  }
   double Height(const Eigen::Vector3d& p) const { return n.dot(p) - offset; }
 };
 

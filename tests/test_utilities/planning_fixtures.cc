@@ -5,12 +5,12 @@
 
 #include <Eigen/SVD>
 
+#include "cfplan/core/contact_constraints.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/pose.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
-#include "cfplan/core/contact_constraints.h"
-#include "cfplan/core/projection.h"
 
 namespace cfplan::testing {
 
@@ -122,7 +122,8 @@ std::string StraightTranslation(const std::vector<ClaimedWaypoint>& path, int fi
       return "pose " + std::to_string(i) + " turns";
     }
     const Eigen::Vector3d p = X.translation() - a;
-    const double off = length > 0 ? (p - p.dot(b - a) / (length * length) * (b - a)).norm() : p.norm();
+    const double off =
+        length > 0 ? (p - p.dot(b - a) / (length * length) * (b - a)).norm() : p.norm();
     if (off > 1e-9 * (1.0 + length)) return "pose " + std::to_string(i) + " leaves the line";
   }
   return "";
@@ -155,8 +156,13 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
     claims.waypoint_indices.push_back(w.at("path_index").get<int>());
   }
   for (const auto& s : document.at("segments")) {
-    ClaimedSegment segment{s.at("kind").get<std::string>(), cf(s.at("cf")),
-                           s.at("first").get<int>(), s.at("last").get<int>(), {}, {}, {}};
+    ClaimedSegment segment{s.at("kind").get<std::string>(),
+                           cf(s.at("cf")),
+                           s.at("first").get<int>(),
+                           s.at("last").get<int>(),
+                           {},
+                           {},
+                           {}};
     if (segment.kind == "compliant") {
       const auto& o = s.at("reference_point");
       segment.o_B = Eigen::Vector3d(o[0].get<double>(), o[1].get<double>(), o[2].get<double>());
@@ -171,19 +177,23 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
 ::testing::AssertionResult PlanIsSound(const ContactPair& pair, const ClaimedPlan& plan,
                                        const Eigen::Isometry3d& X_start,
                                        const Eigen::Isometry3d& X_goal, double max_translation_step,
-                                       double max_rotation_step, bool check_global, bool compliant) {
+                                       double max_rotation_step, bool check_global,
+                                       bool compliant) {
   using ::testing::AssertionFailure;
   const ::testing::AssertionResult path =
       PathIsCompliant(pair, plan.path, max_translation_step, max_rotation_step, check_global);
   if (!path) return path;
   const int n = static_cast<int>(plan.path.size());
-  if (!plan.path.front().X_BA.isApprox(X_start, 1e-12) || !plan.path.back().X_BA.isApprox(X_goal, 1e-12)) {
+  if (!plan.path.front().X_BA.isApprox(X_start, 1e-12) ||
+      !plan.path.back().X_BA.isApprox(X_goal, 1e-12)) {
     return AssertionFailure() << "the path does not run from the start to the goal";
   }
-  if (plan.path.front().cf != Identify(pair, X_start).cf || plan.path.back().cf != Identify(pair, X_goal).cf) {
+  if (plan.path.front().cf != Identify(pair, X_start).cf ||
+      plan.path.back().cf != Identify(pair, X_goal).cf) {
     return AssertionFailure() << "the path's ends do not claim the CFs identified there";
   }
-  if (plan.segments.empty() || plan.segments.front().first != 0 || plan.segments.back().last != n - 1) {
+  if (plan.segments.empty() || plan.segments.front().first != 0 ||
+      plan.segments.back().last != n - 1) {
     return AssertionFailure() << "the segments do not cover the path";
   }
   const double r = 0.5 * pair.moving().diagonal();
@@ -191,16 +201,22 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
   int approaches = 0, moves = 0;
   for (std::size_t k = 0; k < plan.segments.size(); ++k) {
     const ClaimedSegment& s = plan.segments[k];
-    const std::string at = "segment " + std::to_string(k) + " (" + s.kind + " " + s.cf.ToString() + ")";
-    if (k > 0 && s.first != plan.segments[k - 1].last) return AssertionFailure() << at << " is not contiguous";
+    const std::string at =
+        "segment " + std::to_string(k) + " (" + s.kind + " " + s.cf.ToString() + ")";
+    if (k > 0 && s.first != plan.segments[k - 1].last)
+      return AssertionFailure() << at << " is not contiguous";
     if (s.last <= s.first) return AssertionFailure() << at << " has no step";
     if (s.kind == "compliant") {
       if (s.cf.empty()) return AssertionFailure() << at << " has no CF";
       for (int i = s.first; i <= s.last; ++i) {
         const bool end = i == s.first || i == s.last;
-        if (!end && plan.path[i].cf != s.cf) return AssertionFailure() << at << ": pose " << i << " claims another CF";
-        const double residual = ContactConstraintResiduals(pair, s.cf, plan.path[i].X_BA).cwiseAbs().maxCoeff();
-        if (residual > 1e3 * tol) return AssertionFailure() << at << ": pose " << i << " is off its equations by " << residual;
+        if (!end && plan.path[i].cf != s.cf)
+          return AssertionFailure() << at << ": pose " << i << " claims another CF";
+        const double residual =
+            ContactConstraintResiduals(pair, s.cf, plan.path[i].X_BA).cwiseAbs().maxCoeff();
+        if (residual > 1e3 * tol)
+          return AssertionFailure()
+                 << at << ": pose " << i << " is off its equations by " << residual;
       }
       const Eigen::Isometry3d& X = plan.path[s.first].X_BA;
       const Eigen::Vector3d o_B = X * pair.moving().bounding_box().center();
@@ -212,11 +228,15 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
       Eigen::MatrixXd scaled = J;
       scaled.rightCols(3) /= r;
       const int rank = Rank(scaled, 1e-9);
-      if (s.free.rows() != 6 - rank) return AssertionFailure() << at << ": " << s.free.rows() << " free directions, rank " << rank;
+      if (s.free.rows() != 6 - rank)
+        return AssertionFailure() << at << ": " << s.free.rows() << " free directions, rank "
+                                  << rank;
       Eigen::MatrixXd F = s.free;
       F.rightCols(3) *= r;
-      if (Rank(F, 1e-6) != F.rows()) return AssertionFailure() << at << ": free directions are dependent";
-      if (s.free.rows() > 0 && (J * Eigen::MatrixXd(s.free).transpose()).cwiseAbs().maxCoeff() > 1e-9 * r) {
+      if (Rank(F, 1e-6) != F.rows())
+        return AssertionFailure() << at << ": free directions are dependent";
+      if (s.free.rows() > 0 &&
+          (J * Eigen::MatrixXd(s.free).transpose()).cwiseAbs().maxCoeff() > 1e-9 * r) {
         return AssertionFailure() << at << ": a free direction breaks a constraint";
       }
       continue;
@@ -225,24 +245,31 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
     const std::string line = StraightTranslation(plan.path, s.first, s.last);
     if (s.kind == "guarded-approach") {
       ++approaches;
-      if (k != 0 || !plan.path.front().cf.empty()) return AssertionFailure() << at << " is not the first motion from a free start";
+      if (k != 0 || !plan.path.front().cf.empty())
+        return AssertionFailure() << at << " is not the first motion from a free start";
       if (!line.empty()) return AssertionFailure() << at << " is not straight: " << line;
     } else if (s.kind == "guarded-move") {
       ++moves;
-      if (k + 1 != plan.segments.size() || !plan.path.back().cf.empty()) return AssertionFailure() << at << " is not the last motion to a free goal";
+      if (k + 1 != plan.segments.size() || !plan.path.back().cf.empty())
+        return AssertionFailure() << at << " is not the last motion to a free goal";
       if (!line.empty()) return AssertionFailure() << at << " is not straight: " << line;
     } else if (s.kind != "free" || compliant) {
-      return AssertionFailure() << at << ": not allowed in a " << (compliant ? "compliant" : "") << " plan";
+      return AssertionFailure() << at << ": not allowed in a " << (compliant ? "compliant" : "")
+                                << " plan";
     }
   }
-  if (approaches > 1 || moves > 1) return AssertionFailure() << approaches << " approaches, " << moves << " moves";
+  if (approaches > 1 || moves > 1)
+    return AssertionFailure() << approaches << " approaches, " << moves << " moves";
   // Every pose without contact lies in a motion without contact.
   for (int i = 0; i < n; ++i) {
     if (!plan.path[i].cf.empty()) continue;
-    const bool inside = std::any_of(plan.segments.begin(), plan.segments.end(), [&](const ClaimedSegment& s) {
-      return s.kind != "compliant" && s.first <= i && i <= s.last;
-    });
-    if (!inside) return AssertionFailure() << "pose " << i << " has no contact outside a motion without contact";
+    const bool inside =
+        std::any_of(plan.segments.begin(), plan.segments.end(), [&](const ClaimedSegment& s) {
+          return s.kind != "compliant" && s.first <= i && i <= s.last;
+        });
+    if (!inside)
+      return AssertionFailure() << "pose " << i
+                                << " has no contact outside a motion without contact";
   }
   // Waypoints: path poses at increasing indices, both ends included.
   if (plan.waypoint_indices.size() != plan.waypoints.size() || plan.waypoint_indices.empty() ||
@@ -252,7 +279,8 @@ ClaimedPlan ClaimsOf(const ContactPair& pair, const nlohmann::json& document) {
   for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
     const int at = plan.waypoint_indices[i];
     if ((i > 0 && at <= plan.waypoint_indices[i - 1]) || at >= n ||
-        plan.waypoints[i].X_BA.matrix() != plan.path[at].X_BA.matrix() || plan.waypoints[i].cf != plan.path[at].cf) {
+        plan.waypoints[i].X_BA.matrix() != plan.path[at].X_BA.matrix() ||
+        plan.waypoints[i].cf != plan.path[at].cf) {
       return AssertionFailure() << "waypoint " << i << " is not path pose " << at;
     }
   }

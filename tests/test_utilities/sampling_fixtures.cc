@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "cfplan/core/constants.h"
-#include "cfplan/core/pose.h"
-#include "cfplan/core/validity.h"
 #include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/pose.h"
 #include "cfplan/core/projection.h"
+#include "cfplan/core/validity.h"
 #include "test_utilities/sanitizer.h"
 
 namespace cfplan::sampling_testing {
@@ -22,7 +22,8 @@ ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P, const Eigen::
   const double tol = kLookupTolerance * P.diagonal();
   for (int f = 0; f < P.num_faces(); ++f) {
     const Face& face = P.face(FaceIndex(f));
-    if ((face.n_P - n_P.normalized()).norm() < 1e-9 && std::abs(face.n_P.dot(p_P) - face.offset) < tol)
+    if ((face.n_P - n_P.normalized()).norm() < 1e-9 &&
+        std::abs(face.n_P.dot(p_P) - face.offset) < tol)
       return ElementRef::Face(f);
   }
   ADD_FAILURE() << "no face with normal " << n_P.transpose() << " through " << p_P.transpose()
@@ -49,8 +50,7 @@ ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Ve
 }
 
 Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double degrees) {
-  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized())
-      .toRotationMatrix();
+  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized()).toRotationMatrix();
 }
 
 Eigen::Isometry3d MakePose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
@@ -72,8 +72,9 @@ bool FindSeed(const ContactPair& pair, const ContactFormation& cf, const Eigen::
       const Eigen::Vector3d t(rng.Normal(), rng.Normal(), rng.Normal());
       w *= 0.3 * grow;
       const Eigen::Vector3d o = guess * pair.moving().bounding_box().center();
-      const Eigen::Matrix3d R = w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
-                                             : Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d R = w.norm() > 0
+                                    ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                                    : Eigen::Matrix3d::Identity();
       X.linear() = R * guess.linear();
       X.translation() = o + 0.1 * grow * scale * t + R * (guess.translation() - o);
     }
@@ -96,9 +97,9 @@ BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
       if (v.invalid == 0) {
         std::ostringstream out;
         const PoseArray a = PoseToArray(X);
-        out << "identified '" << r.identified.cf.ToString() << "' (" << r.identified.degenerate.size()
-            << " degenerate), locally_valid " << r.locally_valid << ", globally_valid "
-            << r.globally_valid << " at [";
+        out << "identified '" << r.identified.cf.ToString() << "' ("
+            << r.identified.degenerate.size() << " degenerate), locally_valid " << r.locally_valid
+            << ", globally_valid " << r.globally_valid << " at [";
         for (double x : a) out << x << " ";
         out << "]";
         v.first_failure = out.str();

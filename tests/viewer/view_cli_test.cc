@@ -50,9 +50,9 @@ json SceneOfPage(const std::string& html) {
 TEST(CfplanView, PageHoldsTheLibrarysPartsAndTheInputFiles) {
   TemporaryDirectory dir;
   MakeInputs(dir);
-  const auto run = RunCfplan({"view", kCubeOnL, "--plan", dir.File("p.json"), "--graph",
-                              dir.File("g.json"), "--samples", dir.File("s.json"), "--out",
-                              dir.File("view.html")});
+  const auto run =
+      RunCfplan({"view", kCubeOnL, "--plan", dir.File("p.json"), "--graph", dir.File("g.json"),
+                 "--samples", dir.File("s.json"), "--out", dir.File("view.html")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string html = ReadTextFile(dir.File("view.html"));
   // Self-contained: nothing is loaded from elsewhere.
@@ -64,8 +64,8 @@ TEST(CfplanView, PageHoldsTheLibrarysPartsAndTheInputFiles) {
   const json scene = SceneOfPage(html);
 
   const ContactPair pair = ScenarioContactPair(LoadScenario(kCubeOnL));
-  for (const auto& [key, P] : {std::pair<const char*, const Polyhedron*>{"A", &pair.moving()},
-                               {"B", &pair.fixed()}}) {
+  for (const auto& [key, P] :
+       {std::pair<const char*, const Polyhedron*>{"A", &pair.moving()}, {"B", &pair.fixed()}}) {
     const json& part = scene["parts"][key];
     ASSERT_EQ(part["faces"].size(), static_cast<std::size_t>(P->num_faces())) << key;
     EXPECT_EQ(part["vertices"].size(), 3u * P->num_vertices()) << key;
@@ -163,7 +163,8 @@ TEST(CfplanView, GltfHoldsBAndAAnimatedThroughEveryWaypoint) {
   const json& view = gltf["bufferViews"][output["bufferView"].get<int>()];
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      const float value = FloatAt(glb, binary + view["byteOffset"].get<std::size_t>() + 4 * (3 * i + k));
+      const float value =
+          FloatAt(glb, binary + view["byteOffset"].get<std::size_t>() + 4 * (3 * i + k));
       EXPECT_NEAR(value, waypoints[i]["pose"][k].get<double>(), 1e-4) << i << "," << k;
     }
   }
@@ -249,8 +250,8 @@ TEST(CfplanView, NeedsAnOutputAndLeavesNothingWhenAWriteFails) {
   const auto none = RunCfplan({"view", kCubeOnL});
   EXPECT_EQ(none.exit_code, 2) << none.err;
   EXPECT_NE(none.err.find("--out"), std::string::npos) << none.err;
-  const auto run = RunCfplan({"view", kCubeOnL, "--out", dir.File("view.html"), "--gltf",
-                              dir.File("missing/scene.glb")});
+  const auto run = RunCfplan(
+      {"view", kCubeOnL, "--out", dir.File("view.html"), "--gltf", dir.File("missing/scene.glb")});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("missing/scene.glb"), std::string::npos) << run.err;
   EXPECT_TRUE(dir.Entries().empty()) << run.err;  // the page written first is removed again

@@ -3,15 +3,15 @@
 #include <ctime>
 #include <vector>
 
-#include <Eigen/SVD>
+#include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/Constraint.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
+#include <Eigen/SVD>
 
-#include "cfplan/core/validity.h"
 #include "cfplan/core/contact_constraints.h"
+#include "cfplan/core/validity.h"
 
 namespace cfplan {
 namespace {
@@ -85,7 +85,8 @@ OmplProjectedSampling SampleWithOmplProjectedStateSpace(const ContactPair& pair,
     xp[j] += h;
     xm[j] -= h;
     J.col(j) = (ContactConstraintResiduals(pair, cf, PoseOf(xp)) -
-                ContactConstraintResiduals(pair, cf, PoseOf(xm))) / (2 * h);
+                ContactConstraintResiduals(pair, cf, PoseOf(xm))) /
+               (2 * h);
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
   const Eigen::VectorXd& sv = svd.singularValues();

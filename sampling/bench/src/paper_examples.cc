@@ -17,8 +17,7 @@ namespace {
 using Eigen::Vector3d;
 
 Eigen::Matrix3d Rot(const Vector3d& axis, double degrees) {
-  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized())
-      .toRotationMatrix();
+  return Eigen::AngleAxisd(degrees * kPi / 180.0, axis.normalized()).toRotationMatrix();
 }
 
 Eigen::Isometry3d Pose(const Eigen::Matrix3d& R, const Vector3d& t) {
@@ -29,8 +28,7 @@ Eigen::Isometry3d Pose(const Eigen::Matrix3d& R, const Vector3d& t) {
 }
 
 // Translation putting the lowest point of R*A at x = x_lo and z = z_lo, at the given y.
-Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, double x_lo, double z_lo,
-                double y) {
+Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, double x_lo, double z_lo, double y) {
   double mx = std::numeric_limits<double>::infinity(), mz = mx;
   for (const Vertex& v : A.vertices()) {
     mx = std::min(mx, (R * v.p_P).x());
@@ -38,7 +36,6 @@ Vector3d PushTo(const Polyhedron& A, const Eigen::Matrix3d& R, double x_lo, doub
   }
   return Vector3d(x_lo - mx, y, z_lo - mz);
 }
-
 
 }  // namespace
 
@@ -57,8 +54,8 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
 
   std::vector<PaperExample> out;
   auto add = [&](std::string name, std::string figure, int dof, double t_conv, double t_res,
-                 bool hybrid, std::shared_ptr<const ContactPair> pair, const Eigen::Isometry3d& seed,
-                 const std::string& types) {
+                 bool hybrid, std::shared_ptr<const ContactPair> pair,
+                 const Eigen::Isometry3d& seed, const std::string& types) {
     PaperExample e;
     e.name = std::move(name);
     e.figure = std::move(figure);
@@ -69,9 +66,10 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
     e.pair = std::move(pair);
     e.seed_X_BA = seed;
     e.cf = Identify(*e.pair, seed).cf;
-    CFPLAN_THROW_UNLESS(e.cf.TypeSummary() == types && CheckConfiguration(*e.pair, e.cf, seed).valid,
-                        "paper example ", e.name, ": the seed identifies as '", e.cf.ToString(),
-                        "', not a valid ", types);
+    CFPLAN_THROW_UNLESS(
+        e.cf.TypeSummary() == types && CheckConfiguration(*e.pair, e.cf, seed).valid,
+        "paper example ", e.name, ": the seed identifies as '", e.cf.ToString(), "', not a valid ",
+        types);
     out.push_back(std::move(e));
   };
 
@@ -81,9 +79,10 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
       Pose(Rot(Vector3d::UnitX(), 45), Vector3d(50, 40, 20 + 10 * s2)), "e-f");
   {
     const Eigen::Matrix3d R =
-        Eigen::Quaterniond::FromTwoVectors(Vector3d(-1, -1, -1), Vector3d(0, 0, -1)).toRotationMatrix();
-    add("{v-f}", "Fig. 10(c)", 5, 0.45, 0.45, false, cube_l, Pose(R, Vector3d(50, 40, 20 + 10 * s3)),
-        "v-f");
+        Eigen::Quaterniond::FromTwoVectors(Vector3d(-1, -1, -1), Vector3d(0, 0, -1))
+            .toRotationMatrix();
+    add("{v-f}", "Fig. 10(c)", 5, 0.45, 0.45, false, cube_l,
+        Pose(R, Vector3d(50, 40, 20 + 10 * s3)), "v-f");
   }
   {
     // A cube edge crossing the outer top edge of the L's floor.
@@ -131,14 +130,14 @@ std::vector<PaperExample> PaperTable2Examples(const std::string& data_dir) {
   }
   {
     const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 45);
-    add("{v-f, e-f}", "Fig. 11(e)", 3, 50.4, 50.9, true, cube_l, Pose(R, PushTo(cube, R, 20, 20, 40)),
-        "e-f+v-f");
+    add("{v-f, e-f}", "Fig. 11(e)", 3, 50.4, 50.9, true, cube_l,
+        Pose(R, PushTo(cube, R, 20, 20, 40)), "e-f+v-f");
   }
   {
     const Eigen::Matrix3d R =
         Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 30) * Rot(Vector3d::UnitY(), 15);
-    add("{v-f, v-f}", "Fig. 11(f)", 4, 34.7, 40.4, true, cube_l, Pose(R, PushTo(cube, R, 20, 20, 40)),
-        "v-f+v-f");
+    add("{v-f, v-f}", "Fig. 11(f)", 4, 34.7, 40.4, true, cube_l,
+        Pose(R, PushTo(cube, R, 20, 20, 40)), "v-f+v-f");
   }
   return out;
 }

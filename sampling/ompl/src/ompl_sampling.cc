@@ -68,11 +68,13 @@ class ContactValidStateSampler final : public ob::ValidStateSampler {
 
 }  // namespace
 
-std::shared_ptr<ob::ValidStateSampler> MakeContactValidStateSampler(
-    const ob::SpaceInformation* si, const ContactPair& pair, const SampleRequest& request,
-    std::uint64_t seed) {
-  CFPLAN_THROW_UNLESS(si != nullptr && dynamic_cast<const ob::SE3StateSpace*>(si->getStateSpace().get()),
-                      "the contact ValidStateSampler needs an SE3StateSpace");
+std::shared_ptr<ob::ValidStateSampler> MakeContactValidStateSampler(const ob::SpaceInformation* si,
+                                                                    const ContactPair& pair,
+                                                                    const SampleRequest& request,
+                                                                    std::uint64_t seed) {
+  CFPLAN_THROW_UNLESS(
+      si != nullptr && dynamic_cast<const ob::SE3StateSpace*>(si->getStateSpace().get()),
+      "the contact ValidStateSampler needs an SE3StateSpace");
   CFPLAN_THROW_UNLESS(!request.cf.empty(), "the contact ValidStateSampler needs a non-empty CF");
   return std::make_shared<ContactValidStateSampler>(si, pair, request, seed);
 }

@@ -37,8 +37,8 @@ class StagedFile {
 
  private:
   friend class OutputTransaction;
-  StagedFile(std::string path, std::string what, std::string target, std::string temporary,
-             int fd, int registry_slot);
+  StagedFile(std::string path, std::string what, std::string target, std::string temporary, int fd,
+             int registry_slot);
   void Flush();
   void WriteAll(std::string_view bytes);
   void Finish();   // flush, fsync, close

@@ -33,18 +33,18 @@ std::string StrCat(const Args&... args) {
 }  // namespace cfplan
 
 /// Throws cfplan::InputError with the streamed message unless `condition` holds.
-#define CFPLAN_THROW_UNLESS(condition, ...)                                   \
-  do {                                                                        \
-    if (!(condition)) {                                                       \
-      throw ::cfplan::InputError(::cfplan::internal::StrCat(__VA_ARGS__));    \
-    }                                                                         \
+#define CFPLAN_THROW_UNLESS(condition, ...)                                \
+  do {                                                                     \
+    if (!(condition)) {                                                    \
+      throw ::cfplan::InputError(::cfplan::internal::StrCat(__VA_ARGS__)); \
+    }                                                                      \
   } while (false)
 
 /// Aborts (in every build type) unless the internal invariant `condition` holds.
-#define CFPLAN_DEMAND(condition, ...)                                                     \
-  do {                                                                                    \
-    if (!(condition)) {                                                                   \
-      ::cfplan::internal::AbortWithMessage(#condition, __FILE__, __LINE__,                \
-                                           ::cfplan::internal::StrCat("" __VA_ARGS__));   \
-    }                                                                                     \
+#define CFPLAN_DEMAND(condition, ...)                                                   \
+  do {                                                                                  \
+    if (!(condition)) {                                                                 \
+      ::cfplan::internal::AbortWithMessage(#condition, __FILE__, __LINE__,              \
+                                           ::cfplan::internal::StrCat("" __VA_ARGS__)); \
+    }                                                                                   \
   } while (false)

@@ -45,8 +45,7 @@ bool HasLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
 
 /// The local penetration of HasLocalPenetration: the first one found, or with `deepest` the
 /// deepest over the CF's stars; std::nullopt when there is none.
-std::optional<Penetration> FindLocalPenetration(const ContactPair& pair,
-                                                const ContactFormation& cf,
+std::optional<Penetration> FindLocalPenetration(const ContactPair& pair, const ContactFormation& cf,
                                                 const Eigen::Isometry3d& X_BA,
                                                 bool deepest = false);
 

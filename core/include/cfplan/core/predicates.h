@@ -107,8 +107,7 @@ struct SegmentClosestPoints {
 /// Closest points between segments [p0, p1] and [q0, q1] (clamped; for parallel segments one of
 /// the closest pairs). Degenerate (zero-length) segments are handled as points.
 SegmentClosestPoints ClosestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                                             const Eigen::Vector3d& q0,
-                                             const Eigen::Vector3d& q1);
+                                             const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
 /// True when p lies within tol of the segment [a, b] and farther than tol (along it) from both
 /// ends: a point strictly inside an edge, under the tolerance policy of this header.

@@ -57,7 +57,8 @@ struct Tolerances {
   /// @param scale larger bounding-box diagonal of the two parts [model units], > 0.
   /// @param relative_length length tolerance relative to `scale`.
   /// @param angle angular tolerance [rad].
-  static Tolerances ForScale(double scale, double relative_length = kDefaultRelativeContactTolerance,
+  static Tolerances ForScale(double scale,
+                             double relative_length = kDefaultRelativeContactTolerance,
                              double angle = kDefaultAngularTolerance) {
     Tolerances t;
     t.scale = scale;

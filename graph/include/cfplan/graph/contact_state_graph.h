@@ -44,10 +44,10 @@ bool IsTightening(StepKind kind);
 /// Why a node is a root of the growth (bit flags).
 enum RootRole : unsigned {
   kNotARoot = 0,
-  kGoalRoot = 1,     ///< the goal CF, or a CF guarded motions from the goal pose reached
-  kStartRoot = 2,    ///< the start CF, or a CF guarded motions from the start pose reached
-  kScenarioRoot = 4, ///< a root the scenario names (or a CF reached from it)
-  kGuardedRoot = 8,  ///< reached by guarded motions from a root pose (not the pose's own CF)
+  kGoalRoot = 1,      ///< the goal CF, or a CF guarded motions from the goal pose reached
+  kStartRoot = 2,     ///< the start CF, or a CF guarded motions from the start pose reached
+  kScenarioRoot = 4,  ///< a root the scenario names (or a CF reached from it)
+  kGuardedRoot = 8,   ///< reached by guarded motions from a root pose (not the pose's own CF)
 };
 
 /// A node: a CF, its dofs at the seed, and the seed (a valid configuration of the CF).
@@ -201,12 +201,13 @@ struct GraphOptions {
 
 /// Why a candidate neighbour has no seed.
 enum class UnseededReason {
-  kOutsideRegion,             ///< its PCs cannot touch with A's origin in the region (or its seed lies outside)
+  kOutsideRegion,  ///< its PCs cannot touch with A's origin in the region (or its seed lies
+                   ///< outside)
   kImpossibleByConstruction,  ///< the motion that realises it is blocked or does not exist from
                               ///< every start, and the random search found nothing
-  kBudgetSpent,               ///< the construction's end was not valid, and the random search spent its budget
-  kNoMargin,                  ///< every seed found lies closer than GraphOptions::min_margin to
-                              ///< another contact (a CF that exists only within the tolerance)
+  kBudgetSpent,  ///< the construction's end was not valid, and the random search spent its budget
+  kNoMargin,     ///< every seed found lies closer than GraphOptions::min_margin to
+                 ///< another contact (a CF that exists only within the tolerance)
 };
 
 /// "outside-region", "impossible-by-construction", "budget-spent", "no-margin".
@@ -228,8 +229,8 @@ struct UnseededCandidate {
 struct GraphCounters {
   /// Relaxation candidates examined (not counting those already joined), seeded and not.
   int candidates = 0;
-  int constructed = 0;       ///< seeded by construction
-  int searched = 0;          ///< seeded by the random search after the construction failed
+  int constructed = 0;  ///< seeded by construction
+  int searched = 0;     ///< seeded by the random search after the construction failed
   /// Guarded motions run by tightening, and those that reached a CF one step away.
   long long guarded_motions = 0;
   long long tighten_steps = 0;

@@ -47,12 +47,12 @@ struct LmcSearchResult {
 };
 
 /// Runs `options.walks` walks from X_BA, a valid configuration of `cf` (the empty CF for a pose
-/// without contact, which must then not overlap B anywhere). Each step draws a unit direction uniformly from the CF's free translations
-/// (FreeTranslationDirections) and moves by GuardedTranslation; the stop is kept when contact
-/// identification finds a valid configuration of a CF containing every PC of the current one
-/// (a new PC gained), and becomes the current state; otherwise another direction is drawn (up to
-/// `directions_per_step`). A walk ends when its CF has no free translation left, after
-/// `max_steps` kept steps, or when no direction tried gains a PC.
+/// without contact, which must then not overlap B anywhere). Each step draws a unit direction
+/// uniformly from the CF's free translations (FreeTranslationDirections) and moves by
+/// GuardedTranslation; the stop is kept when contact identification finds a valid configuration of
+/// a CF containing every PC of the current one (a new PC gained), and becomes the current state;
+/// otherwise another direction is drawn (up to `directions_per_step`). A walk ends when its CF has
+/// no free translation left, after `max_steps` kept steps, or when no direction tried gains a PC.
 /// Only translations are guarded: an LMC found here may keep rotational freedom.
 /// Deterministic for a given generator state.
 /// @throws InputError when X_BA is not a valid configuration of `cf` or an option is out of range.

@@ -90,8 +90,7 @@ class CfRoadmap {
   /// of the CF found near each end) and the lazy search runs, growing the roadmap up to
   /// max_samples. The query's ends stay in the roadmap as nodes.
   /// @returns the dense path, or found = false with a message (not an exception).
-  RoadmapQueryResult Connect(const RoadmapEnd& entry, const RoadmapEnd& exit,
-                             RandomGenerator& rng);
+  RoadmapQueryResult Connect(const RoadmapEnd& entry, const RoadmapEnd& exit, RandomGenerator& rng);
 
   /// Draws `count` samples of the CF from `seed_X_BA` (a valid configuration of it) and adds
   /// them as nodes; returns how many were added (fewer when max_samples is reached or the
@@ -130,7 +129,7 @@ class CfRoadmap {
   std::vector<Eigen::Isometry3d> nodes_;
   std::vector<ContactFormation> node_cfs_;
   std::vector<Eigen::Isometry3d> sample_seeds_;  // valid configurations to sample from
-  std::map<std::pair<int, int>, Edge> edges_;     // keyed (lower, higher)
+  std::map<std::pair<int, int>, Edge> edges_;    // keyed (lower, higher)
   int samples_ = 0;
   bool sampled_ = false;
   RoadmapStats stats_;

@@ -112,7 +112,8 @@ struct CompliantPathResult {
   /// X_end); on failure, those before the first failure.
   std::vector<Eigen::Isometry3d> waypoints;
   /// On failure: index, in the uniform interpolation 0..steps, of the first configuration that
-  /// failed (0 or steps for an endpoint; for a failed halving, the step's end index); -1 on success.
+  /// failed (0 or steps for an endpoint; for a failed halving, the step's end index); -1 on
+  /// success.
   int failure_index = -1;
   /// Number of uniform interpolation steps (before halving).
   int steps = 0;

@@ -52,11 +52,11 @@ struct PlannerOptions {
 
 /// Outcome of planning.
 enum class PlanStatus {
-  kOk,                ///< a plan was found
-  kStartNotInGraph,   ///< the start configuration's CF is not a node of the graph
-  kGoalNotInGraph,    ///< the goal configuration's CF is not a node of the graph
-  kNoCfSequence,      ///< no CF sequence joins start and goal
-  kBudgetExhausted,   ///< every CF sequence tried failed within the attempt/time budget
+  kOk,               ///< a plan was found
+  kStartNotInGraph,  ///< the start configuration's CF is not a node of the graph
+  kGoalNotInGraph,   ///< the goal configuration's CF is not a node of the graph
+  kNoCfSequence,     ///< no CF sequence joins start and goal
+  kBudgetExhausted,  ///< every CF sequence tried failed within the attempt/time budget
 };
 
 /// "ok", "start-not-in-graph", "goal-not-in-graph", "no-cf-sequence", "budget-exhausted".

@@ -39,10 +39,9 @@ struct FirstContact {
 /// path from X_free is free before the stop (PlanFreePath at `resolution`), are kept; nearest to
 /// `X_towards` (PoseMetric) first. Deterministic (no randomness).
 /// @throws InputError when X_free is not rigid or the resolution is not positive.
-std::vector<FirstContact> GuardedContacts(const ContactPair& pair,
-                                            const Eigen::Isometry3d& X_free,
-                                            const Eigen::Isometry3d& X_towards,
-                                            const PathResolution& resolution);
+std::vector<FirstContact> GuardedContacts(const ContactPair& pair, const Eigen::Isometry3d& X_free,
+                                          const Eigen::Isometry3d& X_towards,
+                                          const PathResolution& resolution);
 
 /// Escape points of a pose without contact: the pose translated along each axis of B and of A
 /// (both signs) as far as nothing is met (A's and B's diagonals together when nothing is, else

@@ -71,13 +71,13 @@ SeedSearchResult FindSeedNear(const ContactPair& pair, const std::vector<Eigen::
 
 /// How a construction ended.
 enum class ConstructionOutcome {
-  kRealised,       ///< a valid configuration of the target was constructed
-  kNotOneStep,     ///< the target is not one relaxation step from the parent (nothing to construct)
-  kNoMotion,       ///< no motion keeps the target's PCs while it separates the parent's removed PC
-  kApart,          ///< the new PC's elements are apart, and no slide that keeps the parent brings
-                   ///< them together
-  kBlocked,        ///< such a motion exists, but another contact stops it where it starts
-  kRejected,       ///< the motion's end is not a valid configuration of the target
+  kRealised,    ///< a valid configuration of the target was constructed
+  kNotOneStep,  ///< the target is not one relaxation step from the parent (nothing to construct)
+  kNoMotion,    ///< no motion keeps the target's PCs while it separates the parent's removed PC
+  kApart,       ///< the new PC's elements are apart, and no slide that keeps the parent brings
+                ///< them together
+  kBlocked,     ///< such a motion exists, but another contact stops it where it starts
+  kRejected,    ///< the motion's end is not a valid configuration of the target
 };
 
 /// "realised", "not-one-step", "no-motion", "apart", "blocked", "rejected".
