@@ -11,6 +11,7 @@
 
 #include "cfplan/core/version.h"
 #include "test_utilities/cli_runner.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan {
 namespace {
@@ -354,8 +355,12 @@ TEST(CfplanOut, NothingIsWrittenOnFailure) {
 }
 
 TEST(CfplanBench, CoreReportsImportAndIdentifyRows) {
-  const json result = RunJson(
-      {"bench", "core", "--min-time", "0.001", "--json", "--quiet", "--scenario", kCubeOnL});
+  // The generated parts (up to 200,000 triangles) take minutes to import under the sanitizers:
+  // there, their rows are left out (--skip-generated) and checked in the optimised build.
+  std::vector<std::string> args = {"bench",  "core",    "--min-time", "0.001",
+                                   "--json", "--quiet", "--scenario", kCubeOnL};
+  if (testing::SanitizerBuild()) args.push_back("--skip-generated");
+  const json result = RunJson(args);
   ASSERT_TRUE(result["import"].is_array());
   bool saw_cube = false;
   for (const json& row : result["import"]) {
@@ -375,6 +380,11 @@ TEST(CfplanBench, CoreReportsImportAndIdentifyRows) {
   for (const json& pose : cube["poses"]) labels.push_back(pose["label"]);
   EXPECT_THAT(labels, ::testing::UnorderedElementsAre("goal", "start", "free", "tilted on an edge",
                                                       "tilted on a vertex"));
+  if (testing::SanitizerBuild()) {
+    EXPECT_FALSE(result.contains("identify_generated"));
+    EXPECT_FALSE(result.contains("import_generated"));
+    return;
+  }
   // The scale rows: each generated part rests on one vertex on the slab's top face (B.f5), and
   // nothing touches at the free pose.
   ASSERT_EQ(result["identify_generated"].size(), 6u);
