@@ -438,19 +438,22 @@ bool UseBroadPhase(const EventContext& ctx) {
   return tried < kBroadPhaseTrials || 2 * record.gave_up.load(std::memory_order_relaxed) < tried;
 }
 
+// The element pairs a search that tries every pair looks at.
+double AllPairs(const ContactPair& pair) {
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  return double(A.num_vertices()) * B.num_faces() + double(A.num_faces()) * B.num_vertices() +
+         double(A.num_edges()) * B.num_edges();
+}
+
 // Records whether the broad phase listed the pairs (true) or gave up; listing more than a tenth
 // of all pairs counts as giving up (the descent cost more than it saved).
 bool Record(const EventContext& ctx, bool listed, const SweptCandidates& c) {
-  const Polyhedron& A = ctx.pair->moving();
-  const Polyhedron& B = ctx.pair->fixed();
-  const double all_pairs = double(A.num_vertices()) * B.num_faces() +
-                           double(A.num_faces()) * B.num_vertices() +
-                           double(A.num_edges()) * B.num_edges();
   const double listed_pairs = double(c.vertices_A.size()) * c.faces_B.size() +
                               double(c.faces_A.size()) * c.vertices_B.size() +
                               double(c.edges_A.size()) * c.edges_B.size();
   ctx.broad_phase_record.tried.fetch_add(1, std::memory_order_relaxed);
-  if (!listed || listed_pairs > kPaidListFraction * all_pairs) {
+  if (!listed || listed_pairs > kPaidListFraction * AllPairs(*ctx.pair)) {
     ctx.broad_phase_record.gave_up.fetch_add(1, std::memory_order_relaxed);
   }
   return listed;
@@ -461,15 +464,30 @@ double BroadPhaseReach(const EventContext& ctx) {
   return 2.0 * (ctx.on_element_tol + ctx.pair->tolerances().length);
 }
 
-// The box tests the broad phase may spend before the search tries every pair instead (a pair's
-// bound test costs about a tenth of a box test).
-double BroadPhaseBudget(const ContactPair& pair) {
-  const Polyhedron& A = pair.moving();
-  const Polyhedron& B = pair.fixed();
-  const double all_pairs = double(A.num_vertices()) * B.num_faces() +
-                           double(A.num_faces()) * B.num_vertices() +
-                           double(A.num_edges()) * B.num_edges();
-  return all_pairs / kPairTestsPerBoxTest;
+// The events of every element pair.
+template <typename Motion>
+void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
+  el.ComputeAll();
+  AddEvents(ctx, AllElements(*ctx.pair), el, motion);
+}
+
+// The events of the pairs the broad phase lists for `swept`: true when it listed them, false when
+// it gave up because its box tests would cost more than trying every pair (done instead; a
+// pair's bound test costs about 1 / kPairTestsPerBoxTest of a box test).
+template <typename Motion>
+bool AddSweptEvents(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
+                    const SweptMotion& swept, MotionElements<Motion>& el, Motion& motion) {
+  thread_local SweptCandidates candidates;
+  const double budget = AllPairs(*ctx.pair) / kPairTestsPerBoxTest;
+  if (!Record(
+          ctx,
+          FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx), budget, &candidates),
+          candidates)) {
+    AddAllEvents(ctx, el, motion);
+    return false;
+  }
+  AddEvents(ctx, ListedElements(candidates), el, motion);
+  return true;
 }
 
 }  // namespace
@@ -488,35 +506,23 @@ double SegmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
 
 Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                               const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B) {
-  if (!UseBroadPhase(ctx)) {
-    RotationMotion motion(ctx, X_BA, r_B, c_B);
-    MotionElements<RotationMotion> elements(ctx, X_BA, motion);
-    elements.ComputeAll();
-    AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
-    motion.AddCrossingAnchorEvents();
-    return motion.Result();
-  }
+  const bool broad = UseBroadPhase(ctx);
   // Windows: every event within the window comes from a pair the broad phase lists, so the
   // nearest event on each side is certain once it lies within the window. A side it does not
   // certify needs the window out to its nearest event found (the whole turn when there is none).
   SweptMotion swept{SweptMotion::Kind::kRotation, r_B.normalized(), c_B, kFirstAngleWindow};
-  thread_local SweptCandidates candidates;
   for (;;) {
     RotationMotion motion(ctx, X_BA, r_B, c_B);
     MotionElements<RotationMotion> elements(ctx, X_BA, motion);
-    if (!Record(ctx,
-                FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
-                                    BroadPhaseBudget(*ctx.pair), &candidates),
-                candidates)) {
-      elements.ComputeAll();  // the lists would cost more than trying every pair
-      AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
-      motion.AddCrossingAnchorEvents();
-      return motion.Result();
+    bool listed = false;
+    if (broad) {
+      listed = AddSweptEvents(ctx, X_BA, swept, elements, motion);
+    } else {
+      AddAllEvents(ctx, elements, motion);
     }
-    AddEvents(ctx, ListedElements(candidates), elements, motion);
     motion.AddCrossingAnchorEvents();
     const Interval found = motion.Result();
-    if (swept.window >= kPi || (found.hi <= swept.window && found.lo >= -swept.window)) {
+    if (!listed || swept.window >= kPi || (found.hi <= swept.window && found.lo >= -swept.window)) {
       return found;
     }
     swept.window = std::min(kPi, std::max(found.hi, -found.lo));
@@ -526,31 +532,21 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 TranslationIntervals FreeTranslationIntervals(const EventContext& ctx,
                                               const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit) {
-  if (!UseBroadPhase(ctx)) {
-    TranslationMotion motion(ctx, X_BA, v_B, limit);
-    MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
-    elements.ComputeAll();
-    AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
-    return motion.Result();
-  }
+  const bool broad = UseBroadPhase(ctx);
   const double size = ctx.pair->moving().bounding_box().diagonal().norm();
   SweptMotion swept{SweptMotion::Kind::kTranslation, v_B.normalized(), Eigen::Vector3d::Zero(),
                     std::min(limit, kFirstDistanceWindow * size)};
-  thread_local SweptCandidates candidates;
   for (;;) {
     TranslationMotion motion(ctx, X_BA, v_B, limit);
     MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
-    if (!Record(ctx,
-                FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx),
-                                    BroadPhaseBudget(*ctx.pair), &candidates),
-                candidates)) {
-      elements.ComputeAll();  // the lists would cost more than trying every pair
-      AddEvents(ctx, AllElements(*ctx.pair), elements, motion);
-      return motion.Result();
+    bool listed = false;
+    if (broad) {
+      listed = AddSweptEvents(ctx, X_BA, swept, elements, motion);
+    } else {
+      AddAllEvents(ctx, elements, motion);
     }
-    AddEvents(ctx, ListedElements(candidates), elements, motion);
     const TranslationIntervals found = motion.Result();
-    if (swept.window >= limit ||
+    if (!listed || swept.window >= limit ||
         (found.anchored.hi <= swept.window && found.anchored.lo >= -swept.window)) {
       return found;
     }

@@ -15,6 +15,7 @@
 #include "cfplan/core/mesh_import.h"
 #include "cfplan/core/primitives.h"
 #include "cfplan/core/random.h"
+#include "test_utilities/model_fixtures.h"
 #include "test_utilities/sanitizer.h"
 
 namespace cfplan {
@@ -113,15 +114,8 @@ void ExpectIdentifyMatchesDefinition(const ContactPair& pair, int poses, std::ui
   }
 }
 
-Polyhedron Icosphere(int frequency, double radius) {
-  const TriangleSoup soup = GenerateIcosphere(frequency, radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
-}
-
-Polyhedron Torus(int major, int minor, double major_radius, double minor_radius) {
-  const TriangleSoup soup = GenerateTorus(major, minor, major_radius, minor_radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
-}
+using testing::Icosphere;
+using testing::Torus;
 
 TEST(IdentificationBroadPhase, IcosphereAgainstTorusMatchesTheDefinition) {
   const ContactPair pair(Icosphere(2, 2.5), Torus(10, 6, 3.0, 1.2));

@@ -36,15 +36,8 @@ const char* const kRoundPeg = "third_party/isaacgymenvs-factory/factory_round_pe
 const char* const kRoundHole =
     "third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj";
 
-Polyhedron Icosphere(int frequency, double radius) {
-  const TriangleSoup soup = GenerateIcosphere(frequency, radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
-}
-
-Polyhedron Torus(int major, int minor, double major_radius, double minor_radius) {
-  const TriangleSoup soup = GenerateTorus(major, minor, major_radius, minor_radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
-}
+using testing::Icosphere;
+using testing::Torus;
 
 std::vector<std::pair<std::string, Polyhedron>> Parts() {
   std::vector<std::pair<std::string, Polyhedron>> parts;

@@ -28,15 +28,8 @@ using sampling_internal::EventContext;
 using sampling_internal::Interval;
 using sampling_internal::TranslationIntervals;
 
-Polyhedron Icosphere(int frequency, double radius) {
-  const TriangleSoup soup = GenerateIcosphere(frequency, radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
-}
-
-Polyhedron Torus(int major, int minor, double major_radius, double minor_radius) {
-  const TriangleSoup soup = GenerateTorus(major, minor, major_radius, minor_radius);
-  return PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
-}
+using testing::Icosphere;
+using testing::Torus;
 
 Eigen::Vector3d RandomUnit(RandomGenerator& random) {
   return Eigen::Vector3d(random.Normal(), random.Normal(), random.Normal()).normalized();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cfplan/core/mesh_generators.h"
 #include "cfplan/core/mesh_import.h"
 
 namespace cfplan {
@@ -41,6 +42,16 @@ Polyhedron MakeBox(const Eigen::Vector3d& size, const Eigen::Vector3d& center) {
 Polyhedron MakePrism(const std::vector<Eigen::Vector2d>& profile_xz, double depth,
                      const std::string& name) {
   return cfplan::MakePrism(profile_xz, depth, name);
+}
+
+Polyhedron Icosphere(int frequency, double radius) {
+  const TriangleSoup soup = GenerateIcosphere(frequency, radius);
+  return PolyhedronFromTriangles(soup.points, soup.triangles, "icosphere");
+}
+
+Polyhedron Torus(int major, int minor, double major_radius, double minor_radius) {
+  const TriangleSoup soup = GenerateTorus(major, minor, major_radius, minor_radius);
+  return PolyhedronFromTriangles(soup.points, soup.triangles, "torus");
 }
 
 }  // namespace testing

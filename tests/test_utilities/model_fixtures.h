@@ -38,5 +38,12 @@ Polyhedron MakeBox(const Eigen::Vector3d& size,
 Polyhedron MakePrism(const std::vector<Eigen::Vector2d>& profile_xz, double depth,
                      const std::string& name = "prism");
 
+/// A generated icosphere (GenerateIcosphere: 20 f^2 triangles, each its own face) imported by
+/// PolyhedronFromTriangles.
+Polyhedron Icosphere(int frequency, double radius);
+
+/// A generated torus (GenerateTorus: major x minor quads) imported by PolyhedronFromTriangles.
+Polyhedron Torus(int major, int minor, double major_radius, double minor_radius);
+
 }  // namespace testing
 }  // namespace cfplan
