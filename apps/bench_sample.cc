@@ -3,8 +3,11 @@
 // resampling counts, the fraction of samples that identification accepts, and OMPL's
 // ProjectedStateSpace sampling the same CF in the same run. With --scale: v-f and f-f sampling
 // on generated parts of about 100, 1k and 10k faces on a slab, against the smallest of each
-// family.
+// family. With -j N: each row's wall time on one thread and on N (chains of 64 samples), the
+// speed-up, and whether both gave the same samples.
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -46,6 +49,25 @@ nlohmann::json Number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+// A row of Table 2: an example and a strategy (both hybrid strategies for the hybrid examples).
+struct Row {
+  const PaperExample* example;
+  SampleStrategy strategy;
+};
+
+std::vector<Row> Table2Rows(const std::vector<PaperExample>& examples) {
+  std::vector<Row> rows;
+  for (const PaperExample& e : examples) {
+    if (e.hybrid) {
+      rows.push_back({&e, SampleStrategy::kConverge});
+      rows.push_back({&e, SampleStrategy::kResample});
+    } else {
+      rows.push_back({&e, SampleStrategy::kDirect});
+    }
+  }
+  return rows;
+}
+
 class BenchSampleCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
@@ -59,25 +81,18 @@ class BenchSampleCommand final : public Command {
     app.add_flag("--unchecked", unchecked_,
                  "Return the samples valid by construction unchecked, as in the paper "
                  "(valid_fraction is always measured, outside the timed part)");
+    AddIntegerOption(app, "-j,--threads", &threads_,
+                     "Instead of Table 2: each row's wall time on 1 and on N threads (chains of "
+                     "64 samples) and the speed-up",
+                     2, 4096);
     AddOutputOptions(app, &output_);
   }
 
   int Run(const CommonOptions& common) override {
     if (scale_) return RunScale(common);
     const std::vector<PaperExample> examples = PaperTable2Examples(data_dir_);
-    struct Row {
-      const PaperExample* example;
-      SampleStrategy strategy;
-    };
-    std::vector<Row> rows;
-    for (const PaperExample& e : examples) {
-      if (e.hybrid) {
-        rows.push_back({&e, SampleStrategy::kConverge});
-        rows.push_back({&e, SampleStrategy::kResample});
-      } else {
-        rows.push_back({&e, SampleStrategy::kDirect});
-      }
-    }
+    const std::vector<Row> rows = Table2Rows(examples);
+    if (threads_ > 0) return RunThreads(common, rows);
     nlohmann::json table = nlohmann::json::array();
     std::ostringstream text;
     text << "cfplan bench sample: " << count_ << " samples per row (CPU time, one core"
@@ -219,6 +234,72 @@ class BenchSampleCommand final : public Command {
     return kExitSuccess;
   }
 
+  // The thread rows: wall time per 1000 samples of each Table 2 row on one thread and on
+  // threads_, chains of kBenchChainLength samples; `same` compares the two sets of poses.
+  int RunThreads(const CommonOptions& common, const std::vector<Row>& rows) {
+    nlohmann::json table = nlohmann::json::array();
+    std::ostringstream text;
+    text << "cfplan bench sample -j " << threads_ << ": " << count_
+         << " samples per row in chains of " << kBenchChainLength
+         << " (wall time; speed-up = 1-thread time / " << threads_ << "-thread time)\n";
+    text << "CF            strategy  1t s/1000  " << threads_
+         << "t s/1000  speed-up  same  valid\n";
+    ProgressBar progress("bench sample -j", static_cast<int>(rows.size()), common.quiet);
+    for (const Row& row : rows) {
+      const PaperExample& e = *row.example;
+      SampleRequest request;
+      request.cf = e.cf;
+      request.seed_X_BA = e.seed_X_BA;
+      request.count = count_;
+      request.strategy = row.strategy;
+      request.verify_direct = !unchecked_;
+      request.chain_length = kBenchChainLength;
+      double seconds[2] = {0.0, 0.0};
+      SampleResult results[2];
+      for (int k = 0; k < 2; ++k) {
+        request.threads = k == 0 ? 1 : threads_;
+        RandomGenerator rng(common.seed);
+        const auto start = std::chrono::steady_clock::now();
+        results[k] = SampleContacts(*e.pair, request, rng);
+        seconds[k] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+      const bool same = results[0].samples.size() == results[1].samples.size() &&
+                        std::equal(results[0].samples.begin(), results[0].samples.end(),
+                                   results[1].samples.begin(), [](const auto& a, const auto& b) {
+                                     return a.matrix() == b.matrix();
+                                   });
+      int valid = 0;
+      for (const Eigen::Isometry3d& X : results[1].samples) {
+        if (CheckConfiguration(*e.pair, e.cf, X).valid) ++valid;
+      }
+      const double n = static_cast<double>(results[0].samples.size());
+      const double per_1000[2] = {seconds[0] / n * 1000.0, seconds[1] / n * 1000.0};
+      const double speed_up = seconds[0] / seconds[1];
+      table.push_back({{"cf", e.name},
+                       {"strategy", SampleStrategyName(row.strategy)},
+                       {"samples", results[0].samples.size()},
+                       {"threads", threads_},
+                       {"chain_length", kBenchChainLength},
+                       {"seconds_per_1000_one_thread", Number(per_1000[0])},
+                       {"seconds_per_1000_threads", Number(per_1000[1])},
+                       {"speed_up", Number(speed_up)},
+                       {"same_samples", same},
+                       {"valid_fraction", n > 0 ? valid / n : 0.0}});
+      char line[256];
+      std::snprintf(line, sizeof(line), "%-13s %-9s %-10s %-10s %-9s %-5s %s\n", e.name.c_str(),
+                    SampleStrategyName(row.strategy).c_str(), Fixed(per_1000[0], 4).c_str(),
+                    Fixed(per_1000[1], 4).c_str(), Fixed(speed_up, 2).c_str(), same ? "yes" : "NO",
+                    Fixed(n > 0 ? valid / n : 0.0, 3).c_str());
+      text << line;
+      progress.Advance();
+    }
+    Emit(output_, table, text.str());
+    return kExitSuccess;
+  }
+
+  static constexpr int kBenchChainLength = 64;
+  int threads_ = 0;
   bool scale_ = false;
   std::string data_dir_ = CFPLAN_DATA_DIR;
   int count_ = 1000;

@@ -1,6 +1,7 @@
 // `cfplan sample SCENARIO [--cf CF] [--seed-pose P] -n N [--strategy S] [--k K] [--global]
-//  [--seed S] --out samples.json [--vrml samples.wrl] [--vrml-max M]`: random contact
-// configurations of a CF (Ji & Xiao 2000, §3), as JSON and optionally VRML 2.0 (paper §4).
+//  [--chain-length L] [-j N] [--seed S] --out samples.json [--vrml samples.wrl] [--vrml-max M]`:
+// random contact configurations of a CF (Ji & Xiao 2000, §3), as JSON and optionally VRML 2.0
+// (paper §4).
 
 #include <sys/statvfs.h>
 
@@ -49,6 +50,14 @@ class SampleCommand final : public Command {
         ->check(CLI::IsMember({"contact-point", "configuration"}));
     AddIntegerOption(app, "--max-tries", &max_tries_,
                      "Candidates tried per sample before giving up", 1);
+    AddIntegerOption(app, "--chain-length", &chain_length_,
+                     "Samples per chain: each chain starts from the seed pose with its own random "
+                     "stream (0: one chain, each sample drawn from the last)",
+                     0);
+    AddIntegerOption(app, "-j,--threads", &threads_,
+                     "Threads drawing chains (0: every core); the samples are the same for every "
+                     "count",
+                     0, 4096);
     app.add_flag("--projection", projection_,
                  "Sample by projection onto the constraint manifold instead of the paper's method");
     app.add_flag("--global", global_, "Require globally valid samples (no overlap anywhere)");
@@ -77,9 +86,9 @@ class SampleCommand final : public Command {
     SnappedPose seed;
     const SampleRequest request = Request(scenario, pair, &seed);
 
-    // Sample in chunks (each continuing from the last sample, same generator) for the progress
-    // bar and bounded memory: the samples go to the file as they come. The result does not
-    // depend on the chunk size.
+    // Sample in parts of whole chains, for the progress bar and bounded memory: the samples go
+    // to the file as they come. Each part draws its chains' streams from the generator, so the
+    // samples depend on the seed, the count and the chain length, not on the thread count.
     RandomGenerator rng(common.seed);
     SamplesJsonWriter writer(
         *out, request, common.seed,
@@ -93,7 +102,7 @@ class SampleCommand final : public Command {
       SampleRequest part_request = request;
       int done = 0;
       do {  // once with count 0: the sampler still checks the seed
-        part_request.count = std::min(std::clamp(count_ / 100, 1, kMaxChunk), count_ - done);
+        part_request.count = std::min(PartSize(), count_ - done);
         const SampleResult part = SampleContacts(pair, part_request, rng);
         AccumulateStats(part.stats, &stats);
         if (part.status == SampleStatus::kSeedInvalid)
@@ -112,7 +121,10 @@ class SampleCommand final : public Command {
           }
         }
         done += part_request.count;
-        if (!part.samples.empty()) part_request.seed_X_BA = part.samples.back();
+        // One chain continues from its last sample into the next part.
+        if (chain_length_ == 0 && !part.samples.empty()) {
+          part_request.seed_X_BA = part.samples.back();
+        }
         progress.Advance(part_request.count);
       } while (done < count_);
     }
@@ -136,8 +148,18 @@ class SampleCommand final : public Command {
   }
 
  private:
-  // Largest chunk of samples held in memory at once.
-  static constexpr int kMaxChunk = 1000;
+  // Largest part of samples held in memory at once.
+  static constexpr int kMaxPart = 1024;
+  // Default samples per chain: 16 chains per part, enough to keep every core of a workstation
+  // busy, and long enough that the per-chain start costs nothing measurable.
+  static constexpr int kDefaultChainLength = 64;
+
+  // Samples per part: whole chains (so that the threads share them), or a hundredth of the count
+  // for one chain (the progress bar's steps).
+  int PartSize() const {
+    if (chain_length_ == 0) return std::clamp(count_ / 100, 1, kMaxPart);
+    return std::max(1, kMaxPart / chain_length_) * chain_length_;
+  }
 
   // What to sample: --cf (else the CF identified at the seed pose) from --seed-pose (else the
   // scenario's start.pose, snapped when asked: `seed`), which must be a valid configuration of it.
@@ -173,6 +195,8 @@ class SampleCommand final : public Command {
     request.globally_valid = global_;
     request.verify_direct = !unchecked_;
     request.method = projection_ ? SampleMethod::kProjection : SampleMethod::kAuto;
+    request.chain_length = chain_length_;
+    request.threads = threads_;
     return request;
   }
 
@@ -198,6 +222,8 @@ class SampleCommand final : public Command {
   std::string measure_text_ = "contact-point";
   double k_ = 0.5;
   int max_tries_ = 1000;
+  int chain_length_ = kDefaultChainLength;
+  int threads_ = 1;
   bool projection_ = false;
   bool global_ = false;
   bool unchecked_ = false;

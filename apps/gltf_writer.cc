@@ -156,7 +156,9 @@ std::string SceneGlb(const ContactPair& pair, const std::vector<ViewFrame>& fram
       {"meshes", {mesh_b, mesh_a}},
       {"materials", {Material("B", 0.62, 0.64, 0.68), Material("A", 0.25, 0.52, 0.92)}}};
   if (frames.size() >= 2) {
-    document["animations"] = {AddAnimation(frames, 2, options.seconds_per_frame, &buffer)};
+    // array(): braces around one json value copy it under clang, wrap it under GCC.
+    document["animations"] =
+        nlohmann::json::array({AddAnimation(frames, 2, options.seconds_per_frame, &buffer)});
   }
   std::string binary = buffer.bytes();
   while (binary.size() % 4 != 0) binary.push_back('\0');

@@ -67,6 +67,7 @@ nlohmann::json SamplesJsonWriter::Document(const SampleStats& s) const {
   doc["seed_pose"] = PoseJson(request_.seed_X_BA);
   doc["strategy"] = SampleStrategyName(request_.strategy);
   doc["measure"] = SampleMeasureName(request_.measure);
+  doc["chain_length"] = request_.chain_length;
   doc["method"] = request_.method == SampleMethod::kProjection ? "projection" : "auto";
   doc["k"] = request_.k;
   doc["global"] = request_.globally_valid;

@@ -1,3 +1,3 @@
 cfplan_add_module(NAME graph
   PUBLIC_DEPS cfplan_core cfplan_sampling
-  PRIVATE_DEPS Boost::graph Threads::Threads)
+  PRIVATE_DEPS Boost::graph)

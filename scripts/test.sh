@@ -31,8 +31,11 @@ fi
 
 if [ "${CFPLAN_SKIP_SANITIZER:-0}" != "1" ]; then
   echo "== sanitizer build (ASan+UBSan)"
-  # -O1 -g1 keeps the instrumented build fast on two cores and its reports symbolised.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCFPLAN_SANITIZE=ON \
+  # -O1 -g1 keeps the instrumented build fast on two cores and its reports symbolised; clang
+  # (installed for the fuzz targets) compiles it in about half GCC's time (identification.cc:
+  # 15 s against 28 s), and the Release build already covers GCC.
+  cmake -S . -B build-asan -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCFPLAN_SANITIZE=ON \
         "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
         -DCFPLAN_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j"$jobs"

@@ -56,7 +56,8 @@ void BindScenario(py::module_& m) {
           "sample",
           [](const PyScenario& s, int n, std::uint64_t seed, py::object seed_pose,
              std::optional<std::string> cf, std::string strategy, double k, int max_tries,
-             bool projection, bool globally_valid, bool unchecked, std::string measure) {
+             bool projection, bool globally_valid, bool unchecked, std::string measure,
+             int chain_length, int threads) {
             SampleArguments a;
             a.n = n;
             a.seed = seed;
@@ -69,15 +70,20 @@ void BindScenario(py::module_& m) {
             a.globally_valid = globally_valid;
             a.unchecked = unchecked;
             a.measure = std::move(measure);
+            a.chain_length = chain_length;
+            a.threads = threads;
             return s.Sample(a);
           },
           py::kw_only(), py::arg("n"), py::arg("seed") = 0, py::arg("seed_pose") = py::none(),
           py::arg("cf") = py::none(), py::arg("strategy") = "direct", py::arg("k") = 0.5,
           py::arg("max_tries") = 1000, py::arg("projection") = false,
           py::arg("globally_valid") = false, py::arg("unchecked") = false,
-          py::arg("measure") = "contact-point",
+          py::arg("measure") = "contact-point", py::arg("chain_length") = 64,
+          py::arg("threads") = 1,
           "n random configurations of a CF (Ji & Xiao 2000) as a numpy array of shape (n, 7), "
-          "as `cfplan sample`: cf defaults to the CF at seed_pose (default: the start pose).")
+          "as `cfplan sample`: cf defaults to the CF at seed_pose (default: the start pose); "
+          "chains of chain_length samples (0: one chain) drawn on `threads` threads (0: every "
+          "core), the same samples for every thread count.")
       .def(
           "graph",
           [](const PyScenario& s, py::object goal_pose, std::optional<std::string> goal_cf,

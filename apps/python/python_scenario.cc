@@ -139,6 +139,8 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
   request.globally_valid = a.globally_valid;
   request.verify_direct = !a.unchecked;
   request.method = a.projection ? SampleMethod::kProjection : SampleMethod::kAuto;
+  request.chain_length = a.chain_length;
+  request.threads = a.threads;
   SampleResult result;
   {
     py::gil_scoped_release release;

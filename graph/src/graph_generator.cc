@@ -9,12 +9,12 @@
 #include "cfplan/core/contact_geometry.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/parallel_for.h"
 #include "cfplan/core/pose.h"
 #include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/graph/contact_state_graph.h"
 #include "cfplan/sampling/contact_sampler.h"
-#include "parallel_for.h"
 #include "tightening.h"
 
 namespace cfplan {
@@ -34,17 +34,10 @@ std::uint64_t Fnv1a(const std::string& text) {
   return h;
 }
 
-std::uint64_t SplitMix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
 std::uint64_t StreamSeed(std::uint64_t master, const ContactFormation& a,
                          const ContactFormation* b = nullptr) {
-  std::uint64_t h = SplitMix(master ^ Fnv1a(a.ToString()));
-  if (b) h = SplitMix(h ^ Fnv1a("|" + b->ToString()));
+  std::uint64_t h = SplitMix64(master ^ Fnv1a(a.ToString()));
+  if (b) h = SplitMix64(h ^ Fnv1a("|" + b->ToString()));
   return h;
 }
 
@@ -88,7 +81,7 @@ class Generator {
  public:
   Generator(const ContactPair& pair, const GraphOptions& options, std::uint64_t master)
       : pair_(pair), options_(options), motions_(pair), master_(master),
-        threads_(graph_internal::ThreadCount(options.threads)), start_(Clock::now()) {}
+        threads_(ThreadCount(options.threads)), start_(Clock::now()) {}
 
   GraphResult Run(const std::vector<GraphRoot>& roots) {
     std::vector<int> layer = AddRoots(roots);
@@ -454,8 +447,8 @@ class Generator {
     std::vector<std::vector<Candidate>> per_node(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) expansions[i].node = layer[i];
     const Clock::time_point t0 = Clock::now();
-    graph_internal::ParallelFor(static_cast<int>(layer.size()), threads_,
-                                [&](int i) { Expand(expansions[i], &per_node[i]); });
+    ParallelFor(static_cast<int>(layer.size()), threads_,
+                [&](int i, int) { Expand(expansions[i], &per_node[i]); });
     const Clock::time_point t1 = Clock::now();
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < layer.size(); ++i) {
@@ -465,9 +458,8 @@ class Generator {
         candidates.push_back(std::move(c));
       }
     }
-    graph_internal::ParallelFor(static_cast<int>(candidates.size()), threads_, [&](int i) {
-      Realise(candidates[i], expansions[candidates[i].expansion]);
-    });
+    ParallelFor(static_cast<int>(candidates.size()), threads_,
+                [&](int i, int) { Realise(candidates[i], expansions[candidates[i].expansion]); });
     const Clock::time_point t2 = Clock::now();
     std::vector<int> next;
     for (const Expansion& e : expansions) {

@@ -18,14 +18,19 @@
 
 namespace cfplan::sampling_internal {
 
-// State shared by the paper's functions during one request.
+// State shared by the paper's functions during one request: the tables and event contexts,
+// kept for the whole request, and the state of the chain of samples being drawn (its generator,
+// counters and adaptive sizes), reset by StartChain.
 struct SamplerState {
-  SamplerState(const ContactPair& pair, const SampleRequest& request, RandomGenerator& rng,
-               SampleStats& stats);
+  SamplerState(const ContactPair& pair, const SampleRequest& request);
+  // Starts a chain of samples drawn with `chain_rng`: the counters, the adaptive sizes and
+  // last_rejected back to their initial values.
+  void StartChain(const RandomGenerator& chain_rng);
+
   const ContactPair& pair;
   const SampleRequest& request;
-  RandomGenerator& rng;
-  SampleStats& stats;
+  RandomGenerator rng;  // the chain's
+  SampleStats stats;    // the chain's
   PolyhedronTables tables_A, tables_B;
   EventContext events;  // no exclusions
   double limit = 0.0;   // longest translation worth considering [model units]

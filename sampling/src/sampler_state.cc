@@ -11,9 +11,8 @@
 
 namespace cfplan::sampling_internal {
 
-SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in,
-                           RandomGenerator& rng_in, SampleStats& stats_in)
-    : pair(pair_in), request(request_in), rng(rng_in), stats(stats_in) {
+SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in)
+    : pair(pair_in), request(request_in) {
   tables_A = BuildTables(pair.moving());
   tables_B = BuildTables(pair.fixed());
   events.pair = &pair;
@@ -21,8 +20,15 @@ SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& requ
   events.tables_B = &tables_B;
   events.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
   limit = pair.moving().diagonal() + pair.fixed().diagonal();
+  StartChain(RandomGenerator());
+}
+
+void SamplerState::StartChain(const RandomGenerator& chain_rng) {
+  rng = chain_rng;
+  stats = SampleStats();
   projection_translation = kProjectionInitialTranslation * pair.moving().diagonal();
   projection_rotation = kProjectionInitialRotation;
+  last_rejected = false;
 }
 
 bool SamplerState::IsValid(const Eigen::Isometry3d& X_BA) const {

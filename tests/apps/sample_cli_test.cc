@@ -90,6 +90,50 @@ TEST(CfplanSample, SameSeedGivesByteIdenticalJsonOfValidSamples) {
   EXPECT_EQ(dir.Entries().size(), 4u);  // a.json a.wrl b.json c.json, no temporaries
 }
 
+// -j N draws the chains on N threads: the same file for every N; --chain-length 0 is the one
+// chain of the paper, each sample drawn from the last.
+TEST(CfplanSample, EveryThreadCountWritesTheSameFile) {
+  TemporaryDirectory dir;
+  std::vector<std::string> texts;
+  for (const char* threads : {"1", "2", "0"}) {
+    const std::string out = dir.File(std::string("j") + threads + ".json");
+    const auto r = RunCfplan(
+        {"sample", kCubeOnL, "-n", "1100", "--seed", "4", "-j", threads, "--out", out, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    texts.push_back(ReadTextFile(out));
+  }
+  EXPECT_EQ(texts[0], texts[1]);
+  EXPECT_EQ(texts[0], texts[2]);
+  const nlohmann::json doc = nlohmann::json::parse(texts[0]);
+  EXPECT_EQ(doc["chain_length"], 64);
+  ASSERT_EQ(doc["samples"].size(), 1100u);
+  const ContactPair pair = ScenarioContactPair(LoadScenario(kCubeOnL));
+  const ContactFormation cf = ContactFormation::Parse(doc["cf"].get<std::string>());
+  int invalid = 0;
+  for (const auto& s : doc["samples"]) {
+    if (!CheckConfiguration(pair, cf, PoseFromArray(s.get<PoseArray>())).valid) ++invalid;
+  }
+  EXPECT_EQ(invalid, 0);
+
+  const auto single = RunCfplan({"sample", kCubeOnL, "-n", "1100", "--seed", "4", "--chain-length",
+                                 "0", "--out", dir.File("one.json"), "--quiet"});
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  const nlohmann::json one = nlohmann::json::parse(ReadTextFile(dir.File("one.json")));
+  EXPECT_EQ(one["chain_length"], 0);
+  EXPECT_NE(one["samples"], doc["samples"]);
+  for (const char* bad : {"-1", "x"}) {
+    const auto r = RunCfplan(
+        {"sample", kCubeOnL, "-n", "5", "--chain-length", bad, "--out", dir.File("bad.json")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_THAT(r.err, HasSubstr("--chain-length"));
+  }
+  const auto r =
+      RunCfplan({"sample", kCubeOnL, "-n", "5", "-j", "-3", "--out", dir.File("bad.json")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--threads"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("bad.json")));
+}
+
 // Row 16 of issue 13: a seed pose that does not satisfy the CF is bad input that says why (also
 // with --quiet), and nothing is written.
 TEST(CfplanSample, SeedNotSatisfyingTheCfIsBadInputThatSaysWhy) {
@@ -219,6 +263,24 @@ TEST(CfplanBenchSample, JsonRowsHaveTheRequiredKeys) {
       EXPECT_TRUE(row.contains(key)) << key;
     EXPECT_EQ(row["valid_fraction"], 1.0) << row["cf"];
   }
+}
+
+// The thread rows: every Table 2 row on one thread and on two, the same samples.
+TEST(CfplanBenchSample, ThreadRowsGiveTheSameSamplesOnEveryThreadCount) {
+  const auto r = RunCfplan({"bench", "sample", "-j", "2", "--json", "--count", "100", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(r.out);
+  ASSERT_EQ(rows.size(), 14u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row["samples"], 100) << row["cf"];
+    EXPECT_EQ(row["threads"], 2);
+    EXPECT_TRUE(row["same_samples"].get<bool>()) << row["cf"] << " " << row["strategy"];
+    EXPECT_GT(row["speed_up"].get<double>(), 0.0);
+    EXPECT_EQ(row["valid_fraction"], 1.0) << row["cf"];
+  }
+  const auto bad = RunCfplan({"bench", "sample", "-j", "1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--threads"));
 }
 
 // The scale rows: v-f and f-f samples on generated parts of ~100 to ~10k faces, each sample

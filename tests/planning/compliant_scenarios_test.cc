@@ -13,7 +13,6 @@
 // kCases); CFPLAN_PLAN_SEEDS="first-last" sets the range (scripts/plan_sweep.sh: 0-49 for all).
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include "cfplan/core/identification.h"
+#include "cfplan/core/parallel_for.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/planning/contact_planner.h"
@@ -224,23 +224,16 @@ TEST_P(CompliantScenario, EverySeedGivesASoundCompliantPlan) {
       c.ctest_seeds < 10) {
     GTEST_SKIP() << c.name << ": too slow under the sanitizers (scripts/plan_sweep.sh runs it)";
   }
-  const auto [first, last] = Seeds(c);
+  const std::pair<int, int> seeds = Seeds(c);
+  const int first = seeds.first, last = seeds.second;
   std::vector<SeedOutcome> outcomes(last - first + 1);
-  std::atomic<int> next{0};
-  std::vector<std::thread> workers;
-  const int threads = std::min<int>(Threads(), static_cast<int>(outcomes.size()));
-  for (int t = 0; t < threads; ++t) {
-    workers.emplace_back([&] {
-      for (int i = next++; i < static_cast<int>(outcomes.size()); i = next++) {
-        outcomes[i] = PlanAndJudge(pair, scenario, X_start, X_goal, first + i);
-        std::printf("%s seed %d: %s, %.3f s CPU, %zu poses, %zu CFs\n", c.name, first + i,
-                    outcomes[i].ok ? "sound" : "FAILED", outcomes[i].cpu_seconds, outcomes[i].poses,
-                    outcomes[i].cfs);
-        std::fflush(stdout);
-      }
-    });
-  }
-  for (std::thread& w : workers) w.join();
+  ParallelFor(static_cast<int>(outcomes.size()), Threads(), [&](int i, int) {
+    outcomes[i] = PlanAndJudge(pair, scenario, X_start, X_goal, first + i);
+    std::printf("%s seed %d: %s, %.3f s CPU, %zu poses, %zu CFs\n", c.name, first + i,
+                outcomes[i].ok ? "sound" : "FAILED", outcomes[i].cpu_seconds, outcomes[i].poses,
+                outcomes[i].cfs);
+    std::fflush(stdout);
+  });
 
   int solved = 0;
   std::vector<double> seconds;

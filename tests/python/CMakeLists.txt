@@ -8,11 +8,23 @@ set(python_environment
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "CFPLAN_BINARY=$<TARGET_FILE:cfplan>"
   "CFPLAN_DATA_DIR=${PROJECT_SOURCE_DIR}/data" "PYTHONDONTWRITEBYTECODE=1")
 if(CFPLAN_SANITIZE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
-                  OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND python_environment "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}"
+  # GCC ships the two runtimes apart; clang's shared ASan runtime holds UBSan's handlers too.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(runtimes libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+  else()
+    set(runtimes libasan.so libubsan.so)
+  endif()
+  set(preload "")
+  foreach(runtime ${runtimes})
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
+                    OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${path}")
+      message(FATAL_ERROR "python_tests: ${CMAKE_CXX_COMPILER} has no ${runtime} to preload")
+    endif()
+    list(APPEND preload ${path})
+  endforeach()
+  list(JOIN preload ":" preload)
+  list(APPEND python_environment "LD_PRELOAD=${preload}"
        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 add_test(NAME python_tests

@@ -36,4 +36,9 @@ class RandomGenerator {
   std::mt19937_64 engine_;
 };
 
+/// SplitMix64 (Steele, Lea & Flood 2014): a fixed bijective mix of 64 bits, the same on every
+/// platform. Seeds of independent streams derived from one seed, e.g.
+/// `RandomGenerator(SplitMix64(seed ^ stream))`.
+std::uint64_t SplitMix64(std::uint64_t x);
+
 }  // namespace cfplan

@@ -107,6 +107,14 @@ struct SampleRequest {
   /// straight path meets an event, projection) is always checked. Ignored (always checked) when
   /// globally_valid is set.
   bool verify_direct = true;
+  /// Samples per chain, >= 0. 0 (the default): one chain, each sample drawn from the last, with
+  /// `rng` itself. Otherwise, when `count` exceeds it, the samples come in independent chains of
+  /// this many (the last one shorter), each starting from `seed_X_BA` with its own generator,
+  /// seeded by SplitMix64 from one draw of `rng` and the chain's index; they are returned in
+  /// chain order. The samples then depend on the seed and on `chain_length`, never on `threads`.
+  int chain_length = 0;
+  /// Threads drawing chains at once, >= 0; 0: every core. With one chain, one thread draws.
+  int threads = 1;
 };
 
 /// Outcome of a sampling request.
@@ -149,12 +157,14 @@ struct SampleResult {
   SampleStats stats;
 };
 
-/// Draws `request.count` valid configurations of `request.cf` from `request.seed_X_BA`.
+/// Draws `request.count` valid configurations of `request.cf` from `request.seed_X_BA`, in
+/// chains of `request.chain_length` on `request.threads` threads.
 /// @param pair the parts A (moving) and B (fixed).
 /// @param request what to sample; see SampleRequest.
 /// @param rng the only source of randomness; the same seed gives the same samples.
 /// @throws InputError when the request is malformed (empty CF, element index out of range,
-///         count < 0, k outside (0, 1), budget < 1, seed pose not rigid).
+///         count < 0, k outside (0, 1), budget < 1, chain length or threads < 0, seed pose not
+///         rigid).
 /// @returns the samples; "seed invalid" and "budget exhausted" are statuses, not exceptions.
 SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& request,
                             RandomGenerator& rng);
