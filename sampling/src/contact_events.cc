@@ -23,6 +23,9 @@ constexpr double kBroadPhaseEdgePairs = 4096.0;
 // of A's bounding-box diagonal).
 constexpr double kFirstAngleWindow = 1.0 / 64.0;
 constexpr double kFirstDistanceWindow = 1.0 / 64.0;
+// Two rotation axes (unit) count as the same for the first window when they differ by less
+// than this squared distance (1e-6 rad).
+constexpr double kSameAxisSquared = 1e-12;
 // How many element pairs' bound tests cost as much as one test of two boxes in the broad phase
 // (measured on the generated parts and the Factory round peg).
 constexpr double kPairTestsPerBoxTest = 30.0;
@@ -464,6 +467,25 @@ double BroadPhaseReach(const EventContext& ctx) {
   return 2.0 * (ctx.on_element_tol + ctx.pair->tolerances().length);
 }
 
+// The first window of a rotation search about unit axis_A (A's frame): where the last one about
+// the same axis ended, else kFirstAngleWindow.
+double FirstAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A) {
+  const EventContext::BroadPhaseRecord& r = ctx.broad_phase_record;
+  const Eigen::Vector3d last(r.last_axis_A[0].load(std::memory_order_relaxed),
+                             r.last_axis_A[1].load(std::memory_order_relaxed),
+                             r.last_axis_A[2].load(std::memory_order_relaxed));
+  const bool same_axis = (last - axis_A).squaredNorm() <= kSameAxisSquared;
+  return same_axis
+             ? std::max(kFirstAngleWindow, r.last_angle_window.load(std::memory_order_relaxed))
+             : kFirstAngleWindow;
+}
+
+void RecordAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A, double window) {
+  const EventContext::BroadPhaseRecord& r = ctx.broad_phase_record;
+  for (int i = 0; i < 3; ++i) r.last_axis_A[i].store(axis_A[i], std::memory_order_relaxed);
+  r.last_angle_window.store(window, std::memory_order_relaxed);
+}
+
 // The events of every element pair.
 template <typename Motion>
 void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
@@ -510,7 +532,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   // Windows: every event within the window comes from a pair the broad phase lists, so the
   // nearest event on each side is certain once it lies within the window. A side it does not
   // certify needs the window out to its nearest event found (the whole turn when there is none).
-  SweptMotion swept{SweptMotion::Kind::kRotation, r_B.normalized(), c_B, kFirstAngleWindow};
+  SweptMotion swept{SweptMotion::Kind::kRotation, r_B.normalized(), c_B,
+                    FirstAngleWindow(ctx, X_BA.linear().transpose() * r_B.normalized())};
   for (;;) {
     RotationMotion motion(ctx, X_BA, r_B, c_B);
     MotionElements<RotationMotion> elements(ctx, X_BA, motion);
@@ -523,6 +546,8 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     motion.AddCrossingAnchorEvents();
     const Interval found = motion.Result();
     if (!listed || swept.window >= kPi || (found.hi <= swept.window && found.lo >= -swept.window)) {
+      if (listed)
+        RecordAngleWindow(ctx, X_BA.linear().transpose() * swept.direction_B, swept.window);
       return found;
     }
     swept.window = std::min(kPi, std::max(found.hi, -found.lo));

@@ -44,17 +44,23 @@ struct EventContext {
   BroadPhase broad_phase = BroadPhase::kAuto;
   // kAuto's record for this context: searches that used the broad phase, and those where it
   // gave up (its lists would have cost more than trying every pair); once it mostly gives up,
-  // kAuto stops trying it. (Either way the intervals are the same.)
+  // kAuto stops trying it. And the axis (in A's frame) and final window of the last rotation
+  // search, where the next one about the same axis starts: a face flat on a plane turns about
+  // its normal alike every time, often freely. (Either way the intervals are the same, even
+  // when threads sharing the context interleave their writes.)
   struct BroadPhaseRecord {
     BroadPhaseRecord() = default;
-    BroadPhaseRecord(const BroadPhaseRecord& o)
-        : tried(o.tried.load()), gave_up(o.gave_up.load()) {}
+    BroadPhaseRecord(const BroadPhaseRecord& o) { *this = o; }
     BroadPhaseRecord& operator=(const BroadPhaseRecord& o) {
       tried = o.tried.load();
       gave_up = o.gave_up.load();
+      for (int i = 0; i < 3; ++i) last_axis_A[i] = o.last_axis_A[i].load();
+      last_angle_window = o.last_angle_window.load();
       return *this;
     }
     mutable std::atomic<unsigned> tried{0}, gave_up{0};
+    mutable std::atomic<double> last_axis_A[3] = {0.0, 0.0, 0.0};
+    mutable std::atomic<double> last_angle_window{0.0};
   };
   BroadPhaseRecord broad_phase_record;
 };

@@ -54,6 +54,10 @@ int ExpectSameIntervals(EventContext ctx, const Eigen::Isometry3d& X_BA, const E
       sampling_internal::FreeTranslationIntervals(ctx, X_BA, v_B, limit);
   EXPECT_EQ(rotation.lo, rotation_all.lo);
   EXPECT_EQ(rotation.hi, rotation_all.hi);
+  // Again about the same axis: the search starts from the window where the last one ended.
+  const Interval again = sampling_internal::FreeRotationInterval(ctx, X_BA, r_B, c_B);
+  EXPECT_EQ(again.lo, rotation_all.lo);
+  EXPECT_EQ(again.hi, rotation_all.hi);
   EXPECT_EQ(translation.strict.lo, translation_all.strict.lo);
   EXPECT_EQ(translation.strict.hi, translation_all.strict.hi);
   EXPECT_EQ(translation.anchored.lo, translation_all.anchored.lo);
@@ -114,6 +118,54 @@ void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uin
     bounded += ExpectSameIntervals(ctx, X_BA, c_B, random, true);
   }
   EXPECT_GT(bounded, poses) << "most intervals are bounded by an event";
+}
+
+// Turns about B's vertical axis through random points, A upright and slid at random over B's
+// top (touching, lifted or sunk by up to a twentieth of its size): every search but the first
+// starts from the window where the last one about that axis ended, whatever the pose.
+void ExpectRememberedWindowsChangeNothing(const ContactPair& pair, int poses, std::uint64_t seed) {
+  const sampling_internal::PolyhedronTables tables_A =
+      sampling_internal::BuildTables(pair.moving());
+  const sampling_internal::PolyhedronTables tables_B = sampling_internal::BuildTables(pair.fixed());
+  EventContext broad;
+  broad.pair = &pair;
+  broad.tables_A = &tables_A;
+  broad.tables_B = &tables_B;
+  broad.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
+  EventContext all = broad;
+  broad.broad_phase = EventContext::BroadPhase::kAlways;
+  all.broad_phase = EventContext::BroadPhase::kNever;
+  const Polyhedron& A = pair.moving();
+  const double size = A.diagonal();
+  const double bottom = A.bounding_box().min().z();
+  const double top = pair.fixed().bounding_box().max().z();
+  RandomGenerator random(seed);
+  int bounded = 0;
+  for (int k = 0; k < poses; ++k) {
+    SCOPED_TRACE("pose " + std::to_string(k));
+    Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+    X_BA.translation() =
+        Eigen::Vector3d(random.Uniform(-0.5, 0.5) * size, random.Uniform(-0.5, 0.5) * size,
+                        top - bottom + random.Uniform(-0.05, 0.05) * size);
+    const Eigen::Vector3d c_B(random.Uniform(-0.5, 0.5) * size, random.Uniform(-0.5, 0.5) * size,
+                              top);
+    const Interval expected =
+        sampling_internal::FreeRotationInterval(all, X_BA, Eigen::Vector3d::UnitZ(), c_B);
+    const Interval found =
+        sampling_internal::FreeRotationInterval(broad, X_BA, Eigen::Vector3d::UnitZ(), c_B);
+    EXPECT_EQ(found.lo, expected.lo);
+    EXPECT_EQ(found.hi, expected.hi);
+    bounded += expected.hi < 3.0;
+  }
+  EXPECT_GT(bounded, 0) << "some turns are bounded by an event";
+  EXPECT_LT(bounded, poses) << "some turns are free";
+}
+
+TEST(EventBroadPhase, RememberedWindowsGiveTheSameIntervals) {
+  const ContactPair sphere(Icosphere(7, 2.5), MakeBox({12.0, 12.0, 0.5}, {0.0, 0.0, -0.25}));
+  ExpectRememberedWindowsChangeNothing(sphere, testing::SweepCount(60, 12), 4);
+  const ContactPair torus(Torus(32, 16, 3.0, 1.2), MakeBox({6.2, 4.8, 1.25}, {0.0, 0.0, -0.625}));
+  ExpectRememberedWindowsChangeNothing(torus, testing::SweepCount(60, 12), 5);
 }
 
 TEST(EventBroadPhase, IcosphereOnASlabGivesTheSameIntervals) {
