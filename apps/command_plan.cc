@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "cfplan/core/atomic_file.h"
@@ -17,6 +18,7 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/planning/contact_planner.h"
+#include "cfplan/sampling/contact_sampler.h"
 #include "cli_common.h"
 #include "command_registry.h"
 #include "sample_output.h"
@@ -178,6 +180,11 @@ class PlanCommand final : public Command {
                      1);
     AddIntegerOption(app, "--roadmap-samples", &roadmap_samples_,
                      "Largest number of samples per CF roadmap", 1);
+    app.add_option("--measure", measure_text_,
+                   "Sampling measure of the roadmaps: configuration (uniform over each CF's "
+                   "translations: reaches faces overhanging a rim) or contact-point (the paper's)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"contact-point", "configuration"}));
     AddRealOption(app, "--resolution", &resolution_,
                   "Largest translation step between waypoints [model units] (the rotation step "
                   "is R / A's bounding radius; at least 1e-4 x A's bounding-box diagonal); "
@@ -226,6 +233,7 @@ class PlanCommand final : public Command {
     options.max_attempts = max_attempts_;
     options.time_budget_seconds = time_budget_;
     options.roadmap.max_samples = roadmap_samples_;
+    options.roadmap.measure = ParseSampleMeasure(measure_text_);
     options.roadmap.path.check_global = !local_;
     options.roadmap.path.resolution = DefaultPathResolution(pair);
     if (resolution_ > 0.0) {
@@ -307,6 +315,7 @@ class PlanCommand final : public Command {
   double failure_penalty_ = CfSequenceCost{}.failure_penalty;
   int max_nodes_ = 1000;
   int roadmap_samples_ = RoadmapOptions{}.max_samples;
+  std::string measure_text_ = SampleMeasureName(RoadmapOptions{}.measure);
   double resolution_ = 0.0;
   int max_attempts_ = PlannerOptions{}.max_attempts;
   double time_budget_ = PlannerOptions{}.time_budget_seconds;

@@ -68,6 +68,7 @@ int CfRoadmap::AddSamples(const Eigen::Isometry3d& seed_X_BA, int count, RandomG
   request.seed_X_BA = seed_X_BA;
   request.count = count;
   request.max_tries_per_sample = options_.max_tries_per_sample;
+  request.measure = options_.measure;
   request.globally_valid = options_.path.check_global;
   const SampleResult result = SampleContacts(pair_, request, rng);
   if (result.status != SampleStatus::kOk) {

@@ -4,12 +4,14 @@
 #include "cfplan/planning/cf_roadmap.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
 #include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
 #include "test_utilities/planning_fixtures.h"
+#include "test_utilities/sampling_fixtures.h"
 
 namespace cfplan {
 namespace {
@@ -55,6 +57,38 @@ TEST(CfRoadmap, ConnectsFarApartFloorConfigurationsAroundTheWall) {
   for (const Eigen::Isometry3d& X : result.waypoints) claimed.push_back({floor, X});
   const PathResolution r = DefaultPathResolution(pair);
   EXPECT_TRUE(PathIsCompliant(pair, claimed, r.max_translation_step, r.max_rotation_step, true));
+}
+
+// The roadmaps' measure (RoadmapOptions::measure, configuration by default) covers the small
+// overlaps an insertion starts from: on the cube flat on the L's floor, the fraction of roadmap
+// nodes with less than a quarter of the face over the floor (an overlap computed apart from the
+// sampler) under each measure, every node identified as the floor CF.
+TEST(CfRoadmap, TheDefaultMeasureReachesSmallOverlapsMoreOften) {
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d seed = PoseAt(50, 40, 30);
+  const ContactFormation floor = Identify(pair, seed).cf;
+  ASSERT_EQ(floor.size(), 1);
+  EXPECT_EQ(RoadmapOptions{}.measure, SampleMeasure::kConfiguration);
+  std::vector<double> small_fraction;
+  for (const SampleMeasure measure :
+       {SampleMeasure::kContactPoint, SampleMeasure::kConfiguration}) {
+    RoadmapOptions options;
+    options.max_samples = 1500;
+    options.measure = measure;
+    CfRoadmap roadmap(pair, floor, seed, options);
+    RandomGenerator rng(3);
+    ASSERT_EQ(roadmap.AddSamples(seed, 1500, rng), 1500);
+    int small = 0;
+    for (const Eigen::Isometry3d& X : roadmap.nodes()) {
+      EXPECT_EQ(Identify(pair, X).cf, floor);
+      if (sampling_testing::FootprintOverlapFraction(pair, floor, X) < 0.25) ++small;
+    }
+    small_fraction.push_back(static_cast<double>(small) / roadmap.num_nodes());
+  }
+  std::printf("[ stats    ] nodes under 1/4 overlap: contact-point %.3f, configuration %.3f\n",
+              small_fraction[0], small_fraction[1]);
+  EXPECT_GT(small_fraction[1], 2.0 * small_fraction[0])
+      << "contact-point " << small_fraction[0] << ", configuration " << small_fraction[1];
 }
 
 TEST(CfRoadmap, IsDeterministicPerSeed) {

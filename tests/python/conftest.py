@@ -29,9 +29,13 @@ class Cli:
 
     def __init__(self, binary):
         self.binary = binary
+        # The sanitizer runtimes preloaded into python3 (tests/python/CMakeLists.txt) are not the
+        # tool's own: a clang-built tool links its ASan runtime statically and refuses a second.
+        self.environment = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
 
     def run(self, *args):
-        result = subprocess.run([self.binary, *map(str, args)], capture_output=True, text=True)
+        result = subprocess.run([self.binary, *map(str, args)], capture_output=True, text=True,
+                                env=self.environment)
         return result.returncode, result.stdout, result.stderr
 
     def json(self, *args):

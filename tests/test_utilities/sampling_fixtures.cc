@@ -117,4 +117,54 @@ int SamplingTestCount(int fallback) {
   return testing::SanitizerBuild() ? std::max(1, fallback / 10) : fallback;
 }
 
+namespace {
+
+// True when p (2D) lies in the polygon with holes `loops` (even-odd rule).
+bool InLoops(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (const auto& loop : loops) {
+    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Eigen::Vector2d& a = loop[j];
+      const Eigen::Vector2d& b = loop[i];
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+        inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+}  // namespace
+
+// The fraction of A's face of the f-f PC of `cf` at X_BA that lies over B's face, on a grid of
+// points over A's face triangles (B's face is horizontal here: the L's floor, normal +z).
+double FootprintOverlapFraction(const ContactPair& pair, const ContactFormation& cf,
+                                const Eigen::Isometry3d& X_BA) {
+  const PrincipalContact& pc = cf[0];
+  const Polyhedron& A = pair.moving();
+  const Polyhedron& B = pair.fixed();
+  std::vector<std::vector<Eigen::Vector2d>> loops;
+  for (const auto& loop : B.face(FaceIndex(pc.b.index)).loops) {
+    loops.emplace_back();
+    for (VertexIndex v : loop) loops.back().push_back(B.vertex(v).p_P.head<2>());
+  }
+  double inside = 0.0, total = 0.0;
+  constexpr int kSteps = 40;
+  for (const auto& tri : A.face(FaceIndex(pc.a.index)).triangles) {
+    const Eigen::Vector3d p0 = X_BA * A.vertex(tri[0]).p_P, p1 = X_BA * A.vertex(tri[1]).p_P,
+                          p2 = X_BA * A.vertex(tri[2]).p_P;
+    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    for (int i = 0; i < kSteps; ++i) {
+      for (int j = 0; i + j < kSteps; ++j) {
+        const double u = (i + 1.0 / 3.0) / kSteps, v = (j + 1.0 / 3.0) / kSteps;
+        const Eigen::Vector3d q = p0 + u * (p1 - p0) + v * (p2 - p0);
+        total += area;
+        if (InLoops(loops, q.head<2>())) inside += area;
+      }
+    }
+  }
+  return inside / total;
+}
+
 }  // namespace cfplan::sampling_testing

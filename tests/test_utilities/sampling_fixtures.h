@@ -47,4 +47,10 @@ BatchVerdict CheckBatch(const ContactPair& pair, const ContactFormation& cf,
 /// AddressSanitizer builds).
 int SamplingTestCount(int fallback = 10000);
 
+/// The fraction of A's face of the f-f PC cf[0] at X_BA that lies over B's face (B's face
+/// horizontal, normal +z), on a grid of points over A's face triangles: an overlap measure
+/// computed apart from the sampler.
+double FootprintOverlapFraction(const ContactPair& pair, const ContactFormation& cf,
+                                const Eigen::Isometry3d& X_BA);
+
 }  // namespace cfplan::sampling_testing

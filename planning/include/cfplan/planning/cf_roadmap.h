@@ -21,6 +21,7 @@
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/random.h"
 #include "cfplan/planning/compliant_path.h"
+#include "cfplan/sampling/contact_sampler.h"
 
 namespace cfplan {
 
@@ -36,6 +37,12 @@ struct RoadmapOptions {
   int neighbours = 8;
   /// Sampler tries per sample (SampleRequest::max_tries_per_sample), >= 1.
   int max_tries_per_sample = 200;
+  /// The sampler's measure. The configuration measure covers what an insertion starts from (a
+  /// face overhanging a rim, a peg base half over the hole): on the cube flat on the L's floor,
+  /// roadmap nodes with less than a quarter of the face over the floor are 2-3x as frequent as
+  /// under the paper's contact-point measure (RoadmapMeasure test); they differ for f-f, e-f and
+  /// f-e CFs only.
+  SampleMeasure measure = SampleMeasure::kConfiguration;
   /// Local paths of the edges (resolution, global validity).
   CompliantPathOptions path;
 };
