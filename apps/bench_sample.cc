@@ -105,7 +105,7 @@ class BenchSampleCommand final : public Command {
     std::map<const PaperExample*, OmplProjectedSampling> ompl_cache;
     for (const Row& row : rows) {
       const PaperExample& e = *row.example;
-      SampleRequest request;
+      SampleOptions request;
       request.cf = e.cf;
       request.seed_X_BA = e.seed_X_BA;
       request.count = count_;
@@ -200,7 +200,7 @@ class BenchSampleCommand final : public Command {
           {"v-f", {part.on_vertex_cf, part.on_vertex_X_BA}},
           {"f-f", {part.on_face_cf, part.on_face_X_BA}}};
       for (int c = 0; c < 2; ++c) {
-        SampleRequest request;
+        SampleOptions request;
         request.cf = cases[c].second.first;
         request.seed_X_BA = cases[c].second.second;
         request.count = count_;
@@ -247,7 +247,7 @@ class BenchSampleCommand final : public Command {
     ProgressBar progress("bench sample -j", static_cast<int>(rows.size()), common.quiet);
     for (const Row& row : rows) {
       const PaperExample& e = *row.example;
-      SampleRequest request;
+      SampleOptions request;
       request.cf = e.cf;
       request.seed_X_BA = e.seed_X_BA;
       request.count = count_;

@@ -155,17 +155,17 @@ CLI::Option* AddTextOption(CLI::App& app, const std::string& name, TextOption* t
   return target->option;
 }
 
-ScenarioLoadParams LoadParams(const CommonOptions& options) {
-  ScenarioLoadParams params;
+ScenarioLoadOptions ScenarioLoadOptionsFor(const CommonOptions& options) {
+  ScenarioLoadOptions load_options;
   if (options.max_file_bytes) {
-    params.max_file_bytes = *options.max_file_bytes;
-    params.max_mesh_file_bytes = *options.max_file_bytes;
+    load_options.max_file_bytes = *options.max_file_bytes;
+    load_options.max_mesh_file_bytes = *options.max_file_bytes;
   }
-  return params;
+  return load_options;
 }
 
 Scenario LoadScenarioFile(const std::string& path, const CommonOptions& options) {
-  return LoadScenario(path, LoadParams(options));
+  return LoadScenario(path, ScenarioLoadOptionsFor(options));
 }
 
 void AddOutputOptions(CLI::App& app, OutputOptions* options) {

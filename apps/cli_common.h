@@ -66,7 +66,7 @@ CLI::Option* AddTextOption(CLI::App& app, const std::string& name, TextOption* t
                            const std::string& description);
 
 /// Scenario-file limits from the common options (`--max-file-size`).
-ScenarioLoadParams LoadParams(const CommonOptions& options);
+ScenarioLoadOptions ScenarioLoadOptionsFor(const CommonOptions& options);
 
 /// LoadScenario with the common options' limits.
 Scenario LoadScenarioFile(const std::string& path, const CommonOptions& options);

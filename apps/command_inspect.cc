@@ -31,10 +31,10 @@ class InspectCommand final : public Command {
  public:
   void Configure(CLI::App& app) override {
     app.add_option("MESH", mesh_, "Mesh file (OBJ, STL, OFF, PLY)")->required();
-    AddRealOption(app, "--import-tolerance", &import_params_.relative_tolerance,
+    AddRealOption(app, "--import-tolerance", &import_options_.relative_tolerance,
                   "Weld/coplanarity tolerance relative to the bounding-box diagonal",
                   {0.0, kMaxRelativeImportTolerance, true, true});
-    AddRealOption(app, "--scale", &import_params_.scale, "Uniform scale applied at import",
+    AddRealOption(app, "--scale", &import_options_.scale, "Uniform scale applied at import",
                   {kMinPartScale, kMaxPartScale});
     AddOutputOptions(app, &output_);
   }
@@ -42,9 +42,9 @@ class InspectCommand final : public Command {
   int Run(const CommonOptions& common) override {
     OutputTransaction outputs;
     StagedFile* out = StageOutput(outputs, output_.out, "--out");
-    if (common.max_file_bytes) import_params_.max_file_bytes = *common.max_file_bytes;
-    CheckInputFile(mesh_, import_params_.max_file_bytes, "mesh file");
-    const Polyhedron P = LoadPolyhedron(mesh_, import_params_);
+    if (common.max_file_bytes) import_options_.max_file_bytes = *common.max_file_bytes;
+    CheckInputFile(mesh_, import_options_.max_file_bytes, "mesh file");
+    const Polyhedron P = LoadPolyhedron(mesh_, import_options_);
     int convex_edges = 0;
     for (const Edge& e : P.edges()) convex_edges += e.convex ? 1 : 0;
     const Eigen::AlignedBox3d& box = P.bounding_box();
@@ -122,7 +122,7 @@ class InspectCommand final : public Command {
 
  private:
   std::string mesh_;
-  ImportParams import_params_;
+  ImportOptions import_options_;
   OutputOptions output_;
 };
 

@@ -27,7 +27,7 @@ struct CommonOptions {
   /// Seed of the command's RandomGenerator (logged at debug level).
   std::uint64_t seed = 0;
   /// `--max-file-size`: the size limit of every input file [bytes]; unset: the defaults
-  /// (kDefaultMaxScenarioFileBytes for scenarios, ImportParams::max_file_bytes for meshes).
+  /// (kDefaultMaxScenarioFileBytes for scenarios, ImportOptions::max_file_bytes for meshes).
   std::optional<std::uint64_t> max_file_bytes;
   /// Number of `-v`: 1 debug, 2 trace.
   int verbosity = 0;

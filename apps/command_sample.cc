@@ -84,7 +84,7 @@ class SampleCommand final : public Command {
     const Scenario scenario = LoadScenarioFile(scenario_path_, common);
     const ContactPair pair = ScenarioContactPair(scenario);
     SnappedPose seed;
-    const SampleRequest request = Request(scenario, pair, &seed);
+    const SampleOptions request = Request(scenario, pair, &seed);
 
     // Sample in parts of whole chains, for the progress bar and bounded memory: the samples go
     // to the file as they come. Each part draws its chains' streams from the generator, so the
@@ -99,7 +99,7 @@ class SampleCommand final : public Command {
     const auto start = std::chrono::steady_clock::now();
     {
       ProgressBar progress("sample", count_, common.quiet);
-      SampleRequest part_request = request;
+      SampleOptions part_request = request;
       int done = 0;
       do {  // once with count 0: the sampler still checks the seed
         part_request.count = std::min(PartSize(), count_ - done);
@@ -163,9 +163,9 @@ class SampleCommand final : public Command {
 
   // What to sample: --cf (else the CF identified at the seed pose) from --seed-pose (else the
   // scenario's start.pose, snapped when asked: `seed`), which must be a valid configuration of it.
-  SampleRequest Request(const Scenario& scenario, const ContactPair& pair,
+  SampleOptions Request(const Scenario& scenario, const ContactPair& pair,
                         SnappedPose* seed) const {
-    SampleRequest request;
+    SampleOptions request;
     *seed = SnapPose(
         pair, PoseOption(pose_, "--seed-pose", scenario.start.X_BA, scenario, "start.pose", pair),
         SnapDistance(snap_option_, snap_, scenario), snap_option_, scenario);

@@ -34,7 +34,7 @@ std::string SampleText(const Eigen::Isometry3d& X) {
 
 }  // namespace
 
-SamplesJsonWriter::SamplesJsonWriter(StagedFile& file, const SampleRequest& request,
+SamplesJsonWriter::SamplesJsonWriter(StagedFile& file, const SampleOptions& request,
                                      std::uint64_t seed, nlohmann::json extra)
     : file_(file), request_(request), seed_(seed), extra_(std::move(extra)) {
   const std::string text = JsonText(Document(SampleStats{}));

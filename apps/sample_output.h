@@ -23,7 +23,7 @@ namespace cfplan::app {
 class SamplesJsonWriter {
  public:
   /// @param file where the document goes; @param request, @param seed what is sampled.
-  SamplesJsonWriter(StagedFile& file, const SampleRequest& request, std::uint64_t seed,
+  SamplesJsonWriter(StagedFile& file, const SampleOptions& request, std::uint64_t seed,
                     nlohmann::json extra = nullptr);
   /// Appends samples, in draw order.
   void Add(const std::vector<Eigen::Isometry3d>& samples);
@@ -34,7 +34,7 @@ class SamplesJsonWriter {
   nlohmann::json Document(const SampleStats& stats) const;
 
   StagedFile& file_;
-  SampleRequest request_;
+  SampleOptions request_;
   std::uint64_t seed_;
   nlohmann::json extra_;  // further keys of the document (e.g. "snap")
   std::size_t written_ = 0;

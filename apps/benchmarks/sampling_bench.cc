@@ -18,7 +18,7 @@ const std::vector<cfplan::PaperExample>& Examples() {
 // Draws 100 samples per iteration, each draw continuing from the previous sample.
 void BM_Sample(benchmark::State& state, int index, cfplan::SampleStrategy strategy) {
   const cfplan::PaperExample& e = Examples()[index];
-  cfplan::SampleRequest request;
+  cfplan::SampleOptions request;
   request.cf = e.cf;
   request.seed_X_BA = e.seed_X_BA;
   request.count = 100;

@@ -121,7 +121,7 @@ py::dict PyScenario::Dof(const std::string& cf, const py::object& pose) const {
 }
 
 py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
-  SampleRequest request;
+  SampleOptions request;
   request.seed_X_BA = PoseOrState(a.seed_pose, scenario_, scenario_.start, "start", "seed_pose");
   if (a.cf) {
     request.cf = CfArgument(*a.cf, pair_, "cf");

@@ -35,8 +35,8 @@ struct SampleArguments {
   bool globally_valid = false;
   bool unchecked = false;
   std::string measure = "contact-point";  // or "configuration" (SampleMeasure)
-  int chain_length = 64;                  // SampleRequest::chain_length
-  int threads = 1;                        // SampleRequest::threads
+  int chain_length = 64;                  // SampleOptions::chain_length
+  int threads = 1;                        // SampleOptions::threads
 };
 
 /// Options of Scenario.graph, as `cfplan graph` takes them.

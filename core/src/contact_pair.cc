@@ -116,19 +116,19 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
   return mesh;
 }
 
-ContactPair::ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairParams& params)
+ContactPair::ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairOptions& options)
     : moving_(std::move(moving)), fixed_(std::move(fixed)) {
   CFPLAN_THROW_UNLESS(
-      params.relative_contact_tolerance > 0.0 && params.relative_contact_tolerance < 1e-2,
-      "contact tolerance ", params.relative_contact_tolerance,
+      options.relative_contact_tolerance > 0.0 && options.relative_contact_tolerance < 1e-2,
+      "contact tolerance ", options.relative_contact_tolerance,
       " must be in (0, 0.01) (relative to the bounding-box diagonal)");
-  CFPLAN_THROW_UNLESS(params.angular_tolerance > 0.0 && params.angular_tolerance < 1e-2,
-                      "angular tolerance ", params.angular_tolerance, " must be in (0, 0.01) rad");
+  CFPLAN_THROW_UNLESS(options.angular_tolerance > 0.0 && options.angular_tolerance < 1e-2,
+                      "angular tolerance ", options.angular_tolerance, " must be in (0, 0.01) rad");
   CFPLAN_THROW_UNLESS(moving_.num_faces() > 0 && fixed_.num_faces() > 0,
                       "a contact pair needs two non-empty polyhedra");
   const double scale = std::max(moving_.diagonal(), fixed_.diagonal());
   tolerances_ =
-      Tolerances::ForScale(scale, params.relative_contact_tolerance, params.angular_tolerance);
+      Tolerances::ForScale(scale, options.relative_contact_tolerance, options.angular_tolerance);
   collision_ = std::make_unique<CollisionData>();
   collision_->moving = BuildTriangleMesh(moving_);
   collision_->fixed = BuildTriangleMesh(fixed_);

@@ -242,12 +242,12 @@ class Importer {
 
 Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<std::array<int, 3>>& triangles,
-                                   const std::string& name, const ImportParams& params) {
-  CFPLAN_THROW_UNLESS(std::isfinite(params.scale) && params.scale > 0.0, name,
-                      ": import scale must be finite and > 0, got ", params.scale);
-  CFPLAN_THROW_UNLESS(std::isfinite(params.relative_tolerance) && params.relative_tolerance > 0.0,
+                                   const std::string& name, const ImportOptions& options) {
+  CFPLAN_THROW_UNLESS(std::isfinite(options.scale) && options.scale > 0.0, name,
+                      ": import scale must be finite and > 0, got ", options.scale);
+  CFPLAN_THROW_UNLESS(std::isfinite(options.relative_tolerance) && options.relative_tolerance > 0.0,
                       name, ": import relative tolerance must be finite and > 0, got ",
-                      params.relative_tolerance);
+                      options.relative_tolerance);
   CFPLAN_THROW_UNLESS(!triangles.empty(), name, ": the mesh has no triangles");
   std::vector<bool> used(points.size(), false);
   for (std::size_t t = 0; t < triangles.size(); ++t) {
@@ -263,7 +263,7 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
     if (!used[i]) continue;
     CFPLAN_THROW_UNLESS(points[i].allFinite(), name, ": non-finite coordinate in vertex ", i, " ",
                         DescribePoint(points[i]));
-    scaled[i] = params.scale * points[i];
+    scaled[i] = options.scale * points[i];
     box.extend(scaled[i]);
   }
   const double diagonal = box.diagonal().norm();
@@ -273,22 +273,22 @@ Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
   TriangleMesh mesh;
   mesh.name = name;
   mesh.diagonal = diagonal;
-  mesh.tolerance = params.relative_tolerance * diagonal;
+  mesh.tolerance = options.relative_tolerance * diagonal;
   const std::vector<int> map =
       internal::Weld(scaled, used, box.min(), mesh.tolerance, &mesh.vertices);
   CFPLAN_THROW_UNLESS(mesh.vertices.size() >= 4, name, ": fewer than 4 vertices (",
                       mesh.vertices.size(), " distinct after welding at ", mesh.tolerance, " = ",
-                      params.relative_tolerance, " x the bounding-box diagonal ", diagonal, ")");
+                      options.relative_tolerance, " x the bounding-box diagonal ", diagonal, ")");
   mesh.triangles.reserve(triangles.size());
   for (const auto& t : triangles) mesh.triangles.push_back({map[t[0]], map[t[1]], map[t[2]]});
-  Importer importer(std::move(mesh), params.drop_degenerate_triangles);
+  Importer importer(std::move(mesh), options.drop_degenerate_triangles);
   return importer.Run();
 }
 
-Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params) {
+Polyhedron LoadPolyhedron(const std::string& path, const ImportOptions& options) {
   const internal::PolygonSoup soup =
-      RenumberByFirstUse(internal::ReadPolygonSoup(path, params.max_file_bytes));
-  return PolyhedronFromTriangles(soup.points, TriangulateSoup(soup, path), path, params);
+      RenumberByFirstUse(internal::ReadPolygonSoup(path, options.max_file_bytes));
+  return PolyhedronFromTriangles(soup.points, TriangulateSoup(soup, path), path, options);
 }
 
 }  // namespace cfplan

@@ -245,12 +245,12 @@ void CheckPartPoseRange(const ScenarioPart& part, const Polyhedron& P, const cha
 }
 
 Polyhedron LoadPart(const ScenarioPart& part, const Scenario& scenario, const char* key) {
-  ImportParams params;
-  params.relative_tolerance = scenario.relative_import_tolerance;
-  params.scale = part.scale;
-  params.max_file_bytes = scenario.max_mesh_file_bytes;
-  CheckInputFile(part.mesh, params.max_file_bytes, std::string(key) + ".mesh");
-  Polyhedron P = LoadPolyhedron(part.mesh, params);
+  ImportOptions options;
+  options.relative_tolerance = scenario.relative_import_tolerance;
+  options.scale = part.scale;
+  options.max_file_bytes = scenario.max_mesh_file_bytes;
+  CheckInputFile(part.mesh, options.max_file_bytes, std::string(key) + ".mesh");
+  Polyhedron P = LoadPolyhedron(part.mesh, options);
   if (!part.X_PM.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
     CheckPartPoseRange(part, P, key);
     P = Transformed(P, part.X_PM);
@@ -295,10 +295,10 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& path) {
   return scenario;
 }
 
-Scenario LoadScenario(const std::string& path, const ScenarioLoadParams& params) {
-  const std::string text = ReadInputFile(path, params.max_file_bytes, "scenario file");
+Scenario LoadScenario(const std::string& path, const ScenarioLoadOptions& options) {
+  const std::string text = ReadInputFile(path, options.max_file_bytes, "scenario file");
   Scenario scenario = ParseScenario(text, path);
-  scenario.max_mesh_file_bytes = params.max_mesh_file_bytes;
+  scenario.max_mesh_file_bytes = options.max_mesh_file_bytes;
   return scenario;
 }
 
@@ -310,10 +310,10 @@ ContactPair ScenarioContactPair(const Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.roots.size(); ++i) {
     CheckCfIndices(scenario, scenario.roots[i], internal::StrCat("roots[", i, "]").c_str(), A, B);
   }
-  ContactPairParams params;
-  params.relative_contact_tolerance = scenario.relative_contact_tolerance;
-  params.angular_tolerance = scenario.angular_tolerance;
-  ContactPair pair(std::move(A), std::move(B), params);
+  ContactPairOptions options;
+  options.relative_contact_tolerance = scenario.relative_contact_tolerance;
+  options.angular_tolerance = scenario.angular_tolerance;
+  ContactPair pair(std::move(A), std::move(B), options);
   CheckStatePose(pair, scenario, scenario.start, "start");
   CheckStatePose(pair, scenario, scenario.goal, "goal");
   return pair;

@@ -22,7 +22,7 @@ std::optional<SnapResult> SnapToContact(const ContactPair& pair, const Eigen::Is
     if (why != nullptr) *why = reason;
     return std::nullopt;
   };
-  ContactPairParams wide;
+  ContactPairOptions wide;
   wide.relative_contact_tolerance = std::max(distance / scale, pair.tolerances().length / scale);
   wide.angular_tolerance = pair.tolerances().angle;
   const ContactPair loose(pair.moving(), pair.fixed(), wide);

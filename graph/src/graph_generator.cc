@@ -289,7 +289,7 @@ class Generator {
     RandomGenerator rng(StreamSeed(master_, node.cf));
     e.starts = {node.seed_X_BA};
     if (options_.parent_samples > 0) {
-      SampleRequest request;
+      SampleOptions request;
       request.cf = node.cf;
       request.seed_X_BA = node.seed_X_BA;
       request.count = options_.parent_samples;
@@ -314,15 +314,15 @@ class Generator {
       c.known = known.has_value();
       candidates_out->push_back(std::move(c));
     }
-    graph_internal::TighteningParams params;
-    params.max_events = options_.tighten_events;
-    params.max_distance =
+    graph_internal::TighteningOptions tightening;
+    tightening.max_events = options_.tighten_events;
+    tightening.max_distance =
         options_.tighten_distance * (pair_.moving().diagonal() + pair_.fixed().diagonal());
     const std::vector<Eigen::Isometry3d> from(
         e.starts.begin(),
         e.starts.begin() + std::min<std::size_t>(e.starts.size(), options_.tighten_starts));
     for (TighteningStep& step :
-         graph_internal::Tighten(motions_, node.cf, from, params, &e.counters)) {
+         graph_internal::Tighten(motions_, node.cf, from, tightening, &e.counters)) {
       const std::optional<int> known = result_.graph.Find(step.cf);
       if (known && result_.graph.Joined(e.node, *known)) continue;
       double margin = 0.0;

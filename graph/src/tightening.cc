@@ -37,17 +37,17 @@ std::optional<TighteningStep> ClassifyTightening(const ContactPair& pair,
 
 std::vector<TighteningStep> Tighten(const GuardedMotions& motions, const ContactFormation& cf,
                                     const std::vector<Eigen::Isometry3d>& starts,
-                                    const TighteningParams& params, GraphCounters* counters) {
+                                    const TighteningOptions& options, GraphCounters* counters) {
   const ContactPair& pair = motions.pair();
   std::vector<TighteningStep> out;
   for (const Eigen::Isometry3d& X : starts) {
     for (const RigidMotion& motion : motions.FreeMotions(cf, X)) {
       const bool turning = motion.kind == RigidMotion::Kind::kRotation;
       // A full turn either way: the rotation interval is computed on the whole circle.
-      const double limit = turning ? kPi : params.max_distance;
+      const double limit = turning ? kPi : options.max_distance;
       ++counters->guarded_motions;
       const std::optional<GuardedContact> stop =
-          motions.MoveToContact(cf, X, motion, limit, params.max_events);
+          motions.MoveToContact(cf, X, motion, limit, options.max_events);
       if (!stop) continue;
       const std::optional<TighteningStep> step = ClassifyTightening(pair, cf, stop->identified.cf);
       if (!step) {
@@ -57,7 +57,7 @@ std::vector<TighteningStep> Tighten(const GuardedMotions& motions, const Contact
       const bool known = std::any_of(out.begin(), out.end(),
                                      [&](const TighteningStep& s) { return s.cf == step->cf; });
       if (known) continue;
-      if (!IsValidConfiguration(pair, step->cf, stop->X_BA, params.globally_valid)) continue;
+      if (!IsValidConfiguration(pair, step->cf, stop->X_BA, options.globally_valid)) continue;
       ++counters->tighten_steps;
       out.push_back(*step);
       out.back().X_BA = stop->X_BA;

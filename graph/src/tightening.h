@@ -27,7 +27,7 @@ std::optional<TighteningStep> ClassifyTightening(const ContactPair& pair,
                                                  const ContactFormation& more);
 
 // Options of Tighten.
-struct TighteningParams {
+struct TighteningOptions {
   int max_events = 6;          // events passed per motion (GuardedMotions::MoveToContact)
   double max_distance = 1.0;   // longest translation [model units]
   bool globally_valid = true;  // the stop must overlap nowhere
@@ -38,6 +38,6 @@ struct TighteningParams {
 // order found, with the stop as its configuration. Counts motions and stops in *counters.
 std::vector<TighteningStep> Tighten(const GuardedMotions& motions, const ContactFormation& cf,
                                     const std::vector<Eigen::Isometry3d>& starts,
-                                    const TighteningParams& params, GraphCounters* counters);
+                                    const TighteningOptions& options, GraphCounters* counters);
 
 }  // namespace cfplan::graph_internal

@@ -63,7 +63,7 @@ void CfRoadmap::JoinToNearest(int node) {
 int CfRoadmap::AddSamples(const Eigen::Isometry3d& seed_X_BA, int count, RandomGenerator& rng) {
   count = std::min(count, options_.max_samples - samples_);
   if (count <= 0) return 0;
-  SampleRequest request;
+  SampleOptions request;
   request.cf = cf_;
   request.seed_X_BA = seed_X_BA;
   request.count = count;

@@ -121,7 +121,7 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int les
       FindSeedNear(pair_, {graph_.nodes()[less].seed_X_BA}, more_cf, rng_, search);
   if (towards.seed) pool.push_back(*towards.seed);
   const Eigen::Isometry3d& seed = graph_.nodes()[more].seed_X_BA;
-  SampleRequest request;
+  SampleOptions request;
   request.cf = more_cf;
   request.seed_X_BA = seed;
   request.count = options_.transition_candidates;

@@ -70,7 +70,7 @@ void AccumulateStats(const SampleStats& part, SampleStats* total) {
 
 namespace {
 
-void ValidateRequest(const ContactPair& pair, const SampleRequest& request) {
+void ValidateRequest(const ContactPair& pair, const SampleOptions& request) {
   CFPLAN_THROW_UNLESS(!request.cf.empty(), "sampling needs a non-empty CF");
   // Re-parse checks every element index against the two parts.
   (void)ContactFormation::Parse(request.cf.ToString(), &pair.moving(), &pair.fixed());
@@ -98,7 +98,7 @@ struct ChainResult {
 };
 
 ChainResult SampleChain(sampling_internal::SamplerState& state, int first, int count) {
-  const SampleRequest& request = state.request;
+  const SampleOptions& request = state.request;
   const ContactFormation& cf = request.cf;
   // PC1 is the PC with fewer dofs (paper §3.2); ties keep the canonical order.
   PrincipalContact pc1, pc2;
@@ -159,7 +159,7 @@ ChainResult SampleChain(sampling_internal::SamplerState& state, int first, int c
 // The chains of a request with chain_length > 0 and more samples than one chain holds, on
 // request.threads threads (one SamplerState each, its tables and event contexts kept across
 // the chains it draws). The result is the chains in order, up to the first exhausted one.
-void SampleChains(const ContactPair& pair, const SampleRequest& request, RandomGenerator& rng,
+void SampleChains(const ContactPair& pair, const SampleOptions& request, RandomGenerator& rng,
                   SampleResult* result) {
   const int length = request.chain_length;
   const int chains = (request.count + length - 1) / length;
@@ -196,7 +196,7 @@ void SampleChains(const ContactPair& pair, const SampleRequest& request, RandomG
 
 }  // namespace
 
-SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& request,
+SampleResult SampleContacts(const ContactPair& pair, const SampleOptions& request,
                             RandomGenerator& rng) {
   ValidateRequest(pair, request);
   SampleResult result;

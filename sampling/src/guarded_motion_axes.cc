@@ -130,9 +130,9 @@ std::optional<Eigen::Vector3d> GuardedMotions::ExactAxisPoint(const ContactForma
 
 std::vector<RigidMotion> GuardedMotions::FreeMotions(const ContactFormation& cf,
                                                      const Eigen::Isometry3d& X_BA,
-                                                     const FreeMotionParams& params) const {
-  CFPLAN_THROW_UNLESS(params.min_free_fraction > 0.0 && params.min_free_fraction <= 1.0,
-                      "free motions: min_free_fraction ", params.min_free_fraction,
+                                                     const FreeMotionOptions& options) const {
+  CFPLAN_THROW_UNLESS(options.min_free_fraction > 0.0 && options.min_free_fraction <= 1.0,
+                      "free motions: min_free_fraction ", options.min_free_fraction,
                       " is not in (0, 1]");
   std::vector<RigidMotion> out;
   const std::optional<std::vector<ContactRegion>> regions = Regions(*pair_, cf, X_BA);
@@ -150,7 +150,7 @@ std::vector<RigidMotion> GuardedMotions::FreeMotions(const ContactFormation& cf,
   auto add_free = [&](const Eigen::Vector3d& u) {
     Eigen::Vector3d free = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& b : basis) free += u.dot(b) * b;
-    if (free.norm() >= params.min_free_fraction) translations.Add(free);
+    if (free.norm() >= options.min_free_fraction) translations.Add(free);
   };
   for (const Eigen::Vector3d& b : basis) {
     translations.Add(b);
@@ -163,7 +163,7 @@ std::vector<RigidMotion> GuardedMotions::FreeMotions(const ContactFormation& cf,
   for (const Eigen::Vector3d& v : translations.directions()) {
     out.push_back(RigidMotion::Translation(v));
   }
-  if (!params.rotations || cf.empty()) return out;
+  if (!options.rotations || cf.empty()) return out;
   // Rotations about the PCs' axes, and about lines through two point contacts.
   DirectionSet axes(sin_tol, /*up_to_sign=*/true);
   std::vector<Eigen::Vector3d> points;

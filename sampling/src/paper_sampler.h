@@ -22,13 +22,13 @@ namespace cfplan::sampling_internal {
 // kept for the whole request, and the state of the chain of samples being drawn (its generator,
 // counters and adaptive sizes), reset by StartChain.
 struct SamplerState {
-  SamplerState(const ContactPair& pair, const SampleRequest& request);
+  SamplerState(const ContactPair& pair, const SampleOptions& request);
   // Starts a chain of samples drawn with `chain_rng`: the counters, the adaptive sizes and
   // last_rejected back to their initial values.
   void StartChain(const RandomGenerator& chain_rng);
 
   const ContactPair& pair;
-  const SampleRequest& request;
+  const SampleOptions& request;
   RandomGenerator rng;  // the chain's
   SampleStats stats;    // the chain's
   PolyhedronTables tables_A, tables_B;

@@ -11,7 +11,7 @@
 
 namespace cfplan::sampling_internal {
 
-SamplerState::SamplerState(const ContactPair& pair_in, const SampleRequest& request_in)
+SamplerState::SamplerState(const ContactPair& pair_in, const SampleOptions& request_in)
     : pair(pair_in), request(request_in) {
   tables_A = BuildTables(pair.moving());
   tables_B = BuildTables(pair.fixed());

@@ -59,7 +59,7 @@ std::vector<Eigen::Isometry3d> SeedSearchStarts(const ContactPair& pair,
                       "the parent seed does not satisfy the parent CF '", parent.ToString(), "'");
   std::vector<Eigen::Isometry3d> starts = {parent_seed};
   if (options.parent_samples > 0 && !parent.empty()) {
-    SampleRequest request;
+    SampleOptions request;
     request.cf = parent;
     request.seed_X_BA = parent_seed;
     request.count = options.parent_samples;

@@ -233,7 +233,7 @@ ConstructedSeed ConstructNeighbourSeed(const GuardedMotions& motions,
                                        const ContactFormation& parent,
                                        const Eigen::Isometry3d& X_parent,
                                        const ContactFormation& target,
-                                       const SeedConstructionParams& params) {
+                                       const SeedConstructionOptions& options) {
   const ContactPair& pair = motions.pair();
   for (const ContactFormation* cf : {&parent, &target}) {
     for (const PrincipalContact& pc : cf->pcs()) {
@@ -267,7 +267,7 @@ ConstructedSeed ConstructNeighbourSeed(const GuardedMotions& motions,
   }
   const bool turning = motion->kind == RigidMotion::Kind::kRotation;
   const double limit =
-      turning ? params.max_rotation : params.max_translation * pair.moving().diagonal();
+      turning ? options.max_rotation : options.max_translation * pair.moving().diagonal();
   const MotionRange range = motions.FreeRange(target, X, *motion, limit);
   double amount = std::min(0.5 * range.hi, limit);
   const double radius = turning
@@ -279,11 +279,11 @@ ConstructedSeed ConstructNeighbourSeed(const GuardedMotions& motions,
                 "the motion that lifts " + p.ToString() + " meets another contact at once");
   }
   std::string last;
-  for (int i = 0; i <= params.shorter_tries; ++i, amount *= 0.25) {
+  for (int i = 0; i <= options.shorter_tries; ++i, amount *= 0.25) {
     const std::optional<Eigen::Isometry3d> P =
         ProjectOntoContactFormation(pair, target, motion->Apply(X, amount));
     if (!P) continue;
-    const ValidityReport report = CheckConfiguration(pair, target, *P, params.globally_valid);
+    const ValidityReport report = CheckConfiguration(pair, target, *P, options.globally_valid);
     if (report.valid) {
       ConstructedSeed out;
       out.seed = *P;

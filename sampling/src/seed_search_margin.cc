@@ -93,30 +93,30 @@ bool Push(const GuardedMotions& motions, const ContactFormation& cf, bool global
 
 WidenedSeed WidenSeedMargin(const GuardedMotions& motions, const ContactFormation& cf,
                             const Eigen::Isometry3d& X_BA, RandomGenerator& rng,
-                            const SeedMarginParams& params) {
-  CFPLAN_THROW_UNLESS(params.wanted_tolerances > 0.0, "seed margin: wanted_tolerances ",
-                      params.wanted_tolerances, " must be positive");
-  CFPLAN_THROW_UNLESS(params.max_pushes >= 0 && params.samples >= 0 && params.sample_tries >= 1,
+                            const SeedMarginOptions& options) {
+  CFPLAN_THROW_UNLESS(options.wanted_tolerances > 0.0, "seed margin: wanted_tolerances ",
+                      options.wanted_tolerances, " must be positive");
+  CFPLAN_THROW_UNLESS(options.max_pushes >= 0 && options.samples >= 0 && options.sample_tries >= 1,
                       "seed margin: max_pushes and samples must be >= 0, sample_tries >= 1");
   const ContactPair& pair = motions.pair();
-  CFPLAN_THROW_UNLESS(IsValidConfiguration(pair, cf, X_BA, params.globally_valid),
+  CFPLAN_THROW_UNLESS(IsValidConfiguration(pair, cf, X_BA, options.globally_valid),
                       "seed margin: the pose ", PoseToText(X_BA),
                       " is not a valid configuration of CF '", cf.ToString(), "'");
-  const double wanted = params.wanted_tolerances * pair.tolerances().length;
+  const double wanted = options.wanted_tolerances * pair.tolerances().length;
   WidenedSeed out;
   out.X_BA = X_BA;
   out.clearance = motions.NearestOtherContact(cf, X_BA);
-  for (int i = 0; i < params.max_pushes && out.clearance.distance < wanted; ++i) {
-    if (!Push(motions, cf, params.globally_valid, &out)) break;
+  for (int i = 0; i < options.max_pushes && out.clearance.distance < wanted; ++i) {
+    if (!Push(motions, cf, options.globally_valid, &out)) break;
   }
-  if (out.clearance.distance >= wanted || params.samples == 0 || cf.empty()) return out;
-  SampleRequest request;
+  if (out.clearance.distance >= wanted || options.samples == 0 || cf.empty()) return out;
+  SampleOptions request;
   request.cf = cf;
   request.seed_X_BA = out.X_BA;
-  request.count = params.samples;
-  request.globally_valid = params.globally_valid;
-  request.max_tries_per_sample = params.sample_tries;
-  request.max_hybrid_iterations = params.sample_tries;
+  request.count = options.samples;
+  request.globally_valid = options.globally_valid;
+  request.max_tries_per_sample = options.sample_tries;
+  request.max_hybrid_iterations = options.sample_tries;
   const SampleResult samples = SampleContacts(pair, request, rng);
   for (const Eigen::Isometry3d& X : samples.samples) {
     const ContactClearance clearance = motions.NearestOtherContact(cf, X);

@@ -42,7 +42,7 @@ int main() {
   const cfplan::ContactFormation cf = cfplan::Identify(pair, X_start).cf;
   ok &= Check(cf.size() == 1, "start CF " + cf.ToString());
 
-  cfplan::SampleRequest request;
+  cfplan::SampleOptions request;
   request.cf = cf;
   request.seed_X_BA = X_start;
   request.count = 20;

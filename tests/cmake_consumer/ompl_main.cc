@@ -20,7 +20,7 @@ int main() {
   const cfplan::Scenario scenario =
       cfplan::LoadScenario(std::string(CONSUMER_DATA_DIR) + "/scenarios/cube_on_l.yaml");
   const cfplan::ContactPair pair = cfplan::ScenarioContactPair(scenario);
-  cfplan::SampleRequest request;
+  cfplan::SampleOptions request;
   request.seed_X_BA = *scenario.start.X_BA;
   request.cf = cfplan::Identify(pair, request.seed_X_BA).cf;
 

@@ -163,12 +163,12 @@ TEST(LoadPolyhedron, RefusesWhatIsNotARegularFileOrTooLarge) {
   // Would block forever if opened for reading.
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(fifo),
                                "cannot read mesh '" + fifo + "': it is a FIFO, not a regular file");
-  ImportParams params;
-  params.max_file_bytes = 100;
+  ImportOptions options;
+  options.max_file_bytes = 100;
   const std::string cube = testing::ModelPath("paper/cube.obj");
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, params), "more than the limit of 100 bytes");
-  params.max_file_bytes = 1000;
-  EXPECT_EQ(LoadPolyhedron(cube, params).num_faces(), 6);
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(cube, options), "more than the limit of 100 bytes");
+  options.max_file_bytes = 1000;
+  EXPECT_EQ(LoadPolyhedron(cube, options).num_faces(), 6);
 }
 
 TEST(PolyhedronFromTriangles, RejectsBadIndicesAndNonFinite) {

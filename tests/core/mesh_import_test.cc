@@ -236,21 +236,21 @@ TEST(LoadPolyhedron, DegenerateSliversRejectedOrDroppedOnRequest) {
   // once the sliver is dropped.
   const std::string path = std::string(CFPLAN_DATA_DIR) + "/invalid/zero_area_face.obj";
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(path), path + ": zero-area triangle");
-  ImportParams params;
-  params.drop_degenerate_triangles = true;
-  const Polyhedron cube = LoadPolyhedron(path, params);
+  ImportOptions options;
+  options.drop_degenerate_triangles = true;
+  const Polyhedron cube = LoadPolyhedron(path, options);
   EXPECT_EQ(cube.num_faces(), 6);
   EXPECT_NEAR(cube.volume(), 1.0, 1e-12);
 }
 
 TEST(LoadPolyhedron, ScaleConvertsUnits) {
-  ImportParams params;
-  params.scale = 0.001;  // mm -> m
-  const Polyhedron cube = LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params);
+  ImportOptions options;
+  options.scale = 0.001;  // mm -> m
+  const Polyhedron cube = LoadPolyhedron(testing::ModelPath("paper/cube.obj"), options);
   EXPECT_NEAR(cube.volume(), 8e-6, 1e-18);
   EXPECT_NEAR(cube.diagonal(), 0.02 * std::sqrt(3.0), 1e-15);
-  params.scale = -1.0;
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(testing::ModelPath("paper/cube.obj"), params),
+  options.scale = -1.0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadPolyhedron(testing::ModelPath("paper/cube.obj"), options),
                                "scale");
 }
 

@@ -23,7 +23,7 @@ using sampling_testing::Rot;
 
 SampleResult SampleAndCheck(const ContactPair& pair, const Eigen::Isometry3d& seed,
                             SampleMethod method, int expected_pcs, bool global = false) {
-  SampleRequest request;
+  SampleOptions request;
   request.cf = Identify(pair, seed).cf;
   EXPECT_EQ(request.cf.size(), expected_pcs) << request.cf.ToString();
   EXPECT_TRUE(CheckConfiguration(pair, request.cf, seed, global).valid) << request.cf.ToString();

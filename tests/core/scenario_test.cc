@@ -341,12 +341,12 @@ TEST(LoadScenario, OnlyRegularFilesWithinTheSizeLimitAreRead) {
   CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario("/dev/zero"),
                                "cannot read scenario file '/dev/zero': it is a character device");
   const std::string path = files.Write(std::string(kParts) + "# " + std::string(300, 'x') + "\n");
-  ScenarioLoadParams params;
-  params.max_file_bytes = 200;
-  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path, params), "is more than the limit of 200 bytes");
-  params.max_file_bytes = 1000;
-  params.max_mesh_file_bytes = 1234;
-  EXPECT_EQ(LoadScenario(path, params).max_mesh_file_bytes, 1234u);
+  ScenarioLoadOptions options;
+  options.max_file_bytes = 200;
+  CFPLAN_EXPECT_THROWS_MESSAGE(LoadScenario(path, options), "is more than the limit of 200 bytes");
+  options.max_file_bytes = 1000;
+  options.max_mesh_file_bytes = 1234;
+  EXPECT_EQ(LoadScenario(path, options).max_mesh_file_bytes, 1234u);
 }
 
 TEST(ScenarioContactPair, MeshesOverTheSizeLimitAreRefused) {
@@ -354,9 +354,9 @@ TEST(ScenarioContactPair, MeshesOverTheSizeLimitAreRefused) {
   const std::string path = dir.File("scenario.yaml");
   WriteTextFile(path, "moving: {mesh: " + PaperModel("cube.obj") +
                           "}\nfixed: {mesh: " + PaperModel("l_shape.obj") + "}\n");
-  ScenarioLoadParams params;
-  params.max_mesh_file_bytes = 10;
-  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path, params)),
+  ScenarioLoadOptions options;
+  options.max_mesh_file_bytes = 10;
+  CFPLAN_EXPECT_THROWS_MESSAGE(ScenarioContactPair(LoadScenario(path, options)),
                                "cannot read moving.mesh '" + PaperModel("cube.obj") + "'");
 }
 

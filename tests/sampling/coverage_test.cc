@@ -67,7 +67,7 @@ TEST(SampleContactsCoverage, FaceFaceContactPointAndRotationAreUniform) {
   const ElementRef fa = FaceAt(pair.moving(), -Vector3d::UnitZ(), Vector3d(0, 0, -10));
   const ElementRef fb = FaceAt(pair.fixed(), Vector3d::UnitZ(), Vector3d(0, 0, 10));
   const PrincipalContact pc{fa, fb};
-  SampleRequest request;
+  SampleOptions request;
   request.cf = ContactFormation({pc});
   request.seed_X_BA = MakePose(Eigen::Matrix3d::Identity(), Vector3d(0, 0, 20));
   // A statistical test keeps its sample size in every build (not reduced under sanitizers).
@@ -194,7 +194,7 @@ void ExpectStrategiesAgree(const HybridCase& c) {
                                                            {SampleStrategy::kResample, 7}};
   for (std::size_t run = 0; run < std::size(runs); ++run) {
     const auto& [strategy, seed] = runs[run];
-    SampleRequest request;
+    SampleOptions request;
     request.cf = cf;
     request.seed_X_BA = c.seed;
     request.count = n;
@@ -311,7 +311,7 @@ void ExpectDirectCoversProjection(const HybridCase& c,
   constexpr int kFilled = n / (4 * kBins);
   std::vector<std::vector<std::vector<double>>> vars;
   for (const SampleMethod method : {SampleMethod::kAuto, SampleMethod::kProjection}) {
-    SampleRequest request;
+    SampleOptions request;
     request.cf = cf;
     request.seed_X_BA = c.seed;
     request.count = n;
@@ -436,7 +436,7 @@ TEST(SampleContactsCoverage, TheConfigurationMeasureReachesSmallOverlapsMoreOfte
   std::vector<double> small_fraction;
   for (const SampleMeasure measure :
        {SampleMeasure::kContactPoint, SampleMeasure::kConfiguration}) {
-    SampleRequest request;
+    SampleOptions request;
     request.cf = cf;
     request.seed_X_BA = seed;
     request.count = 2000;
@@ -466,7 +466,7 @@ TEST(SampleContactsCoverage, DirectCoversProjectionEdgeOnFloor) {
 TEST(SampleContactsCoverage, SameSeedSameSamples) {
   ContactPair pair(Cube(), LShape());
   const Eigen::Matrix3d R = Rot(Vector3d::UnitZ(), 20) * Rot(Vector3d::UnitX(), 45);
-  SampleRequest request;
+  SampleOptions request;
   request.seed_X_BA = MakePose(R, PushTo(pair.moving(), R, 20, 20, 40));
   request.cf = Identify(pair, request.seed_X_BA).cf;
   request.count = 500;

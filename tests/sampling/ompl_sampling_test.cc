@@ -39,7 +39,7 @@ TEST(MakeContactValidStateSampler, DrawsValidContactSamplesIntoSe3States) {
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker([](const ob::State*) { return true; });
   si->setup();
-  SampleRequest request;
+  SampleOptions request;
   request.cf = e.cf;
   request.seed_X_BA = e.seed_X_BA;
   auto sampler = MakeContactValidStateSampler(si.get(), *e.pair, request, 3);
@@ -67,7 +67,7 @@ TEST(MakeContactValidStateSampler, RejectsOtherStateSpaces) {
   space->setBounds(-1, 1);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   const std::vector<PaperExample> examples = PaperTable2Examples(CFPLAN_DATA_DIR);
-  SampleRequest request;
+  SampleOptions request;
   request.cf = examples[0].cf;
   CFPLAN_EXPECT_THROWS_MESSAGE(
       MakeContactValidStateSampler(si.get(), *examples[0].pair, request, 1), "SE3StateSpace");

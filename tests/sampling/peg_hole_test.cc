@@ -22,7 +22,7 @@ void ExpectScenarioSamplesValid(const std::string& name, const Eigen::Vector3d& 
   const ContactFormation cf = Identify(pair, seed).cf;
   ASSERT_EQ(cf.size(), expected_pcs) << name << ": " << cf.ToString();
   ASSERT_TRUE(CheckConfiguration(pair, cf, seed).valid) << name << ": " << cf.ToString();
-  SampleRequest request;
+  SampleOptions request;
   request.cf = cf;
   request.seed_X_BA = seed;
   request.count = sampling_testing::SamplingTestCount();

@@ -1,4 +1,4 @@
-// Sampling in chains on threads (SampleRequest::chain_length, ::threads): the samples depend on
+// Sampling in chains on threads (SampleOptions::chain_length, ::threads): the samples depend on
 // the seed and the chain length, never on the thread count; each chain is the documented stream
 // started from the seed pose; every sample is judged by identification.
 
@@ -26,7 +26,7 @@ bool SamePoses(const std::vector<Eigen::Isometry3d>& a, const std::vector<Eigen:
 
 SampleResult Draw(const PaperExample& e, SampleStrategy strategy, int count, int chain_length,
                   int threads, std::uint64_t seed) {
-  SampleRequest request;
+  SampleOptions request;
   request.cf = e.cf;
   request.seed_X_BA = e.seed_X_BA;
   request.count = count;
@@ -91,7 +91,7 @@ TEST_F(SampleChains, EachChainIsItsOwnStreamFromTheSeedPose) {
   const std::uint64_t base = caller();
   for (int c = 0; c < 3; ++c) {
     const int length = c < 2 ? 20 : 5;
-    SampleRequest request;
+    SampleOptions request;
     request.cf = e.cf;
     request.seed_X_BA = e.seed_X_BA;
     request.count = length;

@@ -37,7 +37,7 @@ class SinglePcTest : public ::testing::Test {
     ASSERT_TRUE(CheckConfiguration(pair_, cf, seed).valid)
         << "seed of " << cf.ToString() << " is not valid: identified '"
         << CheckConfiguration(pair_, cf, seed).identified.cf.ToString() << "'";
-    SampleRequest request;
+    SampleOptions request;
     request.cf = cf;
     request.seed_X_BA = seed;
     request.count = sampling_testing::SamplingTestCount();

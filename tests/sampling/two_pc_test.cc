@@ -54,7 +54,7 @@ void ExpectKindSamplesValid(const ContactPair& pair, const Eigen::Isometry3d& se
   (void)expected_dof;
   for (SampleStrategy strategy :
        {SampleStrategy::kDirect, SampleStrategy::kResample, SampleStrategy::kConverge}) {
-    SampleRequest request;
+    SampleOptions request;
     request.cf = cf;
     request.seed_X_BA = seed;
     request.count = sampling_testing::SamplingTestCount() / 3;
@@ -230,7 +230,7 @@ namespace {
 TEST(SampleContacts, UncheckedDirectSamplesAreValidOnTable2Examples) {
   for (const bool verify : {false, true}) {
     for (const PaperExample& e : PaperTable2Examples(CFPLAN_DATA_DIR)) {
-      SampleRequest request;
+      SampleOptions request;
       request.cf = e.cf;
       request.seed_X_BA = e.seed_X_BA;
       request.count = sampling_testing::SamplingTestCount(3000);

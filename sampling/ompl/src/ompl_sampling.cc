@@ -34,7 +34,7 @@ void ToSe3(const Eigen::Isometry3d& X, ob::State* state) {
 class ContactValidStateSampler final : public ob::ValidStateSampler {
  public:
   ContactValidStateSampler(const ob::SpaceInformation* si, const ContactPair& pair,
-                           const SampleRequest& request, std::uint64_t seed)
+                           const SampleOptions& request, std::uint64_t seed)
       : ob::ValidStateSampler(si), pair_(pair), request_(request), rng_(seed),
         last_(request.seed_X_BA) {
     name_ = "cfplan_contact";
@@ -61,7 +61,7 @@ class ContactValidStateSampler final : public ob::ValidStateSampler {
   }
 
   const ContactPair& pair_;
-  SampleRequest request_;
+  SampleOptions request_;
   RandomGenerator rng_;
   Eigen::Isometry3d last_;
 };
@@ -70,7 +70,7 @@ class ContactValidStateSampler final : public ob::ValidStateSampler {
 
 std::shared_ptr<ob::ValidStateSampler> MakeContactValidStateSampler(const ob::SpaceInformation* si,
                                                                     const ContactPair& pair,
-                                                                    const SampleRequest& request,
+                                                                    const SampleOptions& request,
                                                                     std::uint64_t seed) {
   CFPLAN_THROW_UNLESS(
       si != nullptr && dynamic_cast<const ob::SE3StateSpace*>(si->getStateSpace().get()),

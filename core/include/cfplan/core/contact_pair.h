@@ -11,12 +11,13 @@
 namespace cfplan {
 
 /// Options for building a ContactPair.
-struct ContactPairParams {
+struct ContactPairOptions {
   /// Contact length tolerance relative to the larger bounding-box diagonal of A and B.
   double relative_contact_tolerance = kDefaultRelativeContactTolerance;
   /// Angular tolerance [rad].
   double angular_tolerance = kDefaultAngularTolerance;
 };
+using ContactPairParams [[deprecated("use ContactPairOptions")]] = ContactPairOptions;
 
 /// A moving polyhedron A and a fixed polyhedron B. Every query takes the pose X_BA of A in B and
 /// evaluates geometry in B's frame. Move-only (it owns collision acceleration structures).
@@ -24,7 +25,7 @@ class ContactPair {
  public:
   /// @param moving part A, in its own frame.
   /// @param fixed part B, in its own frame (the world frame of every query).
-  ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairParams& params = {});
+  ContactPair(Polyhedron moving, Polyhedron fixed, const ContactPairOptions& options = {});
   ~ContactPair();
   ContactPair(ContactPair&&) noexcept;
   ContactPair& operator=(ContactPair&&) noexcept;

@@ -16,7 +16,7 @@
 namespace cfplan {
 
 /// Options for mesh import.
-struct ImportParams {
+struct ImportOptions {
   /// Weld and coplanarity tolerance relative to the mesh's bounding-box diagonal.
   double relative_tolerance = kDefaultRelativeImportTolerance;
   /// Uniform scale applied to every coordinate (unit conversion), > 0.
@@ -29,6 +29,7 @@ struct ImportParams {
   /// triangles of OBJ text): a guard against reading a wrong path (a disk image, a log) whole.
   std::uint64_t max_file_bytes = std::uint64_t{256} << 20;
 };
+using ImportParams [[deprecated("use ImportOptions")]] = ImportOptions;
 
 /// Loads a mesh file into a Polyhedron: welds vertices, groups triangles by supporting plane,
 /// merges each group into faces (non-convex, with holes; T-junctions do not matter), fits one
@@ -61,7 +62,7 @@ struct ImportParams {
 ///         than `max_file_bytes`, empty, truncated, of unknown format, malformed (a count, number
 ///         or index that is wrong or out of range, a non-finite or overflowing coordinate), not
 ///         closed, not manifold, self-intersecting, zero-area faces, fewer than four vertices.
-Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params = {});
+Polyhedron LoadPolyhedron(const std::string& path, const ImportOptions& options = {});
 
 /// The same from a triangle soup already in memory (`max_file_bytes` does not apply).
 /// @param points vertex positions; @param triangles index triples into `points`, each
@@ -70,6 +71,6 @@ Polyhedron LoadPolyhedron(const std::string& path, const ImportParams& params = 
 /// @throws InputError naming `name`, as LoadPolyhedron.
 Polyhedron PolyhedronFromTriangles(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<std::array<int, 3>>& triangles,
-                                   const std::string& name, const ImportParams& params = {});
+                                   const std::string& name, const ImportOptions& options = {});
 
 }  // namespace cfplan

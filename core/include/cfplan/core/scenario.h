@@ -118,25 +118,26 @@ struct Scenario {
   /// `tolerance.angle`: angular tolerance [rad], > 0.
   double angular_tolerance = kDefaultAngularTolerance;
   /// Size limit of each mesh file [bytes] applied by ScenarioContactPair (from
-  /// ScenarioLoadParams; not a key of the file).
-  std::uint64_t max_mesh_file_bytes = ImportParams{}.max_file_bytes;
+  /// ScenarioLoadOptions; not a key of the file).
+  std::uint64_t max_mesh_file_bytes = ImportOptions{}.max_file_bytes;
 };
 
 /// Resource limits of LoadScenario.
-struct ScenarioLoadParams {
+struct ScenarioLoadOptions {
   /// Largest scenario file accepted [bytes].
   std::uint64_t max_file_bytes = kDefaultMaxScenarioFileBytes;
-  /// Largest mesh file accepted [bytes] (ImportParams::max_file_bytes of both parts).
-  std::uint64_t max_mesh_file_bytes = ImportParams{}.max_file_bytes;
+  /// Largest mesh file accepted [bytes] (ImportOptions::max_file_bytes of both parts).
+  std::uint64_t max_mesh_file_bytes = ImportOptions{}.max_file_bytes;
 };
+using ScenarioLoadParams [[deprecated("use ScenarioLoadOptions")]] = ScenarioLoadOptions;
 
 /// Loads and validates a scenario file. Mesh files must exist (they are not imported here).
 /// @throws InputError naming the file, line and key path for an unreadable file (not a regular
-///         file, larger than `params.max_file_bytes`), a YAML syntax error, more than one
+///         file, larger than `options.max_file_bytes`), a YAML syntax error, more than one
 ///         document, an unknown, duplicate or missing key, a wrong type, a bad pose (length,
 ///         non-numeric, non-finite, non-unit quaternion), a tolerance or scale out of range, a
 ///         missing mesh file or a malformed CF.
-Scenario LoadScenario(const std::string& path, const ScenarioLoadParams& params = {});
+Scenario LoadScenario(const std::string& path, const ScenarioLoadOptions& options = {});
 
 /// The same from YAML text. @param path names the text in messages; relative mesh paths are
 /// resolved against its directory.

@@ -185,10 +185,10 @@ struct GraphOptions {
   double tighten_distance = 1.0;
   /// How seeds are constructed, and the random search after a construction failed (its
   /// parent_samples is ignored: the starts above are used).
-  SeedConstructionParams construction;
+  SeedConstructionOptions construction;
   SeedSearchOptions seed_search{0, 6, 1e-3, 0.2, true};  // no samples, 6 tries per start, global
   /// How new seeds are pushed inside their CF.
-  SeedMarginParams margin;
+  SeedMarginOptions margin;
   /// A new CF is kept only when its seed, pushed inside it, keeps this many contact tolerances
   /// from every contact not in the CF (GuardedMotions::NearestOtherContact) and its line and
   /// plane PCs' regions are at least this long / wide (TouchingRegion: a region thinner than that

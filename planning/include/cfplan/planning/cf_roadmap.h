@@ -34,7 +34,7 @@ struct RoadmapOptions {
   int max_samples = 96;
   /// Nearest neighbours each new node is joined to by a candidate edge (k of k-PRM), >= 1.
   int neighbours = 8;
-  /// Sampler tries per sample (SampleRequest::max_tries_per_sample), >= 1.
+  /// Sampler tries per sample (SampleOptions::max_tries_per_sample), >= 1.
   int max_tries_per_sample = 200;
   /// Local paths of the edges (resolution, global validity).
   CompliantPathOptions path;

@@ -76,7 +76,7 @@ std::string SampleStrategyName(SampleStrategy strategy);
 SampleStrategy ParseSampleStrategy(const std::string& text);
 
 /// What to sample.
-struct SampleRequest {
+struct SampleOptions {
   /// The CF to sample; at least one PC.
   ContactFormation cf;
   /// Seed configuration: pose of A in B; must be a valid configuration of `cf`.
@@ -116,6 +116,7 @@ struct SampleRequest {
   /// Threads drawing chains at once, >= 0; 0: every core. With one chain, one thread draws.
   int threads = 1;
 };
+using SampleRequest [[deprecated("use SampleOptions")]] = SampleOptions;
 
 /// Outcome of a sampling request.
 enum class SampleStatus {
@@ -160,13 +161,13 @@ struct SampleResult {
 /// Draws `request.count` valid configurations of `request.cf` from `request.seed_X_BA`, in
 /// chains of `request.chain_length` on `request.threads` threads.
 /// @param pair the parts A (moving) and B (fixed).
-/// @param request what to sample; see SampleRequest.
+/// @param request what to sample; see SampleOptions.
 /// @param rng the only source of randomness; the same seed gives the same samples.
 /// @throws InputError when the request is malformed (empty CF, element index out of range,
 ///         count < 0, k outside (0, 1), budget < 1, chain length or threads < 0, seed pose not
 ///         rigid).
 /// @returns the samples; "seed invalid" and "budget exhausted" are statuses, not exceptions.
-SampleResult SampleContacts(const ContactPair& pair, const SampleRequest& request,
+SampleResult SampleContacts(const ContactPair& pair, const SampleOptions& request,
                             RandomGenerator& rng);
 
 }  // namespace cfplan

@@ -98,7 +98,7 @@ struct ContactClearance {
 };
 
 /// Options of FreeMotions.
-struct FreeMotionParams {
+struct FreeMotionOptions {
   /// Besides the free-translation basis (both senses), propose the free part of each face normal
   /// of B (toward the face) and of A (away from the face), when at least this fraction of the
   /// normal is free (dimensionless, in (0, 1]).
@@ -107,6 +107,7 @@ struct FreeMotionParams {
   /// directions at point contacts, lines through two point contacts).
   bool rotations = true;
 };
+using FreeMotionParams [[deprecated("use FreeMotionOptions")]] = FreeMotionOptions;
 
 /// The guarded motions of one pair: the sampler's exact contact-event searches with the element
 /// tables built once. Every method is const and safe to call from several threads at once.
@@ -128,7 +129,7 @@ class GuardedMotions {
   /// directions closer than the angular tolerance are listed once.
   /// @returns none when a PC of `cf` does not touch at X_BA.
   std::vector<RigidMotion> FreeMotions(const ContactFormation& cf, const Eigen::Isometry3d& X_BA,
-                                       const FreeMotionParams& params = {}) const;
+                                       const FreeMotionOptions& options = {}) const;
 
   /// The axis point for a rotation about unit direction r_B that keeps every PC of `cf` at X_BA
   /// exactly: on the line through every point contact, along every line contact, with planes

@@ -84,7 +84,7 @@ enum class ConstructionOutcome {
 const char* ConstructionOutcomeName(ConstructionOutcome outcome);
 
 /// Options of ConstructNeighbourSeed.
-struct SeedConstructionParams {
+struct SeedConstructionOptions {
   /// Largest rotation [rad] and translation (times A's bounding-box diagonal) of the separating
   /// motion; the motion goes half way to the next contact event, at most this far.
   double max_rotation = 0.8;
@@ -94,6 +94,8 @@ struct SeedConstructionParams {
   /// Require global validity (no overlap anywhere) of the constructed seed.
   bool globally_valid = true;
 };
+using SeedConstructionParams [[deprecated("use SeedConstructionOptions")]] =
+    SeedConstructionOptions;
 
 /// A constructed seed, or why there is none.
 struct ConstructedSeed {
@@ -113,7 +115,7 @@ struct ConstructedSeed {
 /// the pivot about the vertex or crossing point that stays for e-f -> v-f / e-e-c and f-e -> f-v
 /// / e-e-c, the translation or rotation that keeps the remaining PCs for a dropped PC. The
 /// motion goes half way to its next contact event (exact event search), at most
-/// `params.max_rotation` / `max_translation`; its end, projected onto `target`'s contact
+/// `options.max_rotation` / `max_translation`; its end, projected onto `target`'s contact
 /// equations, is judged by CheckConfiguration.
 /// @param X_parent a valid configuration of `parent`.
 /// @throws InputError when an element does not exist.
@@ -121,10 +123,10 @@ ConstructedSeed ConstructNeighbourSeed(const GuardedMotions& motions,
                                        const ContactFormation& parent,
                                        const Eigen::Isometry3d& X_parent,
                                        const ContactFormation& target,
-                                       const SeedConstructionParams& params = {});
+                                       const SeedConstructionOptions& options = {});
 
 /// Options of WidenSeedMargin.
-struct SeedMarginParams {
+struct SeedMarginOptions {
   /// The margin wanted, in contact tolerances: pushes stop once the nearest other contact is at
   /// least this far, > 0.
   double wanted_tolerances = 1e4;
@@ -138,6 +140,7 @@ struct SeedMarginParams {
   /// Require global validity of the widened seed.
   bool globally_valid = true;
 };
+using SeedMarginParams [[deprecated("use SeedMarginOptions")]] = SeedMarginOptions;
 
 /// A seed moved inside its CF.
 struct WidenedSeed {
@@ -154,11 +157,11 @@ struct WidenedSeed {
 /// `cf` (GuardedMotions::NearestOtherContact): along the free motion (FreeMotions) whose
 /// velocity best separates the nearest pair, half way to that motion's next contact event, while
 /// CheckConfiguration accepts the result and the margin grows; then, if still short of the
-/// wanted margin, the best of `params.samples` samples of `cf`. Deterministic for a given
+/// wanted margin, the best of `options.samples` samples of `cf`. Deterministic for a given
 /// generator state (the generator is used by the sampling only).
 /// @throws InputError when X_BA is not a valid configuration of `cf`.
 WidenedSeed WidenSeedMargin(const GuardedMotions& motions, const ContactFormation& cf,
                             const Eigen::Isometry3d& X_BA, RandomGenerator& rng,
-                            const SeedMarginParams& params = {});
+                            const SeedMarginOptions& options = {});
 
 }  // namespace cfplan

@@ -28,7 +28,7 @@ namespace cfplan {
 /// @param seed seed of the sampler's RandomGenerator.
 /// @throws InputError when the state space is not an SE3StateSpace or the request is malformed.
 std::shared_ptr<ompl::base::ValidStateSampler> MakeContactValidStateSampler(
-    const ompl::base::SpaceInformation* si, const ContactPair& pair, const SampleRequest& request,
+    const ompl::base::SpaceInformation* si, const ContactPair& pair, const SampleOptions& request,
     std::uint64_t seed);
 
 }  // namespace cfplan
