@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(cfplan VERSION 0.1.0 LANGUAGES CXX)
+project(cfplan VERSION 0.2.0 LANGUAGES CXX)
 
 # cfplan: contact-motion planning between two rigid polyhedra.
 # Modules (one library target each): core <- sampling, graph <- planning <- apps.
