@@ -44,6 +44,14 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
+# A shared build's installed binaries find the installed libraries without LD_LIBRARY_PATH: the
+# tool's RUNPATH is the way from bin/ to lib/; the libraries' is their own folder
+# (cfplan_add_module) and the Python module's the way from its folder (apps/python). Set before
+# any target is created; the build tree keeps CMake's absolute build RPATH.
+if(BUILD_SHARED_LIBS)
+  file(RELATIVE_PATH cfplan_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${cfplan_bin_to_lib}")
+endif()
 include(CfplanDependencies)
 include(CfplanModule)
 

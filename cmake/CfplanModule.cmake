@@ -6,7 +6,8 @@ function(cfplan_add_module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
   add_library(cfplan_${M_NAME} ${sources})
   add_library(cfplan::${M_NAME} ALIAS cfplan_${M_NAME})
-  set_target_properties(cfplan_${M_NAME} PROPERTIES EXPORT_NAME ${M_NAME})
+  # Installed shared libraries find one another in their own folder (ignored when static).
+  set_target_properties(cfplan_${M_NAME} PROPERTIES EXPORT_NAME ${M_NAME} INSTALL_RPATH "$ORIGIN")
   target_include_directories(cfplan_${M_NAME} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -43,7 +43,7 @@ if(NOT CFPLAN_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
             -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer
             -DWORK_DIR=${PROJECT_BINARY_DIR}/cmake_consumer
-            -DDATA_DIR=${PROJECT_SOURCE_DIR}/data
+            -DDATA_DIR=${PROJECT_SOURCE_DIR}/data -DVERSION=${PROJECT_VERSION}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/run.cmake)
   set_tests_properties(cmake_consumer PROPERTIES LABELS install TIMEOUT 600)
 endif()

@@ -21,4 +21,15 @@ target_link_libraries(cfplan_python PRIVATE cfplan_all)
 set(CFPLAN_PYTHON_INSTALL_DIR
     ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
     CACHE PATH "Where the cfplan Python module is installed (relative to the prefix)")
+if(BUILD_SHARED_LIBS)
+  # Finds the installed shared libraries from its own folder (CMakeLists.txt's install RPATH).
+  if(IS_ABSOLUTE "${CFPLAN_PYTHON_INSTALL_DIR}")
+    set(cfplan_python_dir "${CFPLAN_PYTHON_INSTALL_DIR}")
+  else()
+    set(cfplan_python_dir "${CMAKE_INSTALL_PREFIX}/${CFPLAN_PYTHON_INSTALL_DIR}")
+  endif()
+  file(RELATIVE_PATH cfplan_python_to_lib ${cfplan_python_dir} ${CMAKE_INSTALL_FULL_LIBDIR})
+  string(REGEX REPLACE "/$" "" cfplan_python_to_lib "${cfplan_python_to_lib}")
+  set_target_properties(cfplan_python PROPERTIES INSTALL_RPATH "$ORIGIN/${cfplan_python_to_lib}")
+endif()
 install(TARGETS cfplan_python LIBRARY DESTINATION ${CFPLAN_PYTHON_INSTALL_DIR})
