@@ -11,6 +11,7 @@
 #include "cfplan/core/pose.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/guarded_motion.h"
+#include "graph_tolerances.h"
 
 namespace cfplan {
 namespace {
@@ -21,7 +22,7 @@ Eigen::Vector3d RandomDirection(const std::vector<Eigen::Vector3d>& basis, Rando
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& b : basis) v += rng.Normal() * b;
     const double norm = v.norm();
-    if (norm > 1e-9) return v / norm;
+    if (norm > kRandomDirectionMinNorm) return v / norm;
   }
 }
 
