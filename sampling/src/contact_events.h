@@ -52,6 +52,7 @@ struct EventContext {
     BroadPhaseRecord() = default;
     BroadPhaseRecord(const BroadPhaseRecord& o) { *this = o; }
     BroadPhaseRecord& operator=(const BroadPhaseRecord& o) {
+      if (this == &o) return *this;
       tried = o.tried.load();
       gave_up = o.gave_up.load();
       for (int i = 0; i < 3; ++i) last_axis_A[i] = o.last_axis_A[i].load();
