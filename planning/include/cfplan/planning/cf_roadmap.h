@@ -35,7 +35,7 @@ struct RoadmapOptions {
   int max_samples = 96;
   /// Nearest neighbours each new node is joined to by a candidate edge (k of k-PRM), >= 1.
   int neighbours = 8;
-  /// Sampler tries per sample (SampleRequest::max_tries_per_sample), >= 1.
+  /// Sampler tries per sample (SampleOptions::max_tries_per_sample), >= 1.
   int max_tries_per_sample = 200;
   /// The sampler's measure. The configuration measure covers what an insertion starts from (a
   /// face overhanging a rim, a peg base half over the hole): on the cube flat on the L's floor,
