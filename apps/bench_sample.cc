@@ -165,7 +165,7 @@ class BenchSampleCommand final : public Command {
       char line[512];
       std::snprintf(line, sizeof(line),
                     "%-13s %-9s %-8s %-13s %-8s %-6s %-9d %-13d %-15s %-11s %-13s %-15s %s\n",
-                    e.name.c_str(), SampleStrategyName(row.strategy).c_str(),
+                    e.name.c_str(), SampleStrategyName(row.strategy),
                     Fixed(seconds_per_1000, 4).c_str(), Fixed(paper, 2).c_str(),
                     Fixed(paper / seconds_per_1000, 1).c_str(), Fixed(valid_fraction, 3).c_str(),
                     result.stats.convergent_iterations_max, result.stats.resamplings_max,
@@ -288,7 +288,7 @@ class BenchSampleCommand final : public Command {
                        {"valid_fraction", n > 0 ? valid / n : 0.0}});
       char line[256];
       std::snprintf(line, sizeof(line), "%-13s %-9s %-10s %-10s %-9s %-5s %s\n", e.name.c_str(),
-                    SampleStrategyName(row.strategy).c_str(), Fixed(per_1000[0], 4).c_str(),
+                    SampleStrategyName(row.strategy), Fixed(per_1000[0], 4).c_str(),
                     Fixed(per_1000[1], 4).c_str(), Fixed(speed_up, 2).c_str(), same ? "yes" : "NO",
                     Fixed(n > 0 ? valid / n : 0.0, 3).c_str());
       text << line;

@@ -210,8 +210,6 @@ nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
   return nlohmann::json(std::vector<double>(values.begin(), values.end()));
 }
 
-std::string PoseText(const Eigen::Isometry3d& X) { return PoseToText(X); }
-
 nlohmann::json ContactJson(ContactType type, const ElementRef& a, const ElementRef& b) {
   return {{"type", std::string(ContactTypeName(type))}, {"a", a.ToString()}, {"b", b.ToString()}};
 }

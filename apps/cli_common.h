@@ -104,10 +104,8 @@ void PrintToStdout(const std::string& text);
 /// names, say) are replaced by U+FFFD, so the text is always valid JSON.
 std::string JsonText(const nlohmann::json& document);
 
-/// `[x, y, z, qw, qx, qy, qz]`.
+/// `[x, y, z, qw, qx, qy, qz]` (the text form is PoseToText, cfplan/core/pose.h).
 nlohmann::json PoseJson(const Eigen::Isometry3d& X);
-/// "x,y,z,qw,qx,qy,qz" with 17 significant digits (round-trips through --pose).
-std::string PoseText(const Eigen::Isometry3d& X);
 /// `{type, a, b}` of a contact, e.g. `{"type": "f-f", "a": "f3", "b": "f1"}`.
 nlohmann::json ContactJson(ContactType type, const ElementRef& a, const ElementRef& b);
 /// `{total, t, r}`.

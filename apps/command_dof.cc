@@ -5,6 +5,7 @@
 #include "cfplan/core/dof.h"
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/validity.h"
 #include "cli_common.h"
@@ -58,7 +59,7 @@ class DofCommand final : public Command {
     document["locally_valid"] = report.locally_valid;
 
     std::ostringstream text;
-    text << "pose: " << PoseText(X_BA) << "\n"
+    text << "pose: " << PoseToText(X_BA) << "\n"
          << "cf: " << (cf.empty() ? "(none)" : cf.ToString()) << " (" << cf_source << ")\n"
          << "dof: " << DofText(dof) << "\n";
     if (!report.cf_matches) {

@@ -166,7 +166,7 @@ class GraphCommand final : public Command {
                                 : pose_.given() ? "--goal-pose"
                                 : task.goal->cf ? scenario.goal.cf_where
                                                 : scenario.path + ": goal.pose";
-      CFPLAN_THROW_UNLESS(reason.empty(), where, ": the goal pose ", PoseText(task.goal->X_BA),
+      CFPLAN_THROW_UNLESS(reason.empty(), where, ": the goal pose ", PoseToText(task.goal->X_BA),
                           " is not a valid configuration of '", goal_cf.ToString(), "': ", reason);
     }
     return task;
@@ -177,7 +177,7 @@ class GraphCommand final : public Command {
     std::ostringstream text;
     for (const PoseWalks& w : built.walks) {
       text << w.label << ": " << (w.cf.empty() ? "(no contact)" : w.cf.ToString()) << " at "
-           << PoseText(w.X_BA);
+           << PoseToText(w.X_BA);
       if (w.walks > 0) {
         text << "; guarded motions from it reached " << w.lmc.cfs.size() << " CFs (" << w.lmc.kept
              << " of " << w.lmc.motions << " motions kept, " << w.walks << " walks)";

@@ -9,6 +9,7 @@
 #include "cfplan/core/error.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
+#include "cfplan/core/pose.h"
 #include "cfplan/core/scenario.h"
 #include "cfplan/core/snap.h"
 #include "cfplan/core/validity.h"
@@ -90,7 +91,7 @@ class IdentifyCommand final : public Command {
 
     std::ostringstream text;
     if (pose.distance > 0.0) text << SnapText(pose, "");
-    text << "pose: " << PoseText(X_BA) << "\n"
+    text << "pose: " << PoseToText(X_BA) << "\n"
          << "cf: " << (identified.cf.empty() ? "(none: no contact)" : identified.cf.ToString())
          << "\n";
     for (const PrincipalContact& pc : identified.cf.pcs()) {

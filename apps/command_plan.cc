@@ -137,9 +137,9 @@ std::string PlanText(const GrowingGraphPlan& grown, const Eigen::Isometry3d& X_s
   std::ostringstream text;
   const std::string goal_cf = plan.path.back().cf.ToString();
   const std::string start_cf = plan.path.front().cf.ToString();
-  text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at " << PoseText(X_start)
-       << "\n"
-       << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseText(X_goal)
+  text << "start: " << (start_cf.empty() ? "(no contact)" : start_cf) << " at "
+       << PoseToText(X_start) << "\n"
+       << "goal: " << (goal_cf.empty() ? "(no contact)" : goal_cf) << " at " << PoseToText(X_goal)
        << "\n"
        << "graph: " << graph.graph.num_nodes() << " CFs, " << graph.graph.num_edges()
        << " edges (graph " << grown.graphs << " of growing size)\n"
@@ -300,7 +300,7 @@ class PlanCommand final : public Command {
       if (!s.state.cf || s.pose_given) continue;
       const std::string reason = InvalidConfigurationReason(pair, *s.state.cf, s.X, !local_);
       CFPLAN_THROW_UNLESS(reason.empty(), s.state.cf_where, ": '", s.state.cf->ToString(),
-                          "' is not a valid configuration at ", s.key, ".pose (", PoseText(s.X),
+                          "' is not a valid configuration at ", s.key, ".pose (", PoseToText(s.X),
                           "): ", reason);
     }
   }

@@ -109,8 +109,8 @@ class SampleCommand final : public Command {
           throw InputError("--seed-pose: " + part.message);
         if (part.status != SampleStatus::kOk) {
           std::fprintf(stderr, "cfplan: no sample (%s) after %d of %d samples: %s\n",
-                       SampleStatusName(part.status).c_str(),
-                       done + static_cast<int>(part.samples.size()), count_, part.message.c_str());
+                       SampleStatusName(part.status), done + static_cast<int>(part.samples.size()),
+                       count_, part.message.c_str());
           return kExitNoSolution;  // nothing written
         }
         writer.Add(part.samples);
@@ -180,12 +180,12 @@ class SampleCommand final : public Command {
     } else {
       request.cf = Identify(pair, request.seed_X_BA).cf;
       CFPLAN_THROW_UNLESS(!request.cf.empty(), pose_source, ": A does not touch B at ",
-                          PoseText(request.seed_X_BA), "; give a seed pose in contact or --cf");
+                          PoseToText(request.seed_X_BA), "; give a seed pose in contact or --cf");
     }
     const std::string reason =
         InvalidConfigurationReason(pair, request.cf, request.seed_X_BA, global_);
     CFPLAN_THROW_UNLESS(reason.empty(), pose_source, ": the seed pose ",
-                        PoseText(request.seed_X_BA), " is not a valid configuration of '",
+                        PoseToText(request.seed_X_BA), " is not a valid configuration of '",
                         request.cf.ToString(), "'", global_ ? " (--global)" : "", ": ", reason);
     request.strategy = ParseSampleStrategy(strategy_text_);
     request.measure = ParseSampleMeasure(measure_text_);

@@ -149,7 +149,7 @@ py::array_t<double> PyScenario::Sample(const SampleArguments& a) const {
   }
   if (result.status == SampleStatus::kSeedInvalid) throw InputError(result.message);
   if (result.status != SampleStatus::kOk) {
-    throw NoSolutionError("no samples (" + SampleStatusName(result.status) +
+    throw NoSolutionError(std::string("no samples (") + SampleStatusName(result.status) +
                           "): " + result.message);
   }
   return PosesValue(result.samples);

@@ -88,7 +88,7 @@ void CheckElementExists(const Polyhedron& P, const ElementRef& element, const ch
 
 std::string ElementRef::ToString() const { return internal::StrCat(KindLetter(kind), index); }
 
-std::string_view ContactTypeName(ContactType type) {
+const char* ContactTypeName(ContactType type) {
   switch (type) {
     case ContactType::kFaceFace: return "f-f";
     case ContactType::kFaceEdge: return "f-e";

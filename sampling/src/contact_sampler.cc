@@ -30,7 +30,7 @@ SampleMeasure ParseSampleMeasure(const std::string& text) {
                                     "' (use contact-point or configuration)"));
 }
 
-std::string SampleStrategyName(SampleStrategy strategy) {
+const char* SampleStrategyName(SampleStrategy strategy) {
   switch (strategy) {
     case SampleStrategy::kDirect: return "direct";
     case SampleStrategy::kResample: return "resample";
@@ -47,7 +47,7 @@ SampleStrategy ParseSampleStrategy(const std::string& text) {
                                     "' (use direct, resample or converge)"));
 }
 
-std::string SampleStatusName(SampleStatus status) {
+const char* SampleStatusName(SampleStatus status) {
   switch (status) {
     case SampleStatus::kOk: return "ok";
     case SampleStatus::kSeedInvalid: return "seed-invalid";

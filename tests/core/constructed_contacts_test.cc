@@ -9,6 +9,7 @@
 #include "cfplan/core/dof.h"
 #include "cfplan/core/identification.h"
 #include "cfplan/core/penetration.h"
+#include "cfplan/core/pose.h"
 #include "test_utilities/constructed_contacts.h"
 
 namespace cfplan {
@@ -16,15 +17,6 @@ namespace {
 
 using testing::ConstructedCase;
 using testing::ConstructedCaseGenerator;
-
-std::string PoseText(const Eigen::Isometry3d& X) {
-  std::ostringstream out;
-  out.precision(17);
-  const Eigen::Quaterniond q(X.linear());
-  out << X.translation().x() << "," << X.translation().y() << "," << X.translation().z() << ","
-      << q.w() << "," << q.x() << "," << q.y() << "," << q.z();
-  return out.str();
-}
 
 // The first disagreement of one case with the library, or "".
 std::string Disagreement(const ConstructedCaseGenerator& g, const ConstructedCase& c) {
@@ -60,7 +52,7 @@ TEST(ConstructedContacts, EveryCaseAgreesWithIdentificationPenetrationAndDofs) {
     ++disagreements;
     const std::string key = c.family + " d=" + std::to_string(c.displacement);
     if (failed[key]++ == 0) {
-      example[key] = generator.pair_name(c.pair) + " at " + PoseText(c.X_BA) + ": " + why;
+      example[key] = generator.pair_name(c.pair) + " at " + PoseToText(c.X_BA) + ": " + why;
     }
   }
   for (const auto& [family, n] : count) std::cout << "  " << family << ": " << n << "\n";

@@ -72,7 +72,7 @@ void ExpectKindSamplesValid(const ContactPair& pair, const Eigen::Isometry3d& se
       spread = std::max(spread, (X.translation() - seed.translation()).norm());
     EXPECT_GT(spread, 0.5) << cf.ToString() << " " << SampleStrategyName(strategy);
     std::printf("[ stats    ] %s %s: tries %lld rejections %lld conv max %d resample max %d\n",
-                cf.ToString().c_str(), SampleStrategyName(strategy).c_str(),
+                cf.ToString().c_str(), SampleStrategyName(strategy),
                 static_cast<long long>(result.stats.tries),
                 static_cast<long long>(result.stats.rejections),
                 result.stats.convergent_iterations_max, result.stats.resamplings_max);

@@ -52,7 +52,7 @@ enum class ContactType : std::uint8_t {
 enum class ContactClass : std::uint8_t { kPlane, kLine, kPoint };
 
 /// The paper's short name: "f-f", "e-f", "e-e-c", "v-v", ...
-std::string_view ContactTypeName(ContactType type);
+const char* ContactTypeName(ContactType type);
 /// True for the six non-degenerate types.
 bool IsPrincipalType(ContactType type);
 /// Plane (f-f), line (e-f, f-e) or point (v-f, f-v, e-e-c). @pre IsPrincipalType(type).

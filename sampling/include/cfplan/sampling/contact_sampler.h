@@ -71,7 +71,7 @@ const char* SampleMeasureName(SampleMeasure measure);
 SampleMeasure ParseSampleMeasure(const std::string& text);
 
 /// "direct", "resample", "converge".
-std::string SampleStrategyName(SampleStrategy strategy);
+const char* SampleStrategyName(SampleStrategy strategy);
 /// Parses "direct", "resample" or "converge". @throws InputError naming the text.
 SampleStrategy ParseSampleStrategy(const std::string& text);
 
@@ -126,7 +126,7 @@ enum class SampleStatus {
 };
 
 /// "ok", "seed-invalid", "budget-exhausted".
-std::string SampleStatusName(SampleStatus status);
+const char* SampleStatusName(SampleStatus status);
 
 /// Counters over one request.
 struct SampleStats {
