@@ -81,8 +81,8 @@ TEST(ContactFormation, WithAndWithoutKeepCanonicalOrder) {
 }
 
 TEST(ContactTypes, NamesAndClasses) {
-  EXPECT_EQ(ContactTypeName(ContactType::kEdgeEdgeCross), "e-e-c");
-  EXPECT_EQ(ContactTypeName(ContactType::kEdgeEdgeTouch), "e-e-t");
+  EXPECT_STREQ(ContactTypeName(ContactType::kEdgeEdgeCross), "e-e-c");
+  EXPECT_STREQ(ContactTypeName(ContactType::kEdgeEdgeTouch), "e-e-t");
   EXPECT_FALSE(IsPrincipalType(ContactType::kEdgeEdgeTouch));
   EXPECT_EQ(ClassOf(ContactType::kFaceEdge), ContactClass::kLine);
   EXPECT_EQ(ClassOf(ContactType::kEdgeEdgeCross), ContactClass::kPoint);
