@@ -105,12 +105,7 @@ class BenchSampleCommand final : public Command {
     std::map<const PaperExample*, OmplProjectedSampling> ompl_cache;
     for (const Row& row : rows) {
       const PaperExample& e = *row.example;
-      SampleOptions request;
-      request.cf = e.cf;
-      request.seed_X_BA = e.seed_X_BA;
-      request.count = count_;
-      request.strategy = row.strategy;
-      request.verify_direct = !unchecked_;
+      const SampleOptions request = RowRequest(row);
       RandomGenerator rng(common.seed);
       const double start = CpuSeconds();
       const SampleResult result = SampleContacts(*e.pair, request, rng);
@@ -234,6 +229,17 @@ class BenchSampleCommand final : public Command {
     return kExitSuccess;
   }
 
+  // What a Table 2 row samples: its example's CF from its seed, count_ samples, its strategy.
+  SampleOptions RowRequest(const Row& row) const {
+    SampleOptions request;
+    request.cf = row.example->cf;
+    request.seed_X_BA = row.example->seed_X_BA;
+    request.count = count_;
+    request.strategy = row.strategy;
+    request.verify_direct = !unchecked_;
+    return request;
+  }
+
   // The thread rows: wall time per 1000 samples of each Table 2 row on one thread and on
   // threads_, chains of kBenchChainLength samples; `same` compares the two sets of poses.
   int RunThreads(const CommonOptions& common, const std::vector<Row>& rows) {
@@ -247,12 +253,7 @@ class BenchSampleCommand final : public Command {
     ProgressBar progress("bench sample -j", static_cast<int>(rows.size()), common.quiet);
     for (const Row& row : rows) {
       const PaperExample& e = *row.example;
-      SampleOptions request;
-      request.cf = e.cf;
-      request.seed_X_BA = e.seed_X_BA;
-      request.count = count_;
-      request.strategy = row.strategy;
-      request.verify_direct = !unchecked_;
+      SampleOptions request = RowRequest(row);
       request.chain_length = kBenchChainLength;
       double seconds[2] = {0.0, 0.0};
       SampleResult results[2];

@@ -84,24 +84,18 @@ void RegisterScaleBenchmarks() {
     };
     std::string name = mesh.name;
     for (char& c : name) c = c == ' ' ? '_' : c;
-    benchmark::RegisterBenchmark(
-        ("BM_IdentifyScale/" + name + "/on_vertex").c_str(),
-        [get](benchmark::State& state) {
-          const cfplan::app::PartOnSlab& p = get();
-          for (auto _ : state) {
-            benchmark::DoNotOptimize(cfplan::Identify(p.pair, p.on_vertex_X_BA));
-          }
-        })
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(
-        ("BM_IdentifyScale/" + name + "/free").c_str(),
-        [get](benchmark::State& state) {
-          const cfplan::app::PartOnSlab& p = get();
-          for (auto _ : state) {
-            benchmark::DoNotOptimize(cfplan::Identify(p.pair, p.free_X_BA));
-          }
-        })
-        ->Unit(benchmark::kMicrosecond);
+    using Pose = Eigen::Isometry3d cfplan::app::PartOnSlab::*;
+    for (const auto& [label, pose] :
+         {std::pair<const char*, Pose>{"on_vertex", &cfplan::app::PartOnSlab::on_vertex_X_BA},
+          {"free", &cfplan::app::PartOnSlab::free_X_BA}}) {
+      benchmark::RegisterBenchmark(("BM_IdentifyScale/" + name + "/" + label).c_str(),
+                                   [get, pose = pose](benchmark::State& state) {
+                                     const cfplan::app::PartOnSlab& p = get();
+                                     for (auto _ : state)
+                                       benchmark::DoNotOptimize(cfplan::Identify(p.pair, p.*pose));
+                                   })
+          ->Unit(benchmark::kMicrosecond);
+    }
   }
 }
 

@@ -532,8 +532,12 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
   // Windows: every event within the window comes from a pair the broad phase lists, so the
   // nearest event on each side is certain once it lies within the window. A side it does not
   // certify needs the window out to its nearest event found (the whole turn when there is none).
-  SweptMotion swept{SweptMotion::Kind::kRotation, r_B.normalized(), c_B,
-                    FirstAngleWindow(ctx, X_BA.linear().transpose() * r_B.normalized())};
+  // The axis in A's frame keys the window remembered from the last search (broad phase only).
+  const Eigen::Vector3d axis_B = r_B.normalized();
+  const Eigen::Vector3d axis_A =
+      broad ? Eigen::Vector3d(X_BA.linear().transpose() * axis_B) : Eigen::Vector3d::Zero();
+  SweptMotion swept{SweptMotion::Kind::kRotation, axis_B, c_B,
+                    broad ? FirstAngleWindow(ctx, axis_A) : kFirstAngleWindow};
   for (;;) {
     RotationMotion motion(ctx, X_BA, r_B, c_B);
     MotionElements<RotationMotion> elements(ctx, X_BA, motion);
@@ -546,8 +550,7 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
     motion.AddCrossingAnchorEvents();
     const Interval found = motion.Result();
     if (!listed || swept.window >= kPi || (found.hi <= swept.window && found.lo >= -swept.window)) {
-      if (listed)
-        RecordAngleWindow(ctx, X_BA.linear().transpose() * swept.direction_B, swept.window);
+      if (listed) RecordAngleWindow(ctx, axis_A, swept.window);
       return found;
     }
     swept.window = std::min(kPi, std::max(found.hi, -found.lo));

@@ -66,18 +66,28 @@ int ExpectSameIntervals(EventContext ctx, const Eigen::Isometry3d& X_BA, const E
          (translation_all.strict.lo > -limit);
 }
 
+// The sampler's tables of both parts and an event context over them (no anchors, no exclusions).
+struct PairEvents {
+  explicit PairEvents(const ContactPair& pair)
+      : tables_A(sampling_internal::BuildTables(pair.moving())),
+        tables_B(sampling_internal::BuildTables(pair.fixed())) {
+    ctx.pair = &pair;
+    ctx.tables_A = &tables_A;
+    ctx.tables_B = &tables_B;
+    ctx.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
+  }
+  PairEvents(const PairEvents&) = delete;
+  PairEvents& operator=(const PairEvents&) = delete;
+  const sampling_internal::PolyhedronTables tables_A, tables_B;
+  EventContext ctx;
+};
+
 // Poses where a random vertex of A is put at a random point of B's surface, A turned at random
 // (the parts may cross elsewhere), and A's lowest vertex resting on B's top at the origin: the
 // rotations turn about the contact point. Half the searches exclude the contact's closures.
 void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uint64_t seed) {
-  const sampling_internal::PolyhedronTables tables_A =
-      sampling_internal::BuildTables(pair.moving());
-  const sampling_internal::PolyhedronTables tables_B = sampling_internal::BuildTables(pair.fixed());
-  EventContext ctx;
-  ctx.pair = &pair;
-  ctx.tables_A = &tables_A;
-  ctx.tables_B = &tables_B;
-  ctx.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
+  const PairEvents events(pair);
+  const EventContext& ctx = events.ctx;
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   RandomGenerator random(seed);
@@ -124,15 +134,9 @@ void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uin
 // top (touching, lifted or sunk by up to a twentieth of its size): every search but the first
 // starts from the window where the last one about that axis ended, whatever the pose.
 void ExpectRememberedWindowsChangeNothing(const ContactPair& pair, int poses, std::uint64_t seed) {
-  const sampling_internal::PolyhedronTables tables_A =
-      sampling_internal::BuildTables(pair.moving());
-  const sampling_internal::PolyhedronTables tables_B = sampling_internal::BuildTables(pair.fixed());
-  EventContext broad;
-  broad.pair = &pair;
-  broad.tables_A = &tables_A;
-  broad.tables_B = &tables_B;
-  broad.on_element_tol = kEventOnElementFactor * pair.tolerances().length;
-  EventContext all = broad;
+  const PairEvents events(pair);
+  EventContext broad = events.ctx;
+  EventContext all = events.ctx;
   broad.broad_phase = EventContext::BroadPhase::kAlways;
   all.broad_phase = EventContext::BroadPhase::kNever;
   const Polyhedron& A = pair.moving();
