@@ -228,6 +228,9 @@ CompliantPathResult PlanCompliantPath(const ContactPair& pair, const CompliantPa
   result.steps = metric.StepsNeeded(request.X_start, request.X_end, options.resolution);
   const ContactFormation& start_cf = request.start_cf ? *request.start_cf : request.cf;
   const ContactFormation& end_cf = request.end_cf ? *request.end_cf : request.cf;
+  // Both ends in other CFs: one waypoint at least is a configuration of C, so that the path
+  // shows, pose by pose, the CF it passes through.
+  if (start_cf != request.cf && end_cf != request.cf) result.steps = std::max(result.steps, 2);
   PathWalker walker(pair, request.cf, metric, options, &result);
 
   result.checks += 2;

@@ -99,13 +99,20 @@ int ContactPlanner::num_roadmap_nodes() const {
 
 PlanResult ContactPlanner::Plan(const ContactStateGraph& graph, const Eigen::Isometry3d& X_start,
                                 const Eigen::Isometry3d& X_goal, RandomGenerator& rng) {
+  return Plan(graph, X_start, X_goal, rng, options_.max_attempts);
+}
+
+PlanResult ContactPlanner::Plan(const ContactStateGraph& graph, const Eigen::Isometry3d& X_start,
+                                const Eigen::Isometry3d& X_goal, RandomGenerator& rng,
+                                int max_attempts) {
+  CFPLAN_THROW_UNLESS(max_attempts >= 1, "planner: max_attempts ", max_attempts, " < 1");
   const bool global = options_.roadmap.path.check_global;
   const ContactFormation start_cf = planning_internal::StateCf(pair_, X_start, "start", global);
   const ContactFormation goal_cf = planning_internal::StateCf(pair_, X_goal, "goal", global);
   const Deadline deadline(options_.time_budget_seconds);
   QueryRoadmaps roadmaps(pair_, options_.roadmap, &roadmaps_);
   PlanStats stats;
-  SequencePlanner sequences(pair_, graph, options_, &roadmaps, rng, deadline, &stats);
+  SequencePlanner sequences(pair_, graph, options_, max_attempts, &roadmaps, rng, deadline, &stats);
   planning_internal::PlannerState state{pair_, graph, options_, sequences, deadline};
   PlanResult result =
       options_.compliant

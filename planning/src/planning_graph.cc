@@ -3,6 +3,7 @@
 // of growing size until a plan is found.
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "cfplan/core/error.h"
@@ -52,6 +53,9 @@ GrowingGraphPlan PlanWithGrowingGraph(ContactPlanner& planner, const Eigen::Isom
                       graph_options.growth_factor, " < 2");
   CFPLAN_THROW_UNLESS(graph_options.graph.max_nodes >= 1, "growing graph: max_nodes ",
                       graph_options.graph.max_nodes, " < 1");
+  CFPLAN_THROW_UNLESS(
+      graph_options.attempts_per_cf >= 0.0 && std::isfinite(graph_options.attempts_per_cf),
+      "growing graph: attempts_per_cf ", graph_options.attempts_per_cf, " is not finite and >= 0");
   const bool compliant = planner.options().compliant;
   GrowingGraphPlan result;
   long long nodes = std::min(graph_options.first_nodes, graph_options.graph.max_nodes);
@@ -61,10 +65,16 @@ GrowingGraphPlan PlanWithGrowingGraph(ContactPlanner& planner, const Eigen::Isom
     result.graph = GeneratePlanningGraph(planner.pair(), X_start, X_goal, rng, options_now,
                                          compliant, planner.options().transition_candidates);
     ++result.graphs;
-    result.plan = planner.Plan(result.graph.graph, X_start, X_goal, rng);
+    const bool last = !result.graph.truncated || nodes >= graph_options.graph.max_nodes;
+    const int max_attempts = planner.options().max_attempts;
+    const double share = graph_options.attempts_per_cf * result.graph.graph.num_nodes();
+    const int attempts = last || graph_options.attempts_per_cf == 0.0
+                             ? max_attempts
+                             : static_cast<int>(std::clamp(share, 1.0, double(max_attempts)));
+    result.plan = planner.Plan(result.graph.graph, X_start, X_goal, rng, attempts);
     Logger().debug("growing graph: {} CFs: {}", result.graph.graph.num_nodes(),
                    PlanStatusName(result.plan.status));
-    if (result.plan.ok() || !result.graph.truncated || nodes >= graph_options.graph.max_nodes) {
+    if (result.plan.ok() || last) {
       return result;
     }
     nodes = std::min<long long>(nodes * graph_options.growth_factor, graph_options.graph.max_nodes);

@@ -4,6 +4,7 @@
 
 #include "cfplan/core/error.h"
 #include "cfplan/core/logging.h"
+#include "cfplan/core/projection.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "cfplan/sampling/seed_search.h"
@@ -16,10 +17,12 @@ std::pair<int, int> EdgeKey(int a, int b) { return {std::min(a, b), std::max(a, 
 }  // namespace
 
 SequencePlanner::SequencePlanner(const ContactPair& pair, const ContactStateGraph& graph,
-                                 const PlannerOptions& options, QueryRoadmaps* roadmaps,
-                                 RandomGenerator& rng, const Deadline& deadline, PlanStats* stats)
-    : pair_(pair), graph_(graph), options_(options), roadmaps_(roadmaps), rng_(rng),
-      deadline_(deadline), stats_(stats), metric_(pair) {
+                                 const PlannerOptions& options, int max_attempts,
+                                 QueryRoadmaps* roadmaps, RandomGenerator& rng,
+                                 const Deadline& deadline, PlanStats* stats)
+    : pair_(pair), graph_(graph), options_(options), max_attempts_(max_attempts),
+      roadmaps_(roadmaps), rng_(rng), deadline_(deadline), stats_(stats), metric_(pair),
+      motions_(pair) {
   for (const CfEdge& e : graph_.edges()) parent_of_[EdgeKey(e.parent, e.child)] = e.parent;
 }
 
@@ -57,7 +60,7 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const Contact
                            graph_.num_nodes(), " CFs, ", graph_.num_edges(), " edges)");
       return result;
     }
-    if (stats_->attempts >= options_.max_attempts || deadline_.Passed()) {
+    if (stats_->attempts >= max_attempts_ || deadline_.Passed()) {
       result.status = PlanStatus::kBudgetExhausted;
       result.message = internal::StrCat(
           "no plan within ", stats_->attempts, " CF sequences",
@@ -80,24 +83,53 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const Contact
       result.message = "no plan: " + last_failure;
       return result;
     }
+    Logger().debug("plan attempt {} failed: {}", stats_->attempts, last_failure);
     search.Penalise((*sequence)[failed_edge], (*sequence)[failed_edge + 1]);
     ++stats_->edges_penalised;
   }
 }
 
-bool SequencePlanner::LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
-                                 const ContactFormation& less) {
-  SeedSearchOptions search;
-  search.parent_samples = 0;
-  search.globally_valid = options_.roadmap.path.check_global;
-  const SeedSearchResult near = FindSeedNear(pair_, {T}, less, rng_, search);
-  if (!near.seed) return false;
+// True when a short path goes from T (a configuration of `more`) to X in `less`.
+bool SequencePlanner::PathInto(const Eigen::Isometry3d& T, const ContactFormation& more,
+                               const ContactFormation& less, const Eigen::Isometry3d& X) const {
   CompliantPathRequest request;
   request.cf = less;
   request.X_start = T;
   request.start_cf = more;
-  request.X_end = *near.seed;
+  request.X_end = X;
   return PlanCompliantPath(pair_, request, options_.roadmap.path).ok();
+}
+
+// Where the motion from T (a configuration of `more`) leaves `more` for `less`, if it does.
+// First the separating motion is constructed (the tilt about the edge that stays, the pivot
+// about the point that stays), two path steps long at most. When the new PC's elements are
+// apart at T, the construction first slides A, keeping `more`: then the motion leaves from the
+// slide's end, the constructed configuration projected back onto `more`. Else a configuration
+// of `less` is searched near T (the random search of the seeds). Either must be reached by a
+// short path. Measured on the AGH peg tilted on the block, seed 3: from the peg's bottom flat on
+// the block to that face on the hole's rim, the random search alone left no candidate in 902 of
+// 996 pools.
+std::optional<Eigen::Isometry3d> SequencePlanner::LeavingPoint(const Eigen::Isometry3d& T,
+                                                               const ContactFormation& more,
+                                                               const ContactFormation& less) {
+  const PathResolution& resolution = options_.roadmap.path.resolution;
+  SeedConstructionOptions construction;
+  construction.globally_valid = options_.roadmap.path.check_global;
+  construction.max_rotation = 2.0 * resolution.max_rotation_step;
+  construction.max_translation = 2.0 * resolution.max_translation_step / pair_.moving().diagonal();
+  const ConstructedSeed built = ConstructNeighbourSeed(motions_, more, T, less, construction);
+  if (built.seed) {
+    const std::optional<Eigen::Isometry3d> back =
+        ProjectOntoContactFormation(pair_, more, *built.seed);
+    const Eigen::Isometry3d& leaving = back && Valid(more, *back) ? *back : T;
+    if (PathInto(leaving, more, less, *built.seed)) return leaving;
+  }
+  SeedSearchOptions search;
+  search.parent_samples = 0;
+  search.globally_valid = options_.roadmap.path.check_global;
+  const SeedSearchResult near = FindSeedNear(pair_, {T}, less, rng_, search);
+  if (near.seed && PathInto(T, more, less, *near.seed)) return T;
+  return std::nullopt;
 }
 
 // Configurations of node `more` to try as transitions, best first: the goal when it is that CF,
@@ -121,21 +153,37 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int les
       FindSeedNear(pair_, {graph_.nodes()[less].seed_X_BA}, more_cf, rng_, search);
   if (towards.seed) pool.push_back(*towards.seed);
   const Eigen::Isometry3d& seed = graph_.nodes()[more].seed_X_BA;
-  SampleOptions request;
-  request.cf = more_cf;
-  request.seed_X_BA = seed;
-  request.count = options_.transition_candidates;
-  request.max_tries_per_sample = options_.roadmap.max_tries_per_sample;
-  request.globally_valid = options_.roadmap.path.check_global;
-  const SampleResult samples = SampleContacts(pair_, request, rng_);
+  const std::vector<Eigen::Isometry3d>& samples = TransitionSamples(more);
   std::vector<Eigen::Isometry3d> others{seed};
-  others.insert(others.end(), samples.samples.begin(), samples.samples.end());
+  others.insert(others.end(), samples.begin(), samples.end());
   std::stable_sort(others.begin(), others.end(),
                    [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
                      return metric_.Distance(current.X_BA, a) < metric_.Distance(current.X_BA, b);
                    });
   pool.insert(pool.end(), others.begin(), others.end());
   return pool;
+}
+
+// Samples of node `more`'s CF for its transition pools, kept from visit to visit: the first
+// visit draws transition_candidates, each later one adds one, up to kMaxTransitionSamples
+// times that, until the sampler falls short. Drawing them anew at every visit cost three
+// quarters of the time of the Factory tight peg tilted on the plate (perf, seed 4): the
+// two-PC CFs at the rim are narrow, and each sample took up to max_tries_per_sample tries.
+const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(int more) {
+  PooledSamples& pooled = transition_samples_[more];
+  const int wanted = pooled.samples.empty() ? options_.transition_candidates : 1;
+  const int cap = kMaxTransitionSamples * options_.transition_candidates;
+  if (pooled.exhausted || static_cast<int>(pooled.samples.size()) >= cap) return pooled.samples;
+  SampleOptions request;
+  request.cf = CfOf(more);
+  request.seed_X_BA = graph_.nodes()[more].seed_X_BA;
+  request.count = wanted;
+  request.max_tries_per_sample = options_.roadmap.max_tries_per_sample;
+  request.globally_valid = options_.roadmap.path.check_global;
+  const SampleResult drawn = SampleContacts(pair_, request, rng_);
+  pooled.samples.insert(pooled.samples.end(), drawn.samples.begin(), drawn.samples.end());
+  pooled.exhausted = static_cast<int>(drawn.samples.size()) < wanted;
+  return pooled.samples;
 }
 
 // Valid transition configurations between consecutive CFs `from` (entered at `current`) and
@@ -147,24 +195,48 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(int from, i
   std::vector<Eigen::Isometry3d> candidates;
   for (const Eigen::Isometry3d& T : TransitionPool(more, more == from ? to : from, current)) {
     if (static_cast<int>(candidates.size()) >= options_.transition_candidates) break;
-    const bool duplicate = std::any_of(candidates.begin(), candidates.end(),
-                                       [&](const Eigen::Isometry3d& c) { return SamePose(c, T); });
-    if (duplicate || !Valid(more_cf, T)) continue;
-    if (more == from && !LeavesInto(T, more_cf, CfOf(to))) continue;
-    candidates.push_back(T);
+    if (!Valid(more_cf, T)) continue;
+    const std::optional<Eigen::Isometry3d> leaving =
+        more == from ? LeavingPoint(T, more_cf, CfOf(to)) : T;
+    if (!leaving) continue;
+    const bool duplicate =
+        std::any_of(candidates.begin(), candidates.end(),
+                    [&](const Eigen::Isometry3d& c) { return SamePose(c, *leaving); });
+    if (!duplicate) candidates.push_back(*leaving);
   }
   return candidates;
 }
 
+// Where executing `sequence` resumes: its longest prefix that an earlier sequence arrived at
+// (the index of that prefix's last node and the plan so far), else its start.
+std::pair<int, SequencePlanner::Arrival> SequencePlanner::Resume(
+    const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+    const ContactFormation& start_cf) const {
+  for (int k = static_cast<int>(sequence.size()) - 1; k >= 1; --k) {
+    const auto it = arrivals_.find(std::vector<int>(sequence.begin(), sequence.begin() + k + 1));
+    if (it != arrivals_.end()) return {k, it->second};
+  }
+  Arrival start{PlanPieces{}, RoadmapEnd{X_start, start_cf}};
+  start.pieces.Begin(start_cf, X_start);
+  return {0, std::move(start)};
+}
+
 // Low level over one CF sequence; on failure sets *failed_edge to the index i of the edge
-// (sequence[i], sequence[i + 1]) to blame (-1 for none) and *why.
+// (sequence[i], sequence[i + 1]) to blame (-1 for none) and *why. Segments that an earlier
+// sequence with the same prefix planned are not planned again: each arrival is kept, and the
+// one at the failed segment's CF is dropped, so that the next sequence through that edge enters
+// the CF at a new transition configuration.
 bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
                               const ContactFormation& start_cf, PlanPieces* pieces,
                               int* failed_edge, std::string* why) {
-  pieces->Begin(start_cf, X_start);
-  RoadmapEnd current{X_start, start_cf};
+  auto [resumed, arrival] = Resume(sequence, X_start, start_cf);
+  *pieces = std::move(arrival.pieces);
+  RoadmapEnd current = arrival.current;
   const int m = static_cast<int>(sequence.size()) - 1;
-  for (int i = 0; i < m; ++i) {
+  const auto forget = [&](int i) {
+    arrivals_.erase(std::vector<int>(sequence.begin(), sequence.begin() + i + 1));
+  };
+  for (int i = resumed; i < m; ++i) {
     const int from = sequence[i];
     const int to = sequence[i + 1];
     const ContactFormation& more_cf = CfOf(parent_of_.at(EdgeKey(from, to)));
@@ -191,8 +263,10 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
       *why = internal::StrCat("segment ", i, " in ", CfOf(from).ToString(), " towards ",
                               CfOf(to).ToString(), ": ", *why);
       *failed_edge = i;
+      forget(i);
       return false;
     }
+    arrivals_[std::vector<int>(sequence.begin(), sequence.begin() + i + 2)] = {*pieces, current};
   }
   if (current.cf == goal_cf_ && SamePose(current.X_BA, goal_X_)) return true;
   ++stats_->segments_planned;
@@ -202,6 +276,7 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
     ++stats_->segments_failed;
     *why = internal::StrCat("last segment in ", CfOf(sequence[m]).ToString(), ": ", query.message);
     *failed_edge = m - 1;
+    forget(m);
     return false;
   }
   pieces->AddSegment(SegmentKind::kCompliant, CfOf(sequence[m]), query.waypoints, CfOf(sequence[m]),

@@ -4,6 +4,7 @@
 // consecutive CFs and a roadmap path inside each CF (DESIGN.md, "Planning").
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "cfplan/core/random.h"
 #include "cfplan/graph/contact_state_graph.h"
 #include "cfplan/planning/contact_planner.h"
+#include "cfplan/sampling/guarded_motion.h"
 #include "plan_pieces.h"
 
 namespace cfplan::planning_internal {
@@ -28,8 +30,8 @@ struct ContactPlan {
 class SequencePlanner {
  public:
   SequencePlanner(const ContactPair& pair, const ContactStateGraph& graph,
-                  const PlannerOptions& options, QueryRoadmaps* roadmaps, RandomGenerator& rng,
-                  const Deadline& deadline, PlanStats* stats);
+                  const PlannerOptions& options, int max_attempts, QueryRoadmaps* roadmaps,
+                  RandomGenerator& rng, const Deadline& deadline, PlanStats* stats);
 
   // From X_start (a valid configuration of start_cf) to X_goal (of goal_cf), both in contact:
   // CF sequences by A*, each executed; a failed segment penalises its edge.
@@ -41,26 +43,49 @@ class SequencePlanner {
 
  private:
   const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
-  bool LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
-                  const ContactFormation& less);
+  bool PathInto(const Eigen::Isometry3d& T, const ContactFormation& more,
+                const ContactFormation& less, const Eigen::Isometry3d& X) const;
+  std::optional<Eigen::Isometry3d> LeavingPoint(const Eigen::Isometry3d& T,
+                                                const ContactFormation& more,
+                                                const ContactFormation& less);
+  const std::vector<Eigen::Isometry3d>& TransitionSamples(int more);
   std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current);
   std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current);
   bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
                const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
                std::string* why);
 
+  // The plan so far on arriving at the last node of a sequence prefix.
+  struct Arrival {
+    PlanPieces pieces;
+    RoadmapEnd current;
+  };
+  std::pair<int, Arrival> Resume(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+                                 const ContactFormation& start_cf) const;
+
   const ContactPair& pair_;
   const ContactStateGraph& graph_;
   const PlannerOptions& options_;
+  int max_attempts_;
   QueryRoadmaps* roadmaps_;
   RandomGenerator& rng_;
   const Deadline& deadline_;
   PlanStats* stats_;
   PoseMetric metric_;
+  GuardedMotions motions_;
   std::map<std::pair<int, int>, int> parent_of_;  // the more constrained end of each graph edge
   Eigen::Isometry3d goal_X_ = Eigen::Isometry3d::Identity();
   ContactFormation goal_cf_;
   int goal_node_ = -1;
+  // Samples of a node's CF for its transition pools, and whether the sampler fell short.
+  struct PooledSamples {
+    std::vector<Eigen::Isometry3d> samples;
+    bool exhausted = false;
+  };
+  static constexpr int kMaxTransitionSamples = 4;
+  std::map<int, PooledSamples> transition_samples_;
+  // Arrivals of the sequences executed so far, by node prefix (two nodes at least).
+  std::map<std::vector<int>, Arrival> arrivals_;
 };
 
 }  // namespace cfplan::planning_internal

@@ -108,6 +108,29 @@ TEST(PlanCompliantPath, SlideEndingInTheCornerNeedsTheCornerCf) {
   EXPECT_TRUE(PlanCompliantPath(pair, leave).ok());
 }
 
+// A path of the floor CF whose two ends are in the corner CF: even a step shorter than the
+// resolution has a waypoint in between, which must be of the floor CF. Here it is not (the
+// cube slides along the wall, in the corner throughout), so the path fails there; with one
+// step it was accepted, its midpoint valid in the corner CF.
+TEST(PlanCompliantPath, BothEndsInOtherCfsNeedAWaypointOfTheCf) {
+  const ContactPair pair = CubeOnLPair();
+  const Eigen::Isometry3d X_corner = PoseAt(30, 40, 30);
+  const Eigen::Isometry3d X_along = PoseAt(30, 40.1, 30);
+  const ContactFormation floor = Identify(pair, PoseAt(50, 40, 30)).cf;
+  const ContactFormation corner = Identify(pair, X_corner).cf;
+  ASSERT_EQ(corner.size(), 2);
+  ASSERT_EQ(Identify(pair, X_along).cf, corner);
+  ASSERT_EQ(PoseMetric(pair).StepsNeeded(X_corner, X_along, DefaultPathResolution(pair)), 1);
+  const CompliantPathRequest request{floor, X_corner, corner, X_along, corner};
+  const CompliantPathResult path = PlanCompliantPath(pair, request);
+  EXPECT_EQ(path.steps, 2);
+  EXPECT_EQ(path.status, CompliantPathStatus::kInvalid) << path.message;
+  EXPECT_EQ(path.failure_index, 1) << path.message;
+  // Along the corner CF itself the same motion is a path.
+  const CompliantPathRequest in_corner{corner, X_corner, std::nullopt, X_along, std::nullopt};
+  EXPECT_TRUE(PlanCompliantPath(pair, in_corner).ok());
+}
+
 TEST(PlanCompliantPath, RejectsMalformedRequests) {
   const ContactPair pair = CubeOnLPair();
   const CompliantPathRequest empty{ContactFormation{}, PoseAt(50, 40, 30), std::nullopt,

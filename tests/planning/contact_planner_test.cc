@@ -248,6 +248,13 @@ TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   EXPECT_EQ(plan.stats.edges_penalised, 1);
   EXPECT_EQ(plan.stats.attempts, 2);
   EXPECT_EQ(plan.node_sequence, (std::vector<int>{s, m, g}));
+  // Allowed one CF sequence, the same query stops after the failed one.
+  ContactPlanner planner(pair, SmallPlanner());
+  RandomGenerator one_rng(4);
+  const PlanResult one = planner.Plan(graph, X_start, X_goal, one_rng, 1);
+  EXPECT_EQ(one.status, PlanStatus::kBudgetExhausted) << one.message;
+  EXPECT_EQ(one.stats.attempts, 1);
+  CFPLAN_EXPECT_THROWS_MESSAGE(planner.Plan(graph, X_start, X_goal, one_rng, 0), "max_attempts 0");
 }
 
 TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {
@@ -406,6 +413,12 @@ TEST(ContactPlanner, BadOptionsAreInputErrors) {
   options = PlannerOptions{};
   options.cost.failure_penalty = -2.0;
   CFPLAN_EXPECT_THROWS_MESSAGE(ContactPlanner(pair, options), "failure_penalty -2");
+  GrowingGraphOptions growing;
+  growing.attempts_per_cf = -1.0;
+  RandomGenerator rng(0);
+  CFPLAN_EXPECT_THROWS_MESSAGE(PlanWithGrowingGraph(pair, PoseAt(50, 40, 30), PoseAt(30, 40, 30),
+                                                    rng, growing, PlannerOptions{}),
+                               "attempts_per_cf -1");
 }
 
 }  // namespace

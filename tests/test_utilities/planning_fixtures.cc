@@ -82,8 +82,9 @@ std::string Judge(const ContactPair& pair, const ContactFormation& cf, const Eig
       if (mid_problem.empty()) mid_ok = true;
     }
     if (!mid_ok) {
-      return ::testing::AssertionFailure() << "midpoint of waypoints " << i - 1 << " and " << i
-                                           << " is not valid: " << mid_problem;
+      return ::testing::AssertionFailure()
+             << "midpoint of waypoints " << i - 1 << " (" << v.cf.ToString() << ") and " << i
+             << " (" << w.cf.ToString() << ") is not valid: " << mid_problem;
     }
   }
   return ::testing::AssertionSuccess();

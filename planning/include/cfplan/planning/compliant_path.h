@@ -125,7 +125,8 @@ struct CompliantPathResult {
 };
 
 /// Checks the compliant local path of `request` (DESIGN.md, "Planning"): the straight SE(3)
-/// interpolation (PoseMetric) from X_start to X_end in StepsNeeded equal steps; each
+/// interpolation (PoseMetric) from X_start to X_end in StepsNeeded equal steps (at least two
+/// when both ends are configurations of other CFs, so that one waypoint is of C); each
 /// intermediate pose is projected onto C's contact equations (ProjectOntoContactFormation) and
 /// judged by IsValidConfiguration for C. When two consecutive projected waypoints are farther
 /// apart than the resolution, the step is halved (the midpoint projected and judged) up to

@@ -156,6 +156,9 @@ class ContactPlanner {
   /// @returns the plan or a status with a message.
   PlanResult Plan(const ContactStateGraph& graph, const Eigen::Isometry3d& X_start,
                   const Eigen::Isometry3d& X_goal, RandomGenerator& rng);
+  /// As above, with at most `max_attempts` CF sequences (>= 1) instead of the options'.
+  PlanResult Plan(const ContactStateGraph& graph, const Eigen::Isometry3d& X_start,
+                  const Eigen::Isometry3d& X_goal, RandomGenerator& rng, int max_attempts);
 
   const ContactPair& pair() const { return pair_; }
   const PlannerOptions& options() const { return options_; }
@@ -195,6 +198,12 @@ struct GrowingGraphOptions {
   int growth_factor = 4;
   /// The last graph's options; its max_nodes caps every graph.
   GraphOptions graph;
+  /// CF sequences tried per CF of a graph that can still grow (at least one), before a bigger
+  /// graph is generated: a small graph's few sequences, once tens of them have failed, are
+  /// dearer to try on than growing (the AGH peg tilted on the block: 1000 sequences of the
+  /// 64-CF graph, ~9 s, before the 256-CF graph's plan). The last graph gets the planner's
+  /// max_attempts. >= 0; 0 gives every graph max_attempts.
+  double attempts_per_cf = 1.0;
 };
 
 /// A plan and the graph it was planned over.
