@@ -132,35 +132,36 @@ std::optional<Eigen::Isometry3d> SequencePlanner::LeavingPoint(const Eigen::Isom
   return std::nullopt;
 }
 
-// Configurations of node `more` to try as transitions, best first: the goal when it is that CF,
-// the current configuration when it is, one found near the current configuration, one found
-// near the seed of `less` (the other end of the edge; when it is the next CF, that is where the
-// motion leaves `more` for it: e.g. an edge on a face next to the face's boundary edge it is
-// about to cross), then the CF's seed and samples of it, nearest to the current configuration
-// first.
+// Configurations of node `more` to try as transitions, best first, in two tiers. Near: the goal
+// when it is that CF, the current configuration when it is, one found near the current
+// configuration, one found near the seed of `less` (the other end of the edge; when it is the
+// next CF, that is where the motion leaves `more` for it: e.g. an edge on a face next to the
+// face's boundary edge it is about to cross). Sampled, tried only when no near one was
+// connected: the CF's seed and samples of it, nearest to the current configuration first.
 std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int less,
-                                                               const RoadmapEnd& current) {
+                                                               const RoadmapEnd& current,
+                                                               bool sampled) {
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> pool;
-  if (more == goal_node_ && more_cf == goal_cf_) pool.push_back(goal_X_);
-  if (current.cf == more_cf) pool.push_back(current.X_BA);
-  SeedSearchOptions search;
-  search.parent_samples = 0;
-  search.globally_valid = options_.roadmap.path.check_global;
-  const SeedSearchResult near = FindSeedNear(pair_, {current.X_BA}, more_cf, rng_, search);
-  if (near.seed) pool.push_back(*near.seed);
-  const SeedSearchResult towards =
-      FindSeedNear(pair_, {graph_.nodes()[less].seed_X_BA}, more_cf, rng_, search);
-  if (towards.seed) pool.push_back(*towards.seed);
-  const Eigen::Isometry3d& seed = graph_.nodes()[more].seed_X_BA;
+  if (!sampled) {
+    if (more == goal_node_ && more_cf == goal_cf_) pool.push_back(goal_X_);
+    if (current.cf == more_cf) pool.push_back(current.X_BA);
+    SeedSearchOptions search;
+    search.parent_samples = 0;
+    search.globally_valid = options_.roadmap.path.check_global;
+    for (const Eigen::Isometry3d& X : {current.X_BA, graph_.nodes()[less].seed_X_BA}) {
+      const SeedSearchResult near = FindSeedNear(pair_, {X}, more_cf, rng_, search);
+      if (near.seed) pool.push_back(*near.seed);
+    }
+    return pool;
+  }
   const std::vector<Eigen::Isometry3d>& samples = TransitionSamples(more);
-  std::vector<Eigen::Isometry3d> others{seed};
-  others.insert(others.end(), samples.begin(), samples.end());
-  std::stable_sort(others.begin(), others.end(),
+  pool.push_back(graph_.nodes()[more].seed_X_BA);
+  pool.insert(pool.end(), samples.begin(), samples.end());
+  std::stable_sort(pool.begin(), pool.end(),
                    [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
                      return metric_.Distance(current.X_BA, a) < metric_.Distance(current.X_BA, b);
                    });
-  pool.insert(pool.end(), others.begin(), others.end());
   return pool;
 }
 
@@ -187,22 +188,28 @@ const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(int mor
 }
 
 // Valid transition configurations between consecutive CFs `from` (entered at `current`) and
-// `to`; leaving into a less constrained CF, each must be left into it by a short path.
-std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(int from, int to,
-                                                                     const RoadmapEnd& current) {
+// `to`, of one tier of the pool, not among *tried, which they join (at most
+// transition_candidates in all); leaving into a less constrained CF, each must be left into it
+// by a short path.
+std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(
+    int from, int to, const RoadmapEnd& current, bool sampled,
+    std::vector<Eigen::Isometry3d>* tried) {
   const int more = parent_of_.at(EdgeKey(from, to));
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> candidates;
-  for (const Eigen::Isometry3d& T : TransitionPool(more, more == from ? to : from, current)) {
-    if (static_cast<int>(candidates.size()) >= options_.transition_candidates) break;
+  for (const Eigen::Isometry3d& T :
+       TransitionPool(more, more == from ? to : from, current, sampled)) {
+    if (static_cast<int>(tried->size()) >= options_.transition_candidates) break;
     if (!Valid(more_cf, T)) continue;
     const std::optional<Eigen::Isometry3d> leaving =
         more == from ? LeavingPoint(T, more_cf, CfOf(to)) : T;
     if (!leaving) continue;
     const bool duplicate =
-        std::any_of(candidates.begin(), candidates.end(),
+        std::any_of(tried->begin(), tried->end(),
                     [&](const Eigen::Isometry3d& c) { return SamePose(c, *leaving); });
-    if (!duplicate) candidates.push_back(*leaving);
+    if (duplicate) continue;
+    tried->push_back(*leaving);
+    candidates.push_back(*leaving);
   }
   return candidates;
 }
@@ -243,19 +250,23 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
     ++stats_->segments_planned;
     bool found = false;
     why->clear();
-    for (const Eigen::Isometry3d& T : TransitionCandidates(from, to, current)) {
-      ++stats_->transitions_tried;
-      CfRoadmap& roadmap = roadmaps_->Get(CfOf(from), graph_.nodes()[from].seed_X_BA);
-      const RoadmapQueryResult query = roadmap.Connect(current, {T, more_cf}, rng_);
-      if (query.found) {
-        pieces->AddSegment(SegmentKind::kCompliant, CfOf(from), query.waypoints, CfOf(from),
-                           more_cf, query.node_waypoints);
-        current = {T, more_cf};
-        found = true;
-        break;
+    std::vector<Eigen::Isometry3d> tried;
+    for (const bool sampled : {false, true}) {
+      if (found || deadline_.Passed()) break;
+      for (const Eigen::Isometry3d& T : TransitionCandidates(from, to, current, sampled, &tried)) {
+        ++stats_->transitions_tried;
+        CfRoadmap& roadmap = roadmaps_->Get(CfOf(from), graph_.nodes()[from].seed_X_BA);
+        const RoadmapQueryResult query = roadmap.Connect(current, {T, more_cf}, rng_);
+        if (query.found) {
+          pieces->AddSegment(SegmentKind::kCompliant, CfOf(from), query.waypoints, CfOf(from),
+                             more_cf, query.node_waypoints);
+          current = {T, more_cf};
+          found = true;
+          break;
+        }
+        *why = query.message;
+        if (deadline_.Passed()) break;
       }
-      *why = query.message;
-      if (deadline_.Passed()) break;
     }
     if (!found) {
       ++stats_->segments_failed;

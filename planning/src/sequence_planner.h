@@ -49,8 +49,11 @@ class SequencePlanner {
                                                 const ContactFormation& more,
                                                 const ContactFormation& less);
   const std::vector<Eigen::Isometry3d>& TransitionSamples(int more);
-  std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current);
-  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current);
+  std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current,
+                                                bool sampled);
+  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current,
+                                                      bool sampled,
+                                                      std::vector<Eigen::Isometry3d>* tried);
   bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
                const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
                std::string* why);
