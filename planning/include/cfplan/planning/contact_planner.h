@@ -200,10 +200,12 @@ struct GrowingGraphOptions {
   GraphOptions graph;
   /// CF sequences tried per CF of a graph that can still grow (at least one), before a bigger
   /// graph is generated: a small graph's few sequences, once tens of them have failed, are
-  /// dearer to try on than growing (the AGH peg tilted on the block: 1000 sequences of the
-  /// 64-CF graph, ~9 s, before the 256-CF graph's plan). The last graph gets the planner's
+  /// dearer to try on than growing. The AGH peg tilted on the block tried 1000 sequences of the
+  /// 64-CF graph (~9 s) before the 256-CF graph's plan; over issue 10's tilted starts (seeds
+  /// 0-49), 0.25 gave maxima of 1.6 / 22 / 4.1 s CPU (AGH / Factory tight / blind hole) against
+  /// 2.5 / 37 / 6.2 s with 1, the other cases unchanged. The last graph gets the planner's
   /// max_attempts. >= 0; 0 gives every graph max_attempts.
-  double attempts_per_cf = 1.0;
+  double attempts_per_cf = 0.25;
 };
 
 /// A plan and the graph it was planned over.
