@@ -86,19 +86,20 @@ struct Case {
   // Replaces the scenario's start; null: the scenario's.
   Eigen::Isometry3d (*start)();
   // Seeds 0..ctest_seeds-1 run by default (ctest): all 50 of the cheapest case, 10 of those
-  // that take a second or more per plan, one or two of the costly ones; scripts/plan_sweep.sh
-  // runs all 50 of every case (CFPLAN_PLAN_SEEDS=0-49).
+  // that take a second or so per plan, five of the tilted AGH and blind-hole pegs, one or two of
+  // the Factory peg; scripts/plan_sweep.sh runs all 50 of every case (CFPLAN_PLAN_SEEDS=0-49).
+  // Cases of fewer than 10 seeds are skipped under the sanitizers.
   int ctest_seeds;
 };
 
 const Case kCases[] = {
     {"CubeFloorToCorner", "cube_on_l", nullptr, 50},
     {"AghPegOnBlock", "agh_4gon_on_block", nullptr, 10},
-    {"AghPegTiltedOnBlock", "agh_4gon_on_block", &AghTiltedStart, 1},
+    {"AghPegTiltedOnBlock", "agh_4gon_on_block", &AghTiltedStart, 5},
     {"FactoryTightBlind", "factory_8mm_tight_blind", nullptr, 2},
     {"FactoryTightBlindTilted", "factory_8mm_tight_blind", &FactoryTiltedStart, 1},
     {"BlindHolePeg", "blind_hole_peg", nullptr, 10},
-    {"BlindHolePegTilted", "blind_hole_peg", &BlindTiltedStart, 1},
+    {"BlindHolePegTilted", "blind_hole_peg", &BlindTiltedStart, 5},
 };
 
 // Test names and messages show the case's name, not its bytes.
