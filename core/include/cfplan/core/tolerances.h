@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Every named tolerance of cfplan, with its unit and meaning (STYLE.md §9). Length tolerances
-/// are relative to a model size (the larger bounding-box diagonal of the two parts) and turned
-/// into absolute lengths by `Tolerances::ForScale`.
+/// Every named tolerance of cfplan, with its unit and meaning (CONTRIBUTING.md, Conventions,
+/// "Named tolerances"). Length tolerances are relative to a model size (the larger bounding-box
+/// diagonal of the two parts) and turned into absolute lengths by `Tolerances::ForScale`.
 
 namespace cfplan {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Named constants of the planning module (STYLE.md §9), kept here rather than in
-/// core/tolerances.h because only the planner uses them.
+/// Named constants of the planning module (CONTRIBUTING.md, Conventions, "Named tolerances"),
+/// kept here rather than in core/tolerances.h because only the planner uses them.
 
 namespace cfplan {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Named tolerances of the sampling module (STYLE.md §9). Kept here rather than in
-/// core/tolerances.h because only the sampler uses them.
+/// Named tolerances of the sampling module (CONTRIBUTING.md, Conventions, "Named tolerances").
+/// Kept here rather than in core/tolerances.h because only the sampler uses them.
 
 namespace cfplan {
 
