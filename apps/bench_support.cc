@@ -75,7 +75,7 @@ std::vector<LabelledPose> IdentifyPoseSet(const ContactPair& pair, const Scenari
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   const Eigen::Vector3d n_B =
-      face_face ? B.face(FaceIndex(face_face->b.index)).n_P : Eigen::Vector3d::UnitZ();
+      face_face ? B.face(face_face->b.face()).n_P : Eigen::Vector3d::UnitZ();
   const double scale = std::max(A.diagonal(), B.diagonal());
   Eigen::Isometry3d X_free = X0;
   X_free.translation() += kFreeLiftFraction * scale * n_B;
@@ -83,7 +83,7 @@ std::vector<LabelledPose> IdentifyPoseSet(const ContactPair& pair, const Scenari
   if (!face_face) return poses;
 
   // Tilt about an edge of A's contact face that lies on B: e-f.
-  const Face& face_A = A.face(FaceIndex(face_face->a.index));
+  const Face& face_A = A.face(face_face->a.face());
   Eigen::Vector3d centroid_B = Eigen::Vector3d::Zero();
   for (VertexIndex v : face_A.loops[0]) centroid_B += X0 * A.vertex(v).p_P;
   centroid_B /= static_cast<double>(face_A.loops[0].size());
@@ -149,21 +149,21 @@ PartOnSlab MakePartOnSlab(const GeneratedMesh& mesh) {
     return X_BA;
   };
   // The imported vertex at the soup's first point.
-  int first = 0;
-  for (int i = 0; i < A.num_vertices(); ++i) {
-    if ((A.vertex(VertexIndex(i)).p_P - soup.points[0]).norm() <
-        (A.vertex(VertexIndex(first)).p_P - soup.points[0]).norm()) {
+  VertexIndex first(0);
+  for (VertexIndex i(0); i < A.num_vertices(); ++i) {
+    if ((A.vertex(i).p_P - soup.points[0]).norm() < (A.vertex(first).p_P - soup.points[0]).norm()) {
       first = i;
     }
   }
-  const Eigen::Vector3d& p0 = A.vertex(VertexIndex(first)).p_P;
+  const Eigen::Vector3d& p0 = A.vertex(first).p_P;
   const Face& face = A.face(FaceIndex(0));
-  PartOnSlab part{ContactPair(std::move(A), std::move(B)),
-                  resting(p0, p0),
-                  Eigen::Isometry3d::Identity(),
-                  Eigen::Isometry3d::Identity(),
-                  ContactFormation({{ElementRef::Vertex(first), ElementRef::Face(5)}}),
-                  ContactFormation({{ElementRef::Face(0), ElementRef::Face(5)}})};
+  PartOnSlab part{
+      ContactPair(std::move(A), std::move(B)),
+      resting(p0, p0),
+      Eigen::Isometry3d::Identity(),
+      Eigen::Isometry3d::Identity(),
+      ContactFormation({{ElementRef::Vertex(first), ElementRef::Face(FaceIndex(5))}}),
+      ContactFormation({{ElementRef::Face(FaceIndex(0)), ElementRef::Face(FaceIndex(5))}})};
   part.on_face_X_BA = resting(face.n_P, part.pair.moving().vertex(face.loops[0][0]).p_P);
   part.free_X_BA = part.on_vertex_X_BA;
   part.free_X_BA.translation().z() += 3.0 * size;

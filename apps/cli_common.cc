@@ -50,7 +50,7 @@ std::string RangeText(const RealRange& range) {
 // "by 5 (A.v3 into B.f1, at (x, y, z))": the depth and elements of a penetration.
 std::string PenetrationDetail(const Penetration& p) {
   const auto name = [](const char* part, const ElementRef& e) {
-    return e.index < 0 ? std::string(part) : std::string(part) + "." + e.ToString();
+    return !e.is_valid() ? std::string(part) : std::string(part) + "." + e.ToString();
   };
   return internal::StrCat("by ", CompactNumber(p.depth), " (", name("A", p.a), " and ",
                           name("B", p.b), ", at (", CompactNumber(p.p_B.x()), ", ",

@@ -20,7 +20,7 @@ namespace cfplan::app {
 namespace {
 
 std::string ElementName(const char* part, ElementRef e) {
-  return e.index < 0 ? std::string(part) : std::string(part) + "." + e.ToString();
+  return !e.is_valid() ? std::string(part) : std::string(part) + "." + e.ToString();
 }
 
 nlohmann::json PenetrationJson(const ContactPair& pair, const std::optional<Penetration>& p) {

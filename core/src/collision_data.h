@@ -51,8 +51,8 @@ struct TriangleMesh {
   std::vector<Eigen::AlignedBox3d> part_boxes;
   std::vector<Eigen::Vector3d> triangle_normals;
   /// triangle_edges[i][k]: the polyhedron edge that side k of triangle i (its vertex k to k + 1)
-  /// lies on, or -1 for a diagonal of the face's triangulation.
-  std::vector<std::array<int, 3>> triangle_edges;
+  /// lies on, or an invalid index for a diagonal of the face's triangulation.
+  std::vector<std::array<EdgeIndex, 3>> triangle_edges;
   /// Angle-weighted pseudonormals (Baerentzen and Aanaes, 2005) in the part's frame: of each
   /// vertex, and of each triangle side (the normalised sum of its two triangles' normals). At the
   /// point c of the surface closest to p, the sign of pseudonormal . (p - c) tells whether p is
@@ -68,11 +68,11 @@ struct TriangleMesh {
   std::vector<std::vector<FaceIndex>> vertex_stars, edge_stars, face_stars;
   const std::vector<FaceIndex>& StarFaces(const ElementRef& u) const {
     switch (u.kind) {
-      case ElementKind::kVertex: return vertex_stars[u.index];
-      case ElementKind::kEdge: return edge_stars[u.index];
+      case ElementKind::kVertex: return vertex_stars[u.vertex()];
+      case ElementKind::kEdge: return edge_stars[u.edge()];
       case ElementKind::kFace: break;
     }
-    return face_stars[u.index];
+    return face_stars[u.face()];
   }
 };
 

@@ -34,6 +34,16 @@ std::string Trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+// The element of `kind` whose index is the text form's number `index`.
+ElementRef ElementOf(ElementKind kind, int index) {
+  switch (kind) {
+    case ElementKind::kVertex: return ElementRef::Vertex(VertexIndex(index));
+    case ElementKind::kEdge: return ElementRef::Edge(EdgeIndex(index));
+    case ElementKind::kFace: return ElementRef::Face(FaceIndex(index));
+  }
+  return {};
+}
+
 // Parses "A.v3" (part 'A') into an element; `pc_text` and `cf_text` name the context in errors.
 ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P,
                         const std::string& pc_text, std::string_view cf_text) {
@@ -41,11 +51,11 @@ ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P
   const auto context = [&] { return internal::StrCat("CF '", cf_text, "': PC '", pc_text, "'"); };
   CFPLAN_THROW_UNLESS(token.size() >= 4 && token[0] == part && token[1] == '.', context(),
                       ": expected '", part, ".<v|e|f><index>', got '", token, "'");
-  ElementRef ref;
+  ElementKind kind = ElementKind::kVertex;
   switch (token[2]) {
-    case 'v': ref.kind = ElementKind::kVertex; break;
-    case 'e': ref.kind = ElementKind::kEdge; break;
-    case 'f': ref.kind = ElementKind::kFace; break;
+    case 'v': kind = ElementKind::kVertex; break;
+    case 'e': kind = ElementKind::kEdge; break;
+    case 'f': kind = ElementKind::kFace; break;
     default:
       CFPLAN_THROW_UNLESS(false, context(), ": unknown element kind '", token[2], "' in '", token,
                           "' (use v, e or f)");
@@ -56,16 +66,16 @@ ElementRef ParseElement(const std::string& token, char part, const Polyhedron* P
           std::all_of(digits.begin(), digits.end(),
                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }),
       context(), ": '", digits, "' in '", token, "' is not an element index");
-  ref.index = std::stoi(digits);
+  const int index = std::stoi(digits);
   if (P != nullptr) {
-    const int n = ElementCount(*P, ref.kind);
+    const int n = ElementCount(*P, kind);
     CFPLAN_THROW_UNLESS(
-        ref.index<n, context(), ": ", token, " is out of range: part ", part, " has ", n, " ",
-                  KindWord(ref.kind), n> 0
-            ? internal::StrCat(" (", KindLetter(ref.kind), "0..", KindLetter(ref.kind), n - 1, ")")
-            : std::string());
+        index < n, context(), ": ", token, " is out of range: part ", part, " has ", n, " ",
+        KindWord(kind),
+        (n > 0 ? internal::StrCat(" (", KindLetter(kind), "0..", KindLetter(kind), n - 1, ")")
+               : std::string()));
   }
-  return ref;
+  return ElementOf(kind, index);
 }
 
 }  // namespace
@@ -81,12 +91,12 @@ int ElementCount(const Polyhedron& P, ElementKind kind) {
 
 void CheckElementExists(const Polyhedron& P, const ElementRef& element, const char* part) {
   const int count = ElementCount(P, element.kind);
-  CFPLAN_THROW_UNLESS(element.index >= 0 && element.index < count, "element ", part, ".",
+  CFPLAN_THROW_UNLESS(element.is_valid() && element.raw_index() < count, "element ", part, ".",
                       element.ToString(), " does not exist in '", P.name(), "' (", count, " ",
                       KindWord(element.kind), ", valid indices 0..", count - 1, ")");
 }
 
-std::string ElementRef::ToString() const { return internal::StrCat(KindLetter(kind), index); }
+std::string ElementRef::ToString() const { return internal::StrCat(KindLetter(kind), index_); }
 
 const char* ContactTypeName(ContactType type) {
   switch (type) {
@@ -244,8 +254,8 @@ std::size_t std::hash<cfplan::ContactFormation>::operator()(
   std::size_t h = 0x9e3779b97f4a7c15ull;
   for (const cfplan::PrincipalContact& pc : cf.pcs()) {
     const std::size_t parts[4] = {
-        static_cast<std::size_t>(pc.a.kind), static_cast<std::size_t>(pc.a.index),
-        static_cast<std::size_t>(pc.b.kind), static_cast<std::size_t>(pc.b.index)};
+        static_cast<std::size_t>(pc.a.kind), static_cast<std::size_t>(pc.a.raw_index()),
+        static_cast<std::size_t>(pc.b.kind), static_cast<std::size_t>(pc.b.raw_index())};
     for (std::size_t p : parts) h ^= p + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
   }
   return h;

@@ -21,19 +21,19 @@ namespace {
 
 using Kind = ContactConstraint::Kind;
 
-ContactConstraint PointOfAOnFaceOfB(const Eigen::Vector3d& p_A, int face) {
+ContactConstraint PointOfAOnFaceOfB(const Eigen::Vector3d& p_A, FaceIndex face) {
   ContactConstraint c;
   c.kind = Kind::kPointOfAOnFaceOfB;
   c.point = p_A;
-  c.face = FaceIndex(face);
+  c.face = face;
   return c;
 }
 
-ContactConstraint PointOfBOnFaceOfA(const Eigen::Vector3d& p_B, int face) {
+ContactConstraint PointOfBOnFaceOfA(const Eigen::Vector3d& p_B, FaceIndex face) {
   ContactConstraint c;
   c.kind = Kind::kPointOfBOnFaceOfA;
   c.point = p_B;
-  c.face = FaceIndex(face);
+  c.face = face;
   return c;
 }
 
@@ -68,34 +68,34 @@ std::vector<ContactConstraint> ConstraintsOf(const ContactPair& pair, const Prin
   std::vector<ContactConstraint> out;
   switch (type) {
     case ContactType::kVertexFace:
-      out.push_back(PointOfAOnFaceOfB(A.vertex(VertexIndex(pc.a.index)).p_P, pc.b.index));
+      out.push_back(PointOfAOnFaceOfB(A.vertex(pc.a.vertex()).p_P, pc.b.face()));
       break;
     case ContactType::kEdgeFace: {
-      const Edge& e = A.edge(EdgeIndex(pc.a.index));
-      out.push_back(PointOfAOnFaceOfB(A.vertex(e.v0).p_P, pc.b.index));
-      out.push_back(PointOfAOnFaceOfB(A.vertex(e.v1).p_P, pc.b.index));
+      const Edge& e = A.edge(pc.a.edge());
+      out.push_back(PointOfAOnFaceOfB(A.vertex(e.v0).p_P, pc.b.face()));
+      out.push_back(PointOfAOnFaceOfB(A.vertex(e.v1).p_P, pc.b.face()));
       break;
     }
     case ContactType::kFaceFace:
       // Three corners spanning A's face (a triangle of its triangulation).
-      for (VertexIndex v : A.face(FaceIndex(pc.a.index)).triangles.front()) {
-        out.push_back(PointOfAOnFaceOfB(A.vertex(v).p_P, pc.b.index));
+      for (VertexIndex v : A.face(pc.a.face()).triangles.front()) {
+        out.push_back(PointOfAOnFaceOfB(A.vertex(v).p_P, pc.b.face()));
       }
       break;
     case ContactType::kFaceVertex:
-      out.push_back(PointOfBOnFaceOfA(B.vertex(VertexIndex(pc.b.index)).p_P, pc.a.index));
+      out.push_back(PointOfBOnFaceOfA(B.vertex(pc.b.vertex()).p_P, pc.a.face()));
       break;
     case ContactType::kFaceEdge: {
-      const Edge& e = B.edge(EdgeIndex(pc.b.index));
-      out.push_back(PointOfBOnFaceOfA(B.vertex(e.v0).p_P, pc.a.index));
-      out.push_back(PointOfBOnFaceOfA(B.vertex(e.v1).p_P, pc.a.index));
+      const Edge& e = B.edge(pc.b.edge());
+      out.push_back(PointOfBOnFaceOfA(B.vertex(e.v0).p_P, pc.a.face()));
+      out.push_back(PointOfBOnFaceOfA(B.vertex(e.v1).p_P, pc.a.face()));
       break;
     }
     case ContactType::kEdgeEdgeCross: {
       ContactConstraint c;
       c.kind = Kind::kLinesMeet;
-      c.edge_a = EdgeIndex(pc.a.index);
-      c.edge_b = EdgeIndex(pc.b.index);
+      c.edge_a = pc.a.edge();
+      c.edge_b = pc.b.edge();
       out.push_back(c);
       break;
     }
@@ -210,12 +210,12 @@ Eigen::Vector3d ContactNormal(const ContactPair& pair, const PrincipalContact& p
   switch (pc.type()) {
     case ContactType::kVertexFace:
     case ContactType::kEdgeFace:
-    case ContactType::kFaceFace: return B.face(FaceIndex(pc.b.index)).n_P;
+    case ContactType::kFaceFace: return B.face(pc.b.face()).n_P;
     case ContactType::kFaceVertex:
-    case ContactType::kFaceEdge: return -(X_BA.linear() * A.face(FaceIndex(pc.a.index)).n_P);
+    case ContactType::kFaceEdge: return -(X_BA.linear() * A.face(pc.a.face()).n_P);
     case ContactType::kEdgeEdgeCross: {
-      const Edge& ea = A.edge(EdgeIndex(pc.a.index));
-      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+      const Edge& ea = A.edge(pc.a.edge());
+      const Edge& eb = B.edge(pc.b.edge());
       const Eigen::Vector3d n = (X_BA.linear() * ea.direction_P).cross(eb.direction_P);
       const double norm = n.norm();
       if (!(norm > 0.0)) return eb.n_P;

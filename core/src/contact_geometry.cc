@@ -294,8 +294,6 @@ std::optional<ContactType> TouchContext::EdgeEdge(int eA, int eB, ContactRegion*
 std::optional<ContactType> TouchContext::Classify(ElementRef a, ElementRef b,
                                                   ContactRegion* region) const {
   using K = ElementKind;
-  const int i = a.index;
-  const int j = b.index;
   auto when = [](bool touching, ContactType type) -> std::optional<ContactType> {
     if (touching) return type;
     return std::nullopt;
@@ -303,23 +301,26 @@ std::optional<ContactType> TouchContext::Classify(ElementRef a, ElementRef b,
   switch (a.kind) {
     case K::kVertex:
       switch (b.kind) {
-        case K::kVertex: return when(VertexVertex(i, j), ContactType::kVertexVertex);
-        case K::kEdge: return when(VertexEdge(i, j), ContactType::kVertexEdge);
-        case K::kFace: return when(VertexFace(i, j, region), ContactType::kVertexFace);
+        case K::kVertex:
+          return when(VertexVertex(a.vertex(), b.vertex()), ContactType::kVertexVertex);
+        case K::kEdge: return when(VertexEdge(a.vertex(), b.edge()), ContactType::kVertexEdge);
+        case K::kFace:
+          return when(VertexFace(a.vertex(), b.face(), region), ContactType::kVertexFace);
       }
       break;
     case K::kEdge:
       switch (b.kind) {
-        case K::kVertex: return when(EdgeVertex(i, j), ContactType::kEdgeVertex);
-        case K::kEdge: return EdgeEdge(i, j, region);
-        case K::kFace: return when(EdgeFace(i, j, region), ContactType::kEdgeFace);
+        case K::kVertex: return when(EdgeVertex(a.edge(), b.vertex()), ContactType::kEdgeVertex);
+        case K::kEdge: return EdgeEdge(a.edge(), b.edge(), region);
+        case K::kFace: return when(EdgeFace(a.edge(), b.face(), region), ContactType::kEdgeFace);
       }
       break;
     case K::kFace:
       switch (b.kind) {
-        case K::kVertex: return when(FaceVertex(i, j, region), ContactType::kFaceVertex);
-        case K::kEdge: return when(FaceEdge(i, j, region), ContactType::kFaceEdge);
-        case K::kFace: return when(FaceFace(i, j, region), ContactType::kFaceFace);
+        case K::kVertex:
+          return when(FaceVertex(a.face(), b.vertex(), region), ContactType::kFaceVertex);
+        case K::kEdge: return when(FaceEdge(a.face(), b.edge(), region), ContactType::kFaceEdge);
+        case K::kFace: return when(FaceFace(a.face(), b.face(), region), ContactType::kFaceFace);
       }
       break;
   }

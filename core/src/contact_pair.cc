@@ -53,7 +53,7 @@ void AddPseudonormals(const Polyhedron& P, TriangleMesh& mesh) {
       mesh.side_pseudonormals[i][k] =
           side_sum[{std::min(a.value(), b.value()), std::max(a.value(), b.value())}].normalized();
       const EdgeIndex e = mesh.on_face_boundary[i][k] ? P.FindEdge(a, b) : EdgeIndex();
-      mesh.triangle_edges[i][k] = e.is_valid() ? e.value() : -1;
+      mesh.triangle_edges[i][k] = e.is_valid() ? e : EdgeIndex();
     }
   }
 }
@@ -93,9 +93,9 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     mesh.triangle_normals.push_back(TriangleUnitNormal(t.p_F));
   }
   AddPseudonormals(P, mesh);
-  for (int f = 0; f < P.num_faces(); ++f) {
+  for (FaceIndex f(0); f < P.num_faces(); ++f) {
     Eigen::AlignedBox3d& box = mesh.face_boxes.emplace_back();
-    for (const auto& loop : P.face(FaceIndex(f)).loops) {
+    for (const auto& loop : P.face(f).loops) {
       for (VertexIndex v : loop) box.extend(P.vertex(v).p_P);
     }
     mesh.face_stars.push_back(StarFaces(P, ElementRef::Face(f)));
@@ -104,9 +104,9 @@ TriangleMesh BuildTriangleMesh(const Polyhedron& P) {
     mesh.edge_boxes.emplace_back(P.vertex(e.v0).p_P.cwiseMin(P.vertex(e.v1).p_P),
                                  P.vertex(e.v0).p_P.cwiseMax(P.vertex(e.v1).p_P));
     mesh.edge_stars.push_back(
-        StarFaces(P, ElementRef::Edge(static_cast<int>(mesh.edge_stars.size()))));
+        StarFaces(P, ElementRef::Edge(EdgeIndex(static_cast<int>(mesh.edge_stars.size())))));
   }
-  for (int v = 0; v < P.num_vertices(); ++v) {
+  for (VertexIndex v(0); v < P.num_vertices(); ++v) {
     mesh.vertex_stars.push_back(StarFaces(P, ElementRef::Vertex(v)));
   }
   std::vector<std::array<Eigen::Vector3d, 3>> corners;

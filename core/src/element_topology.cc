@@ -23,16 +23,16 @@ bool ElementClosure::HasFace(int f) const { return Holds(faces, f); }
 ElementClosure ClosureOf(const Polyhedron& P, ElementRef e) {
   ElementClosure c;
   switch (e.kind) {
-    case ElementKind::kVertex: c.vertices.push_back(e.index); break;
+    case ElementKind::kVertex: c.vertices.push_back(e.vertex()); break;
     case ElementKind::kEdge: {
-      const Edge& edge = P.edge(EdgeIndex(e.index));
-      c.edges.push_back(e.index);
+      const Edge& edge = P.edge(e.edge());
+      c.edges.push_back(e.edge());
       c.vertices = {edge.v0.value(), edge.v1.value()};
       break;
     }
     case ElementKind::kFace: {
-      const Face& face = P.face(FaceIndex(e.index));
-      c.faces.push_back(e.index);
+      const Face& face = P.face(e.face());
+      c.faces.push_back(e.face());
       for (EdgeIndex ei : face.edges) c.edges.push_back(ei.value());
       for (const auto& loop : face.loops) {
         for (VertexIndex v : loop) c.vertices.push_back(v.value());
@@ -48,17 +48,17 @@ ElementClosure ClosureOf(const Polyhedron& P, ElementRef e) {
 bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y) {
   if (x == y) return true;
   if (y.kind == ElementKind::kEdge && x.kind == ElementKind::kVertex) {
-    const Edge& e = P.edge(EdgeIndex(y.index));
-    return e.v0.value() == x.index || e.v1.value() == x.index;
+    const Edge& e = P.edge(y.edge());
+    return e.v0 == x.vertex() || e.v1 == x.vertex();
   }
   if (y.kind == ElementKind::kFace) {
     if (x.kind == ElementKind::kEdge) {
-      const Edge& e = P.edge(EdgeIndex(x.index));
-      return e.left.value() == y.index || e.right.value() == y.index;
+      const Edge& e = P.edge(x.edge());
+      return e.left == y.face() || e.right == y.face();
     }
     if (x.kind == ElementKind::kVertex) {
-      const auto& faces = P.vertex(VertexIndex(x.index)).faces;
-      return std::find(faces.begin(), faces.end(), FaceIndex(y.index)) != faces.end();
+      const auto& faces = P.vertex(x.vertex()).faces;
+      return std::find(faces.begin(), faces.end(), y.face()) != faces.end();
     }
   }
   return false;
@@ -67,13 +67,13 @@ bool InClosure(const Polyhedron& P, ElementRef x, ElementRef y) {
 std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x) {
   std::vector<ElementRef> out = {x};
   if (x.kind == ElementKind::kVertex) {
-    const Vertex& v = P.vertex(VertexIndex(x.index));
-    for (EdgeIndex e : v.edges) out.push_back(ElementRef::Edge(e.value()));
-    for (FaceIndex f : v.faces) out.push_back(ElementRef::Face(f.value()));
+    const Vertex& v = P.vertex(x.vertex());
+    for (EdgeIndex e : v.edges) out.push_back(ElementRef::Edge(e));
+    for (FaceIndex f : v.faces) out.push_back(ElementRef::Face(f));
   } else if (x.kind == ElementKind::kEdge) {
-    const Edge& e = P.edge(EdgeIndex(x.index));
-    out.push_back(ElementRef::Face(e.left.value()));
-    out.push_back(ElementRef::Face(e.right.value()));
+    const Edge& e = P.edge(x.edge());
+    out.push_back(ElementRef::Face(e.left));
+    out.push_back(ElementRef::Face(e.right));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -82,7 +82,7 @@ std::vector<ElementRef> Cofaces(const Polyhedron& P, ElementRef x) {
 
 std::vector<FaceIndex> StarFaces(const Polyhedron& P, ElementRef e) {
   std::vector<FaceIndex> faces;
-  if (e.kind == ElementKind::kFace) faces.push_back(FaceIndex(e.index));
+  if (e.kind == ElementKind::kFace) faces.push_back(e.face());
   for (int v : ClosureOf(P, e).vertices) {
     const std::vector<FaceIndex>& incident = P.vertex(VertexIndex(v)).faces;
     faces.insert(faces.end(), incident.begin(), incident.end());

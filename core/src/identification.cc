@@ -41,7 +41,9 @@ Eigen::AlignedBox3d Grown(Eigen::AlignedBox3d box, double by) {
   return box;
 }
 
-// Distinct ids in the order added, with constant-time membership; reused across queries.
+// Distinct element indices (VertexIndex, EdgeIndex or FaceIndex) in the order added, with
+// constant-time membership; reused across queries.
+template <typename Index>
 class IdSet {
  public:
   // Empties the set for ids in [0, universe).
@@ -50,18 +52,18 @@ class IdSet {
     if (static_cast<int>(slot_.size()) < universe) slot_.resize(universe);
     ids.clear();
   }
-  void Add(int id) {
+  void Add(Index id) {
     if (!members_.Insert(id)) return;
     slot_[id] = static_cast<int>(ids.size());
     ids.push_back(id);
   }
   // The position of `id` in `ids`.
-  int Slot(int id) const {
+  int Slot(Index id) const {
     CFPLAN_DEMAND(members_.Contains(id), "element ", id, " is not in the set");
     return slot_[id];
   }
 
-  std::vector<int> ids;
+  std::vector<Index> ids;
 
  private:
   StampedSet members_;
@@ -71,14 +73,16 @@ class IdSet {
 // The elements of one part near the other at a pose, placed in B's frame, with their boxes grown
 // by the tolerance: per element its position (vertices) or box (edges, faces) and plane (faces).
 struct NearElements {
-  IdSet vertices, edges, faces;
+  IdSet<VertexIndex> vertices;
+  IdSet<EdgeIndex> edges;
+  IdSet<FaceIndex> faces;
   std::vector<Eigen::Vector3d> p_B;             // of vertices.ids[k]
   std::vector<Eigen::AlignedBox3d> edge_boxes;  // of edges.ids[k]
   std::vector<Eigen::AlignedBox3d> face_boxes;  // of faces.ids[k]
   std::vector<Eigen::Vector3d> n_B;             // of faces.ids[k]
   std::vector<double> offsets;                  // of faces.ids[k]
 
-  const Eigen::Vector3d& Position(int v) const { return p_B[vertices.Slot(v)]; }
+  const Eigen::Vector3d& Position(VertexIndex v) const { return p_B[vertices.Slot(v)]; }
 };
 
 // Finds every touching element pair of A and B at one pose that is not dominated by another
@@ -196,18 +200,18 @@ class TouchFinder {
     for (const IndexPair& pair : scratch_.near) {
       const int t = of_A ? pair.first : pair.second;
       for (VertexIndex v : mesh.triangles[t]) out.vertices.Add(v);
-      for (int e : mesh.triangle_edges[t]) {
-        if (e >= 0) out.edges.Add(e);
+      for (EdgeIndex e : mesh.triangle_edges[t]) {
+        if (e.is_valid()) out.edges.Add(e);
       }
       out.faces.Add(mesh.triangle_face[t]);
     }
     out.p_B.clear();
-    for (int v : out.vertices.ids) {
-      out.p_B.push_back(of_A ? context_.p_BvA(v) : P.vertex(VertexIndex(v)).p_P);
+    for (VertexIndex v : out.vertices.ids) {
+      out.p_B.push_back(of_A ? context_.p_BvA(v) : P.vertex(v).p_P);
     }
     out.edge_boxes.clear();
-    for (int e : out.edges.ids) {
-      const Edge& edge = P.edge(EdgeIndex(e));
+    for (EdgeIndex e : out.edges.ids) {
+      const Edge& edge = P.edge(e);
       const Eigen::Vector3d& p0 = out.Position(edge.v0);
       const Eigen::Vector3d& p1 = out.Position(edge.v1);
       const Eigen::AlignedBox3d box(p0.cwiseMin(p1), p0.cwiseMax(p1));
@@ -216,8 +220,8 @@ class TouchFinder {
     out.face_boxes.clear();
     out.n_B.clear();
     out.offsets.clear();
-    for (int f : out.faces.ids) {
-      const Face& face = P.face(FaceIndex(f));
+    for (FaceIndex f : out.faces.ids) {
+      const Face& face = P.face(f);
       const Eigen::AlignedBox3d& box_P = mesh.face_boxes[f];
       if (of_A) {  // the part-frame box, turned: a box around the turned one
         const Eigen::Matrix3d& R = context_.X_BA().linear();
@@ -276,7 +280,9 @@ class TouchFinder {
     const Polyhedron& P = first_is_A ? A_ : B_;
     for (std::size_t j = 0; j < onto.faces.ids.size(); ++j) {
       const ElementRef face = ElementRef::Face(onto.faces.ids[j]);
-      auto distance = [&](int v) { return onto.n_B[j].dot(from.Position(v)) - onto.offsets[j]; };
+      auto distance = [&](VertexIndex v) {
+        return onto.n_B[j].dot(from.Position(v)) - onto.offsets[j];
+      };
       if (kind == ElementKind::kVertex) {
         for (std::size_t i = 0; i < from.vertices.ids.size(); ++i) {
           if (std::abs(distance(from.vertices.ids[i])) > tol_ ||
@@ -288,7 +294,7 @@ class TouchFinder {
         continue;
       }
       for (std::size_t i = 0; i < from.edges.ids.size(); ++i) {
-        const Edge& e = P.edge(EdgeIndex(from.edges.ids[i]));
+        const Edge& e = P.edge(from.edges.ids[i]);
         const double d0 = distance(e.v0), d1 = distance(e.v1);
         if ((d0 > tol_ && d1 > tol_) || (d0 < -tol_ && d1 < -tol_) ||
             !from.edge_boxes[i].intersects(onto.face_boxes[j])) {

@@ -220,9 +220,9 @@ struct CrossingDepthSearch {
     std::array<Vec3, 3> placed;
     for (int k = 0; k < 3; ++k) placed[k] = q.X_BA * mesh_A.part_triangles[ta].p_F[k];
     for (int l = 0; l < 3; ++l) {
-      const int g = mesh_B.triangle_edges[tb][l];
-      if (g < 0 || B.edge(EdgeIndex(g)).convex) continue;
-      const Edge& edge_g = B.edge(EdgeIndex(g));
+      const EdgeIndex g = mesh_B.triangle_edges[tb][l];
+      if (!g.is_valid() || B.edge(g).convex) continue;
+      const Edge& edge_g = B.edge(g);
       const FaceIndex own = mesh_B.triangle_face[tb];
       const Face& behind = B.face(own);
       const Face& plane = B.face(edge_g.left == own ? edge_g.right : edge_g.left);
@@ -252,10 +252,10 @@ struct CrossingDepthSearch {
         const Vec3& x0 = placed[k];
         const Vec3& x1 = placed[(k + 1) % 3];
         const bool edge_in_plane =
-            mesh_A.triangle_edges[ta][k] >= 0 && in_plane(x0) && in_plane(x1);
+            mesh_A.triangle_edges[ta][k].is_valid() && in_plane(x0) && in_plane(x1);
         if (!whole && !edge_in_plane) continue;
         Consider(segment_depth(x0, x1),
-                 whole ? ElementRef::Face(mesh_A.triangle_face[ta].value())
+                 whole ? ElementRef::Face(mesh_A.triangle_face[ta])
                        : ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
                  ElementRef::Edge(g), x0);
       }
@@ -272,24 +272,23 @@ struct CrossingDepthSearch {
       const double tol = q.pair.tolerances().length;
       const double depth = std::min(RayDepth(mesh_B, *c, into, tol),
                                     RayDepth(mesh_A, q.X_AB * *c, q.X_AB.linear() * into, tol));
-      Consider(depth, ElementRef::Face(mesh_A.triangle_face[ta].value()),
-               ElementRef::Face(mesh_B.triangle_face[tb].value()), *c);
+      Consider(depth, ElementRef::Face(mesh_A.triangle_face[ta]),
+               ElementRef::Face(mesh_B.triangle_face[tb]), *c);
     }
     for (int k = 0; k < 3; ++k) {
       const VertexIndex v = mesh_A.triangles[ta][k];
       const Vec3 p_B = q.X_BA * A.vertex(v).p_P;
       const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, p_B);
       if (in_B.triangle >= 0) {
-        Consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Vertex(v.value()),
-                 ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), p_B);
+        Consider(DepthInside(in_B, mesh_B, q.star_B), ElementRef::Vertex(v),
+                 ElementRef::Face(mesh_B.triangle_face[in_B.triangle]), p_B);
       }
       const VertexIndex w = mesh_B.triangles[tb][k];
       const Vec3& q_B = B.vertex(w).p_P;
       const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, q.X_AB * q_B);
       if (in_A.triangle >= 0) {
         Consider(DepthInside(in_A, mesh_A, q.star_A),
-                 ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
-                 ElementRef::Vertex(w.value()), q_B);
+                 ElementRef::Face(mesh_A.triangle_face[in_A.triangle]), ElementRef::Vertex(w), q_B);
       }
     }
   }
@@ -299,7 +298,7 @@ struct CrossingDepthSearch {
     // Edges of one triangle passing behind the other: the middle of the part of the edge over
     // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
     for (int k = 0; k < 3; ++k) {
-      if (mesh_A.triangle_edges[ta][k] >= 0) {
+      if (mesh_A.triangle_edges[ta][k].is_valid()) {
         const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
         const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
         if (const std::optional<Vec3> mid =
@@ -307,10 +306,10 @@ struct CrossingDepthSearch {
           const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
           Consider(DepthInside(in_B, mesh_B, q.star_B),
                    ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
-                   ElementRef::Face(mesh_B.triangle_face[in_B.triangle].value()), *mid);
+                   ElementRef::Face(mesh_B.triangle_face[in_B.triangle]), *mid);
         }
       }
-      if (mesh_B.triangle_edges[tb][k] >= 0) {
+      if (mesh_B.triangle_edges[tb][k].is_valid()) {
         const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
         const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
         if (const std::optional<Vec3> mid =
@@ -318,7 +317,7 @@ struct CrossingDepthSearch {
                            mesh_A.triangle_normals[ta])) {
           const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
           Consider(DepthInside(in_A, mesh_A, q.star_A),
-                   ElementRef::Face(mesh_A.triangle_face[in_A.triangle].value()),
+                   ElementRef::Face(mesh_A.triangle_face[in_A.triangle]),
                    ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *mid);
         }
       }
@@ -330,14 +329,14 @@ struct CrossingDepthSearch {
     const double sin_parallel = std::sin(q.pair.tolerances().angle);
     const double tol = q.pair.tolerances().length;
     for (int k = 0; k < 3; ++k) {
-      const int ea = mesh_A.triangle_edges[ta][k];
-      if (ea < 0) continue;
-      const Edge& edge_A = A.edge(EdgeIndex(ea));
+      const EdgeIndex ea = mesh_A.triangle_edges[ta][k];
+      if (!ea.is_valid()) continue;
+      const Edge& edge_A = A.edge(ea);
       const Vec3 p0 = q.X_BA * A.vertex(edge_A.v0).p_P, p1 = q.X_BA * A.vertex(edge_A.v1).p_P;
       for (int l = 0; l < 3; ++l) {
-        const int eb = mesh_B.triangle_edges[tb][l];
-        if (eb < 0) continue;
-        const Edge& edge_B = B.edge(EdgeIndex(eb));
+        const EdgeIndex eb = mesh_B.triangle_edges[tb][l];
+        if (!eb.is_valid()) continue;
+        const Edge& edge_B = B.edge(eb);
         const Vec3& q0 = B.vertex(edge_B.v0).p_P;
         const Vec3& q1 = B.vertex(edge_B.v1).p_P;
         if ((p1 - p0).normalized().cross((q1 - q0).normalized()).norm() <= sin_parallel) continue;
@@ -507,13 +506,12 @@ std::optional<Penetration> Overlap(const ContactPair& pair, const Eigen::Isometr
     const NearestSurfacePoint n = SignedDistanceToSurface(data.fixed, *p_A);
     Logger().trace("global overlap: A inside B");
     return Penetration{-n.signed_distance, ElementRef(),
-                       ElementRef::Face(data.fixed.triangle_face[n.triangle].value()), *p_A};
+                       ElementRef::Face(data.fixed.triangle_face[n.triangle]), *p_A};
   }
   if (const std::optional<Vec3> q_B = ClearPointInside(B, I, A, X_BA, tol)) {
     const NearestSurfacePoint n = SignedDistanceToSurface(data.moving, X_AB * *q_B);
     Logger().trace("global overlap: B inside A");
-    return Penetration{-n.signed_distance,
-                       ElementRef::Face(data.moving.triangle_face[n.triangle].value()),
+    return Penetration{-n.signed_distance, ElementRef::Face(data.moving.triangle_face[n.triangle]),
                        ElementRef(), *q_B};
   }
   return std::nullopt;

@@ -50,8 +50,8 @@ class ElementLists {
   void AddTriangle(int t) {
     if (!triangles_.Insert(t)) return;
     for (const VertexIndex v : mesh_->triangles[t]) Add(0, v.value());
-    for (const int e : mesh_->triangle_edges[t]) {
-      if (e >= 0) Add(1, e);
+    for (const EdgeIndex e : mesh_->triangle_edges[t]) {
+      if (e.is_valid()) Add(1, e.value());
     }
     Add(2, mesh_->triangle_face[t].value());
   }

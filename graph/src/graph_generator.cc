@@ -232,14 +232,14 @@ class Generator {
   static std::vector<Eigen::Vector3d> ElementPoints(const Polyhedron& P, const ElementRef& e) {
     std::vector<Eigen::Vector3d> out;
     switch (e.kind) {
-      case ElementKind::kVertex: out.push_back(P.vertex(VertexIndex(e.index)).p_P); break;
+      case ElementKind::kVertex: out.push_back(P.vertex(e.vertex()).p_P); break;
       case ElementKind::kEdge: {
-        const Edge& edge = P.edge(EdgeIndex(e.index));
+        const Edge& edge = P.edge(e.edge());
         out = {P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P};
         break;
       }
       case ElementKind::kFace:
-        for (const auto& loop : P.face(FaceIndex(e.index)).loops)
+        for (const auto& loop : P.face(e.face()).loops)
           for (VertexIndex v : loop) out.push_back(P.vertex(v).p_P);
         break;
     }

@@ -11,9 +11,9 @@ namespace {
 // edge-edge PC: near a reflex edge the part fills more than a half-space about the edge, so no
 // plane through the edge (the contact plane of e-f / f-e, or the plane of both edges of e-e-c)
 // has the part on one side, and every configuration realising such a PC penetrates locally.
-std::vector<EdgeIndex> ConvexFaceEdges(const Polyhedron& P, int f) {
+std::vector<EdgeIndex> ConvexFaceEdges(const Polyhedron& P, FaceIndex f) {
   std::vector<EdgeIndex> out;
-  for (EdgeIndex e : P.face(FaceIndex(f)).edges) {
+  for (EdgeIndex e : P.face(f).edges) {
     if (P.edge(e).convex) out.push_back(e);
   }
   return out;
@@ -37,21 +37,21 @@ std::vector<PrincipalContact> TopologicalNeighbours(const Polyhedron& A, const P
   auto add = [&](ElementRef a, ElementRef b) { out.push_back(PrincipalContact{a, b}); };
   switch (pc.type()) {
     case ContactType::kFaceFace:
-      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
-      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.face())) add(ElementRef::Edge(e), pc.b);
+      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.face())) add(pc.a, ElementRef::Edge(e));
       break;
     case ContactType::kEdgeFace: {
-      const Edge& edge = A.edge(EdgeIndex(pc.a.index));
-      add(ElementRef::Vertex(edge.v0.value()), pc.b);
-      add(ElementRef::Vertex(edge.v1.value()), pc.b);
-      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.index)) add(pc.a, ElementRef::Edge(e.value()));
+      const Edge& edge = A.edge(pc.a.edge());
+      add(ElementRef::Vertex(edge.v0), pc.b);
+      add(ElementRef::Vertex(edge.v1), pc.b);
+      for (EdgeIndex e : ConvexFaceEdges(B, pc.b.face())) add(pc.a, ElementRef::Edge(e));
       break;
     }
     case ContactType::kFaceEdge: {
-      const Edge& edge = B.edge(EdgeIndex(pc.b.index));
-      add(pc.a, ElementRef::Vertex(edge.v0.value()));
-      add(pc.a, ElementRef::Vertex(edge.v1.value()));
-      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.index)) add(ElementRef::Edge(e.value()), pc.b);
+      const Edge& edge = B.edge(pc.b.edge());
+      add(pc.a, ElementRef::Vertex(edge.v0));
+      add(pc.a, ElementRef::Vertex(edge.v1));
+      for (EdgeIndex e : ConvexFaceEdges(A, pc.a.face())) add(ElementRef::Edge(e), pc.b);
       break;
     }
     default: break;  // point PCs: no principal contact of lower dimension

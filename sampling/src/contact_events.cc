@@ -65,15 +65,15 @@ class Exclusions {
 bool PointOnElement(const Polyhedron& P, const PolyhedronTables& T, const ElementRef& e,
                     const Eigen::Vector3d& p_P, double tol) {
   switch (e.kind) {
-    case ElementKind::kVertex: return (P.vertex(VertexIndex(e.index)).p_P - p_P).norm() <= tol;
+    case ElementKind::kVertex: return (P.vertex(e.vertex()).p_P - p_P).norm() <= tol;
     case ElementKind::kEdge: {
-      const Edge& edge = P.edge(EdgeIndex(e.index));
+      const Edge& edge = P.edge(e.edge());
       return DistanceToSegment(p_P, P.vertex(edge.v0).p_P, P.vertex(edge.v1).p_P) <= tol;
     }
     case ElementKind::kFace: {
-      const Face& face = P.face(FaceIndex(e.index));
+      const Face& face = P.face(e.face());
       return std::abs(face.n_P.dot(p_P) - face.offset) <= tol &&
-             PointInFace(T, e.index, p_P, tol, true);
+             PointInFace(T, e.face(), p_P, tol, true);
     }
   }
   return false;
@@ -93,9 +93,9 @@ bool OnConvexEdgeOf(const Polyhedron& P, const Closure& closure, int y, const Ei
 // Event kinds, for the anchor filter.
 bool SkipVertexAFaceB(const EventContext& ctx, int va, int fb, const Eigen::Vector3d& q_B) {
   for (const EventContext::Anchor& an : ctx.anchors) {
-    if (an.a.kind == ElementKind::kVertex && an.a.index == va) continue;  // the PC's own point
+    if (an.a.kind == ElementKind::kVertex && an.a.vertex() == va) continue;  // the PC's own point
     if (!an.closure_a.HasVertex(va)) continue;
-    if (an.b.kind == ElementKind::kFace && an.b.index == fb) continue;
+    if (an.b.kind == ElementKind::kFace && an.b.face() == fb) continue;
     if (OnConvexEdgeOf(ctx.pair->fixed(), an.closure_b, fb, q_B, ctx.on_element_tol)) return true;
   }
   return false;
@@ -103,9 +103,9 @@ bool SkipVertexAFaceB(const EventContext& ctx, int va, int fb, const Eigen::Vect
 
 bool SkipVertexBFaceA(const EventContext& ctx, int vb, int fa, const Eigen::Vector3d& q_A) {
   for (const EventContext::Anchor& an : ctx.anchors) {
-    if (an.b.kind == ElementKind::kVertex && an.b.index == vb) continue;
+    if (an.b.kind == ElementKind::kVertex && an.b.vertex() == vb) continue;
     if (!an.closure_b.HasVertex(vb)) continue;
-    if (an.a.kind == ElementKind::kFace && an.a.index == fa) continue;
+    if (an.a.kind == ElementKind::kFace && an.a.face() == fa) continue;
     if (OnConvexEdgeOf(ctx.pair->moving(), an.closure_a, fa, q_A, ctx.on_element_tol)) return true;
   }
   return false;

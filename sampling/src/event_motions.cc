@@ -50,8 +50,8 @@ void RotationMotion::AddCrossingAnchorEvents() {
   const Polyhedron& B = ctx_.pair->fixed();
   for (const EventContext::Anchor& an : ctx_.anchors) {
     if (an.a.kind != ElementKind::kEdge || an.b.kind != ElementKind::kEdge) continue;
-    const Edge& edge_a = A.edge(EdgeIndex(an.a.index));
-    const Edge& edge_b = B.edge(EdgeIndex(an.b.index));
+    const Edge& edge_a = A.edge(an.a.edge());
+    const Edge& edge_b = B.edge(an.b.edge());
     const Eigen::Vector3d u = X_BA_.linear() * edge_a.direction_P;
     // Scaled by the edges' lengths: the conditions as distances, comparable with tol.
     for (FaceIndex fb : {edge_b.left, edge_b.right}) {

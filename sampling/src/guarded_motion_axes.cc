@@ -48,9 +48,9 @@ class DirectionSet {
 };
 
 // The directions of the edges incident to the vertex of P (in P's frame, mapped by R_BP).
-void AddVertexEdges(const Polyhedron& P, int vertex, const Eigen::Matrix3d& R_BP,
+void AddVertexEdges(const Polyhedron& P, VertexIndex vertex, const Eigen::Matrix3d& R_BP,
                     const Eigen::Vector3d& n_B, DirectionSet* axes) {
-  for (EdgeIndex e : P.vertex(VertexIndex(vertex)).edges) {
+  for (EdgeIndex e : P.vertex(vertex).edges) {
     const Eigen::Vector3d d = R_BP * P.edge(e).direction_P;
     axes->Add(d);
     axes->Add(n_B.cross(d));          // in the contact plane, across the edge
@@ -73,13 +73,12 @@ void AddPcAxes(const ContactPair& pair, const PrincipalContact& pc, const Contac
     }
     case ContactClass::kPoint:
       if (pc.a.kind == ElementKind::kVertex) {
-        AddVertexEdges(pair.moving(), pc.a.index, X_BA.linear(), n, axes);
+        AddVertexEdges(pair.moving(), pc.a.vertex(), X_BA.linear(), n, axes);
       } else if (pc.b.kind == ElementKind::kVertex) {
-        AddVertexEdges(pair.fixed(), pc.b.index, I, n, axes);
+        AddVertexEdges(pair.fixed(), pc.b.vertex(), I, n, axes);
       } else {  // e-e-c: both edges and the directions across them in the contact plane
-        const Eigen::Vector3d da =
-            X_BA.linear() * pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
-        const Eigen::Vector3d db = pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
+        const Eigen::Vector3d da = X_BA.linear() * pair.moving().edge(pc.a.edge()).direction_P;
+        const Eigen::Vector3d db = pair.fixed().edge(pc.b.edge()).direction_P;
         for (const Eigen::Vector3d& d : {da, db}) {
           axes->Add(d);
           axes->Add(n.cross(d));

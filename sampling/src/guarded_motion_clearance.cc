@@ -50,9 +50,10 @@ class OwnPairs {
 // Distance from p_P to face f of P (tables in P's frame) when p's foot on the face's plane lies
 // in the face (boundary included); +infinity otherwise (the nearest point is then on the face's
 // boundary, which the edge pairs measure). *foot receives the foot.
-double DistanceToFace(const Polyhedron& P, const sampling_internal::PolyhedronTables& tables, int f,
-                      const Eigen::Vector3d& p_P, double bound, Eigen::Vector3d* foot) {
-  const Face& face = P.face(FaceIndex(f));
+double DistanceToFace(const Polyhedron& P, const sampling_internal::PolyhedronTables& tables,
+                      FaceIndex f, const Eigen::Vector3d& p_P, double bound,
+                      Eigen::Vector3d* foot) {
+  const Face& face = P.face(f);
   const double h = face.n_P.dot(p_P) - face.offset;
   if (std::abs(h) >= bound) return std::numeric_limits<double>::infinity();
   *foot = p_P - h * face.n_P;
@@ -78,8 +79,8 @@ ContactClearance GuardedMotions::NearestOtherContact(const ContactFormation& cf,
   std::vector<Eigen::Vector3d> qA(A.num_vertices());
   for (int i = 0; i < A.num_vertices(); ++i) qA[i] = X_BA * A.vertex(VertexIndex(i)).p_P;
   Eigen::Vector3d foot;
-  for (int v = 0; v < A.num_vertices(); ++v) {
-    for (int f = 0; f < B.num_faces(); ++f) {
+  for (VertexIndex v(0); v < A.num_vertices(); ++v) {
+    for (FaceIndex f(0); f < B.num_faces(); ++f) {
       if (own.VertexFace(v, f)) continue;
       const double d = DistanceToFace(B, tables_->B, f, qA[v], best.distance, &foot);
       if (d < best.distance) {
@@ -88,24 +89,23 @@ ContactClearance GuardedMotions::NearestOtherContact(const ContactFormation& cf,
     }
   }
   const Eigen::Isometry3d X_AB = X_BA.inverse();
-  for (int v = 0; v < B.num_vertices(); ++v) {
-    const Eigen::Vector3d p_A = X_AB * B.vertex(VertexIndex(v)).p_P;
-    for (int f = 0; f < A.num_faces(); ++f) {
+  for (VertexIndex v(0); v < B.num_vertices(); ++v) {
+    const Eigen::Vector3d p_A = X_AB * B.vertex(v).p_P;
+    for (FaceIndex f(0); f < A.num_faces(); ++f) {
       if (own.FaceVertex(f, v)) continue;
       const double d = DistanceToFace(A, tables_->A, f, p_A, best.distance, &foot);
       if (d < best.distance) {
-        best = {d, ElementRef::Face(f), ElementRef::Vertex(v), X_BA * foot,
-                B.vertex(VertexIndex(v)).p_P};
+        best = {d, ElementRef::Face(f), ElementRef::Vertex(v), X_BA * foot, B.vertex(v).p_P};
       }
     }
   }
-  for (int ea = 0; ea < A.num_edges(); ++ea) {
-    const Edge& edge_a = A.edge(EdgeIndex(ea));
+  for (EdgeIndex ea(0); ea < A.num_edges(); ++ea) {
+    const Edge& edge_a = A.edge(ea);
     const Eigen::Vector3d& a0 = qA[edge_a.v0.value()];
     const Eigen::Vector3d& a1 = qA[edge_a.v1.value()];
-    for (int eb = 0; eb < B.num_edges(); ++eb) {
+    for (EdgeIndex eb(0); eb < B.num_edges(); ++eb) {
       if (own.EdgeEdge(ea, eb)) continue;
-      const Edge& edge_b = B.edge(EdgeIndex(eb));
+      const Edge& edge_b = B.edge(eb);
       const SegmentClosestPoints c =
           ClosestPointsOfSegments(a0, a1, B.vertex(edge_b.v0).p_P, B.vertex(edge_b.v1).p_P);
       if (c.distance < best.distance) {

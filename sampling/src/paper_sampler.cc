@@ -195,10 +195,10 @@ std::pair<Eigen::Vector3d, double> CentreAndRadius(const Polyhedron& P,
                                                    const PolyhedronTables& tables,
                                                    const ElementRef& e) {
   if (e.kind == ElementKind::kFace) {
-    const FacePolygon& face = tables.faces[e.index];
+    const FacePolygon& face = tables.faces[e.face()];
     return {face.center_P, face.radius};
   }
-  const Edge& edge = P.edge(EdgeIndex(e.index));
+  const Edge& edge = P.edge(e.edge());
   const Eigen::Vector3d p0 = P.vertex(edge.v0).p_P, p1 = P.vertex(edge.v1).p_P;
   return {0.5 * (p0 + p1), 0.5 * (p1 - p0).norm()};
 }
@@ -223,11 +223,11 @@ Eigen::Isometry3d UniformTrans1PC(SamplerState& s, const Eigen::Isometry3d& X_BA
   Eigen::Vector3d d_B;
   if (pc.b.kind == ElementKind::kFace) {  // f-f, e-f: B's face is the base, A's element moves
     const auto [c_A, r_A] = CentreAndRadius(s.pair.moving(), s.tables_A, pc.a);
-    const Eigen::Vector3d q_B = UniformInWidenedBox(s.tables_B.faces[pc.b.index], r_A, s.rng);
+    const Eigen::Vector3d q_B = UniformInWidenedBox(s.tables_B.faces[pc.b.face()], r_A, s.rng);
     d_B = q_B - X_BA * c_A;
   } else {  // f-e: A's face is the base, B's edge is met at a point of A's widened face box
     const auto [c_B, r_B] = CentreAndRadius(s.pair.fixed(), s.tables_B, pc.b);
-    const Eigen::Vector3d q_A = UniformInWidenedBox(s.tables_A.faces[pc.a.index], r_B, s.rng);
+    const Eigen::Vector3d q_A = UniformInWidenedBox(s.tables_A.faces[pc.a.face()], r_B, s.rng);
     d_B = c_B - X_BA * q_A;
   }
   const Eigen::Vector3d n = ContactNormal(s.pair, pc, X_BA);
@@ -241,8 +241,8 @@ Eigen::Vector3d GetAxis(SamplerState& s, const Eigen::Isometry3d& X_BA, int l,
   if (l == 2) {
     switch (pc.type()) {
       case ContactType::kEdgeFace:
-        return X_BA.linear() * s.pair.moving().edge(EdgeIndex(pc.a.index)).direction_P;
-      case ContactType::kFaceEdge: return s.pair.fixed().edge(EdgeIndex(pc.b.index)).direction_P;
+        return X_BA.linear() * s.pair.moving().edge(pc.a.edge()).direction_P;
+      case ContactType::kFaceEdge: return s.pair.fixed().edge(pc.b.edge()).direction_P;
       default: return RandomOrthogonal(n, s.rng);
     }
   }

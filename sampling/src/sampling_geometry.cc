@@ -77,15 +77,15 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
 Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables& tables,
                                      const ElementRef& e, RandomGenerator& rng) {
   switch (e.kind) {
-    case ElementKind::kVertex: return P.vertex(VertexIndex(e.index)).p_P;
+    case ElementKind::kVertex: return P.vertex(e.vertex()).p_P;
     case ElementKind::kEdge: {
-      const Edge& edge = P.edge(EdgeIndex(e.index));
+      const Edge& edge = P.edge(e.edge());
       const double s = rng.Uniform01();
       return (1.0 - s) * P.vertex(edge.v0).p_P + s * P.vertex(edge.v1).p_P;
     }
     case ElementKind::kFace: {
-      const Face& face = P.face(FaceIndex(e.index));
-      const std::vector<double>& cum = tables.faces[e.index].cumulative_area;
+      const Face& face = P.face(e.face());
+      const std::vector<double>& cum = tables.faces[e.face()].cumulative_area;
       CFPLAN_DEMAND(!cum.empty(), "face without triangles");
       const double u = rng.Uniform01() * cum.back();
       const auto it = std::upper_bound(cum.begin(), cum.end(), u);
@@ -104,8 +104,8 @@ Eigen::Vector3d RandomPointOnElement(const Polyhedron& P, const PolyhedronTables
 
 namespace {
 
-Eigen::Vector3d EdgePoint(const Polyhedron& P, int e, double s) {
-  const Edge& edge = P.edge(EdgeIndex(e));
+Eigen::Vector3d EdgePoint(const Polyhedron& P, EdgeIndex e, double s) {
+  const Edge& edge = P.edge(e);
   return (1.0 - s) * P.vertex(edge.v0).p_P + s * P.vertex(edge.v1).p_P;
 }
 
@@ -114,7 +114,7 @@ Eigen::Vector3d EdgePoint(const Polyhedron& P, int e, double s) {
 std::optional<Eigen::Vector3d> RandomWitness(const Polyhedron& S, const PolyhedronTables& tables_S,
                                              const ElementRef& sample_elem,
                                              const Eigen::Isometry3d& X_BS,
-                                             const PolyhedronTables& tables_F, int face,
+                                             const PolyhedronTables& tables_F, FaceIndex face,
                                              const Eigen::Isometry3d& X_BF, double tol,
                                              RandomGenerator& rng) {
   constexpr int kWitnessTries = 64;
@@ -139,33 +139,33 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
   g.witness_found = true;
   g.n_B = ContactNormal(pair, pc, X_BA);
   switch (pc.type()) {
-    case ContactType::kVertexFace: g.p_B = X_BA * A.vertex(VertexIndex(pc.a.index)).p_P; break;
-    case ContactType::kFaceVertex: g.p_B = B.vertex(VertexIndex(pc.b.index)).p_P; break;
+    case ContactType::kVertexFace: g.p_B = X_BA * A.vertex(pc.a.vertex()).p_P; break;
+    case ContactType::kFaceVertex: g.p_B = B.vertex(pc.b.vertex()).p_P; break;
     case ContactType::kFaceFace: {
-      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
+      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.face(), I, tol, rng);
       g.witness_found = w.has_value();
-      g.p_B = w.value_or(X_BA * A.vertex(A.face(FaceIndex(pc.a.index)).loops[0][0]).p_P);
+      g.p_B = w.value_or(X_BA * A.vertex(A.face(pc.a.face()).loops[0][0]).p_P);
       break;
     }
     case ContactType::kEdgeFace: {
       g.has_line = true;
-      g.line_B = X_BA.linear() * A.edge(EdgeIndex(pc.a.index)).direction_P;
-      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.index, I, tol, rng);
+      g.line_B = X_BA.linear() * A.edge(pc.a.edge()).direction_P;
+      auto w = RandomWitness(A, tables_A, pc.a, X_BA, tables_B, pc.b.face(), I, tol, rng);
       g.witness_found = w.has_value();
-      g.p_B = w.value_or(X_BA * EdgePoint(A, pc.a.index, 0.5));
+      g.p_B = w.value_or(X_BA * EdgePoint(A, pc.a.edge(), 0.5));
       break;
     }
     case ContactType::kFaceEdge: {
       g.has_line = true;
-      g.line_B = B.edge(EdgeIndex(pc.b.index)).direction_P;
-      auto w = RandomWitness(B, tables_B, pc.b, I, tables_A, pc.a.index, X_BA, tol, rng);
+      g.line_B = B.edge(pc.b.edge()).direction_P;
+      auto w = RandomWitness(B, tables_B, pc.b, I, tables_A, pc.a.face(), X_BA, tol, rng);
       g.witness_found = w.has_value();
-      g.p_B = w.value_or(EdgePoint(B, pc.b.index, 0.5));
+      g.p_B = w.value_or(EdgePoint(B, pc.b.edge(), 0.5));
       break;
     }
     case ContactType::kEdgeEdgeCross: {
-      const Edge& ea = A.edge(EdgeIndex(pc.a.index));
-      const Edge& eb = B.edge(EdgeIndex(pc.b.index));
+      const Edge& ea = A.edge(pc.a.edge());
+      const Edge& eb = B.edge(pc.b.edge());
       const Eigen::Vector3d a0 = X_BA * A.vertex(ea.v0).p_P;
       const Eigen::Vector3d da = X_BA.linear() * ea.direction_P;
       const Eigen::Vector3d b0 = B.vertex(eb.v0).p_P;

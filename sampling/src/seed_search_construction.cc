@@ -29,17 +29,17 @@ constexpr int kInsetHalvings = 8;
 constexpr double kMinLift = 1e-3;
 constexpr double kSlack = 1e-9;
 
-Eigen::Vector3d EdgeMidpoint(const Polyhedron& P, int e) {
-  const Edge& edge = P.edge(EdgeIndex(e));
+Eigen::Vector3d EdgeMidpoint(const Polyhedron& P, EdgeIndex e) {
+  const Edge& edge = P.edge(e);
   return 0.5 * (P.vertex(edge.v0).p_P + P.vertex(edge.v1).p_P);
 }
 
 // A point strictly inside face f of P (in P's frame) near p_P: p's foot on the face's plane when
 // it is inside by `inset`, else the nearest point of the face's boundary moved inward.
 std::optional<Eigen::Vector3d> InteriorPointNear(const Polyhedron& P, const PolyhedronTables& T,
-                                                 int f, const Eigen::Vector3d& p_P, double inset,
-                                                 double tol) {
-  const Face& face = P.face(FaceIndex(f));
+                                                 FaceIndex f, const Eigen::Vector3d& p_P,
+                                                 double inset, double tol) {
+  const Face& face = P.face(f);
   const Eigen::Vector3d foot = p_P - (face.n_P.dot(p_P) - face.offset) * face.n_P;
   if (sampling_internal::PointInFace(T, f, foot, inset, false)) return foot;
   double best = std::numeric_limits<double>::infinity();
@@ -73,29 +73,29 @@ std::optional<Eigen::Vector3d> Alignment(const GuardedMotions& motions, const Pr
   const Polyhedron& B = pair.fixed();
   const GuardedMotions::Tables& tables = motions.internal_tables();
   const double tol = pair.tolerances().length;
-  auto inset = [&](const Polyhedron& P, int f) {
-    const double size = 2.0 * P.face(FaceIndex(f)).area / std::max(P.diagonal(), tol);
-    return kInsetFraction * std::min(A.diagonal(), std::sqrt(P.face(FaceIndex(f)).area) + size);
+  auto inset = [&](const Polyhedron& P, FaceIndex f) {
+    const double size = 2.0 * P.face(f).area / std::max(P.diagonal(), tol);
+    return kInsetFraction * std::min(A.diagonal(), std::sqrt(P.face(f).area) + size);
   };
   auto onto_B = [&](const Eigen::Vector3d& m_B) -> std::optional<Eigen::Vector3d> {
     const std::optional<Eigen::Vector3d> y =
-        InteriorPointNear(B, tables.B, q.b.index, m_B, inset(B, q.b.index), tol);
+        InteriorPointNear(B, tables.B, q.b.face(), m_B, inset(B, q.b.face()), tol);
     if (!y) return std::nullopt;
     return *y - m_B;
   };
   auto onto_A = [&](const Eigen::Vector3d& m_B) -> std::optional<Eigen::Vector3d> {
     const std::optional<Eigen::Vector3d> y =
-        InteriorPointNear(A, tables.A, q.a.index, X_BA.inverse() * m_B, inset(A, q.a.index), tol);
+        InteriorPointNear(A, tables.A, q.a.face(), X_BA.inverse() * m_B, inset(A, q.a.face()), tol);
     if (!y) return std::nullopt;
     return m_B - X_BA * *y;
   };
   switch (q.type()) {
-    case ContactType::kEdgeFace: return onto_B(X_BA * EdgeMidpoint(A, q.a.index));
-    case ContactType::kVertexFace: return onto_B(X_BA * A.vertex(VertexIndex(q.a.index)).p_P);
-    case ContactType::kFaceEdge: return onto_A(EdgeMidpoint(B, q.b.index));
-    case ContactType::kFaceVertex: return onto_A(B.vertex(VertexIndex(q.b.index)).p_P);
+    case ContactType::kEdgeFace: return onto_B(X_BA * EdgeMidpoint(A, q.a.edge()));
+    case ContactType::kVertexFace: return onto_B(X_BA * A.vertex(q.a.vertex()).p_P);
+    case ContactType::kFaceEdge: return onto_A(EdgeMidpoint(B, q.b.edge()));
+    case ContactType::kFaceVertex: return onto_A(B.vertex(q.b.vertex()).p_P);
     case ContactType::kEdgeEdgeCross:
-      return EdgeMidpoint(B, q.b.index) - X_BA * EdgeMidpoint(A, q.a.index);
+      return EdgeMidpoint(B, q.b.edge()) - X_BA * EdgeMidpoint(A, q.a.edge());
     default: return std::nullopt;
   }
 }

@@ -27,9 +27,9 @@ std::optional<Eigen::Vector3d> SeparatingDirection(const ContactPair& pair,
                                                    const Eigen::Isometry3d& X_BA) {
   const Eigen::Vector3d u = c.p_A_B - c.p_B;
   if (u.norm() > 0.0) return u.normalized();
-  if (c.b.kind == ElementKind::kFace) return pair.fixed().face(FaceIndex(c.b.index)).n_P;
+  if (c.b.kind == ElementKind::kFace) return pair.fixed().face(c.b.face()).n_P;
   if (c.a.kind == ElementKind::kFace) {
-    return Eigen::Vector3d(-(X_BA.linear() * pair.moving().face(FaceIndex(c.a.index)).n_P));
+    return Eigen::Vector3d(-(X_BA.linear() * pair.moving().face(c.a.face()).n_P));
   }
   return std::nullopt;
 }

@@ -173,7 +173,7 @@ TEST_F(TouchingRegionTest, EdgeEdgeCrossNeedsInteriorPoints) {
   // Slide the cube along its edge until the crossing is within 0.5 tol of the edge's end.
   const auto& c = Case("e-e-c");
   const Polyhedron& A = pair_.moving();
-  const Edge& e = A.edge(EdgeIndex(c.cf[0].a.index));
+  const Edge& e = A.edge(c.cf[0].a.edge());
   const V d_B = c.X_BA.linear() * e.direction_P;
   // The crossing is at the cube point (-10, -10, 2); the edge's ends are at z = -10 and 10.
   const double tol = pair_.tolerances().length;
@@ -219,11 +219,16 @@ TEST_F(TouchingRegionTest, TwoPlaneContactsHaveTheirOwnNormals) {
 
 TEST_F(TouchingRegionTest, RejectsDegenerateKindsAndBadIndices) {
   const Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  EXPECT_THROW(TouchingRegion(pair_, {ElementRef::Vertex(0), ElementRef::Edge(0)}, X), InputError);
+  EXPECT_THROW(TouchingRegion(
+                   pair_, {ElementRef::Vertex(VertexIndex(0)), ElementRef::Edge(EdgeIndex(0))}, X),
+               InputError);
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      TouchingRegion(pair_, {ElementRef::Edge(12), ElementRef::Face(0)}, X), "A.e12");
+      TouchingRegion(pair_, {ElementRef::Edge(EdgeIndex(12)), ElementRef::Face(FaceIndex(0))}, X),
+      "A.e12");
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      TouchingRegion(pair_, {ElementRef::Face(0), ElementRef::Vertex(12)}, X), "B.v12");
+      TouchingRegion(pair_, {ElementRef::Face(FaceIndex(0)), ElementRef::Vertex(VertexIndex(12))},
+                     X),
+      "B.v12");
 }
 
 TEST_F(TouchingRegionTest, ClassifyTouchCoversDegenerateTypes) {

@@ -1,6 +1,8 @@
 #include "cfplan/core/contact.h"
 
+#include <type_traits>
 #include <unordered_set>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +11,33 @@
 
 namespace cfplan {
 namespace {
+
+// ElementRef::Face takes a FaceIndex; an edge's or a vertex's index does not compile (detected
+// here without compiling it), and neither does a conversion through int.
+template <typename Index, typename = void>
+struct FaceTakes : std::false_type {};
+template <typename Index>
+struct FaceTakes<Index, std::void_t<decltype(ElementRef::Face(std::declval<Index>()))>>
+    : std::true_type {};
+static_assert(FaceTakes<FaceIndex>::value);
+static_assert(!FaceTakes<EdgeIndex>::value && !FaceTakes<VertexIndex>::value);
+
+TEST(ElementRef, GivesBackTheTypedIndexOfItsKind) {
+  const ElementRef v = ElementRef::Vertex(VertexIndex(3));
+  EXPECT_EQ(v.kind, ElementKind::kVertex);
+  EXPECT_EQ(v.vertex(), VertexIndex(3));
+  EXPECT_EQ(v.raw_index(), 3);
+  EXPECT_EQ(ElementRef::Edge(EdgeIndex(7)).edge(), EdgeIndex(7));
+  EXPECT_EQ(ElementRef::Face(FaceIndex(1)).face(), FaceIndex(1));
+  EXPECT_EQ(ElementRef::Face(FaceIndex(1)).ToString(), "f1");
+  EXPECT_EQ(ContactFormation::Parse("A.e7-B.f1")[0].a, ElementRef::Edge(EdgeIndex(7)));
+  EXPECT_TRUE(v.is_valid());
+  EXPECT_FALSE(ElementRef().is_valid());
+  EXPECT_FALSE(ElementRef::Face(FaceIndex()).is_valid());
+  // Same index, other kind: another element, ordered by kind first.
+  EXPECT_NE(ElementRef::Vertex(VertexIndex(1)), ElementRef::Face(FaceIndex(1)));
+  EXPECT_LT(ElementRef::Vertex(VertexIndex(9)), ElementRef::Edge(EdgeIndex(0)));
+}
 
 TEST(ContactFormation, ParsePrintRoundTripIsCanonical) {
   const ContactFormation cf = ContactFormation::Parse("A.e7-B.f1 + A.v3-B.f1");
@@ -66,13 +95,14 @@ TEST(ContactFormation, DegeneratePairsAreNotPrincipal) {
   CFPLAN_EXPECT_THROWS_MESSAGE(ContactFormation::Parse("A.e1-B.v2"), "degenerate e-v");
   CFPLAN_EXPECT_THROWS_MESSAGE(ContactFormation::Parse("A.v1-B.e2"), "degenerate v-e");
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      ContactFormation({PrincipalContact{ElementRef::Vertex(0), ElementRef::Vertex(1)}}),
+      ContactFormation({PrincipalContact{ElementRef::Vertex(VertexIndex(0)),
+                                         ElementRef::Vertex(VertexIndex(1))}}),
       "degenerate");
 }
 
 TEST(ContactFormation, WithAndWithoutKeepCanonicalOrder) {
   const ContactFormation cf = ContactFormation::Parse("A.f1-B.f0");
-  const PrincipalContact pc{ElementRef::Vertex(2), ElementRef::Face(3)};
+  const PrincipalContact pc{ElementRef::Vertex(VertexIndex(2)), ElementRef::Face(FaceIndex(3))};
   const ContactFormation more = cf.With(pc);
   EXPECT_EQ(more.ToString(), "A.v2-B.f3+A.f1-B.f0");
   EXPECT_TRUE(more.Contains(pc));

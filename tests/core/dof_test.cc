@@ -225,8 +225,8 @@ TEST_F(OnL, TwoPointsHaveFourDof) {
   const Vector3d left = R * vertices[leftmost].p_P;
   const Eigen::Isometry3d X = MakePose(R, Vector3d(20 - left.x(), 40, 20 - low.z()));
   EXPECT_EQ(VerifiedDof(pair,
-                        ContactFormation({Pc(ElementRef::Vertex(lowest), FloorTop()),
-                                          Pc(ElementRef::Vertex(leftmost), Wall())}),
+                        ContactFormation({Pc(ElementRef::Vertex(VertexIndex(lowest)), FloorTop()),
+                                          Pc(ElementRef::Vertex(VertexIndex(leftmost)), Wall())}),
                         X),
             Dof(4, 1, 3));
 }
@@ -271,8 +271,8 @@ TEST_F(OnU, TwoPointsHaveFourDof) {
   }
   const Eigen::Isometry3d X = MakePose(R, Vector3d(30, 40, 40));
   EXPECT_EQ(VerifiedDof(pair,
-                        ContactFormation({Pc(ElementRef::Vertex(left), LeftWall()),
-                                          Pc(ElementRef::Vertex(right), RightWall())}),
+                        ContactFormation({Pc(ElementRef::Vertex(VertexIndex(left)), LeftWall()),
+                                          Pc(ElementRef::Vertex(VertexIndex(right)), RightWall())}),
                         X),
             Dof(4, 2, 2));
 }

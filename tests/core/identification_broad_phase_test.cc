@@ -23,9 +23,9 @@ namespace {
 
 std::vector<ElementRef> AllElements(const Polyhedron& P) {
   std::vector<ElementRef> out;
-  for (int i = 0; i < P.num_vertices(); ++i) out.push_back(ElementRef::Vertex(i));
-  for (int i = 0; i < P.num_edges(); ++i) out.push_back(ElementRef::Edge(i));
-  for (int i = 0; i < P.num_faces(); ++i) out.push_back(ElementRef::Face(i));
+  for (VertexIndex i(0); i < P.num_vertices(); ++i) out.push_back(ElementRef::Vertex(i));
+  for (EdgeIndex i(0); i < P.num_edges(); ++i) out.push_back(ElementRef::Edge(i));
+  for (FaceIndex i(0); i < P.num_faces(); ++i) out.push_back(ElementRef::Face(i));
   return out;
 }
 
@@ -69,15 +69,15 @@ std::string IdentifyText(const ContactPair& pair, const Eigen::Isometry3d& X_BA)
 // A point of element u of P: a vertex, a point along an edge, a point inside a face's triangle.
 Eigen::Vector3d PointOf(const Polyhedron& P, ElementRef u, RandomGenerator& random) {
   switch (u.kind) {
-    case ElementKind::kVertex: return P.vertex(VertexIndex(u.index)).p_P;
+    case ElementKind::kVertex: return P.vertex(u.vertex()).p_P;
     case ElementKind::kEdge: {
-      const Edge& e = P.edge(EdgeIndex(u.index));
+      const Edge& e = P.edge(u.edge());
       return P.vertex(e.v0).p_P +
              random.Uniform(0.1, 0.9) * (P.vertex(e.v1).p_P - P.vertex(e.v0).p_P);
     }
     case ElementKind::kFace: break;
   }
-  const Face& f = P.face(FaceIndex(u.index));
+  const Face& f = P.face(u.face());
   const auto& t = f.triangles[random.UniformIndex(f.triangles.size())];
   double s = random.Uniform01(), r = random.Uniform01();
   if (s + r > 1.0) s = 1.0 - s, r = 1.0 - r;
@@ -132,22 +132,23 @@ TEST(IdentificationBroadPhase, TorusAgainstBoxMatchesTheDefinition) {
 TEST(IdentificationBroadPhase, IcosphereRestingOnASlabTouchesWithTheLowestElement) {
   const ContactPair pair(Icosphere(7, 2.5), MakeBox({12.0, 12.0, 0.5}, {0.0, 0.0, -0.25}));
   const Polyhedron& A = pair.moving();
-  for (const ElementRef u : {ElementRef::Vertex(0), ElementRef::Edge(0), ElementRef::Face(0)}) {
+  for (const ElementRef u : {ElementRef::Vertex(VertexIndex(0)), ElementRef::Edge(EdgeIndex(0)),
+                             ElementRef::Face(FaceIndex(0))}) {
     // A face's normal, or the direction from the centre to a vertex or an edge's middle (at
     // right angles to the edge: its ends are on the sphere), turned to -z.
     const ElementClosure closure = ClosureOf(A, u);
     Eigen::Vector3d middle = Eigen::Vector3d::Zero();
     for (int v : closure.vertices) middle += A.vertex(VertexIndex(v)).p_P;
     middle /= static_cast<double>(closure.vertices.size());
-    const Eigen::Vector3d down =
-        u.kind == ElementKind::kFace ? A.face(FaceIndex(u.index)).n_P : middle;
+    const Eigen::Vector3d down = u.kind == ElementKind::kFace ? A.face(u.face()).n_P : middle;
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
     X_BA.linear() = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).matrix();
     X_BA.translation() = -(X_BA.linear() * A.vertex(VertexIndex(closure.vertices.front())).p_P);
     const ContactFormation cf = Identify(pair, X_BA).cf;
     ASSERT_EQ(cf.size(), 1u) << u.ToString() << ": " << cf.ToString();
     EXPECT_EQ(cf.pcs()[0].a, u) << cf.ToString();
-    EXPECT_EQ(cf.pcs()[0].b, ElementRef::Face(5)) << cf.ToString();  // the slab's +z face
+    EXPECT_EQ(cf.pcs()[0].b, ElementRef::Face(FaceIndex(5)))
+        << cf.ToString();  // the slab's +z face
     EXPECT_EQ(IdentifyText(pair, X_BA), IdentifyByDefinition(pair, X_BA));
     // Lifted by twice the tolerance, nothing touches.
     X_BA.translation().z() += 2.0 * pair.tolerances().length;

@@ -69,14 +69,14 @@ TEST_F(CubeLShape, BoundaryElementsOfAPlaneContactTouchButAreNotPrincipal) {
   const PrincipalContact ff = c.cf[0];
   const Polyhedron& A = pair_.moving();
   // The bottom face's edges and vertices touch the floor face but are dominated by f-f.
-  const Face& bottom = A.face(FaceIndex(ff.a.index));
+  const Face& bottom = A.face(ff.a.face());
   for (EdgeIndex e : bottom.edges) {
-    const PrincipalContact ef{ElementRef::Edge(e.value()), ff.b};
+    const PrincipalContact ef{ElementRef::Edge(e), ff.b};
     EXPECT_TRUE(TouchingRegion(pair_, ef, c.X_BA).has_value()) << ef.ToString();
     EXPECT_FALSE(PrincipalContactHolds(pair_, ef, c.X_BA)) << ef.ToString();
   }
   for (VertexIndex v : bottom.loops[0]) {
-    const PrincipalContact vf{ElementRef::Vertex(v.value()), ff.b};
+    const PrincipalContact vf{ElementRef::Vertex(v), ff.b};
     EXPECT_TRUE(TouchingRegion(pair_, vf, c.X_BA).has_value()) << vf.ToString();
     EXPECT_FALSE(PrincipalContactHolds(pair_, vf, c.X_BA)) << vf.ToString();
   }
@@ -136,11 +136,13 @@ TEST_F(CubeLShape, NonConvexFaceExcludesItsNotch) {
 
 TEST_F(CubeLShape, PrincipalContactHoldsRejectsDegeneratePairsOfKinds) {
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      PrincipalContactHolds(pair_, {ElementRef::Vertex(0), ElementRef::Vertex(0)},
-                            Eigen::Isometry3d::Identity()),
+      PrincipalContactHolds(
+          pair_, {ElementRef::Vertex(VertexIndex(0)), ElementRef::Vertex(VertexIndex(0))},
+          Eigen::Isometry3d::Identity()),
       "");
   CFPLAN_EXPECT_THROWS_MESSAGE(
-      PrincipalContactHolds(pair_, {ElementRef::Vertex(0), ElementRef::Face(99)},
+      PrincipalContactHolds(pair_,
+                            {ElementRef::Vertex(VertexIndex(0)), ElementRef::Face(FaceIndex(99))},
                             Eigen::Isometry3d::Identity()),
       "f99");
 }
@@ -164,14 +166,14 @@ TEST_F(CubeLShape, RandomVertexDownPosesAreVertexFace) {
       testing::FaceAt(pair_.fixed(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d(50, 40, 20));
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Matrix3d R = RandomRotation(rng);
-    int lowest = 0;
-    for (int v = 1; v < A.num_vertices(); ++v) {
-      if ((R * A.vertex(VertexIndex(v)).p_P).z() < (R * A.vertex(VertexIndex(lowest)).p_P).z()) {
+    VertexIndex lowest(0);
+    for (VertexIndex v(1); v < A.num_vertices(); ++v) {
+      if ((R * A.vertex(v).p_P).z() < (R * A.vertex(lowest).p_P).z()) {
         lowest = v;
       }
     }
     const Eigen::Vector3d target(rng.Uniform(50, 75), rng.Uniform(20, 60), 20);
-    const Eigen::Isometry3d X = testing::PoseTaking(R, A.vertex(VertexIndex(lowest)).p_P, target);
+    const Eigen::Isometry3d X = testing::PoseTaking(R, A.vertex(lowest).p_P, target);
     const ContactFormation expected({{ElementRef::Vertex(lowest), floor_top}});
     const Identification id = Identify(pair_, X);
     EXPECT_EQ(id.cf, expected) << "trial " << trial << ": " << id.cf.ToString();
@@ -279,8 +281,8 @@ TEST(Identify, TinyCubeOnEveryFaceOfEveryDataModel) {
     const ElementRef corner = testing::VertexAt(A, V(-h, -h, -h));
     const ElementRef edge = testing::EdgeAt(A, V(-h, -h, -h), V(h, -h, -h));
     const ElementRef bottom = testing::FaceAt(A, -V::UnitZ(), V(0, 0, -h));
-    for (int f = 0; f < pair.fixed().num_faces(); ++f) {
-      const V n = pair.fixed().face(FaceIndex(f)).n_P;
+    for (FaceIndex f(0); f < pair.fixed().num_faces(); ++f) {
+      const V n = pair.fixed().face(f).n_P;
       const V c = points[f].first;
       const ElementRef face = ElementRef::Face(f);
       const double spin = rng.Uniform(-kPi, kPi);

@@ -148,7 +148,7 @@ TEST_F(CubeOnL, FarAwayIsFree) {
 }
 
 TEST_F(CubeOnL, RejectsElementsOutOfRangeAndNonRigidPoses) {
-  const ContactFormation cf({PrincipalContact{ElementRef::Face(99), FloorTop()}});
+  const ContactFormation cf({PrincipalContact{ElementRef::Face(FaceIndex(99)), FloorTop()}});
   CFPLAN_EXPECT_THROWS_MESSAGE(HasLocalPenetration(pair_, cf, Resting()), "A.f99");
   Eigen::Isometry3d sheared = Resting();
   sheared.linear()(0, 1) = 0.5;
@@ -336,8 +336,8 @@ TEST_F(CubeOnL, ContainmentIsReportedAsPenetration) {
   const std::optional<Penetration> p =
       FindPenetration(pair, MakePose(Eigen::Matrix3d::Identity(), Vector3d(50, 40, 10)));
   ASSERT_TRUE(p.has_value());
-  EXPECT_GT(p->depth, 8.0);  // the sample point's distance to the slab's surface
-  EXPECT_LT(p->a.index, 0);  // A as a whole
+  EXPECT_GT(p->depth, 8.0);       // the sample point's distance to the slab's surface
+  EXPECT_FALSE(p->a.is_valid());  // A as a whole
 }
 
 }  // namespace

@@ -23,13 +23,13 @@ class RelaxationTest : public ::testing::Test {
   ElementRef Floor() const { return testing::FaceAt(B(), V::UnitZ(), V(50, 40, 20)); }
   ElementRef Wall() const { return testing::FaceAt(B(), V::UnitX(), V(20, 40, 50)); }
   bool OnFace(const Polyhedron& P, ElementRef edge, ElementRef face) const {
-    const Edge& e = P.edge(EdgeIndex(edge.index));
-    return e.left.value() == face.index || e.right.value() == face.index;
+    const Edge& e = P.edge(edge.edge());
+    return e.left == face.face() || e.right == face.face();
   }
   // Convex boundary edges of a face.
   static int ConvexEdgesOf(const Polyhedron& P, ElementRef face) {
     int n = 0;
-    for (EdgeIndex e : P.face(FaceIndex(face.index)).edges) n += P.edge(e).convex;
+    for (EdgeIndex e : P.face(face.face()).edges) n += P.edge(e).convex;
     return n;
   }
   ContactPair pair_;
@@ -60,7 +60,7 @@ TEST_F(RelaxationTest, FaceFaceBecomesEdgeFaceAndFaceEdge) {
   EXPECT_EQ(ef, 4);  // the cube's bottom is a square
   // The floor's edge at the foot of the wall is reflex: no face rests on it alone.
   EXPECT_EQ(fe, ConvexEdgesOf(B(), Floor()));
-  EXPECT_EQ(fe, static_cast<int>(B().face(FaceIndex(Floor().index)).edges.size()) - 1);
+  EXPECT_EQ(fe, static_cast<int>(B().face(Floor().face()).edges.size()) - 1);
 }
 
 // e-f: each end of the edge on the face (v-f), and the edge across each boundary edge of the
@@ -146,7 +146,7 @@ TEST_F(RelaxationTest, ReplacementAlreadyPresentIsSkipped) {
 }
 
 TEST_F(RelaxationTest, MissingElementIsAnInputError) {
-  const PrincipalContact bad{ElementRef::Face(A().num_faces()), Floor()};
+  const PrincipalContact bad{ElementRef::Face(FaceIndex(A().num_faces())), Floor()};
   CFPLAN_EXPECT_THROWS_MESSAGE(TopologicalNeighbours(A(), B(), bad), "A");
   CFPLAN_EXPECT_THROWS_MESSAGE(LessConstrainedNeighbours(A(), B(), ContactFormation({bad})), "A");
 }

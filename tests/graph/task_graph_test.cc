@@ -284,9 +284,9 @@ class CubeOnSlab : public ::testing::Test {
   std::set<ContactFormation> Expected() const {
     std::set<ContactFormation> out;
     const Polyhedron& A = pair_.moving();
-    for (int i = 0; i < A.num_faces(); ++i) out.insert(Single(ElementRef::Face(i)));
-    for (int i = 0; i < A.num_edges(); ++i) out.insert(Single(ElementRef::Edge(i)));
-    for (int i = 0; i < A.num_vertices(); ++i) out.insert(Single(ElementRef::Vertex(i)));
+    for (FaceIndex i(0); i < A.num_faces(); ++i) out.insert(Single(ElementRef::Face(i)));
+    for (EdgeIndex i(0); i < A.num_edges(); ++i) out.insert(Single(ElementRef::Edge(i)));
+    for (VertexIndex i(0); i < A.num_vertices(); ++i) out.insert(Single(ElementRef::Vertex(i)));
     return out;
   }
   ContactFormation Single(ElementRef a) const { return ContactFormation({{a, top_}}); }
@@ -382,8 +382,8 @@ struct PegCase {
 // the block's outer rims out of reach, so these are the hole's rim).
 bool OnTheRim(const ElementClosure& top, const ContactFormation& cf) {
   for (const PrincipalContact& pc : cf.pcs()) {
-    if ((pc.b.kind == ElementKind::kEdge && top.HasEdge(pc.b.index)) ||
-        (pc.b.kind == ElementKind::kVertex && top.HasVertex(pc.b.index))) {
+    if ((pc.b.kind == ElementKind::kEdge && top.HasEdge(pc.b.edge())) ||
+        (pc.b.kind == ElementKind::kVertex && top.HasVertex(pc.b.vertex()))) {
       return true;
     }
   }

@@ -94,9 +94,11 @@ void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uin
   int bounded = 0;
   for (int k = 0; k < poses; ++k) {
     SCOPED_TRACE("pose " + std::to_string(k));
-    const int v = static_cast<int>(random.UniformIndex(static_cast<std::size_t>(A.num_vertices())));
-    const int f = static_cast<int>(random.UniformIndex(static_cast<std::size_t>(B.num_faces())));
-    const auto& t = B.face(FaceIndex(f)).triangles.front();
+    const VertexIndex v(
+        static_cast<int>(random.UniformIndex(static_cast<std::size_t>(A.num_vertices()))));
+    const FaceIndex f(
+        static_cast<int>(random.UniformIndex(static_cast<std::size_t>(B.num_faces()))));
+    const auto& t = B.face(f).triangles.front();
     const Eigen::Vector3d on_B =
         (B.vertex(t[0]).p_P + B.vertex(t[1]).p_P + B.vertex(t[2]).p_P) / 3.0;
     Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
@@ -104,7 +106,7 @@ void ExpectBroadPhaseChangesNothing(const ContactPair& pair, int poses, std::uin
         Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(), random.Normal())
             .normalized()
             .toRotationMatrix();
-    X_BA.translation() = on_B - X_BA.linear() * A.vertex(VertexIndex(v)).p_P;
+    X_BA.translation() = on_B - X_BA.linear() * A.vertex(v).p_P;
     EventContext excluding = ctx;
     excluding.exclude_A.push_back(ClosureOf(A, ElementRef::Vertex(v)));
     excluding.exclude_B.push_back(ClosureOf(B, ElementRef::Face(f)));

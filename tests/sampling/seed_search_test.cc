@@ -80,7 +80,7 @@ TEST_F(SeedSearchTest, FloorNeighboursAreSeededAndValid) {
   int total = 0;
   const int found = SeedAll(floor, seed, &total);
   int convex_rims = 0;
-  for (EdgeIndex e : B().face(FaceIndex(floor[0].b.index)).edges) convex_rims += B().edge(e).convex;
+  for (EdgeIndex e : B().face(floor[0].b.face()).edges) convex_rims += B().edge(e).convex;
   // 4 e-f (the cube's bottom edges) + the floor's convex rim edges; the concave edge at the
   // wall cannot carry the cube's face alone.
   EXPECT_EQ(convex_rims, 3);  // x = 80, y = 0, y = 80; the edge at x = 20 is concave

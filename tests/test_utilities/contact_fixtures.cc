@@ -46,33 +46,33 @@ Polyhedron MakeHoleBlock() {
       "hole_block");
 }
 
-int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
-  for (int f = 0; f < P.num_faces(); ++f) {
-    const Face& face = P.face(FaceIndex(f));
+FaceIndex FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {
+  for (FaceIndex f(0); f < P.num_faces(); ++f) {
+    const Face& face = P.face(f);
     if ((face.n_P - n).norm() <= 1e-9 && std::abs(face.n_P.dot(point) - face.offset) <= 1e-9) {
       return f;
     }
   }
   ADD_FAILURE() << "no face of " << P.name() << " with normal " << n.transpose() << " through "
                 << point.transpose();
-  return -1;
+  return FaceIndex();
 }
 
-int FindVertex(const Polyhedron& P, const Eigen::Vector3d& point) {
-  for (int v = 0; v < P.num_vertices(); ++v) {
-    if ((P.vertex(VertexIndex(v)).p_P - point).norm() <= 1e-9) return v;
+VertexIndex FindVertex(const Polyhedron& P, const Eigen::Vector3d& point) {
+  for (VertexIndex v(0); v < P.num_vertices(); ++v) {
+    if ((P.vertex(v).p_P - point).norm() <= 1e-9) return v;
   }
   ADD_FAILURE() << "no vertex of " << P.name() << " at " << point.transpose();
-  return -1;
+  return VertexIndex();
 }
 
-int FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-  const int a = FindVertex(P, p);
-  const int b = FindVertex(P, q);
-  if (a < 0 || b < 0) return -1;
-  const EdgeIndex e = P.FindEdge(VertexIndex(a), VertexIndex(b));
+EdgeIndex FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+  const VertexIndex a = FindVertex(P, p);
+  const VertexIndex b = FindVertex(P, q);
+  if (!a.is_valid() || !b.is_valid()) return EdgeIndex();
+  const EdgeIndex e = P.FindEdge(a, b);
   if (!e.is_valid()) ADD_FAILURE() << "no edge of " << P.name() << " between " << a << " " << b;
-  return e.value();
+  return e;
 }
 
 ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point) {

@@ -25,13 +25,13 @@ Polyhedron MakeExtrusion(const std::vector<std::vector<Eigen::Vector2d>>& loops,
 /// its top face z = 20 and bottom face z = 0 have a hole.
 Polyhedron MakeHoleBlock();
 
-/// The face of P with outward normal n (within 1e-9) whose plane contains `point`, or -1 (and
-/// a test failure) when there is none.
-int FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point);
-/// The vertex of P at `point` (within 1e-9), or -1 (and a test failure).
-int FindVertex(const Polyhedron& P, const Eigen::Vector3d& point);
-/// The edge of P joining the vertices at p and q, or -1 (and a test failure).
-int FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
+/// The face of P with outward normal n (within 1e-9) whose plane contains `point`, or an invalid
+/// index (and a test failure) when there is none.
+FaceIndex FindFace(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point);
+/// The vertex of P at `point` (within 1e-9), or an invalid index (and a test failure).
+VertexIndex FindVertex(const Polyhedron& P, const Eigen::Vector3d& point);
+/// The edge of P joining the vertices at p and q, or an invalid index (and a test failure).
+EdgeIndex FindEdge(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q);
 
 /// Element refs found by geometry.
 ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n, const Eigen::Vector3d& point);

@@ -25,8 +25,8 @@ inline constexpr double kFixtureTolerance = 1e-6;
 /// The face of P with outward normal n_P that contains the point p_P; fails the test if none.
 inline ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P,
                          const Eigen::Vector3d& p_P) {
-  for (int f = 0; f < P.num_faces(); ++f) {
-    const Face& face = P.face(FaceIndex(f));
+  for (FaceIndex f(0); f < P.num_faces(); ++f) {
+    const Face& face = P.face(f);
     if ((face.n_P - n_P.normalized()).norm() >= kFixtureTolerance) continue;
     for (const auto& t : face.triangles) {
       const std::array<Eigen::Vector3d, 3> p = {P.vertex(t[0]).p_P, P.vertex(t[1]).p_P,
@@ -36,18 +36,18 @@ inline ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P,
   }
   ADD_FAILURE() << "no face of " << P.name() << " with normal " << n_P.transpose() << " through "
                 << p_P.transpose();
-  return ElementRef::Face(-1);
+  return ElementRef::Face(FaceIndex());
 }
 
 /// The vertex of P at p_P; fails the test if none.
 inline ElementRef VertexAt(const Polyhedron& P, const Eigen::Vector3d& p_P) {
-  for (int v = 0; v < P.num_vertices(); ++v) {
-    if ((P.vertex(VertexIndex(v)).p_P - p_P).norm() < kFixtureTolerance) {
+  for (VertexIndex v(0); v < P.num_vertices(); ++v) {
+    if ((P.vertex(v).p_P - p_P).norm() < kFixtureTolerance) {
       return ElementRef::Vertex(v);
     }
   }
   ADD_FAILURE() << "no vertex of " << P.name() << " at " << p_P.transpose();
-  return ElementRef::Vertex(-1);
+  return ElementRef::Vertex(VertexIndex());
 }
 
 /// The edge of P joining the vertices at p0 and p1; fails the test if none.
@@ -55,13 +55,13 @@ inline ElementRef EdgeBetween(const Polyhedron& P, const Eigen::Vector3d& p0,
                               const Eigen::Vector3d& p1) {
   const ElementRef v0 = VertexAt(P, p0);
   const ElementRef v1 = VertexAt(P, p1);
-  if (v0.index < 0 || v1.index < 0) return ElementRef::Edge(-1);
-  const EdgeIndex e = P.FindEdge(VertexIndex(v0.index), VertexIndex(v1.index));
+  if (!v0.is_valid() || !v1.is_valid()) return ElementRef::Edge(EdgeIndex());
+  const EdgeIndex e = P.FindEdge(v0.vertex(), v1.vertex());
   if (!e.is_valid()) {
     ADD_FAILURE() << "no edge of " << P.name() << " between " << p0.transpose() << " and "
                   << p1.transpose();
   }
-  return ElementRef::Edge(e.value());
+  return ElementRef::Edge(e);
 }
 
 /// A pose: rotation R then translation t (x -> R x + t).

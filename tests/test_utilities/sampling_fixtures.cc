@@ -20,33 +20,33 @@ constexpr double kLookupTolerance = 1e-6;  // relative to the model's diagonal
 
 ElementRef FaceAt(const Polyhedron& P, const Eigen::Vector3d& n_P, const Eigen::Vector3d& p_P) {
   const double tol = kLookupTolerance * P.diagonal();
-  for (int f = 0; f < P.num_faces(); ++f) {
-    const Face& face = P.face(FaceIndex(f));
+  for (FaceIndex f(0); f < P.num_faces(); ++f) {
+    const Face& face = P.face(f);
     if ((face.n_P - n_P.normalized()).norm() < 1e-9 &&
         std::abs(face.n_P.dot(p_P) - face.offset) < tol)
       return ElementRef::Face(f);
   }
   ADD_FAILURE() << "no face with normal " << n_P.transpose() << " through " << p_P.transpose()
                 << " in " << P.name();
-  return ElementRef::Face(0);
+  return ElementRef::Face(FaceIndex(0));
 }
 
 ElementRef VertexAt(const Polyhedron& P, const Eigen::Vector3d& p_P) {
   const double tol = kLookupTolerance * P.diagonal();
-  for (int v = 0; v < P.num_vertices(); ++v)
-    if ((P.vertex(VertexIndex(v)).p_P - p_P).norm() < tol) return ElementRef::Vertex(v);
+  for (VertexIndex v(0); v < P.num_vertices(); ++v)
+    if ((P.vertex(v).p_P - p_P).norm() < tol) return ElementRef::Vertex(v);
   ADD_FAILURE() << "no vertex at " << p_P.transpose() << " in " << P.name();
-  return ElementRef::Vertex(0);
+  return ElementRef::Vertex(VertexIndex(0));
 }
 
 ElementRef EdgeAt(const Polyhedron& P, const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
   const ElementRef a = VertexAt(P, p), b = VertexAt(P, q);
-  const EdgeIndex e = P.FindEdge(VertexIndex(a.index), VertexIndex(b.index));
+  const EdgeIndex e = P.FindEdge(a.vertex(), b.vertex());
   if (!e.is_valid()) {
     ADD_FAILURE() << "no edge " << p.transpose() << " - " << q.transpose() << " in " << P.name();
-    return ElementRef::Edge(0);
+    return ElementRef::Edge(EdgeIndex(0));
   }
-  return ElementRef::Edge(e.value());
+  return ElementRef::Edge(e);
 }
 
 Eigen::Matrix3d Rot(const Eigen::Vector3d& axis, double degrees) {
@@ -145,13 +145,13 @@ double FootprintOverlapFraction(const ContactPair& pair, const ContactFormation&
   const Polyhedron& A = pair.moving();
   const Polyhedron& B = pair.fixed();
   std::vector<std::vector<Eigen::Vector2d>> loops;
-  for (const auto& loop : B.face(FaceIndex(pc.b.index)).loops) {
+  for (const auto& loop : B.face(pc.b.face()).loops) {
     loops.emplace_back();
     for (VertexIndex v : loop) loops.back().push_back(B.vertex(v).p_P.head<2>());
   }
   double inside = 0.0, total = 0.0;
   constexpr int kSteps = 40;
-  for (const auto& tri : A.face(FaceIndex(pc.a.index)).triangles) {
+  for (const auto& tri : A.face(pc.a.face()).triangles) {
     const Eigen::Vector3d p0 = X_BA * A.vertex(tri[0]).p_P, p1 = X_BA * A.vertex(tri[1]).p_P,
                           p2 = X_BA * A.vertex(tri[2]).p_P;
     const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();

@@ -4,11 +4,14 @@
 /// form of DESIGN.md: PCs sorted, joined by `+`, each `A.<kind><index>-B.<kind><index>`, e.g.
 /// `A.v3-B.f1+A.e7-B.f1`.
 
+#include <cassert>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "cfplan/core/typed_index.h"
 
 namespace cfplan {
 
@@ -17,21 +20,72 @@ class Polyhedron;
 /// Kind of a topological element. The order (vertex < edge < face) is the canonical order.
 enum class ElementKind : std::uint8_t { kVertex = 0, kEdge = 1, kFace = 2 };
 
-/// One element of one polyhedron: its kind and index.
-struct ElementRef {
+/// One element of one polyhedron: its kind and its index, typed by the kind (VertexIndex,
+/// EdgeIndex or FaceIndex). A default ElementRef has no valid index (e.g. a part as a whole).
+class ElementRef {
+ public:
+  /// The kind (vertex < edge < face is the canonical order).
   ElementKind kind = ElementKind::kVertex;
-  int index = -1;
 
-  static ElementRef Vertex(int i) { return {ElementKind::kVertex, i}; }
-  static ElementRef Edge(int i) { return {ElementKind::kEdge, i}; }
-  static ElementRef Face(int i) { return {ElementKind::kFace, i}; }
+  /// No element (an invalid vertex index), e.g. a part as a whole.
+  constexpr ElementRef() = default;
+  /// The vertex, edge or face `i` (an invalid index gives an invalid element of that kind).
+  static constexpr ElementRef Vertex(VertexIndex i) { return {ElementKind::kVertex, i.value()}; }
+  static constexpr ElementRef Edge(EdgeIndex i) { return {ElementKind::kEdge, i.value()}; }
+  static constexpr ElementRef Face(FaceIndex i) { return {ElementKind::kFace, i.value()}; }
+  // Another kind's index is a compile error (not a conversion through int).
+  template <typename Tag>
+  static ElementRef Vertex(TypedIndex<Tag>) = delete;
+  template <typename Tag>
+  static ElementRef Edge(TypedIndex<Tag>) = delete;
+  template <typename Tag>
+  static ElementRef Face(TypedIndex<Tag>) = delete;
+  /// The raw-int spellings of 0.1.0, kept until 1.0.
+  [[deprecated("pass a VertexIndex")]] static constexpr ElementRef Vertex(int i) {
+    return Vertex(VertexIndex(i));
+  }
+  [[deprecated("pass an EdgeIndex")]] static constexpr ElementRef Edge(int i) {
+    return Edge(EdgeIndex(i));
+  }
+  [[deprecated("pass a FaceIndex")]] static constexpr ElementRef Face(int i) {
+    return Face(FaceIndex(i));
+  }
+
+  /// The vertex's index. @pre kind == kVertex (asserted in debug builds).
+  VertexIndex vertex() const {
+    assert(kind == ElementKind::kVertex && "ElementRef::vertex() of an edge or a face");
+    return VertexIndex(index_);
+  }
+  /// The edge's index. @pre kind == kEdge (asserted in debug builds).
+  EdgeIndex edge() const {
+    assert(kind == ElementKind::kEdge && "ElementRef::edge() of a vertex or a face");
+    return EdgeIndex(index_);
+  }
+  /// The face's index. @pre kind == kFace (asserted in debug builds).
+  FaceIndex face() const {
+    assert(kind == ElementKind::kFace && "ElementRef::face() of a vertex or an edge");
+    return FaceIndex(index_);
+  }
+  /// True when the index is non-negative (an element, not a part as a whole).
+  constexpr bool is_valid() const { return index_ >= 0; }
+  /// The index as a plain int, whatever the kind: for printing, hashing and serialisation only
+  /// (index arrays through vertex(), edge() and face()).
+  constexpr int raw_index() const { return index_; }
+
   /// `v3`, `e7`, `f1`.
   std::string ToString() const;
-  bool operator==(const ElementRef& o) const { return kind == o.kind && index == o.index; }
-  bool operator!=(const ElementRef& o) const { return !(*this == o); }
-  bool operator<(const ElementRef& o) const {
-    return kind != o.kind ? kind < o.kind : index < o.index;
+  constexpr bool operator==(const ElementRef& o) const {
+    return kind == o.kind && index_ == o.index_;
   }
+  constexpr bool operator!=(const ElementRef& o) const { return !(*this == o); }
+  constexpr bool operator<(const ElementRef& o) const {
+    return kind != o.kind ? kind < o.kind : index_ < o.index_;
+  }
+
+ private:
+  constexpr ElementRef(ElementKind k, int index) : kind(k), index_(index) {}
+
+  int index_ = -1;
 };
 
 /// Type of a contact between an element of A (first) and one of B (second) (paper Fig. 1).

@@ -22,6 +22,11 @@ class TypedIndex {
   /// True when the index is non-negative.
   constexpr bool is_valid() const { return value_ >= 0; }
   constexpr operator int() const { return value_; }  // NOLINT: indices are used as subscripts.
+  /// The next index (for loops over all elements of a kind).
+  constexpr TypedIndex& operator++() {
+    ++value_;
+    return *this;
+  }
   constexpr bool operator==(TypedIndex other) const { return value_ == other.value_; }
   constexpr bool operator!=(TypedIndex other) const { return value_ != other.value_; }
   constexpr bool operator<(TypedIndex other) const { return value_ < other.value_; }
