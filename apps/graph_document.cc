@@ -121,8 +121,8 @@ void ReadEdges(const Reader& r, GraphResult* result) {
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const std::string where = Indexed("edges", i);
     CfEdge e;
-    e.parent = r.Integer(edges[i], "parent", where, 0, n);
-    e.child = r.Integer(edges[i], "child", where, 0, n);
+    e.parent = CfId(r.Integer(edges[i], "parent", where, 0, n));
+    e.child = CfId(r.Integer(edges[i], "child", where, 0, n));
     e.kind = r.Named(edges[i], "kind", where, kinds, StepKindName);
     CFPLAN_THROW_UNLESS(e.parent != e.child && result->graph.AddEdge(e), where,
                         " joins a node to itself or repeats an edge");
@@ -134,7 +134,7 @@ void ReadEdges(const Reader& r, GraphResult* result) {
   for (std::size_t i = 0; i < unseeded.size(); ++i) {
     const std::string where = Indexed("unseeded_candidates", i);
     UnseededCandidate u;
-    u.parent = r.Integer(unseeded[i], "parent", where, 0, n);
+    u.parent = CfId(r.Integer(unseeded[i], "parent", where, 0, n));
     u.cf = r.Cf(unseeded[i], "cf", where);
     u.kind = r.Named(unseeded[i], "kind", where, kinds, StepKindName);
     u.reason = r.Named(unseeded[i], "reason", where, reasons, UnseededReasonName);
@@ -170,8 +170,8 @@ json GraphResultJson(const GraphResult& result) {
   }
   json edges = json::array();
   for (const CfEdge& e : result.graph.edges()) {
-    edges.push_back({{"parent", e.parent},
-                     {"child", e.child},
+    edges.push_back({{"parent", e.parent.value()},
+                     {"child", e.child.value()},
                      {"kind", StepKindName(e.kind)},
                      {"step", IsTightening(e.kind) ? "tighten" : "relax"},
                      {"from", e.kind == StepKind::kAdd ? "" : e.from.ToString()},
@@ -179,7 +179,7 @@ json GraphResultJson(const GraphResult& result) {
   }
   json unseeded = json::array();
   for (const UnseededCandidate& u : result.unseeded_candidates) {
-    unseeded.push_back({{"parent", u.parent},
+    unseeded.push_back({{"parent", u.parent.value()},
                         {"cf", u.cf.ToString()},
                         {"kind", StepKindName(u.kind)},
                         {"reason", UnseededReasonName(u.reason)},
@@ -262,7 +262,7 @@ std::string GraphStatsText(const GraphStats& s, const GraphResult& result,
   out << "\nunseeded candidates: " << result.unseeded_candidates.size();
   for (const auto& [reason, count] : s.unseeded_by_reason) out << "  " << reason << ": " << count;
   out << "\nsmallest margin: ";
-  if (s.smallest_margin_node < 0) {
+  if (!s.smallest_margin_node.is_valid()) {
     out << "(no CFs)";
   } else {
     out << s.smallest_margin;
@@ -288,9 +288,9 @@ json GraphStatsJson(const GraphStats& s, const GraphResult& result) {
                       {"count", count}});
   }
   json smallest = nullptr;
-  if (s.smallest_margin_node >= 0) {
+  if (s.smallest_margin_node.is_valid()) {
     smallest = {{"margin", Margin(s.smallest_margin)},
-                {"node", s.smallest_margin_node},
+                {"node", s.smallest_margin_node.value()},
                 {"cf", result.graph.nodes()[s.smallest_margin_node].cf.ToString()}};
   }
   return {{"nodes", s.nodes},

@@ -189,8 +189,8 @@ py::dict PyScenario::Graph(const GraphArguments& a) const {
   }
   for (const CfEdge& e : result.graph.edges()) {
     py::dict edge;
-    edge["parent"] = e.parent;
-    edge["child"] = e.child;
+    edge["parent"] = e.parent.value();
+    edge["child"] = e.child.value();
     edge["kind"] = StepKindName(e.kind);
     edge["from"] = e.kind == StepKind::kAdd ? "" : e.from.ToString();
     edge["to"] = e.kind == StepKind::kDrop ? "" : e.to.ToString();

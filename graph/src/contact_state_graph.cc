@@ -67,20 +67,21 @@ bool RegionOfInterest::Reaches(const Eigen::AlignedBox3d& box_B, double reach) c
   return false;
 }
 
-std::optional<int> ContactStateGraph::Find(const ContactFormation& cf) const {
+std::optional<CfId> ContactStateGraph::Find(const ContactFormation& cf) const {
   const auto it = index_.find(cf);
   if (it == index_.end()) return std::nullopt;
   return it->second;
 }
 
-int ContactStateGraph::AddNode(CfNode node) {
-  const bool inserted = index_.emplace(node.cf, num_nodes()).second;
+CfId ContactStateGraph::AddNode(CfNode node) {
+  const CfId id(num_nodes());
+  const bool inserted = index_.emplace(node.cf, id).second;
   CFPLAN_DEMAND(inserted, "CF already in the graph");
   nodes_.push_back(std::move(node));
-  return num_nodes() - 1;
+  return id;
 }
 
-bool ContactStateGraph::Joined(int i, int j) const {
+bool ContactStateGraph::Joined(CfId i, CfId j) const {
   return joined_.count({std::min(i, j), std::max(i, j)}) > 0;
 }
 
@@ -96,14 +97,14 @@ bool ContactStateGraph::AddEdge(const CfEdge& edge) {
   return true;
 }
 
-void ContactStateGraph::AddRoles(int i, unsigned roles) {
+void ContactStateGraph::AddRoles(CfId i, unsigned roles) {
   CFPLAN_DEMAND(i >= 0 && i < num_nodes(), "no node ", i);
   nodes_[i].roles |= roles;
   nodes_[i].goal = (nodes_[i].roles & kGoalRoot) != 0;
 }
 
-std::vector<int> ContactStateGraph::Neighbours(int i) const {
-  std::vector<int> out;
+std::vector<CfId> ContactStateGraph::Neighbours(CfId i) const {
+  std::vector<CfId> out;
   for (const CfEdge& e : edges_) {
     if (e.parent == i) out.push_back(e.child);
     if (e.child == i) out.push_back(e.parent);

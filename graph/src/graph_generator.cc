@@ -54,7 +54,7 @@ std::string RoleName(unsigned roles) {
 
 // One CF of a layer: its configurations, candidates and tightenings (phase A).
 struct Expansion {
-  int node = 0;
+  CfId node{0};
   std::vector<Eigen::Isometry3d> starts;
   std::vector<int> candidates;             // indices into the layer's candidates
   std::vector<UnseededCandidate> outside;  // candidates out of the region's reach
@@ -84,7 +84,7 @@ class Generator {
         threads_(ThreadCount(options.threads)), start_(Clock::now()) {}
 
   GraphResult Run(const std::vector<GraphRoot>& roots) {
-    std::vector<int> layer = AddRoots(roots);
+    std::vector<CfId> layer = AddRoots(roots);
     for (int depth = 0; !layer.empty(); ++depth) {
       if (options_.max_depth >= 0 && depth >= options_.max_depth) {
         Cut(GraphBound::kMaxDepth);
@@ -101,7 +101,7 @@ class Generator {
     std::vector<UnseededCandidate>& u = result_.unseeded_candidates;
     u.erase(std::remove_if(u.begin(), u.end(),
                            [&](const UnseededCandidate& c) {
-                             const std::optional<int> node = result_.graph.Find(c.cf);
+                             const std::optional<CfId> node = result_.graph.Find(c.cf);
                              return node && result_.graph.Joined(c.parent, *node);
                            }),
             u.end());
@@ -246,8 +246,8 @@ class Generator {
     return out;
   }
 
-  std::vector<int> AddRoots(const std::vector<GraphRoot>& roots) {
-    std::vector<int> layer;
+  std::vector<CfId> AddRoots(const std::vector<GraphRoot>& roots) {
+    std::vector<CfId> layer;
     for (const GraphRoot& root : roots) {
       CFPLAN_THROW_UNLESS(!root.cf.empty(), "a ", RoleName(root.roles),
                           " CF must have at least one PC");
@@ -256,7 +256,7 @@ class Generator {
                           root.cf.ToString(), "' at ", PoseToText(root.seed_X_BA), ": identified '",
                           report.identified.cf.ToString(), "'",
                           report.globally_valid || !report.locally_valid ? "" : ", overlap");
-      if (const std::optional<int> known = result_.graph.Find(root.cf)) {
+      if (const std::optional<CfId> known = result_.graph.Find(root.cf)) {
         result_.graph.AddRoles(*known, root.roles);
         continue;
       }
@@ -274,9 +274,9 @@ class Generator {
         margin = w.clearance.distance;
       }
       CfNode node{root.cf, ComputeDof(pair_, root.cf, seed), seed, false, 0, 0, margin};
-      const int index = result_.graph.AddNode(node);
-      result_.graph.AddRoles(index, root.roles);
-      layer.push_back(index);
+      const CfId id = result_.graph.AddNode(node);
+      result_.graph.AddRoles(id, root.roles);
+      layer.push_back(id);
     }
     return layer;
   }
@@ -302,7 +302,7 @@ class Generator {
       }
     }
     for (const Relaxation& r : LessConstrainedNeighbours(pair_.moving(), pair_.fixed(), node.cf)) {
-      const std::optional<int> known = result_.graph.Find(r.cf);
+      const std::optional<CfId> known = result_.graph.Find(r.cf);
       if (known && result_.graph.Joined(e.node, *known)) continue;
       if (!RegionReaches(r.cf)) {
         e.outside.push_back({e.node, r.cf, StepOf(r.kind), UnseededReason::kOutsideRegion,
@@ -323,7 +323,7 @@ class Generator {
         e.starts.begin() + std::min<std::size_t>(e.starts.size(), options_.tighten_starts));
     for (TighteningStep& step :
          graph_internal::Tighten(motions_, node.cf, from, tightening, &e.counters)) {
-      const std::optional<int> known = result_.graph.Find(step.cf);
+      const std::optional<CfId> known = result_.graph.Find(step.cf);
       if (known && result_.graph.Joined(e.node, *known)) continue;
       double margin = 0.0;
       if (known) {
@@ -395,18 +395,18 @@ class Generator {
     c.ran = true;
   }
 
-  // A node for `cf` (existing, or new at `depth` when there is room); -1 when cut.
-  int Join(const ContactFormation& cf, const Eigen::Isometry3d& seed, double margin, int depth,
-           std::vector<int>* next) {
-    if (const std::optional<int> known = result_.graph.Find(cf)) return *known;
+  // A node for `cf` (existing, or new at `depth` when there is room); an invalid id when cut.
+  CfId Join(const ContactFormation& cf, const Eigen::Isometry3d& seed, double margin, int depth,
+            std::vector<CfId>* next) {
+    if (const std::optional<CfId> known = result_.graph.Find(cf)) return *known;
     if (result_.graph.num_nodes() >= options_.max_nodes) {
       Cut(GraphBound::kMaxNodes);
-      return -1;
+      return CfId();
     }
-    const int index = result_.graph.AddNode(
+    const CfId id = result_.graph.AddNode(
         {cf, ComputeDof(pair_, cf, seed), seed, false, kNotARoot, depth, margin});
-    next->push_back(index);
-    return index;
+    next->push_back(id);
+    return id;
   }
 
   static void Add(GraphCounters* total, const GraphCounters& part) {
@@ -417,7 +417,7 @@ class Generator {
   }
 
   void Merge(const Expansion& e, const std::vector<Candidate>& candidates, int depth,
-             std::vector<int>* next) {
+             std::vector<CfId>* next) {
     Add(&result_.counters, e.counters);
     for (const UnseededCandidate& u : e.outside) {
       ++result_.candidates;
@@ -432,17 +432,17 @@ class Generator {
         continue;
       }
       (c.constructed ? result_.counters.constructed : result_.counters.searched) += 1;
-      const int child = Join(r.cf, *c.seed, c.margin, depth + 1, next);
-      if (child >= 0) result_.graph.AddEdge({e.node, child, StepOf(r.kind), r.from, r.to});
+      const CfId child = Join(r.cf, *c.seed, c.margin, depth + 1, next);
+      if (child.is_valid()) result_.graph.AddEdge({e.node, child, StepOf(r.kind), r.from, r.to});
     }
     for (std::size_t i = 0; i < e.tightenings.size(); ++i) {
       const TighteningStep& t = e.tightenings[i];
-      const int parent = Join(t.cf, t.X_BA, e.tightening_margins[i], depth + 1, next);
-      if (parent >= 0) result_.graph.AddEdge({parent, e.node, t.kind, t.from, t.to});
+      const CfId parent = Join(t.cf, t.X_BA, e.tightening_margins[i], depth + 1, next);
+      if (parent.is_valid()) result_.graph.AddEdge({parent, e.node, t.kind, t.from, t.to});
     }
   }
 
-  std::vector<int> ExpandLayer(const std::vector<int>& layer, int depth) {
+  std::vector<CfId> ExpandLayer(const std::vector<CfId>& layer, int depth) {
     std::vector<Expansion> expansions(layer.size());
     std::vector<std::vector<Candidate>> per_node(layer.size());
     for (std::size_t i = 0; i < layer.size(); ++i) expansions[i].node = layer[i];
@@ -461,7 +461,7 @@ class Generator {
     ParallelFor(static_cast<int>(candidates.size()), threads_,
                 [&](int i, int) { Realise(candidates[i], expansions[candidates[i].expansion]); });
     const Clock::time_point t2 = Clock::now();
-    std::vector<int> next;
+    std::vector<CfId> next;
     for (const Expansion& e : expansions) {
       const bool complete = e.ran && std::all_of(e.candidates.begin(), e.candidates.end(),
                                                  [&](int i) { return candidates[i].ran; });

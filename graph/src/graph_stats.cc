@@ -29,12 +29,12 @@ GraphStats SummariseGraph(const GraphResult& result, double margin_threshold) {
   s.nodes = graph.num_nodes();
   s.edges = graph.num_edges();
   s.smallest_margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < graph.num_nodes(); ++i) {
+  for (CfId i(0); i < graph.num_nodes(); ++i) {
     const CfNode& n = graph.nodes()[i];
     ++s.by_dof[{n.dof.total, n.dof.translational, n.dof.rotational}];
     ++s.by_types[n.cf.TypeSummary()];
     ++s.by_depth[n.depth];
-    if (n.margin < s.smallest_margin || s.smallest_margin_node < 0) {
+    if (n.margin < s.smallest_margin || !s.smallest_margin_node.is_valid()) {
       s.smallest_margin = n.margin;
       s.smallest_margin_node = i;
     }

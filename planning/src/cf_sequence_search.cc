@@ -40,7 +40,7 @@ class DistanceToGoal : public boost::astar_heuristic<Graph, double> {
   std::vector<double> h_;
 };
 
-std::pair<int, int> Key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+std::pair<CfId, CfId> Key(CfId a, CfId b) { return {std::min(a, b), std::max(a, b)}; }
 
 }  // namespace
 
@@ -56,36 +56,36 @@ CfSequenceSearch::CfSequenceSearch(const ContactStateGraph& graph, const PoseMet
   for (const CfNode& node : graph.nodes()) configurations_.push_back(node.seed_X_BA);
 }
 
-void CfSequenceSearch::SetConfiguration(int node, const Eigen::Isometry3d& X_BA) {
+void CfSequenceSearch::SetConfiguration(CfId node, const Eigen::Isometry3d& X_BA) {
   CFPLAN_THROW_UNLESS(node >= 0 && node < graph_.num_nodes(), "CF sequence search: node ", node,
                       " is not in the graph (", graph_.num_nodes(), " nodes)");
   configurations_[node] = X_BA;
 }
 
-void CfSequenceSearch::Penalise(int a, int b) { ++failures_[Key(a, b)]; }
+void CfSequenceSearch::Penalise(CfId a, CfId b) { ++failures_[Key(a, b)]; }
 
-int CfSequenceSearch::Failures(int a, int b) const {
+int CfSequenceSearch::Failures(CfId a, CfId b) const {
   const auto found = failures_.find(Key(a, b));
   return found == failures_.end() ? 0 : found->second;
 }
 
-double CfSequenceSearch::EdgeCost(int a, int b) const {
+double CfSequenceSearch::EdgeCost(CfId a, CfId b) const {
   const double r = metric_.bounding_radius();
   return cost_.distance_weight * metric_.Distance(configurations_[a], configurations_[b]) +
          r * (cost_.pc_change_cost + cost_.failure_penalty * Failures(a, b));
 }
 
-double CfSequenceSearch::SequenceCost(const std::vector<int>& nodes) const {
+double CfSequenceSearch::SequenceCost(const std::vector<CfId>& nodes) const {
   double total = 0.0;
   for (std::size_t i = 1; i < nodes.size(); ++i) total += EdgeCost(nodes[i - 1], nodes[i]);
   return total;
 }
 
-std::optional<std::vector<int>> CfSequenceSearch::Find(int from, int to) const {
+std::optional<std::vector<CfId>> CfSequenceSearch::Find(CfId from, CfId to) const {
   const int n = graph_.num_nodes();
   CFPLAN_THROW_UNLESS(from >= 0 && from < n && to >= 0 && to < n, "CF sequence search: nodes ",
                       from, " and ", to, " must be in the graph (", n, " nodes)");
-  if (from == to) return std::vector<int>{from};
+  if (from == to) return std::vector<CfId>{from};
   Graph g(n);
   for (const CfEdge& e : graph_.edges())
     boost::add_edge(e.parent, e.child, EdgeCost(e.parent, e.child), g);
@@ -102,8 +102,8 @@ std::optional<std::vector<int>> CfSequenceSearch::Find(int from, int to) const {
                             .distance_map(distance.data())
                             .visitor(StopAtGoal(static_cast<GraphVertex>(to))));
   } catch (const GoalReached&) {
-    std::vector<int> path{to};
-    while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
+    std::vector<CfId> path{to};
+    while (path.back() != from) path.push_back(CfId(static_cast<int>(predecessor[path.back()])));
     std::reverse(path.begin(), path.end());
     return path;
   }

@@ -102,11 +102,11 @@ PlanResult PlanCompliant(PlannerState& state, const Eigen::Isometry3d& X_start,
 namespace {
 
 // Nodes of the graph by the distance of their seeds to X, nearest first.
-std::vector<int> NodesNearest(const PlannerState& state, const Eigen::Isometry3d& X) {
+std::vector<CfId> NodesNearest(const PlannerState& state, const Eigen::Isometry3d& X) {
   const PoseMetric metric(state.pair);
-  std::vector<int> nodes(state.graph.num_nodes());
-  for (int n = 0; n < state.graph.num_nodes(); ++n) nodes[n] = n;
-  std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) {
+  std::vector<CfId> nodes;
+  for (CfId n(0); n < state.graph.num_nodes(); ++n) nodes.push_back(n);
+  std::stable_sort(nodes.begin(), nodes.end(), [&](CfId a, CfId b) {
     return metric.Distance(state.graph.nodes()[a].seed_X_BA, X) <
            metric.Distance(state.graph.nodes()[b].seed_X_BA, X);
   });
@@ -134,7 +134,7 @@ PlanResult ToFreeGoal(PlannerState& state, const Eigen::Isometry3d& X_start,
       Failure(PlanStatus::kBudgetExhausted,
               internal::StrCat("no free motion to the goal from the start (straight or through ",
                                escapes.size(), " escape points of the goal)"));
-  const std::vector<int> nodes = NodesNearest(state, X_goal);
+  const std::vector<CfId> nodes = NodesNearest(state, X_goal);
   for (int d = -1; d < static_cast<int>(nodes.size()) && !state.deadline.Passed(); ++d) {
     const Eigen::Isometry3d& X_depart = d < 0 ? X_start : state.graph.nodes()[nodes[d]].seed_X_BA;
     const ContactFormation& depart_cf = d < 0 ? start_cf : state.graph.nodes()[nodes[d]].cf;
@@ -145,7 +145,7 @@ PlanResult ToFreeGoal(PlannerState& state, const Eigen::Isometry3d& X_start,
     ContactPlan contact;
     if (d < 0) {
       contact.pieces.Begin(start_cf, X_start);
-      if (const std::optional<int> node = state.graph.Find(start_cf))
+      if (const std::optional<CfId> node = state.graph.Find(start_cf))
         contact.node_sequence = {*node};
     } else {
       contact = state.sequences.Run(X_start, start_cf, X_depart, depart_cf);
@@ -186,7 +186,7 @@ PlanResult FromFreeStart(PlannerState& state, const Eigen::Isometry3d& X_start,
   PlanResult failure =
       Failure(PlanStatus::kBudgetExhausted,
               "no free motion from the start to the goal or to a seed of the graph");
-  const std::vector<int> nodes = NodesNearest(state, X_start);
+  const std::vector<CfId> nodes = NodesNearest(state, X_start);
   for (int d = -1; d < static_cast<int>(nodes.size()) && !state.deadline.Passed(); ++d) {
     const Eigen::Isometry3d& X_arrive = d < 0 ? X_goal : state.graph.nodes()[nodes[d]].seed_X_BA;
     const ContactFormation& arrive_cf = d < 0 ? goal_cf : state.graph.nodes()[nodes[d]].cf;
@@ -198,7 +198,7 @@ PlanResult FromFreeStart(PlannerState& state, const Eigen::Isometry3d& X_start,
     ContactPlan contact;
     if (d < 0) {
       contact.pieces.Begin(goal_cf, X_goal);
-      if (const std::optional<int> node = state.graph.Find(goal_cf))
+      if (const std::optional<CfId> node = state.graph.Find(goal_cf))
         contact.node_sequence = {*node};
     } else {
       contact = state.sequences.Run(X_arrive, arrive_cf, X_goal, goal_cf);

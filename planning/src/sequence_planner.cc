@@ -11,7 +11,7 @@
 namespace cfplan::planning_internal {
 namespace {
 
-std::pair<int, int> EdgeKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+std::pair<CfId, CfId> EdgeKey(CfId a, CfId b) { return {std::min(a, b), std::max(a, b)}; }
 
 }  // namespace
 
@@ -30,8 +30,8 @@ bool SequencePlanner::Valid(const ContactFormation& cf, const Eigen::Isometry3d&
 ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
                                  const Eigen::Isometry3d& X_goal, const ContactFormation& goal_cf) {
   ContactPlan result;
-  const std::optional<int> start_node = graph_.Find(start_cf);
-  const std::optional<int> goal_node = graph_.Find(goal_cf);
+  const std::optional<CfId> start_node = graph_.Find(start_cf);
+  const std::optional<CfId> goal_node = graph_.Find(goal_cf);
   if (!start_node || !goal_node) {
     result.status = start_node ? PlanStatus::kGoalNotInGraph : PlanStatus::kStartNotInGraph;
     result.message = internal::StrCat(
@@ -48,7 +48,7 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const Contact
   search.SetConfiguration(*goal_node, X_goal);
   std::string last_failure;
   while (true) {
-    const std::optional<std::vector<int>> sequence = search.Find(*start_node, *goal_node);
+    const std::optional<std::vector<CfId>> sequence = search.Find(*start_node, *goal_node);
     if (!sequence) {
       result.status = PlanStatus::kNoCfSequence;
       result.message =
@@ -106,7 +106,7 @@ bool SequencePlanner::LeavesInto(const Eigen::Isometry3d& T, const ContactFormat
 // motion leaves `more` for it: e.g. an edge on a face next to the face's boundary edge it is
 // about to cross), then the CF's seed and samples of it, nearest to the current configuration
 // first.
-std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int less,
+std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(CfId more, CfId less,
                                                                const RoadmapEnd& current) {
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> pool;
@@ -140,9 +140,9 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int les
 
 // Valid transition configurations between consecutive CFs `from` (entered at `current`) and
 // `to`; leaving into a less constrained CF, each must be left into it by a short path.
-std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(int from, int to,
+std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(CfId from, CfId to,
                                                                      const RoadmapEnd& current) {
-  const int more = parent_of_.at(EdgeKey(from, to));
+  const CfId more = parent_of_.at(EdgeKey(from, to));
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> candidates;
   for (const Eigen::Isometry3d& T : TransitionPool(more, more == from ? to : from, current)) {
@@ -158,15 +158,15 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(int from, i
 
 // Low level over one CF sequence; on failure sets *failed_edge to the index i of the edge
 // (sequence[i], sequence[i + 1]) to blame (-1 for none) and *why.
-bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+bool SequencePlanner::Execute(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
                               const ContactFormation& start_cf, PlanPieces* pieces,
                               int* failed_edge, std::string* why) {
   pieces->Begin(start_cf, X_start);
   RoadmapEnd current{X_start, start_cf};
   const int m = static_cast<int>(sequence.size()) - 1;
   for (int i = 0; i < m; ++i) {
-    const int from = sequence[i];
-    const int to = sequence[i + 1];
+    const CfId from = sequence[i];
+    const CfId to = sequence[i + 1];
     const ContactFormation& more_cf = CfOf(parent_of_.at(EdgeKey(from, to)));
     ++stats_->segments_planned;
     bool found = false;

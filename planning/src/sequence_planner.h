@@ -20,7 +20,7 @@ namespace cfplan::planning_internal {
 struct ContactPlan {
   PlanStatus status = PlanStatus::kOk;
   std::string message;
-  std::vector<int> node_sequence;
+  std::vector<CfId> node_sequence;
   PlanPieces pieces;
   bool ok() const { return status == PlanStatus::kOk; }
 };
@@ -40,12 +40,13 @@ class SequencePlanner {
   bool Valid(const ContactFormation& cf, const Eigen::Isometry3d& X) const;
 
  private:
-  const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
+  const ContactFormation& CfOf(CfId node) const { return graph_.nodes()[node].cf; }
   bool LeavesInto(const Eigen::Isometry3d& T, const ContactFormation& more,
                   const ContactFormation& less);
-  std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current);
-  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current);
-  bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+  std::vector<Eigen::Isometry3d> TransitionPool(CfId more, CfId less, const RoadmapEnd& current);
+  std::vector<Eigen::Isometry3d> TransitionCandidates(CfId from, CfId to,
+                                                      const RoadmapEnd& current);
+  bool Execute(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
                const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
                std::string* why);
 
@@ -57,10 +58,10 @@ class SequencePlanner {
   const Deadline& deadline_;
   PlanStats* stats_;
   PoseMetric metric_;
-  std::map<std::pair<int, int>, int> parent_of_;  // the more constrained end of each graph edge
+  std::map<std::pair<CfId, CfId>, CfId> parent_of_;  // the more constrained end of each edge
   Eigen::Isometry3d goal_X_ = Eigen::Isometry3d::Identity();
   ContactFormation goal_cf_;
-  int goal_node_ = -1;
+  CfId goal_node_;
 };
 
 }  // namespace cfplan::planning_internal

@@ -102,15 +102,15 @@ std::string StepError(const ContactPair& pair, const ContactFormation& more,
 }
 
 // Nodes reachable from node `from` over the edges (1 for each).
-std::vector<int> Reachable(const ContactStateGraph& g, int from) {
+std::vector<int> Reachable(const ContactStateGraph& g, CfId from) {
   std::vector<int> seen(g.num_nodes(), 0);
-  std::queue<int> open;
+  std::queue<CfId> open;
   open.push(from);
   seen[from] = 1;
   while (!open.empty()) {
-    const int i = open.front();
+    const CfId i = open.front();
     open.pop();
-    for (int j : g.Neighbours(i)) {
+    for (CfId j : g.Neighbours(i)) {
       if (!seen[j]) {
         seen[j] = 1;
         open.push(j);
@@ -121,24 +121,25 @@ std::vector<int> Reachable(const ContactStateGraph& g, int from) {
 }
 
 // A shortest path of nodes from `from` to `to`, empty when there is none.
-std::vector<int> ShortestPath(const ContactStateGraph& g, int from, int to) {
-  std::vector<int> previous(g.num_nodes(), -2);
-  std::queue<int> open;
+std::vector<CfId> ShortestPath(const ContactStateGraph& g, CfId from, CfId to) {
+  const CfId unseen(-2);
+  std::vector<CfId> previous(g.num_nodes(), unseen);  // invalid (-1) for `from`
+  std::queue<CfId> open;
   open.push(from);
-  previous[from] = -1;
+  previous[from] = CfId();
   while (!open.empty()) {
-    const int i = open.front();
+    const CfId i = open.front();
     open.pop();
-    for (int j : g.Neighbours(i)) {
-      if (previous[j] == -2) {
+    for (CfId j : g.Neighbours(i)) {
+      if (previous[j] == unseen) {
         previous[j] = i;
         open.push(j);
       }
     }
   }
-  std::vector<int> path;
-  if (previous[to] == -2) return path;
-  for (int i = to; i >= 0; i = previous[i]) path.push_back(i);
+  std::vector<CfId> path;
+  if (previous[to] == unseen) return path;
+  for (CfId i = to; i.is_valid(); i = previous[i]) path.push_back(i);
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -211,7 +212,7 @@ void ExpectSoundGraph(const ContactPair& pair, const GraphTask& task, const Grap
   // Connected when complete; a graph cut by a bound may still have one component per root.
   std::vector<int> seen(g.num_nodes(), 0);
   int components = 0;
-  for (int i = 0; i < g.num_nodes(); ++i) {
+  for (CfId i(0); i < g.num_nodes(); ++i) {
     if (seen[i]) continue;
     ++components;
     EXPECT_NE(g.nodes()[i].roles, kNotARoot) << "node " << i << " is reached from no root";
@@ -402,26 +403,26 @@ void ExpectPegReachesTheTop(const PegCase& c, std::uint64_t seed) {
   const GraphResult& r = b.graph.result;
   const ElementRef top = testing::FaceAt(b.pair.fixed(), V::UnitZ(), c.top_point);
   const ElementRef bottom = testing::FaceAt(b.pair.moving(), -V::UnitZ(), c.peg_bottom_point);
-  const std::optional<int> flat = r.graph.Find(ContactFormation({{bottom, top}}));
+  const std::optional<CfId> flat = r.graph.Find(ContactFormation({{bottom, top}}));
   ASSERT_TRUE(flat.has_value()) << r.graph.num_nodes() << " CFs, cut: " << r.truncated;
   EXPECT_FALSE(r.truncated);
-  int goal = -1;
-  for (int i = 0; i < r.graph.num_nodes(); ++i)
-    if (goal < 0 && r.graph.nodes()[i].goal) goal = i;
-  ASSERT_GE(goal, 0);
+  CfId goal;
+  for (CfId i(0); i < r.graph.num_nodes(); ++i)
+    if (!goal.is_valid() && r.graph.nodes()[i].goal) goal = i;
+  ASSERT_TRUE(goal.is_valid());
   const ElementClosure rim = ClosureOf(b.pair.fixed(), top);
-  std::vector<int> path;
-  for (int i = 0; i < r.graph.num_nodes(); ++i) {
+  std::vector<CfId> path;
+  for (CfId i(0); i < r.graph.num_nodes(); ++i) {
     if (!OnTheRim(rim, r.graph.nodes()[i].cf)) continue;
-    std::vector<int> to = ShortestPath(r.graph, *flat, i);
-    const std::vector<int> from = ShortestPath(r.graph, i, goal);
+    std::vector<CfId> to = ShortestPath(r.graph, *flat, i);
+    const std::vector<CfId> from = ShortestPath(r.graph, i, goal);
     if (to.empty() || from.empty()) continue;
     to.insert(to.end(), from.begin() + 1, from.end());
     if (path.empty() || to.size() < path.size()) path = to;
   }
   ASSERT_GE(path.size(), 3u) << "no path from the top face to the goal through the rim";
   // The CFs along the path are what identification finds at their seeds, with no overlap.
-  for (int i : path) {
+  for (CfId i : path) {
     const CfNode& n = r.graph.nodes()[i];
     EXPECT_EQ(Identify(b.pair, n.seed_X_BA).cf, n.cf);
     EXPECT_FALSE(FindPenetration(b.pair, n.seed_X_BA).has_value()) << n.cf.ToString();

@@ -236,9 +236,9 @@ TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   const ContactFormation corner = Identify(pair, X_goal).cf;
   ASSERT_EQ(edge_on_wall.TypeSummary(), "e-f+f-f");
   ContactStateGraph graph;
-  const int g = graph.AddNode({corner, {}, X_goal, true});
-  const int s = graph.AddNode({floor, {}, X_start, false});
-  const int m = graph.AddNode({edge_on_wall, {}, X_edge, false});
+  const CfId g = graph.AddNode({corner, {}, X_goal, true});
+  const CfId s = graph.AddNode({floor, {}, X_start, false});
+  const CfId m = graph.AddNode({edge_on_wall, {}, X_edge, false});
   graph.AddEdge({s, g, StepKind::kDrop, {}, {}});  // wrong: s is not more constrained
   graph.AddEdge({g, m, StepKind::kReplace, {}, {}});
   graph.AddEdge({m, s, StepKind::kDrop, {}, {}});
@@ -247,7 +247,7 @@ TEST(PlanContactMotion, AFailedSegmentPenalisesItsEdgeAndTheSearchGoesOn) {
   ExpectSoundPlan(pair, graph, plan, X_start, X_goal, DefaultPathResolution(pair));
   EXPECT_EQ(plan.stats.edges_penalised, 1);
   EXPECT_EQ(plan.stats.attempts, 2);
-  EXPECT_EQ(plan.node_sequence, (std::vector<int>{s, m, g}));
+  EXPECT_EQ(plan.node_sequence, (std::vector<CfId>{s, m, g}));
 }
 
 TEST(PlanContactMotion, StartCfMissingFromTheGraphIsAStatus) {

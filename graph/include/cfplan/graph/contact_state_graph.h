@@ -21,10 +21,16 @@
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/dof.h"
 #include "cfplan/core/random.h"
+#include "cfplan/core/typed_index.h"
 #include "cfplan/graph/relaxation.h"
 #include "cfplan/sampling/seed_search.h"
 
 namespace cfplan {
+
+struct CfTag {};
+/// Index of a node (a CF) of a ContactStateGraph: `graph.nodes()[id]`; ids are assigned 0, 1, ...
+/// in the order the nodes are added, and files and the CLI print them as plain numbers.
+using CfId = TypedIndex<CfTag>;
 
 /// The step an edge records, from its more constrained end (`parent`) to its less constrained
 /// end (`child`) or back.
@@ -69,9 +75,9 @@ struct CfNode {
 /// An edge between a CF (`parent`) and a less constrained neighbour (`child`).
 struct CfEdge {
   /// The more constrained end.
-  int parent = 0;
+  CfId parent{0};
   /// The less constrained end.
-  int child = 0;
+  CfId child{0};
   /// The step, and which end it was found from (the parent for relaxations, the child for
   /// tightenings).
   StepKind kind = StepKind::kDrop;
@@ -86,28 +92,36 @@ struct CfEdge {
 /// A contact-state graph: nodes unique by CF (canonical form), at most one edge per node pair.
 class ContactStateGraph {
  public:
-  /// Index of the node of `cf`, or nullopt.
-  std::optional<int> Find(const ContactFormation& cf) const;
-  /// Adds a node (its CF must be new); returns its index.
-  int AddNode(CfNode node);
+  /// The node of `cf`, or nullopt.
+  std::optional<CfId> Find(const ContactFormation& cf) const;
+  /// Adds a node (its CF must be new); returns its id (the number of nodes before).
+  CfId AddNode(CfNode node);
   /// True when nodes i and j are joined by an edge.
-  bool Joined(int i, int j) const;
+  bool Joined(CfId i, CfId j) const;
   /// Adds the edge unless the two nodes are already joined; returns whether it was added.
   bool AddEdge(const CfEdge& edge);
   const std::vector<CfNode>& nodes() const { return nodes_; }
   const std::vector<CfEdge>& edges() const { return edges_; }
   int num_nodes() const { return static_cast<int>(nodes_.size()); }
   int num_edges() const { return static_cast<int>(edges_.size()); }
-  /// Indices of the nodes joined to node i, ascending.
-  std::vector<int> Neighbours(int i) const;
+  /// The nodes joined to node i, ascending.
+  std::vector<CfId> Neighbours(CfId i) const;
   /// Adds RootRole flags to node i (and sets its `goal` flag for kGoalRoot).
-  void AddRoles(int i, unsigned roles);
+  void AddRoles(CfId i, unsigned roles);
+
+  /// The plain-int spellings of 0.1.0, kept until 1.0.
+  [[deprecated("pass CfIds")]] bool Joined(int i, int j) const { return Joined(CfId(i), CfId(j)); }
+  [[deprecated("pass a CfId")]] std::vector<int> Neighbours(int i) const {
+    const std::vector<CfId> ids = Neighbours(CfId(i));
+    return std::vector<int>(ids.begin(), ids.end());
+  }
+  [[deprecated("pass a CfId")]] void AddRoles(int i, unsigned roles) { AddRoles(CfId(i), roles); }
 
  private:
   std::vector<CfNode> nodes_;
   std::vector<CfEdge> edges_;
-  std::map<ContactFormation, int> index_;  // node of each CF
-  std::set<std::pair<int, int>> joined_;   // (smaller, larger) node of each edge
+  std::map<ContactFormation, CfId> index_;  // node of each CF
+  std::set<std::pair<CfId, CfId>> joined_;  // (smaller, larger) node of each edge
 };
 
 /// A CF the generator starts from, with a valid configuration of it (a goal root).
@@ -216,7 +230,7 @@ const char* UnseededReasonName(UnseededReason reason);
 /// A relaxation candidate without a seed.
 struct UnseededCandidate {
   /// The node it was a candidate of.
-  int parent = 0;
+  CfId parent{0};
   /// The candidate CF, and the relaxation that gives it.
   ContactFormation cf;
   StepKind kind = StepKind::kDrop;

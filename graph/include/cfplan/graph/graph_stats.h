@@ -23,9 +23,9 @@ struct GraphStats {
   std::map<std::string, int> edges_by_kind;
   /// Unseeded candidates by reason (UnseededReasonName).
   std::map<std::string, int> unseeded_by_reason;
-  /// The smallest seed margin [model units] and its node (-1 for an empty graph).
+  /// The smallest seed margin [model units] and its node (invalid for an empty graph).
   double smallest_margin = 0.0;
-  int smallest_margin_node = -1;
+  CfId smallest_margin_node;
   /// Seeds whose margin is below `margin_threshold` (the argument of SummariseGraph).
   int margins_below = 0;
   /// Connected components (1 for a connected graph, 0 for an empty one).

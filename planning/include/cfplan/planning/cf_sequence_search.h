@@ -46,27 +46,44 @@ class CfSequenceSearch {
   /// Replaces node `node`'s representative configuration (its seed by default), e.g. by the
   /// start or goal configuration of a query.
   /// @throws InputError when `node` is out of range.
-  void SetConfiguration(int node, const Eigen::Isometry3d& X_BA);
+  void SetConfiguration(CfId node, const Eigen::Isometry3d& X_BA);
 
   /// The cheapest sequence of nodes from `from` to `to` (both included), or std::nullopt when
   /// they are not connected. @throws InputError when a node is out of range.
-  std::optional<std::vector<int>> Find(int from, int to) const;
+  std::optional<std::vector<CfId>> Find(CfId from, CfId to) const;
 
   /// Adds one failure to the edge between nodes a and b (in either order).
-  void Penalise(int a, int b);
+  void Penalise(CfId a, CfId b);
   /// Failures recorded on the edge between a and b.
-  int Failures(int a, int b) const;
+  int Failures(CfId a, CfId b) const;
   /// The cost of the edge between a and b [model units] with its current penalty.
-  double EdgeCost(int a, int b) const;
+  double EdgeCost(CfId a, CfId b) const;
   /// The sum of EdgeCost along `nodes`.
-  double SequenceCost(const std::vector<int>& nodes) const;
+  double SequenceCost(const std::vector<CfId>& nodes) const;
+
+  /// The plain-int spellings of 0.1.0, kept until 1.0.
+  [[deprecated("pass a CfId")]] void SetConfiguration(int node, const Eigen::Isometry3d& X_BA) {
+    SetConfiguration(CfId(node), X_BA);
+  }
+  [[deprecated("pass CfIds")]] std::optional<std::vector<int>> Find(int from, int to) const {
+    const std::optional<std::vector<CfId>> ids = Find(CfId(from), CfId(to));
+    if (!ids) return std::nullopt;
+    return std::vector<int>(ids->begin(), ids->end());
+  }
+  [[deprecated("pass CfIds")]] void Penalise(int a, int b) { Penalise(CfId(a), CfId(b)); }
+  [[deprecated("pass CfIds")]] int Failures(int a, int b) const {
+    return Failures(CfId(a), CfId(b));
+  }
+  [[deprecated("pass CfIds")]] double EdgeCost(int a, int b) const {
+    return EdgeCost(CfId(a), CfId(b));
+  }
 
  private:
   const ContactStateGraph& graph_;
   PoseMetric metric_;
   CfSequenceCost cost_;
   std::vector<Eigen::Isometry3d> configurations_;
-  std::map<std::pair<int, int>, int> failures_;  // keyed (lower, higher)
+  std::map<std::pair<CfId, CfId>, int> failures_;  // keyed (lower, higher)
 };
 
 }  // namespace cfplan

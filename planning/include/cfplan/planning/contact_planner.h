@@ -117,7 +117,7 @@ struct PlanResult {
   /// Explanation when status != kOk.
   std::string message;
   /// Graph nodes of the CF sequence, start first (when found).
-  std::vector<int> node_sequence;
+  std::vector<CfId> node_sequence;
   /// The CFs passed, in order; the empty CF (no contact) where a motion without contact is.
   std::vector<ContactFormation> cf_sequence;
   /// Every pose from the start to the goal configuration inclusive, consecutive ones within the
