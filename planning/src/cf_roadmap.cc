@@ -26,8 +26,8 @@ CfRoadmap::CfRoadmap(const ContactPair& pair, ContactFormation cf,
   sample_seeds_.push_back(seed_X_BA);
 }
 
-int CfRoadmap::AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& node_cf,
-                       bool sample) {
+RoadmapNodeId CfRoadmap::AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& node_cf,
+                                 bool sample) {
   nodes_.push_back(X_BA);
   node_cfs_.push_back(node_cf);
   if (sample) {
@@ -36,15 +36,15 @@ int CfRoadmap::AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& no
   } else {
     ++stats_.query_nodes;
   }
-  const int node = num_nodes() - 1;
+  const RoadmapNodeId node(num_nodes() - 1);
   JoinToNearest(node);
   return node;
 }
 
-void CfRoadmap::JoinToNearest(int node) {
-  std::vector<std::pair<double, int>> by_distance;
+void CfRoadmap::JoinToNearest(RoadmapNodeId node) {
+  std::vector<std::pair<double, RoadmapNodeId>> by_distance;
   by_distance.reserve(nodes_.size());
-  for (int other = 0; other < num_nodes(); ++other) {
+  for (RoadmapNodeId other(0); other < num_nodes(); ++other) {
     if (other == node) continue;
     by_distance.emplace_back(metric_.Distance(nodes_[node], nodes_[other]), other);
   }
@@ -90,7 +90,7 @@ std::vector<Eigen::Isometry3d> CfRoadmap::SeedsNear(const RoadmapEnd& end,
   return {*found.seed};
 }
 
-bool CfRoadmap::CheckEdge(int i, int j) {
+bool CfRoadmap::CheckEdge(RoadmapNodeId i, RoadmapNodeId j) {
   Edge& edge = edges_.at({i, j});
   if (edge.state != EdgeState::kUnchecked) return edge.state == EdgeState::kValid;
   CompliantPathRequest request;
@@ -112,13 +112,16 @@ bool CfRoadmap::CheckEdge(int i, int j) {
   return false;
 }
 
-std::optional<std::vector<int>> CfRoadmap::ShortestPath(int from, int to) const {
+std::optional<std::vector<RoadmapNodeId>> CfRoadmap::ShortestPath(RoadmapNodeId from,
+                                                                  RoadmapNodeId to) const {
   using Graph = planning_internal::WeightedGraph;
   Graph graph(nodes_.size());
   for (const auto& [key, edge] : edges_) {
     if (edge.state == EdgeState::kInvalid) continue;
     // Configurations of neighbour CFs (other queries' ends) are ends, never passed through.
-    const auto foreign = [&](int n) { return n != from && n != to && node_cfs_[n] != cf_; };
+    const auto foreign = [&](RoadmapNodeId n) {
+      return n != from && n != to && node_cfs_[n] != cf_;
+    };
     if (foreign(key.first) || foreign(key.second)) continue;
     boost::add_edge(key.first, key.second, edge.length, graph);
   }
@@ -127,8 +130,9 @@ std::optional<std::vector<int>> CfRoadmap::ShortestPath(int from, int to) const 
 
 // Adds both ends as nodes and samples from the seed (first use) and from configurations of the
 // CF near both ends; returns the ends' nodes.
-std::pair<int, int> CfRoadmap::JoinEnds(const RoadmapEnd& entry, const RoadmapEnd& exit,
-                                        RandomGenerator& rng) {
+std::pair<RoadmapNodeId, RoadmapNodeId> CfRoadmap::JoinEnds(const RoadmapEnd& entry,
+                                                            const RoadmapEnd& exit,
+                                                            RandomGenerator& rng) {
   std::vector<Eigen::Isometry3d> seeds;
   if (!sampled_) seeds = sample_seeds_;
   for (const RoadmapEnd* end : {&entry, &exit}) {
@@ -137,8 +141,8 @@ std::pair<int, int> CfRoadmap::JoinEnds(const RoadmapEnd& entry, const RoadmapEn
       sample_seeds_.push_back(X);
     }
   }
-  const int entry_node = AddNode(entry.X_BA, entry.cf, false);
-  const int exit_node = AddNode(exit.X_BA, exit.cf, false);
+  const RoadmapNodeId entry_node = AddNode(entry.X_BA, entry.cf, false);
+  const RoadmapNodeId exit_node = AddNode(exit.X_BA, exit.cf, false);
   const int per_seed = std::max(1, (sampled_ ? options_.growth_samples : options_.initial_samples) /
                                        std::max<int>(1, static_cast<int>(seeds.size())));
   sampled_ = true;
@@ -151,11 +155,11 @@ std::pair<int, int> CfRoadmap::JoinEnds(const RoadmapEnd& entry, const RoadmapEn
 
 // Grows from a random sampled node (or a seed): the sampler's chain explores the CF. Returns
 // false when no sample was added (max_samples reached, or the sampler gave up).
-bool CfRoadmap::Grow(int entry_node, int exit_node, RandomGenerator& rng) {
+bool CfRoadmap::Grow(RoadmapNodeId entry_node, RoadmapNodeId exit_node, RandomGenerator& rng) {
   const int before = samples_;
   if (samples_ < options_.max_samples) {
-    std::vector<int> sampled;
-    for (int n = 0; n < num_nodes(); ++n) {
+    std::vector<RoadmapNodeId> sampled;
+    for (RoadmapNodeId n(0); n < num_nodes(); ++n) {
       if (node_cfs_[n] == cf_) sampled.push_back(n);
     }
     const Eigen::Isometry3d from = sampled.empty()
@@ -170,15 +174,15 @@ bool CfRoadmap::Grow(int entry_node, int exit_node, RandomGenerator& rng) {
 
 // The dense path along `nodes` (entry first), whose edges are all valid.
 RoadmapQueryResult CfRoadmap::PathThrough(const RoadmapEnd& entry,
-                                          const std::vector<int>& nodes) const {
+                                          const std::vector<RoadmapNodeId>& nodes) const {
   RoadmapQueryResult result;
   result.found = true;
   result.nodes = nodes;
   result.waypoints.push_back(entry.X_BA);
   result.node_waypoints.push_back(0);
   for (std::size_t n = 1; n < nodes.size(); ++n) {
-    const int a = nodes[n - 1];
-    const int b = nodes[n];
+    const RoadmapNodeId a = nodes[n - 1];
+    const RoadmapNodeId b = nodes[n];
     const std::vector<Eigen::Isometry3d>& w = edges_.at(std::minmax(a, b)).waypoints;
     if (a < b) {
       result.waypoints.insert(result.waypoints.end(), w.begin() + 1, w.end());
@@ -218,7 +222,7 @@ RoadmapQueryResult CfRoadmap::Connect(const RoadmapEnd& entry, const RoadmapEnd&
 
   const auto [entry_node, exit_node] = JoinEnds(entry, exit, rng);
   while (true) {
-    const std::optional<std::vector<int>> nodes = ShortestPath(entry_node, exit_node);
+    const std::optional<std::vector<RoadmapNodeId>> nodes = ShortestPath(entry_node, exit_node);
     if (!nodes) {
       if (!Grow(entry_node, exit_node, rng)) {
         result.message =

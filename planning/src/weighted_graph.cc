@@ -7,7 +7,8 @@
 
 namespace cfplan::planning_internal {
 
-std::optional<std::vector<int>> ShortestPath(const WeightedGraph& graph, int from, int to) {
+std::optional<std::vector<RoadmapNodeId>> ShortestPath(const WeightedGraph& graph,
+                                                       RoadmapNodeId from, RoadmapNodeId to) {
   using Vertex = WeightedGraph::vertex_descriptor;
   const std::size_t n = boost::num_vertices(graph);
   std::vector<Vertex> predecessor(n);
@@ -17,8 +18,10 @@ std::optional<std::vector<int>> ShortestPath(const WeightedGraph& graph, int fro
       boost::predecessor_map(predecessor.data()).distance_map(distance.data()));
   // Boost marks unreached vertices by predecessor == itself (and distance DBL_MAX).
   if (to != from && predecessor[to] == static_cast<Vertex>(to)) return std::nullopt;
-  std::vector<int> path{to};
-  while (path.back() != from) path.push_back(static_cast<int>(predecessor[path.back()]));
+  std::vector<RoadmapNodeId> path{to};
+  while (path.back() != from) {
+    path.push_back(RoadmapNodeId(static_cast<int>(predecessor[path.back()])));
+  }
   std::reverse(path.begin(), path.end());
   return path;
 }

@@ -1,11 +1,13 @@
 #pragma once
-// Private to cfplan_planning: the undirected weighted graph both levels of the planner search
-// (the CF graph with unit lengths, a CF roadmap with pose distances), and its shortest path.
+// Private to cfplan_planning: the undirected weighted graph a CF roadmap is searched in (pose
+// distances; its vertices are the roadmap's nodes), and its shortest path.
 
 #include <optional>
 #include <vector>
 
 #include <boost/graph/adjacency_list.hpp>
+
+#include "cfplan/planning/cf_roadmap.h"
 
 namespace cfplan::planning_internal {
 
@@ -15,6 +17,7 @@ using WeightedGraph =
 
 // The vertices of a shortest path from `from` to `to` (both included; Boost.Graph Dijkstra), or
 // nullopt when `to` is not reached.
-std::optional<std::vector<int>> ShortestPath(const WeightedGraph& graph, int from, int to);
+std::optional<std::vector<RoadmapNodeId>> ShortestPath(const WeightedGraph& graph,
+                                                       RoadmapNodeId from, RoadmapNodeId to);
 
 }  // namespace cfplan::planning_internal

@@ -20,10 +20,15 @@
 #include "cfplan/core/contact.h"
 #include "cfplan/core/contact_pair.h"
 #include "cfplan/core/random.h"
+#include "cfplan/core/typed_index.h"
 #include "cfplan/planning/compliant_path.h"
 #include "cfplan/sampling/contact_sampler.h"
 
 namespace cfplan {
+
+struct RoadmapNodeTag {};
+/// Index of a node of a CfRoadmap: `roadmap.nodes()[id]`, in insertion order.
+using RoadmapNodeId = TypedIndex<RoadmapNodeTag>;
 
 /// Sizes and budgets of a CF roadmap.
 struct RoadmapOptions {
@@ -75,7 +80,7 @@ struct RoadmapQueryResult {
   /// interior ones are configurations of the roadmap's CF.
   std::vector<Eigen::Isometry3d> waypoints;
   /// Roadmap nodes along the path (entry first), when found.
-  std::vector<int> nodes;
+  std::vector<RoadmapNodeId> nodes;
   /// Index in `waypoints` of each of `nodes` (0 for the entry, the last index for the exit).
   std::vector<int> node_waypoints;
   /// Why not, when not found.
@@ -119,15 +124,18 @@ class CfRoadmap {
     std::vector<Eigen::Isometry3d> waypoints;  // from the lower to the higher node, when valid
   };
 
-  int AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& node_cf, bool sample);
-  void JoinToNearest(int node);
-  bool CheckEdge(int i, int j);
-  std::optional<std::vector<int>> ShortestPath(int from, int to) const;
+  RoadmapNodeId AddNode(const Eigen::Isometry3d& X_BA, const ContactFormation& node_cf,
+                        bool sample);
+  void JoinToNearest(RoadmapNodeId node);
+  bool CheckEdge(RoadmapNodeId i, RoadmapNodeId j);
+  std::optional<std::vector<RoadmapNodeId>> ShortestPath(RoadmapNodeId from,
+                                                         RoadmapNodeId to) const;
   std::vector<Eigen::Isometry3d> SeedsNear(const RoadmapEnd& end, RandomGenerator& rng) const;
-  std::pair<int, int> JoinEnds(const RoadmapEnd& entry, const RoadmapEnd& exit,
-                               RandomGenerator& rng);
-  bool Grow(int entry_node, int exit_node, RandomGenerator& rng);
-  RoadmapQueryResult PathThrough(const RoadmapEnd& entry, const std::vector<int>& nodes) const;
+  std::pair<RoadmapNodeId, RoadmapNodeId> JoinEnds(const RoadmapEnd& entry, const RoadmapEnd& exit,
+                                                   RandomGenerator& rng);
+  bool Grow(RoadmapNodeId entry_node, RoadmapNodeId exit_node, RandomGenerator& rng);
+  RoadmapQueryResult PathThrough(const RoadmapEnd& entry,
+                                 const std::vector<RoadmapNodeId>& nodes) const;
 
   const ContactPair& pair_;
   ContactFormation cf_;
@@ -136,7 +144,7 @@ class CfRoadmap {
   std::vector<Eigen::Isometry3d> nodes_;
   std::vector<ContactFormation> node_cfs_;
   std::vector<Eigen::Isometry3d> sample_seeds_;  // valid configurations to sample from
-  std::map<std::pair<int, int>, Edge> edges_;    // keyed (lower, higher)
+  std::map<std::pair<RoadmapNodeId, RoadmapNodeId>, Edge> edges_;  // keyed (lower, higher)
   int samples_ = 0;
   bool sampled_ = false;
   RoadmapStats stats_;
