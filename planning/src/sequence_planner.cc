@@ -12,7 +12,7 @@
 namespace cfplan::planning_internal {
 namespace {
 
-std::pair<int, int> EdgeKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+std::pair<CfId, CfId> EdgeKey(CfId a, CfId b) { return {std::min(a, b), std::max(a, b)}; }
 
 }  // namespace
 
@@ -33,8 +33,8 @@ bool SequencePlanner::Valid(const ContactFormation& cf, const Eigen::Isometry3d&
 ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const ContactFormation& start_cf,
                                  const Eigen::Isometry3d& X_goal, const ContactFormation& goal_cf) {
   ContactPlan result;
-  const std::optional<int> start_node = graph_.Find(start_cf);
-  const std::optional<int> goal_node = graph_.Find(goal_cf);
+  const std::optional<CfId> start_node = graph_.Find(start_cf);
+  const std::optional<CfId> goal_node = graph_.Find(goal_cf);
   if (!start_node || !goal_node) {
     result.status = start_node ? PlanStatus::kGoalNotInGraph : PlanStatus::kStartNotInGraph;
     result.message = internal::StrCat(
@@ -51,7 +51,7 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const Contact
   search.SetConfiguration(*goal_node, X_goal);
   std::string last_failure;
   while (true) {
-    const std::optional<std::vector<int>> sequence = search.Find(*start_node, *goal_node);
+    const std::optional<std::vector<CfId>> sequence = search.Find(*start_node, *goal_node);
     if (!sequence) {
       result.status = PlanStatus::kNoCfSequence;
       result.message =
@@ -138,7 +138,7 @@ std::optional<Eigen::Isometry3d> SequencePlanner::LeavingPoint(const Eigen::Isom
 // next CF, that is where the motion leaves `more` for it: e.g. an edge on a face next to the
 // face's boundary edge it is about to cross). Sampled, tried only when no near one was
 // connected: the CF's seed and samples of it, nearest to the current configuration first.
-std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int less,
+std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(CfId more, CfId less,
                                                                const RoadmapEnd& current,
                                                                bool sampled) {
   const ContactFormation& more_cf = CfOf(more);
@@ -170,7 +170,7 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(int more, int les
 // times that, until the sampler falls short. Drawing them anew at every visit cost three
 // quarters of the time of the Factory tight peg tilted on the plate (perf, seed 4): the
 // two-PC CFs at the rim are narrow, and each sample took up to max_tries_per_sample tries.
-const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(int more) {
+const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(CfId more) {
   PooledSamples& pooled = transition_samples_[more];
   const int wanted = pooled.samples.empty() ? options_.transition_candidates : 1;
   const int cap = kMaxTransitionSamples * options_.transition_candidates;
@@ -192,9 +192,9 @@ const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(int mor
 // transition_candidates in all); leaving into a less constrained CF, each must be left into it
 // by a short path.
 std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(
-    int from, int to, const RoadmapEnd& current, bool sampled,
+    CfId from, CfId to, const RoadmapEnd& current, bool sampled,
     std::vector<Eigen::Isometry3d>* tried) {
-  const int more = parent_of_.at(EdgeKey(from, to));
+  const CfId more = parent_of_.at(EdgeKey(from, to));
   const ContactFormation& more_cf = CfOf(more);
   std::vector<Eigen::Isometry3d> candidates;
   for (const Eigen::Isometry3d& T :
@@ -217,10 +217,10 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionCandidates(
 // Where executing `sequence` resumes: its longest prefix that an earlier sequence arrived at
 // (the index of that prefix's last node and the plan so far), else its start.
 std::pair<int, SequencePlanner::Arrival> SequencePlanner::Resume(
-    const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+    const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
     const ContactFormation& start_cf) const {
   for (int k = static_cast<int>(sequence.size()) - 1; k >= 1; --k) {
-    const auto it = arrivals_.find(std::vector<int>(sequence.begin(), sequence.begin() + k + 1));
+    const auto it = arrivals_.find(std::vector<CfId>(sequence.begin(), sequence.begin() + k + 1));
     if (it != arrivals_.end()) return {k, it->second};
   }
   Arrival start{PlanPieces{}, RoadmapEnd{X_start, start_cf}};
@@ -233,7 +233,7 @@ std::pair<int, SequencePlanner::Arrival> SequencePlanner::Resume(
 // sequence with the same prefix planned are not planned again: each arrival is kept, and the
 // one at the failed segment's CF is dropped, so that the next sequence through that edge enters
 // the CF at a new transition configuration.
-bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+bool SequencePlanner::Execute(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
                               const ContactFormation& start_cf, PlanPieces* pieces,
                               int* failed_edge, std::string* why) {
   auto [resumed, arrival] = Resume(sequence, X_start, start_cf);
@@ -241,11 +241,11 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
   RoadmapEnd current = arrival.current;
   const int m = static_cast<int>(sequence.size()) - 1;
   const auto forget = [&](int i) {
-    arrivals_.erase(std::vector<int>(sequence.begin(), sequence.begin() + i + 1));
+    arrivals_.erase(std::vector<CfId>(sequence.begin(), sequence.begin() + i + 1));
   };
   for (int i = resumed; i < m; ++i) {
-    const int from = sequence[i];
-    const int to = sequence[i + 1];
+    const CfId from = sequence[i];
+    const CfId to = sequence[i + 1];
     const ContactFormation& more_cf = CfOf(parent_of_.at(EdgeKey(from, to)));
     ++stats_->segments_planned;
     bool found = false;
@@ -277,7 +277,7 @@ bool SequencePlanner::Execute(const std::vector<int>& sequence, const Eigen::Iso
       forget(i);
       return false;
     }
-    arrivals_[std::vector<int>(sequence.begin(), sequence.begin() + i + 2)] = {*pieces, current};
+    arrivals_[std::vector<CfId>(sequence.begin(), sequence.begin() + i + 2)] = {*pieces, current};
   }
   if (current.cf == goal_cf_ && SamePose(current.X_BA, goal_X_)) return true;
   ++stats_->segments_planned;

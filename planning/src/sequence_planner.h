@@ -22,7 +22,7 @@ namespace cfplan::planning_internal {
 struct ContactPlan {
   PlanStatus status = PlanStatus::kOk;
   std::string message;
-  std::vector<int> node_sequence;
+  std::vector<CfId> node_sequence;
   PlanPieces pieces;
   bool ok() const { return status == PlanStatus::kOk; }
 };
@@ -42,19 +42,19 @@ class SequencePlanner {
   bool Valid(const ContactFormation& cf, const Eigen::Isometry3d& X) const;
 
  private:
-  const ContactFormation& CfOf(int node) const { return graph_.nodes()[node].cf; }
+  const ContactFormation& CfOf(CfId node) const { return graph_.nodes()[node].cf; }
   bool PathInto(const Eigen::Isometry3d& T, const ContactFormation& more,
                 const ContactFormation& less, const Eigen::Isometry3d& X) const;
   std::optional<Eigen::Isometry3d> LeavingPoint(const Eigen::Isometry3d& T,
                                                 const ContactFormation& more,
                                                 const ContactFormation& less);
-  const std::vector<Eigen::Isometry3d>& TransitionSamples(int more);
-  std::vector<Eigen::Isometry3d> TransitionPool(int more, int less, const RoadmapEnd& current,
+  const std::vector<Eigen::Isometry3d>& TransitionSamples(CfId more);
+  std::vector<Eigen::Isometry3d> TransitionPool(CfId more, CfId less, const RoadmapEnd& current,
                                                 bool sampled);
-  std::vector<Eigen::Isometry3d> TransitionCandidates(int from, int to, const RoadmapEnd& current,
+  std::vector<Eigen::Isometry3d> TransitionCandidates(CfId from, CfId to, const RoadmapEnd& current,
                                                       bool sampled,
                                                       std::vector<Eigen::Isometry3d>* tried);
-  bool Execute(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+  bool Execute(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
                const ContactFormation& start_cf, PlanPieces* pieces, int* failed_edge,
                std::string* why);
 
@@ -63,7 +63,7 @@ class SequencePlanner {
     PlanPieces pieces;
     RoadmapEnd current;
   };
-  std::pair<int, Arrival> Resume(const std::vector<int>& sequence, const Eigen::Isometry3d& X_start,
+  std::pair<int, Arrival> Resume(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
                                  const ContactFormation& start_cf) const;
 
   const ContactPair& pair_;
@@ -76,19 +76,19 @@ class SequencePlanner {
   PlanStats* stats_;
   PoseMetric metric_;
   GuardedMotions motions_;
-  std::map<std::pair<int, int>, int> parent_of_;  // the more constrained end of each graph edge
+  std::map<std::pair<CfId, CfId>, CfId> parent_of_;  // the more constrained end of each edge
   Eigen::Isometry3d goal_X_ = Eigen::Isometry3d::Identity();
   ContactFormation goal_cf_;
-  int goal_node_ = -1;
+  CfId goal_node_;
   // Samples of a node's CF for its transition pools, and whether the sampler fell short.
   struct PooledSamples {
     std::vector<Eigen::Isometry3d> samples;
     bool exhausted = false;
   };
   static constexpr int kMaxTransitionSamples = 4;
-  std::map<int, PooledSamples> transition_samples_;
+  std::map<CfId, PooledSamples> transition_samples_;
   // Arrivals of the sequences executed so far, by node prefix (two nodes at least).
-  std::map<std::vector<int>, Arrival> arrivals_;
+  std::map<std::vector<CfId>, Arrival> arrivals_;
 };
 
 }  // namespace cfplan::planning_internal
