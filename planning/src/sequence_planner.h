@@ -63,7 +63,8 @@ class SequencePlanner {
     PlanPieces pieces;
     RoadmapEnd current;
   };
-  std::pair<int, Arrival> Resume(const std::vector<CfId>& sequence, const Eigen::Isometry3d& X_start,
+  std::pair<int, Arrival> Resume(const std::vector<CfId>& sequence,
+                                 const Eigen::Isometry3d& X_start,
                                  const ContactFormation& start_cf) const;
 
   const ContactPair& pair_;
