@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Error policy (STYLE.md §13): caller errors throw `cfplan::InputError` with a message that names
-/// the value, file or element; broken internal invariants abort through `CFPLAN_DEMAND`.
+/// Error policy (CONTRIBUTING.md, Conventions: errors): caller errors throw `cfplan::InputError`
+/// with a message that names the value, file or element; broken internal invariants abort through
+/// `CFPLAN_DEMAND`.
 
 #include <sstream>
 #include <stdexcept>

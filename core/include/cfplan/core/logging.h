@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The one spdlog logger of cfplan (STYLE.md §15). The library logs to it at debug/trace and never
-/// prints to stdout; applications choose its level (`-v`, `--quiet`).
+/// The one spdlog logger of cfplan (CONTRIBUTING.md, Conventions: logging). The library logs to it
+/// at debug/trace and never prints to stdout; applications choose its level (`-v`, `--quiet`).
 
 #include <memory>
 

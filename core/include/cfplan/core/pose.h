@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The one pose type of cfplan, `Eigen::Isometry3d` (STYLE.md §7), and its text/array form
+/// The one pose type of cfplan, `Eigen::Isometry3d` (CONTRIBUTING.md, Conventions: poses), and its
+/// text/array form
 /// `[x, y, z, qw, qx, qy, qz]` used by the CLI and every file (DESIGN.md, Interfaces).
 
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The geometric predicates of cfplan, in one place (STYLE.md §10).
+/// The geometric predicates of cfplan, in one place (CONTRIBUTING.md, Conventions: predicates).
 ///
 /// Tolerance policy (one policy for every predicate here and every contact test built on them):
 /// - Every predicate takes an absolute length tolerance `tol` [model units], normally

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The one random generator type of cfplan (STYLE.md §11). It is always passed in explicitly;
-/// reals are built from raw engine bits so that results are identical across standard libraries.
+/// The one random generator type of cfplan (CONTRIBUTING.md, Conventions: random numbers). It is
+/// always passed in explicitly; reals are built from raw engine bits so that results are identical
+/// across standard libraries.
 
 #include <cstdint>
 #include <random>

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Exact classification of a pair of closed, oriented triangles in 3-D as separate, touching or
-/// crossing, with one length tolerance (STYLE.md §10). These are the predicates behind the local
-/// and global penetration tests (penetration.h).
+/// crossing, with one length tolerance (CONTRIBUTING.md, Conventions: predicates). These are the
+/// predicates behind the local and global penetration tests (penetration.h).
 ///
 /// Tolerance policy: a signed distance within ±tol counts as zero; "strictly on a side" means
 /// farther than tol. Triangles are closed; each has an outward normal given by its vertex order
