@@ -33,8 +33,10 @@ std::optional<Eigen::Isometry3d> ProjectOntoContactFormation(const ContactPair& 
     const Eigen::Vector3d o = X * pair.moving().bounding_box().center();
     Eigen::Matrix<double, Eigen::Dynamic, 6> J = ContactConstraintJacobian(pair, cf, X, o);
     J.rightCols<3>() /= scale;
+    // Thin U and V need a dynamic column count (Eigen asserts it in builds without NDEBUG).
+    const Eigen::MatrixXd J_dynamic = J;
     const Eigen::Matrix<double, 6, 1> step =
-        J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-r);
+        J_dynamic.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-r);
     X = ApplyTwist(X, step, o, scale);
   }
   return std::nullopt;
