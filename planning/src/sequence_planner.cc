@@ -89,6 +89,14 @@ ContactPlan SequencePlanner::Run(const Eigen::Isometry3d& X_start, const Contact
   }
 }
 
+// The random search for a configuration of a CF near one given configuration.
+SeedSearchOptions SequencePlanner::NearSearch() const {
+  SeedSearchOptions search;
+  search.parent_samples = 0;
+  search.globally_valid = options_.roadmap.path.check_global;
+  return search;
+}
+
 // True when a short path goes from T (a configuration of `more`) to X in `less`.
 bool SequencePlanner::PathInto(const Eigen::Isometry3d& T, const ContactFormation& more,
                                const ContactFormation& less, const Eigen::Isometry3d& X) const {
@@ -124,10 +132,7 @@ std::optional<Eigen::Isometry3d> SequencePlanner::LeavingPoint(const Eigen::Isom
     const Eigen::Isometry3d& leaving = back && Valid(more, *back) ? *back : T;
     if (PathInto(leaving, more, less, *built.seed)) return leaving;
   }
-  SeedSearchOptions search;
-  search.parent_samples = 0;
-  search.globally_valid = options_.roadmap.path.check_global;
-  const SeedSearchResult near = FindSeedNear(pair_, {T}, less, rng_, search);
+  const SeedSearchResult near = FindSeedNear(pair_, {T}, less, rng_, NearSearch());
   if (near.seed && PathInto(T, more, less, *near.seed)) return T;
   return std::nullopt;
 }
@@ -146,11 +151,8 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(CfId more, CfId l
   if (!sampled) {
     if (more == goal_node_ && more_cf == goal_cf_) pool.push_back(goal_X_);
     if (current.cf == more_cf) pool.push_back(current.X_BA);
-    SeedSearchOptions search;
-    search.parent_samples = 0;
-    search.globally_valid = options_.roadmap.path.check_global;
     for (const Eigen::Isometry3d& X : {current.X_BA, graph_.nodes()[less].seed_X_BA}) {
-      const SeedSearchResult near = FindSeedNear(pair_, {X}, more_cf, rng_, search);
+      const SeedSearchResult near = FindSeedNear(pair_, {X}, more_cf, rng_, NearSearch());
       if (near.seed) pool.push_back(*near.seed);
     }
     return pool;

@@ -14,6 +14,7 @@
 #include "cfplan/graph/contact_state_graph.h"
 #include "cfplan/planning/contact_planner.h"
 #include "cfplan/sampling/guarded_motion.h"
+#include "cfplan/sampling/seed_search.h"
 #include "plan_pieces.h"
 
 namespace cfplan::planning_internal {
@@ -43,6 +44,7 @@ class SequencePlanner {
 
  private:
   const ContactFormation& CfOf(CfId node) const { return graph_.nodes()[node].cf; }
+  SeedSearchOptions NearSearch() const;
   bool PathInto(const Eigen::Isometry3d& T, const ContactFormation& more,
                 const ContactFormation& less, const Eigen::Isometry3d& X) const;
   std::optional<Eigen::Isometry3d> LeavingPoint(const Eigen::Isometry3d& T,
