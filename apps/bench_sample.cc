@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "bench_support.h"
 #include "cfplan/bench/ompl_projected_sampling.h"
 #include "cfplan/bench/paper_examples.h"
+#include "cfplan/core/error.h"
 #include "cfplan/core/validity.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "cli_common.h"
@@ -47,6 +49,21 @@ std::string Fixed(double value, int digits) {
 
 nlohmann::json Number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// A digest of the samples' poses (FNV-1a over their bytes, as 16 hex digits): two runs, builds
+// or versions drew the same samples exactly when their digests are equal.
+std::string SamplesDigest(const std::vector<Eigen::Isometry3d>& samples) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const Eigen::Isometry3d& X : samples) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(X.matrix().data());
+    for (std::size_t i = 0; i < sizeof(double) * 16; ++i) {
+      h = (h ^ bytes[i]) * 1099511628211ull;
+    }
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 // A row of Table 2: an example and a strategy (both hybrid strategies for the hybrid examples).
@@ -85,13 +102,16 @@ class BenchSampleCommand final : public Command {
                      "Instead of Table 2: each row's wall time on 1 and on N threads (chains of "
                      "64 samples) and the speed-up",
                      2, 4096);
+    app.add_option("--row", row_names_,
+                   "Only the Table 2 rows of these CFs, as the table names them (e.g. "
+                   "--row '{f-f}' --row '{v-f, e-f}'); every row by default");
     AddOutputOptions(app, &output_);
   }
 
   int Run(const CommonOptions& common) override {
     if (scale_) return RunScale(common);
     const std::vector<PaperExample> examples = PaperTable2Examples(data_dir_);
-    const std::vector<Row> rows = Table2Rows(examples);
+    const std::vector<Row> rows = SelectedRows(Table2Rows(examples));
     if (threads_ > 0) return RunThreads(common, rows);
     nlohmann::json table = nlohmann::json::array();
     std::ostringstream text;
@@ -140,6 +160,7 @@ class BenchSampleCommand final : public Command {
                        {"strategy", SampleStrategyName(row.strategy)},
                        {"verify_direct", !unchecked_},
                        {"samples", result.samples.size()},
+                       {"samples_digest", SamplesDigest(result.samples)},
                        {"status", SampleStatusName(result.status)},
                        {"seconds_per_1000", Number(seconds_per_1000)},
                        {"paper_seconds_per_1000", paper},
@@ -299,7 +320,30 @@ class BenchSampleCommand final : public Command {
     return kExitSuccess;
   }
 
+  // The rows --row names (all when none is named); a name that is no row's is bad input.
+  std::vector<Row> SelectedRows(const std::vector<Row>& rows) const {
+    if (row_names_.empty()) return rows;
+    std::vector<Row> selected;
+    for (const std::string& name : row_names_) {
+      const std::size_t before = selected.size();
+      for (const Row& row : rows) {
+        if (row.example->name == name) selected.push_back(row);
+      }
+      if (selected.size() == before) {
+        std::string known;
+        for (const Row& row : rows) {
+          if (known.find(row.example->name) == std::string::npos) {
+            known += (known.empty() ? "" : ", ") + row.example->name;
+          }
+        }
+        throw InputError("--row: no Table 2 row is named '" + name + "' (rows: " + known + ")");
+      }
+    }
+    return selected;
+  }
+
   static constexpr int kBenchChainLength = 64;
+  std::vector<std::string> row_names_;
   int threads_ = 0;
   bool scale_ = false;
   std::string data_dir_ = CFPLAN_DATA_DIR;
