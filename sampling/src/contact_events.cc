@@ -151,15 +151,47 @@ class MotionElements {
   }
   ~MotionElements() { store_.in_use = false; }
   // Computes every element's bound now, for a search that pairs all of them (the accessors then
-  // skip the "computed yet?" test).
+  // skip the "computed yet?" test). Each kind reads only kinds computed before it.
   void ComputeAll() {
-    for (int v = 0; v < A.num_vertices(); ++v) vertex_A(v);
-    for (int e = 0; e < A.num_edges(); ++e) edge_A(e);
-    for (int f = 0; f < A.num_faces(); ++f) face_A(f);
-    for (int v = 0; v < B.num_vertices(); ++v) vertex_B(v);
-    for (int e = 0; e < B.num_edges(); ++e) edge_B(e);
-    for (int f = 0; f < B.num_faces(); ++f) face_B(f);
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      store_.q_A[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+      store_.bounds[kVertexA][v] = motion_.Point(store_.q_A[v]);
+    }
+    for (int v = 0; v < B.num_vertices(); ++v) store_.bounds[kVertexB][v] = VertexBoundB(v);
     all_computed_ = true;
+    for (int e = 0; e < A.num_edges(); ++e) store_.bounds[kEdgeA][e] = EdgeBoundA(e);
+    for (int f = 0; f < A.num_faces(); ++f) store_.bounds[kFaceA][f] = FaceBoundA(f);
+    for (int e = 0; e < B.num_edges(); ++e) store_.bounds[kEdgeB][e] = EdgeBoundB(e);
+    for (int f = 0; f < B.num_faces(); ++f) store_.bounds[kFaceB][f] = FaceBoundB(f);
+  }
+  // The elements a search of every pair looks at (after ComputeAll): all of A's, and those of
+  // B whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
+  // hull, so these give the same events as every pair, for one bound test per element of B.
+  const SweptCandidates& NearElements(const Motion& motion) {
+    Bound hull = store_.bounds[kVertexA][0];
+    for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
+      const int n =
+          kind == kVertexA ? A.num_vertices() : (kind == kEdgeA ? A.num_edges() : A.num_faces());
+      for (int i = 0; i < n; ++i) hull = Hull(hull, store_.bounds[kind][i]);
+    }
+    SweptCandidates& near = store_.near;
+    auto fill = [](std::vector<int>& ids, int n) {
+      ids.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) ids[i] = i;
+    };
+    fill(near.vertices_A, A.num_vertices());
+    fill(near.edges_A, A.num_edges());
+    fill(near.faces_A, A.num_faces());
+    auto cull = [&](std::vector<int>& ids, Kind kind, int n) {
+      ids.clear();
+      for (int i = 0; i < n; ++i) {
+        if (motion.MayMeet(hull, store_.bounds[kind][i])) ids.push_back(i);
+      }
+    };
+    cull(near.vertices_B, kVertexB, B.num_vertices());
+    cull(near.edges_B, kEdgeB, B.num_edges());
+    cull(near.faces_B, kFaceB, B.num_faces());
+    return near;
   }
   MotionElements(const MotionElements&) = delete;
   MotionElements& operator=(const MotionElements&) = delete;
@@ -175,34 +207,19 @@ class MotionElements {
     return Get(kVertexA, v, [&] { return motion_.Point(q_A(v)); });
   }
   const Bound& edge_A(int e) {
-    return Get(kEdgeA, e, [&] {
-      const Edge& edge = A.edge(EdgeIndex(e));
-      return motion_.Segment(q_A(edge.v0.value()), q_A(edge.v1.value()));
-    });
+    return Get(kEdgeA, e, [&] { return EdgeBoundA(e); });
   }
   const Bound& face_A(int f) {
-    return Get(kFaceA, f, [&] {
-      const FacePolygon& poly = ctx_.tables_A->faces[f];
-      return motion_.FaceBound(
-          A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); }, X_BA_ * poly.center_P,
-          poly.radius);
-    });
+    return Get(kFaceA, f, [&] { return FaceBoundA(f); });
   }
   const Bound& vertex_B(int v) {
-    return Get(kVertexB, v, [&] { return motion_.Point(B.vertex(VertexIndex(v)).p_P); });
+    return Get(kVertexB, v, [&] { return VertexBoundB(v); });
   }
   const Bound& edge_B(int e) {
-    return Get(kEdgeB, e, [&] {
-      const Edge& edge = B.edge(EdgeIndex(e));
-      return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P);
-    });
+    return Get(kEdgeB, e, [&] { return EdgeBoundB(e); });
   }
   const Bound& face_B(int f) {
-    return Get(kFaceB, f, [&] {
-      const FacePolygon& poly = ctx_.tables_B->faces[f];
-      return motion_.FaceBound(
-          B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); }, poly.center_P, poly.radius);
-    });
+    return Get(kFaceB, f, [&] { return FaceBoundB(f); });
   }
 
   const Polyhedron& A;
@@ -216,6 +233,7 @@ class MotionElements {
     std::array<std::vector<Bound>, kKinds> bounds;
     std::array<StampedSet, kKinds> have;
     std::array<StampedSet, 3> excluded_A, excluded_B;
+    SweptCandidates near;
     bool in_use = false;
   };
   static Store& Spare() {
@@ -230,6 +248,26 @@ class MotionElements {
       store_.bounds[kind].resize(n);
     }
     store_.have[kind].Clear(n);
+  }
+  Bound EdgeBoundA(int e) {
+    const Edge& edge = A.edge(EdgeIndex(e));
+    return motion_.Segment(q_A(edge.v0.value()), q_A(edge.v1.value()));
+  }
+  Bound FaceBoundA(int f) {
+    const FacePolygon& poly = ctx_.tables_A->faces[f];
+    return motion_.FaceBound(
+        A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); }, X_BA_ * poly.center_P,
+        poly.radius);
+  }
+  Bound VertexBoundB(int v) const { return motion_.Point(B.vertex(VertexIndex(v)).p_P); }
+  Bound EdgeBoundB(int e) const {
+    const Edge& edge = B.edge(EdgeIndex(e));
+    return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P);
+  }
+  Bound FaceBoundB(int f) {
+    const FacePolygon& poly = ctx_.tables_B->faces[f];
+    return motion_.FaceBound(
+        B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); }, poly.center_P, poly.radius);
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
@@ -250,26 +288,6 @@ class MotionElements {
   Store local_;
   Store& store_;
   bool all_computed_ = false;
-};
-
-// The ids 0, ..., n - 1: every element of a kind.
-class AllIds {
- public:
-  explicit AllIds(int n) : n_(n) {}
-  struct Iterator {
-    int i;
-    int operator*() const { return i; }
-    Iterator& operator++() {
-      ++i;
-      return *this;
-    }
-    bool operator!=(const Iterator& o) const { return i != o.i; }
-  };
-  Iterator begin() const { return {0}; }
-  Iterator end() const { return {n_}; }
-
- private:
-  int n_;
 };
 
 // The elements of each part the search pairs: all of them (AllIds), or the broad phase's lists.
@@ -413,13 +431,6 @@ void AddEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
   AddConcaveEdgeEvents(ids, el, motion);
 }
 
-SearchedElements<AllIds> AllElements(const ContactPair& pair) {
-  const Polyhedron& A = pair.moving();
-  const Polyhedron& B = pair.fixed();
-  return {AllIds(A.num_vertices()), AllIds(A.num_edges()), AllIds(A.num_faces()),
-          AllIds(B.num_vertices()), AllIds(B.num_edges()), AllIds(B.num_faces())};
-}
-
 // The broad phase's lists.
 using Lists = const std::vector<int>&;
 SearchedElements<Lists> ListedElements(const SweptCandidates& c) {
@@ -490,7 +501,7 @@ void RecordAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A, d
 template <typename Motion>
 void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
   el.ComputeAll();
-  AddEvents(ctx, AllElements(*ctx.pair), el, motion);
+  AddEvents(ctx, ListedElements(el.NearElements(motion)), el, motion);
 }
 
 // The events of the pairs the broad phase lists for `swept`: true when it listed them, false when
@@ -560,12 +571,20 @@ Interval FreeRotationInterval(const EventContext& ctx, const Eigen::Isometry3d& 
 TranslationIntervals FreeTranslationIntervals(const EventContext& ctx,
                                               const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit) {
+  return FreeTranslationIntervalsWithin(ctx, X_BA, v_B, {-limit, limit});
+}
+
+TranslationIntervals FreeTranslationIntervalsWithin(const EventContext& ctx,
+                                                    const Eigen::Isometry3d& X_BA,
+                                                    const Eigen::Vector3d& v_B,
+                                                    const Interval& range) {
   const bool broad = UseBroadPhase(ctx);
   const double size = ctx.pair->moving().bounding_box().diagonal().norm();
+  const double limit = std::max(-range.lo, range.hi);
   SweptMotion swept{SweptMotion::Kind::kTranslation, v_B.normalized(), Eigen::Vector3d::Zero(),
                     std::min(limit, kFirstDistanceWindow * size)};
   for (;;) {
-    TranslationMotion motion(ctx, X_BA, v_B, limit);
+    TranslationMotion motion(ctx, X_BA, v_B, range);
     MotionElements<TranslationMotion> elements(ctx, X_BA, motion);
     bool listed = false;
     if (broad) {

@@ -87,6 +87,13 @@ struct TranslationIntervals {
 TranslationIntervals FreeTranslationIntervals(const EventContext& ctx,
                                               const Eigen::Isometry3d& X_BA,
                                               const Eigen::Vector3d& v_B, double limit);
+// The same within `range` (lo <= 0 <= hi) instead of [-limit, limit]: events outside it are not
+// looked for, and the search costs the element pairs that can meet within it. E.g. whether a
+// straight move by `length` meets an event: range [0, just over length].
+TranslationIntervals FreeTranslationIntervalsWithin(const EventContext& ctx,
+                                                    const Eigen::Isometry3d& X_BA,
+                                                    const Eigen::Vector3d& v_B,
+                                                    const Interval& range);
 
 // Distance between segments [p0, p1] and [q0, q1]; *mid (when given) is the midpoint of the
 // closest points.

@@ -104,6 +104,12 @@ struct Band {
   }
 };
 
+// The smallest band holding both.
+inline Band Hull(const Band& a, const Band& b) {
+  return {std::min(a.h_lo, b.h_lo), std::max(a.h_hi, b.h_hi), std::min(a.rho_lo, b.rho_lo),
+          std::max(a.rho_hi, b.rho_hi)};
+}
+
 class AxisFrame {
  public:
   AxisFrame(const Eigen::Vector3d& r, const Eigen::Vector3d& c) : r_(r), c_(c) {}
@@ -145,6 +151,11 @@ struct Slab {
            o.lo.z() <= hi.z() + d_hi + tol;
   }
 };
+
+// The smallest slab holding both.
+inline Slab Hull(const Slab& a, const Slab& b) {
+  return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)};
+}
 
 class SlabFrame {
  public:
@@ -210,8 +221,9 @@ struct Linear {
 // skip do not bound `anchored` (a superset).
 class TranslationAccumulator {
  public:
-  TranslationAccumulator(double limit, double zero_tol)
-      : strict_{-limit, limit}, anchored_{-limit, limit}, zero_tol_(zero_tol) {}
+  // Events are looked for within `range` (lo <= 0 <= hi), which bounds both intervals.
+  TranslationAccumulator(const Interval& range, double zero_tol)
+      : strict_(range), anchored_(range), zero_tol_(zero_tol) {}
   // The root d of f; `judge(d)` is the verdict on the event at d.
   template <typename Judge>
   void AddRoot(const Linear& f, Judge&& judge) {
@@ -351,10 +363,10 @@ class TranslationMotion {
   using FaceOfA = const Face*;
 
   TranslationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
-                    const Eigen::Vector3d& v_B, double limit)
+                    const Eigen::Vector3d& v_B, const Interval& range)
       : X_BA_(X_BA), X_AB_(X_BA.inverse()), v_(v_B.normalized()), v_A_(X_AB_.linear() * v_),
         frame_(v_), etol_(ctx.on_element_tol), angle_tol_(ctx.pair->tolerances().angle),
-        acc_(limit, ctx.pair->tolerances().length) {}
+        acc_(range, ctx.pair->tolerances().length) {}
 
   Slab Point(const Eigen::Vector3d& p) const { return frame_.Point(p); }
   Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {

@@ -299,9 +299,14 @@ std::optional<Candidate> RandomSample1PC(SamplerState& s, const Eigen::Isometry3
   if (!s.request.verify_direct && !s.request.globally_valid) {
     const Eigen::Vector3d delta = C.translation() - X_seed.translation();
     const double length = delta.norm();
-    // The end point is in the PC's region (p1 = p2).
-    by_construction = length <= s.pair.tolerances().length ||
-                      length < FindTransRange(s.Events(&pc), X_seed, delta / length, s.limit).hi;
+    // The end point is in the PC's region (p1 = p2). Only the events on the way are looked for:
+    // the search within [0, just over length] (at most s.limit) finds the same first one as
+    // within [-s.limit, s.limit], at the cost of the pairs that can meet on the way.
+    const Interval way{0.0, std::min(s.limit, std::nextafter(length, s.limit + length))};
+    by_construction =
+        length <= s.pair.tolerances().length ||
+        length <
+            FreeTranslationIntervalsWithin(s.Events(&pc), X_seed, delta / length, way).anchored.hi;
     if (!by_construction) {
       if (!s.IsValid(C)) return std::nullopt;
       by_construction = true;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -189,6 +190,40 @@ TEST(EventBroadPhase, FactoryRoundPegOnItsHolePlateGivesTheSameIntervals) {
       testing::LoadModel("third_party/isaacgymenvs-factory/factory_round_peg_8mm_loose.obj"),
       testing::LoadModel("third_party/isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj"));
   ExpectBroadPhaseChangesNothing(pair, testing::SweepCount(2, 1), 3);
+}
+
+// A search within [0, L] finds the events of the full search that lie in it: its intervals are
+// the full ones cut at L (the sampler asks whether a jump of length L meets an event). The cube
+// at random poses over the L-shape's floor and wall (touching or crossing), random directions.
+TEST(EventSearchRange, WithinARangeGivesTheFullSearchCutThere) {
+  const ContactPair pair(testing::LoadModel("paper/cube.obj"),
+                         testing::LoadModel("paper/l_shape.obj"));
+  const PairEvents events(pair);
+  const double limit = pair.moving().diagonal() + pair.fixed().diagonal();
+  RandomGenerator random(6);
+  int cut = 0, bounded = 0;
+  for (int k = 0; k < testing::SweepCount(400, 80); ++k) {
+    SCOPED_TRACE("pose " + std::to_string(k));
+    Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
+    X_BA.linear() =
+        Eigen::Quaterniond(random.Normal(), random.Normal(), random.Normal(), random.Normal())
+            .normalized()
+            .toRotationMatrix();
+    X_BA.translation() = Eigen::Vector3d(random.Uniform(0.0, 80.0), random.Uniform(0.0, 80.0),
+                                         random.Uniform(10.0, 40.0));
+    const Eigen::Vector3d v_B = RandomUnit(random);
+    const double L = random.Uniform(0.0, 40.0);
+    const TranslationIntervals full =
+        sampling_internal::FreeTranslationIntervals(events.ctx, X_BA, v_B, limit);
+    const TranslationIntervals within =
+        sampling_internal::FreeTranslationIntervalsWithin(events.ctx, X_BA, v_B, {0.0, L});
+    EXPECT_EQ(within.strict.hi, std::min(full.strict.hi, L));
+    EXPECT_EQ(within.anchored.hi, std::min(full.anchored.hi, L));
+    cut += full.strict.hi > L;
+    bounded += full.strict.hi < L;
+  }
+  EXPECT_GT(cut, 0) << "some moves end before their first event";
+  EXPECT_GT(bounded, 0) << "some moves meet an event on the way";
 }
 
 }  // namespace
