@@ -51,100 +51,6 @@ int RotationalDofs(const PrincipalContact& pc) {
   return 0;
 }
 
-// The constraint of `pc` as f(t) = a cos t + b sin t + c under rotation by t about (r, c_B)
-// from X_BA (contact_constraints.h): a signed distance that vanishes when the PC's contact is
-// restored (point and line PCs; for a line PC its first constraint, an end of the line, which
-// stands for the whole line when the line is parallel to the axis). nullopt for plane PCs, which
-// a guarded rotation never restores.
-std::optional<TrigTerms> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
-                                           const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r,
-                                           const Eigen::Vector3d& c_B) {
-  if (pc.contact_class() == ContactClass::kPlane) return std::nullopt;
-  return ConstraintRotationTerms(pair, ConstraintsOf(pair, pc).front(), X_BA, r, c_B);
-}
-
-// The root of f nearest to 0 (the guarded rotation's angle); nullopt when f has no root.
-std::optional<double> SmallestRestoringAngle(const TrigTerms& f) {
-  const double R = std::hypot(f.a, f.b);
-  if (R <= 0.0 || std::abs(f.c) > R) return std::nullopt;
-  const double phi = std::atan2(f.b, f.a);
-  const double delta = std::acos(std::clamp(-f.c / R, -1.0, 1.0));
-  const double t1 = std::remainder(phi + delta, 2.0 * kPi);
-  const double t2 = std::remainder(phi - delta, 2.0 * kPi);
-  return std::abs(t1) <= std::abs(t2) ? t1 : t2;
-}
-
-// A closed interval [lo, hi] of a motion parameter (not necessarily containing 0).
-struct Segment {
-  double lo = 0.0;
-  double hi = 0.0;
-};
-
-// Uniform over the union of disjoint segments (by length); their first point when the union has
-// length 0, and 0 when there is none.
-double UniformInUnion(const std::vector<Segment>& parts, RandomGenerator& rng) {
-  double total = 0.0;
-  for (const Segment& p : parts) total += p.hi - p.lo;
-  if (total <= 0.0) return parts.empty() ? 0.0 : parts.front().lo;
-  double u = rng.Uniform(0.0, total);
-  for (const Segment& p : parts) {
-    if (u <= p.hi - p.lo) return p.lo + u;
-    u -= p.hi - p.lo;
-  }
-  return parts.back().hi;
-}
-
-// The parts of iv holding the translations d (along unit v_B, the rotation centre moving with A)
-// after which the guarded rotation about (r, c_B + d v_B) can restore `pc` at all. A translation
-// moves A and the centre together, so every coefficient of pc's restoring equation is affine in
-// d, and the equation has a root iff q(d) = a(d)^2 + b(d)^2 - c(d)^2 >= 0: a quadratic
-// inequality, solved exactly. A d outside these parts can never give a valid sample, so
-// resampling within them accepts exactly the same values, with fewer tries.
-std::vector<Segment> RestorableTranslations(const ContactPair& pair, const PrincipalContact& pc,
-                                            const Eigen::Isometry3d& X_BA,
-                                            const Eigen::Vector3d& v_B, const Eigen::Vector3d& r,
-                                            const Eigen::Vector3d& c_B, const Interval& iv) {
-  const std::optional<TrigTerms> f0 = RestoringEquation(pair, pc, X_BA, r, c_B);
-  const std::optional<TrigTerms> f1 =
-      RestoringEquation(pair, pc, Translated(X_BA, v_B), r, c_B + v_B);
-  if (!f0 || !f1) return {};
-  const double da = f1->a - f0->a, db = f1->b - f0->b, dc = f1->c - f0->c;
-  auto q = [&](double d) {
-    const double a = f0->a + d * da, b = f0->b + d * db, c = f0->c + d * dc;
-    return a * a + b * b - c * c;
-  };
-  // q(d) = q2 d^2 + q1 d + q0.
-  const double q2 = da * da + db * db - dc * dc;
-  const double q1 = 2.0 * (f0->a * da + f0->b * db - f0->c * dc);
-  const double q0 = f0->a * f0->a + f0->b * f0->b - f0->c * f0->c;
-  std::vector<double> cuts = {iv.lo, iv.hi};
-  auto cut = [&](double d) {
-    if (d > iv.lo && d < iv.hi) cuts.push_back(d);
-  };
-  if (q2 == 0.0) {
-    if (q1 != 0.0) cut(-q0 / q1);
-  } else {
-    const double disc = q1 * q1 - 4.0 * q2 * q0;
-    if (disc >= 0.0) {
-      // Numerically stable pair of roots.
-      const double w = -0.5 * (q1 + std::copysign(std::sqrt(disc), q1));
-      if (w != 0.0) cut(q0 / w);
-      cut(w / q2);
-    }
-  }
-  std::sort(cuts.begin(), cuts.end());
-  std::vector<Segment> parts;
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    if (q(0.5 * (cuts[i] + cuts[i + 1])) < 0.0) continue;
-    if (!parts.empty() && parts.back().hi == cuts[i]) {
-      parts.back().hi = cuts[i + 1];
-    } else {
-      parts.push_back({cuts[i], cuts[i + 1]});
-    }
-  }
-  return parts;
-}
-
 void RecordHybrid(SampleStats& stats, SampleStrategy strategy, int iterations) {
   if (strategy == SampleStrategy::kConverge) {
     stats.convergent_iterations_total += iterations;
@@ -445,6 +351,27 @@ Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::
   return Candidate{Translated(X_BA, UniformIn(strict, s.rng) * v_B), false, true};
 }
 
+YStep PrepareYStep(SamplerState& s, const Eigen::Isometry3d& X, const PrincipalContact& pc1,
+                   const PrincipalContact& pc2) {
+  // Combined translation d along v (on CP1, perpendicular to CL) and a guarded rotation about
+  // the contact line of PC1 (or the line through PC1's point parallel to CL).
+  const Eigen::Vector3d n1 = ContactNormal(s.pair, pc1, X);
+  const Eigen::Vector3d cl = n1.cross(ContactNormal(s.pair, pc2, X)).normalized();
+  const PcGeometry g1 = s.Geometry(pc1, X);
+  YStep y;
+  y.motion.pair = &s.pair;
+  y.motion.pc2 = &pc2;
+  y.motion.X_BA = X;
+  y.motion.r_B = g1.has_line ? g1.line_B.normalized() : cl;
+  y.motion.v_B = n1.cross(cl).normalized();
+  y.motion.c_B = g1.p_B;
+  // d keeps PC1 (the paper's Direct Calculation with PC1 only) and lets the guarded rotation
+  // restore PC2 (computed directly, RestorableTranslations).
+  const Interval iv = FindTransRange(s.Events(nullptr, nullptr, &pc2), X, y.motion.v_B, s.limit);
+  y.restorable = RestorableTranslations(y.motion, iv);
+  return y;
+}
+
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
                                     const PrincipalContact& pc1, const PrincipalContact& pc2) {
   const Eigen::Isometry3d& X = C.X_BA;
@@ -473,30 +400,15 @@ std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
         });
   }
   if (l == 2) {
-    // Y: combined translation d along v (on CP1, perpendicular to CL) and a guarded rotation
-    // about the contact line of PC1 (or the line through PC1's point parallel to CL).
-    const Eigen::Vector3d n2 = ContactNormal(s.pair, pc2, X);
-    const Eigen::Vector3d cl = n1.cross(n2).normalized();
-    const PcGeometry g1 = s.Geometry(pc1, X);
-    const Eigen::Vector3d r = g1.has_line ? g1.line_B.normalized() : cl;
-    const Eigen::Vector3d v = n1.cross(cl).normalized();
-    // d keeps PC1 (the paper's Direct Calculation with PC1 only) and lets the guarded
-    // rotation restore PC2 (computed directly, RestorableTranslations); the rest is checked.
-    const Interval iv = FindTransRange(s.Events(nullptr, nullptr, &pc2), X, v, s.limit);
-    const std::vector<Segment> restorable =
-        RestorableTranslations(s.pair, pc2, X, v, r, g1.p_B, iv);
+    // Y: drawn from the translations whose result can be valid (ValidRestorations); the rest
+    // is checked.
+    const YStep y = PrepareYStep(s, X, pc1, pc2);
+    const std::vector<Segment> drawn = ValidRestorations(y.motion, pc1, s.tables_B, y.restorable);
     const SampleStrategy hybrid = strategy == SampleStrategy::kConverge ? SampleStrategy::kConverge
                                                                         : SampleStrategy::kResample;
     return HybridLoop(
-        s, hybrid, [&] { return UniformInUnion(restorable, s.rng); },
-        [&](double d) -> std::optional<Eigen::Isometry3d> {
-          const Eigen::Isometry3d Xt = Translated(X, d * v);
-          const Eigen::Vector3d c = g1.p_B + d * v;
-          const std::optional<TrigTerms> f = RestoringEquation(s.pair, pc2, Xt, r, c);
-          const std::optional<double> theta = f ? SmallestRestoringAngle(*f) : std::nullopt;
-          if (!theta) return std::nullopt;
-          return Orthonormalized(RotateAbout(Xt, r, c, *theta));
-        });
+        s, hybrid, [&] { return UniformInUnion(drawn, s.rng); },
+        [&](double d) { return y.motion.Pose(d); });
   }
   // Z: through the two contact points, or along the common contact line (Direct Calculation).
   const PcGeometry g1 = s.Geometry(pc1, X);

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -14,6 +15,7 @@
 #include "cfplan/core/random.h"
 #include "cfplan/sampling/contact_sampler.h"
 #include "contact_events.h"
+#include "guarded_restoration.h"
 #include "sampling_geometry.h"
 
 namespace cfplan::sampling_internal {
@@ -117,6 +119,14 @@ Candidate Trans2PC(SamplerState& s, const Eigen::Isometry3d& X_BA, const Eigen::
 // §3.2: translations along v_B keeping both PCs and creating no new contact.
 Interval FindTransRange(const EventContext& events, const Eigen::Isometry3d& X_BA,
                         const Eigen::Vector3d& v_B, double limit);
+// §3.2, the Y step at X: its motion (translation along v on CP1, then the rotation that restores
+// PC2) and the translations after which that rotation can restore PC2.
+struct YStep {
+  GuardedRestoration motion;
+  std::vector<Segment> restorable;
+};
+YStep PrepareYStep(SamplerState& s, const Eigen::Isometry3d& X, const PrincipalContact& pc1,
+                   const PrincipalContact& pc2);
 // §3.2: one rotational variable about X (l = 1), Y (l = 2, combined with a translation) or
 // Z (l = 3). Returns nullopt when the hybrid step found no valid value within its budget.
 std::optional<Candidate> Rotate1Dof(SamplerState& s, int l, const Candidate& C,
