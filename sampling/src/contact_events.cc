@@ -251,7 +251,8 @@ class MotionElements {
   }
   Bound EdgeBoundA(int e) {
     const Edge& edge = A.edge(EdgeIndex(e));
-    return motion_.Segment(q_A(edge.v0.value()), q_A(edge.v1.value()));
+    const int v0 = edge.v0.value(), v1 = edge.v1.value();
+    return motion_.Segment(q_A(v0), q_A(v1), vertex_A(v0), vertex_A(v1));
   }
   Bound FaceBoundA(int f) {
     const FacePolygon& poly = ctx_.tables_A->faces[f];
@@ -260,9 +261,10 @@ class MotionElements {
         poly.radius);
   }
   Bound VertexBoundB(int v) const { return motion_.Point(B.vertex(VertexIndex(v)).p_P); }
-  Bound EdgeBoundB(int e) const {
+  Bound EdgeBoundB(int e) {
     const Edge& edge = B.edge(EdgeIndex(e));
-    return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P);
+    return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P, vertex_B(edge.v0.value()),
+                           vertex_B(edge.v1.value()));
   }
   Bound FaceBoundB(int f) {
     const FacePolygon& poly = ctx_.tables_B->faces[f];

@@ -119,15 +119,20 @@ class AxisFrame {
     const double rho = (x - h * r_).norm();
     return {h, h, rho, rho};
   }
-  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+  // The band of the segment [p0, p1] from its ends' bands b0 = Point(p0), b1 = Point(p1): the
+  // axial extent and largest radius are the ends'; only the smallest radius is computed (when
+  // the nearest point is inside).
+  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Band& b0,
+               const Band& b1) const {
     const Eigen::Vector3d x0 = p0 - c_, d = p1 - p0;
-    const double h0 = r_.dot(x0), hd = r_.dot(d);
-    // Radial vector w0 + s wd, s in [0, 1]: |w|^2 is convex in s.
-    const Eigen::Vector3d w0 = x0 - h0 * r_, wd = d - hd * r_;
+    const Eigen::Vector3d w0 = x0 - b0.h_lo * r_, wd = d - (b1.h_lo - b0.h_lo) * r_;
     const double wd2 = wd.squaredNorm();
-    const double s = wd2 > 0.0 ? std::clamp(-w0.dot(wd) / wd2, 0.0, 1.0) : 0.0;
-    return {std::min(h0, h0 + hd), std::max(h0, h0 + hd), (w0 + s * wd).norm(),
-            std::max(w0.norm(), (w0 + wd).norm())};
+    const double t = wd2 > 0.0 ? -w0.dot(wd) / wd2 : 0.0;
+    const double rho_lo = t <= 0.0   ? b0.rho_lo
+                          : t >= 1.0 ? b1.rho_lo
+                                     : std::min({b0.rho_lo, b1.rho_lo, (w0 + t * wd).norm()});
+    return {std::min(b0.h_lo, b1.h_lo), std::max(b0.h_hi, b1.h_hi), rho_lo,
+            std::max(b0.rho_hi, b1.rho_hi)};
   }
   Band Sphere(const Eigen::Vector3d& centre, double radius) const {
     const Band b = Point(centre);
@@ -168,10 +173,6 @@ class SlabFrame {
   Slab Point(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d q = R_ * p;
     return {q, q};
-  }
-  Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
-    const Eigen::Vector3d a = R_ * p0, b = R_ * p1;
-    return {a.cwiseMin(b), a.cwiseMax(b)};
   }
 
  private:
@@ -269,8 +270,9 @@ class RotationMotion {
         acc_(ctx.pair->tolerances().length) {}
 
   Band Point(const Eigen::Vector3d& p) const { return axis_.Point(p); }
-  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
-    return axis_.Segment(p0, p1);
+  Band Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Band& b0,
+               const Band& b1) const {
+    return axis_.Segment(p0, p1, b0, b1);
   }
   template <typename VertexBand>
   Band FaceBound(const Face& face, VertexBand&& vertex_band, const Eigen::Vector3d& center_B,
@@ -369,8 +371,10 @@ class TranslationMotion {
         acc_(range, ctx.pair->tolerances().length) {}
 
   Slab Point(const Eigen::Vector3d& p) const { return frame_.Point(p); }
-  Slab Segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
-    return frame_.Segment(p0, p1);
+  // The slab of the segment [p0, p1] from its ends' slabs: their box.
+  Slab Segment(const Eigen::Vector3d& /*p0*/, const Eigen::Vector3d& /*p1*/, const Slab& b0,
+               const Slab& b1) const {
+    return Hull(b0, b1);
   }
   template <typename VertexSlab>
   Slab FaceBound(const Face& face, VertexSlab&& vertex_slab, const Eigen::Vector3d& /*center_B*/,

@@ -39,8 +39,8 @@ struct AffineRestoring {
 
 std::optional<AffineRestoring> AffineRestoringOf(const GuardedRestoration& y) {
   const std::optional<TrigTerms> f0 = RestoringEquation(*y.pair, *y.pc2, y.X_BA, y.r_B, y.c_B);
-  const std::optional<TrigTerms> f1 = RestoringEquation(*y.pair, *y.pc2, Translated(y.X_BA, y.v_B),
-                                                        y.r_B, y.c_B + y.v_B);
+  const std::optional<TrigTerms> f1 =
+      RestoringEquation(*y.pair, *y.pc2, Translated(y.X_BA, y.v_B), y.r_B, y.c_B + y.v_B);
   if (!f0 || !f1) return std::nullopt;
   TrigTerms df;
   df.a = f1->a - f0->a;
@@ -121,8 +121,7 @@ bool KeptOnFace(const GuardedRestoration& y, const PrincipalContact& pc1,
   if (pc1.a.kind == ElementKind::kVertex) {
     return PointInFace(tables_B, pc1.b.face().value(), p0, 0.0, false);
   }
-  return !ClipSegmentToPolygonInterior(face.loops, InFace(face, p0), InFace(face, p1), 0.0)
-              .empty();
+  return !ClipSegmentToPolygonInterior(face.loops, InFace(face, p0), InFace(face, p1), 0.0).empty();
 }
 
 // The translations in [lo, hi] at which PC1's kept element crosses its face's boundary: an end
