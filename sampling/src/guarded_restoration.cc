@@ -31,16 +31,16 @@ struct AffineRestoring {
   TrigTerms f0, df;
   // The d at which t is a root (nullopt when no d, or every d, makes it one).
   std::optional<double> TranslationWithRoot(double t) const {
-    const double slope = df(t);
+    const double cos_t = std::cos(t), sin_t = std::sin(t);
+    const double slope = df.a * cos_t + df.b * sin_t + df.c;
     if (slope == 0.0) return std::nullopt;
-    return -f0(t) / slope;
+    return -(f0.a * cos_t + f0.b * sin_t + f0.c) / slope;
   }
 };
 
 std::optional<AffineRestoring> AffineRestoringOf(const GuardedRestoration& y) {
-  const std::optional<TrigTerms> f0 = RestoringEquation(*y.pair, *y.pc2, y.X_BA, y.r_B, y.c_B);
-  const std::optional<TrigTerms> f1 =
-      RestoringEquation(*y.pair, *y.pc2, Translated(y.X_BA, y.v_B), y.r_B, y.c_B + y.v_B);
+  const std::optional<TrigTerms> f0 = y.Equation(0.0);
+  const std::optional<TrigTerms> f1 = y.Equation(1.0);
   if (!f0 || !f1) return std::nullopt;
   TrigTerms df;
   df.a = f1->a - f0->a;
@@ -170,11 +170,10 @@ double UniformInUnion(const std::vector<Segment>& parts, RandomGenerator& rng) {
   return parts.back().hi;
 }
 
-std::optional<TrigTerms> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
-                                           const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r,
-                                           const Eigen::Vector3d& c_B) {
+std::optional<ContactConstraint> RestoringConstraint(const ContactPair& pair,
+                                                     const PrincipalContact& pc) {
   if (pc.contact_class() == ContactClass::kPlane) return std::nullopt;
-  return ConstraintRotationTerms(pair, ConstraintsOf(pair, pc).front(), X_BA, r, c_B);
+  return ConstraintsOf(pair, pc).front();
 }
 
 std::optional<double> SmallestRestoringAngle(const TrigTerms& f) {
@@ -183,9 +182,13 @@ std::optional<double> SmallestRestoringAngle(const TrigTerms& f) {
   return std::abs(roots[0]) <= std::abs(roots[1]) ? roots[0] : roots[1];
 }
 
+std::optional<TrigTerms> GuardedRestoration::Equation(double d) const {
+  if (!restoring) return std::nullopt;
+  return ConstraintRotationTerms(*pair, *restoring, Translated(X_BA, d * v_B), r_B, c_B + d * v_B);
+}
+
 std::optional<double> GuardedRestoration::Angle(double d) const {
-  const std::optional<TrigTerms> f =
-      RestoringEquation(*pair, *pc2, Translated(X_BA, d * v_B), r_B, c_B + d * v_B);
+  const std::optional<TrigTerms> f = Equation(d);
   return f ? SmallestRestoringAngle(*f) : std::nullopt;
 }
 
@@ -249,6 +252,7 @@ std::vector<Segment> ValidRestorations(const GuardedRestoration& y, const Princi
   // root, where the smallest root changes between the two (b(d) = 0, or a root at pi), and where
   // PC1's kept element crosses its face's boundary.
   std::vector<double> cuts;
+  cuts.reserve(2 * keep_out.size() + 16);
   std::vector<double> angles = {kPi};
   for (const TrigTerms& g : keep_out) {
     for (double t : Roots(g)) angles.push_back(t);
@@ -262,14 +266,17 @@ std::vector<Segment> ValidRestorations(const GuardedRestoration& y, const Princi
   auto valid_at = [&](double d) {
     const std::optional<double> t = y.Angle(d);
     if (!t) return false;
+    const double cos_t = std::cos(*t), sin_t = std::sin(*t);
     for (const TrigTerms& g : keep_out) {
-      if (g(*t) < 0.0) return false;
+      if (g.a * cos_t + g.b * sin_t + g.c < 0.0) return false;
     }
     return KeptOnFace(y, pc1, tables_B, d);
   };
   std::vector<Segment> parts;
   for (const Segment& s : restorable) {
-    std::vector<double> ends = {s.lo};
+    std::vector<double> ends;
+    ends.reserve(cuts.size() + 2);
+    ends.push_back(s.lo);
     for (double d : cuts) {
       if (d > s.lo && d < s.hi) ends.push_back(d);
     }

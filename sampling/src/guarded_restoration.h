@@ -31,27 +31,29 @@ struct Segment {
 // length 0, and 0 when there is none.
 double UniformInUnion(const std::vector<Segment>& parts, RandomGenerator& rng);
 
-// The constraint of `pc` as f(t) = a cos t + b sin t + c under rotation by t about (r, c_B)
-// from X_BA: a signed distance that vanishes when the PC's contact is restored (point and line
-// PCs; for a line PC its first constraint, an end of the line). nullopt for plane PCs, which a
-// guarded rotation never restores.
-std::optional<TrigTerms> RestoringEquation(const ContactPair& pair, const PrincipalContact& pc,
-                                           const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r,
-                                           const Eigen::Vector3d& c_B);
+// The constraint of `pc` that a guarded rotation restores: a signed distance that vanishes when
+// the PC's contact is restored (point and line PCs; for a line PC its first constraint, an end
+// of the line). nullopt for plane PCs, which a guarded rotation never restores.
+std::optional<ContactConstraint> RestoringConstraint(const ContactPair& pair,
+                                                     const PrincipalContact& pc);
 
 // The root of f nearest to 0 (the guarded rotation's angle); nullopt when f has no root.
 std::optional<double> SmallestRestoringAngle(const TrigTerms& f);
 
 // One Y step's motion from X_BA: translation by d along unit v_B, then the guarded rotation
-// about unit r_B through c_B + d v_B that restores pc2.
+// about unit r_B through c_B + d v_B that restores pc2 (its RestoringConstraint, `restoring`).
 struct GuardedRestoration {
   const ContactPair* pair = nullptr;
   const PrincipalContact* pc2 = nullptr;
+  std::optional<ContactConstraint> restoring;
   Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_B = Eigen::Vector3d::UnitX();
   Eigen::Vector3d r_B = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d c_B = Eigen::Vector3d::Zero();
 
+  // The restoring constraint as f(t) = a cos t + b sin t + c under the rotation by t after the
+  // translation by d; nullopt for a plane PC.
+  std::optional<TrigTerms> Equation(double d) const;
   // The rotation angle after the translation by d; nullopt when no rotation restores pc2.
   std::optional<double> Angle(double d) const;
   // A's pose after the translation by d and the rotation; nullopt as for Angle.

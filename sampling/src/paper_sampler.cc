@@ -361,6 +361,7 @@ YStep PrepareYStep(SamplerState& s, const Eigen::Isometry3d& X, const PrincipalC
   YStep y;
   y.motion.pair = &s.pair;
   y.motion.pc2 = &pc2;
+  y.motion.restoring = RestoringConstraint(s.pair, pc2);
   y.motion.X_BA = X;
   y.motion.r_B = g1.has_line ? g1.line_B.normalized() : cl;
   y.motion.v_B = n1.cross(cl).normalized();
