@@ -265,6 +265,39 @@ TEST(CfplanBenchSample, JsonRowsHaveTheRequiredKeys) {
   }
 }
 
+// --row keeps only the named rows (both strategies of a hybrid example), and the same seed gives
+// the same samples_digest in another run while another seed gives another; a name that is no
+// row's is bad input naming the option and the rows there are.
+TEST(CfplanBenchSample, RowOptionSelectsRowsAndTheDigestFollowsTheSamples) {
+  const std::vector<std::string> run = {"bench", "sample",       "--json", "--count",
+                                        "30",    "--ompl-count", "0",      "--quiet",
+                                        "--row", "{f-f}",        "--row",  "{v-f, e-f}"};
+  const auto a = RunCfplan(run);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const nlohmann::json rows = nlohmann::json::parse(a.out);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0]["cf"], "{f-f}");
+  EXPECT_EQ(rows[1]["cf"], "{v-f, e-f}");
+  EXPECT_EQ(rows[2]["cf"], "{v-f, e-f}");
+  EXPECT_NE(rows[1]["strategy"], rows[2]["strategy"]);
+  const auto again = RunCfplan(run);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  std::vector<std::string> other = run;
+  other.insert(other.end(), {"--seed", "5"});
+  const auto reseeded = RunCfplan(other);
+  ASSERT_EQ(reseeded.exit_code, 0) << reseeded.err;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::string digest = rows[k]["samples_digest"];
+    EXPECT_EQ(digest.size(), 16u);
+    EXPECT_EQ(nlohmann::json::parse(again.out)[k]["samples_digest"], digest);
+    EXPECT_NE(nlohmann::json::parse(reseeded.out)[k]["samples_digest"], digest);
+  }
+  const auto bad = RunCfplan({"bench", "sample", "--row", "{f-x}", "--quiet"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--row: no Table 2 row is named '{f-x}'"));
+  EXPECT_THAT(bad.err, HasSubstr("{v-f, v-f}"));
+}
+
 // The thread rows: every Table 2 row on one thread and on two, the same samples.
 TEST(CfplanBenchSample, ThreadRowsGiveTheSameSamplesOnEveryThreadCount) {
   const auto r = RunCfplan({"bench", "sample", "-j", "2", "--json", "--count", "100", "--quiet"});
