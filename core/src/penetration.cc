@@ -145,10 +145,10 @@ double RayDepth(const TriangleMesh& mesh, const Vec3& origin, const Vec3& dir, d
   return best;
 }
 
-// The middle of the part of segment [p0, p1] that lies over triangle t (within the prism of its
-// sides, in the triangle's frame), or nullopt when none does.
-std::optional<Vec3> MiddleOver(const Vec3& p0, const Vec3& p1, const std::array<Vec3, 3>& t,
-                               const Vec3& n) {
+// The part [lo, hi] of segment p0 + s (p1 - p0), s in [0, 1], that lies over triangle t (within
+// the prism of its sides, in the triangle's frame), or nullopt when none does.
+std::optional<std::array<double, 2>> PartOver(const Vec3& p0, const Vec3& p1,
+                                              const std::array<Vec3, 3>& t, const Vec3& n) {
   double lo = 0.0, hi = 1.0;
   for (int k = 0; k < 3; ++k) {
     const Vec3 inward = n.cross(t[(k + 1) % 3] - t[k]);
@@ -158,7 +158,29 @@ std::optional<Vec3> MiddleOver(const Vec3& p0, const Vec3& p1, const std::array<
     if (s1 < 0.0) hi = std::min(hi, s0 / (s0 - s1));
     if (lo > hi) return std::nullopt;
   }
-  return p0 + 0.5 * (lo + hi) * (p1 - p0);
+  return std::array<double, 2>{lo, hi};
+}
+
+// Points of segment [p0, p1] over triangle t (unit normal n out of its part) where the segment's
+// depth inside that part is measured: the middle of the part over t (a face of one part resting
+// on an edge of the other sinks deepest there), and, when that part enters the solid through t,
+// the point `behind` behind t's plane past the entry (an edge piercing a thin wall through t
+// may already be out of the wall at the middle).
+std::array<std::optional<Vec3>, 2> ProbesOver(const Vec3& p0, const Vec3& p1,
+                                              const std::array<Vec3, 3>& t, const Vec3& n,
+                                              double behind) {
+  std::array<std::optional<Vec3>, 2> probes;
+  const std::optional<std::array<double, 2>> part = PartOver(p0, p1, t, n);
+  if (!part) return probes;
+  const auto [lo, hi] = *part;
+  probes[0] = p0 + 0.5 * (lo + hi) * (p1 - p0);
+  // The height over t's plane is affine along the segment: h(s) = h0 + s (h1 - h0).
+  const double h0 = n.dot(p0 - t[0]), h1 = n.dot(p1 - t[0]);
+  const double h_lo = h0 + lo * (h1 - h0), h_hi = h0 + hi * (h1 - h0);
+  if (std::max(h_lo, h_hi) >= 0.0 && std::min(h_lo, h_hi) < -behind) {
+    probes[1] = p0 + ((-behind - h0) / (h1 - h0)) * (p1 - p0);
+  }
+  return probes;
 }
 
 // True when the segment [x0, x1] (in P's frame) crosses the planes of both faces of `edge` at
@@ -293,32 +315,33 @@ struct CrossingDepthSearch {
     }
   }
 
-  // CrossingDepth's part at the triangles' edges passing over the other triangle.
+  // CrossingDepth's part at the triangles' edges passing over the other triangle (ProbesOver).
   void AddEdgeOverDepths() {
-    // Edges of one triangle passing behind the other: the middle of the part of the edge over
-    // the other triangle (a face of one part resting on an edge of the other sinks deepest there).
+    const double behind = 2.0 * q.pair.tolerances().length;
     for (int k = 0; k < 3; ++k) {
       if (mesh_A.triangle_edges[ta][k].is_valid()) {
         const Vec3 p0 = q.X_BA * A.vertex(mesh_A.triangles[ta][k]).p_P;
         const Vec3 p1 = q.X_BA * A.vertex(mesh_A.triangles[ta][(k + 1) % 3]).p_P;
-        if (const std::optional<Vec3> mid =
-                MiddleOver(p0, p1, mesh_B.part_triangles[tb].p_F, mesh_B.triangle_normals[tb])) {
-          const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *mid);
+        for (const std::optional<Vec3>& x : ProbesOver(p0, p1, mesh_B.part_triangles[tb].p_F,
+                                                       mesh_B.triangle_normals[tb], behind)) {
+          if (!x) continue;
+          const NearestSurfacePoint in_B = SignedDistanceToSurface(mesh_B, *x);
           Consider(DepthInside(in_B, mesh_B, q.star_B),
                    ElementRef::Edge(mesh_A.triangle_edges[ta][k]),
-                   ElementRef::Face(mesh_B.triangle_face[in_B.triangle]), *mid);
+                   ElementRef::Face(mesh_B.triangle_face[in_B.triangle]), *x);
         }
       }
       if (mesh_B.triangle_edges[tb][k].is_valid()) {
         const Vec3& q0 = B.vertex(mesh_B.triangles[tb][k]).p_P;
         const Vec3& q1 = B.vertex(mesh_B.triangles[tb][(k + 1) % 3]).p_P;
-        if (const std::optional<Vec3> mid =
-                MiddleOver(q.X_AB * q0, q.X_AB * q1, mesh_A.part_triangles[ta].p_F,
-                           mesh_A.triangle_normals[ta])) {
-          const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *mid);
+        for (const std::optional<Vec3>& x :
+             ProbesOver(q.X_AB * q0, q.X_AB * q1, mesh_A.part_triangles[ta].p_F,
+                        mesh_A.triangle_normals[ta], behind)) {
+          if (!x) continue;
+          const NearestSurfacePoint in_A = SignedDistanceToSurface(mesh_A, *x);
           Consider(DepthInside(in_A, mesh_A, q.star_A),
                    ElementRef::Face(mesh_A.triangle_face[in_A.triangle]),
-                   ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *mid);
+                   ElementRef::Edge(mesh_B.triangle_edges[tb][k]), q.X_BA * *x);
         }
       }
     }

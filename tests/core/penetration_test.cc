@@ -215,6 +215,34 @@ TEST(HasLocalPenetration, NoneInTheContactCatalogue) {
   }
 }
 
+// The cube's vertex (-10, -10, -10) on the top of a slab 0.5 thick, the cube turned so that the
+// vertex's edge along +x runs down through the slab and out of its underside (the Factory peg's
+// corner on the blind hole's thin floor). No vertex of the cube is inside the slab and every
+// edge's middle over the top face is already below the slab: the overlap is where the edge
+// enters through the top face. Turned the other way, all three edges rise: the cube stands on
+// its vertex.
+TEST(Penetration, EdgePiercingAThinSlabThroughTheContactFaceIsLocal) {
+  const ContactPair pair(testing::LoadModel("paper/cube.obj"),
+                         testing::MakeBox(Vector3d(200, 200, 0.5), Vector3d(0, 0, -0.25)));
+  const Vector3d corner(-10, -10, -10);
+  const ContactFormation cf(
+      {PrincipalContact{VertexAt(pair.moving(), corner),
+                        FaceAt(pair.fixed(), Vector3d::UnitZ(), Vector3d(0, 0, 0))}});
+  auto on_corner = [&](double angle_y_deg) {
+    const Eigen::Matrix3d R = Rotation(20 * kPi / 180, Vector3d::UnitX()) *
+                              Rotation(angle_y_deg * kPi / 180, Vector3d::UnitY());
+    return MakePose(R, -(R * corner));
+  };
+  const Eigen::Isometry3d piercing = on_corner(45);
+  EXPECT_LT((piercing * Vector3d(10, -10, -10)).z(), -0.5) << "the +x edge ends below the slab";
+  EXPECT_TRUE(HasLocalPenetration(pair, cf, piercing));
+  EXPECT_TRUE(HasGlobalOverlap(pair, piercing));
+  const Eigen::Isometry3d standing = on_corner(-45);
+  ASSERT_EQ(Identify(pair, standing).cf, cf);
+  EXPECT_FALSE(HasLocalPenetration(pair, cf, standing));
+  EXPECT_FALSE(HasGlobalOverlap(pair, standing));
+}
+
 TEST(HasGlobalOverlap, DetectsContainmentWithoutBoundaryCrossing) {
   // A small box fully inside the L's floor slab (x in [0, 80], z in [0, 20]).
   const ContactPair pair(testing::MakeBox(Vector3d(2, 2, 2)),
