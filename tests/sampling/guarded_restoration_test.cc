@@ -107,9 +107,9 @@ GridCounts ScanYSteps(const ContactPair& pair, const ContactFormation& cf,
       n.kept_valid += kept && valid;
       n.dropped += !kept;
       // A dropped translation that the local check accepts must give a configuration where the
-      // parts overlap after all: FindLocalPenetration misses an edge of PC1's vertex that enters
-      // B through PC1's face and leaves it through a face outside the PC's star (the Factory
-      // peg's corner on the blind hole's thin floor), which the keep-out conditions reject.
+      // parts overlap after all (the keep-out conditions are the paper's local penetration; this
+      // test found an edge piercing the Factory blind hole's thin floor that penetration.cc then
+      // missed).
       if (valid && !kept) {
         if (HasGlobalOverlap(pair, *Y)) {
           ++n.valid_dropped_overlapping;
