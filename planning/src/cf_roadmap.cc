@@ -12,17 +12,30 @@
 
 namespace cfplan {
 
+SampleOptions RoadmapSampleRequest(const RoadmapOptions& options, const ContactFormation& cf,
+                                   const Eigen::Isometry3d& seed_X_BA, int count) {
+  SampleOptions request;
+  request.cf = cf;
+  request.seed_X_BA = seed_X_BA;
+  request.count = count;
+  request.max_tries_per_sample = options.max_tries_per_sample;
+  request.max_hybrid_iterations = options.max_hybrid_iterations;
+  request.globally_valid = options.path.check_global;
+  return request;
+}
+
 CfRoadmap::CfRoadmap(const ContactPair& pair, ContactFormation cf,
                      const Eigen::Isometry3d& seed_X_BA, const RoadmapOptions& options)
     : pair_(pair), cf_(std::move(cf)), options_(options), metric_(pair) {
   CFPLAN_THROW_UNLESS(!cf_.empty(), "roadmap: the CF is empty (no contact)");
   CFPLAN_THROW_UNLESS(options_.initial_samples >= 1 && options_.growth_samples >= 1 &&
                           options_.max_samples >= 1 && options_.neighbours >= 1 &&
-                          options_.max_tries_per_sample >= 1,
+                          options_.max_tries_per_sample >= 1 && options_.max_hybrid_iterations >= 1,
                       "roadmap: initial_samples ", options_.initial_samples, ", growth_samples ",
                       options_.growth_samples, ", max_samples ", options_.max_samples,
-                      ", neighbours ", options_.neighbours, " and max_tries_per_sample ",
-                      options_.max_tries_per_sample, " must all be >= 1");
+                      ", neighbours ", options_.neighbours, ", max_tries_per_sample ",
+                      options_.max_tries_per_sample, " and max_hybrid_iterations ",
+                      options_.max_hybrid_iterations, " must all be >= 1");
   sample_seeds_.push_back(seed_X_BA);
 }
 
@@ -63,13 +76,8 @@ void CfRoadmap::JoinToNearest(RoadmapNodeId node) {
 int CfRoadmap::AddSamples(const Eigen::Isometry3d& seed_X_BA, int count, RandomGenerator& rng) {
   count = std::min(count, options_.max_samples - samples_);
   if (count <= 0) return 0;
-  SampleOptions request;
-  request.cf = cf_;
-  request.seed_X_BA = seed_X_BA;
-  request.count = count;
-  request.max_tries_per_sample = options_.max_tries_per_sample;
+  SampleOptions request = RoadmapSampleRequest(options_, cf_, seed_X_BA, count);
   request.measure = options_.measure;
-  request.globally_valid = options_.path.check_global;
   const SampleResult result = SampleContacts(pair_, request, rng);
   if (result.status != SampleStatus::kOk) {
     Logger().debug("roadmap {}: sampler: {} ({})", cf_.ToString(), SampleStatusName(result.status),

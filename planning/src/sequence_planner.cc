@@ -171,18 +171,15 @@ std::vector<Eigen::Isometry3d> SequencePlanner::TransitionPool(CfId more, CfId l
 // visit draws transition_candidates, each later one adds one, up to kMaxTransitionSamples
 // times that, until the sampler falls short. Drawing them anew at every visit cost three
 // quarters of the time of the Factory tight peg tilted on the plate (perf, seed 4): the
-// two-PC CFs at the rim are narrow, and each sample took up to max_tries_per_sample tries.
+// two-PC CFs at the rim are narrow, and each sample took up to max_tries_per_sample tries (of
+// up to RoadmapOptions::max_hybrid_iterations resamplings each).
 const std::vector<Eigen::Isometry3d>& SequencePlanner::TransitionSamples(CfId more) {
   PooledSamples& pooled = transition_samples_[more];
   const int wanted = pooled.samples.empty() ? options_.transition_candidates : 1;
   const int cap = kMaxTransitionSamples * options_.transition_candidates;
   if (pooled.exhausted || static_cast<int>(pooled.samples.size()) >= cap) return pooled.samples;
-  SampleOptions request;
-  request.cf = CfOf(more);
-  request.seed_X_BA = graph_.nodes()[more].seed_X_BA;
-  request.count = wanted;
-  request.max_tries_per_sample = options_.roadmap.max_tries_per_sample;
-  request.globally_valid = options_.roadmap.path.check_global;
+  const SampleOptions request =
+      RoadmapSampleRequest(options_.roadmap, CfOf(more), graph_.nodes()[more].seed_X_BA, wanted);
   const SampleResult drawn = SampleContacts(pair_, request, rng_);
   pooled.samples.insert(pooled.samples.end(), drawn.samples.begin(), drawn.samples.end());
   pooled.exhausted = static_cast<int>(drawn.samples.size()) < wanted;

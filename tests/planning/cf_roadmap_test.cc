@@ -10,8 +10,13 @@
 
 #include "cfplan/core/constants.h"
 #include "cfplan/core/identification.h"
+#include "cfplan/core/scenario.h"
+#include "cfplan/core/validity.h"
+#include "cfplan/sampling/seed_search.h"
+#include "test_utilities/expect.h"
 #include "test_utilities/planning_fixtures.h"
 #include "test_utilities/sampling_fixtures.h"
+#include "test_utilities/sanitizer.h"
 
 namespace cfplan {
 namespace {
@@ -119,6 +124,62 @@ TEST(CfRoadmap, ReportsAnInvalidEndAsAValue) {
       roadmap.Connect({PoseAt(50, 40, 30), floor}, {PoseAt(60, 40, 31), floor}, rng);
   EXPECT_FALSE(result.found);
   EXPECT_NE(result.message.find("not a valid"), std::string::npos) << result.message;
+}
+
+// The sampler's requests of the roadmaps and of the planner's transition samples carry the
+// roadmap's budgets (RoadmapSampleRequest). On a narrow two-PC CF of the tight Factory peg in
+// its blind hole (a bottom vertex on the floor, another on a wall), found near the seated goal,
+// most tries fail: under the sampler's default budget (200 resamplings per hybrid step) some
+// step uses all of it, under the roadmap's (RoadmapOptions::max_hybrid_iterations) none goes
+// beyond, and the samples, each valid, cost a fraction of the resamplings.
+TEST(RoadmapSampleRequest, GivesUpAHybridStepAtTheRoadmapsBudget) {
+  const Scenario scenario =
+      LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/factory_8mm_tight_blind.yaml");
+  const ContactPair pair = ScenarioContactPair(scenario);
+  const ContactFormation cf =
+      ContactFormation::Parse("A.v4-B.f10+A.v8-B.f9", &pair.moving(), &pair.fixed());
+  RandomGenerator rng(5);
+  SeedSearchOptions near;
+  near.parent_samples = 0;
+  near.tries_per_start = 2000;
+  near.globally_valid = true;
+  const SeedSearchResult seed = FindSeedNear(pair, {*scenario.goal.X_BA}, cf, rng, near);
+  ASSERT_TRUE(seed.seed) << "no seed of " << cf.ToString() << " in " << seed.tries << " tries";
+
+  RoadmapOptions options;
+  options.path.check_global = true;
+  EXPECT_LT(options.max_hybrid_iterations, SampleOptions{}.max_hybrid_iterations);
+  const SampleOptions request = RoadmapSampleRequest(options, cf, *seed.seed, 6);
+  EXPECT_EQ(request.max_hybrid_iterations, options.max_hybrid_iterations);
+  EXPECT_EQ(request.max_tries_per_sample, options.max_tries_per_sample);
+  EXPECT_TRUE(request.globally_valid);
+  const SampleResult budgeted = SampleContacts(pair, request, rng);
+  ASSERT_EQ(budgeted.samples.size(), 6u) << budgeted.message;
+  for (const Eigen::Isometry3d& X : budgeted.samples) {
+    EXPECT_TRUE(IsValidConfiguration(pair, cf, X, true));
+  }
+  EXPECT_LE(budgeted.stats.resamplings_max, options.max_hybrid_iterations);
+  if (testing::SanitizerBuild()) return;  // the default budget's draw takes seconds there
+
+  SampleOptions unbudgeted = request;
+  unbudgeted.max_hybrid_iterations = SampleOptions{}.max_hybrid_iterations;
+  const SampleResult full = SampleContacts(pair, unbudgeted, rng);
+  ASSERT_EQ(full.samples.size(), 6u) << full.message;
+  EXPECT_EQ(full.stats.resamplings_max, unbudgeted.max_hybrid_iterations);
+  std::printf(
+      "[ stats    ] resamplings for 6 samples: budget %d: %lld, budget %d: %lld\n",
+      request.max_hybrid_iterations, static_cast<long long>(budgeted.stats.resamplings_total),
+      unbudgeted.max_hybrid_iterations, static_cast<long long>(full.stats.resamplings_total));
+  EXPECT_LT(budgeted.stats.resamplings_total, full.stats.resamplings_total / 4);
+}
+
+TEST(CfRoadmap, RejectsAZeroHybridBudget) {
+  const ContactPair pair = CubeOnLPair();
+  const ContactFormation floor = Identify(pair, PoseAt(50, 40, 30)).cf;
+  RoadmapOptions options;
+  options.max_hybrid_iterations = 0;
+  CFPLAN_EXPECT_THROWS_MESSAGE(CfRoadmap(pair, floor, PoseAt(50, 40, 30), options),
+                               "max_hybrid_iterations 0");
 }
 
 }  // namespace

@@ -42,6 +42,16 @@ struct RoadmapOptions {
   int neighbours = 8;
   /// Sampler tries per sample (SampleOptions::max_tries_per_sample), >= 1.
   int max_tries_per_sample = 200;
+  /// Resamplings (or convergent iterations) of one hybrid step of the two-PC sampler before the
+  /// try is given up and the next try draws a new translation
+  /// (SampleOptions::max_hybrid_iterations, whose default is 200), >= 1. Used for the roadmaps'
+  /// samples and for the planner's transition samples. In the narrow two-PC CFs of a tight peg
+  /// in its hole (a vertex on the floor and one on a wall) most tries fail: with 200, six
+  /// transition samples of such a CF took 0.3-2 s (up to 120,000 resamplings), half the CPU
+  /// time of issue 10's Factory tight peg tilted on the plate (seeds 0-49). Over those seeds, CPU
+  /// s per plan median / max: 200: 3.55 / 22.1 (6 over 10 s); 50: 2.44 / 10.0; 20: 2.09 / 11.8;
+  /// 12: 2.05 / 8.2; 8: 1.80 / 6.7; 4: 1.96 / 7.5.
+  int max_hybrid_iterations = 8;
   /// The sampler's measure. The configuration measure covers what an insertion starts from (a
   /// face overhanging a rim, a peg base half over the hole): on the cube flat on the L's floor,
   /// roadmap nodes with less than a quarter of the face over the floor are 2-3x as frequent as
@@ -71,6 +81,12 @@ struct RoadmapStats {
   /// Configurations projected and judged by all local paths.
   long long configurations_checked = 0;
 };
+
+/// The sampler's request for `count` samples of `cf` from `seed_X_BA` (a valid configuration of
+/// it) under the roadmap options' try budgets and global validity (the measure is the caller's:
+/// SampleOptions' default unless set). Used by CfRoadmap and by the planner's transition samples.
+SampleOptions RoadmapSampleRequest(const RoadmapOptions& options, const ContactFormation& cf,
+                                   const Eigen::Isometry3d& seed_X_BA, int count);
 
 /// The answer to a roadmap query.
 struct RoadmapQueryResult {
