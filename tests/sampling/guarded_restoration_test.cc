@@ -86,6 +86,9 @@ GridCounts ScanYSteps(const ContactPair& pair, const ContactFormation& cf,
   request.seed_X_BA = seed;
   request.count = configurations;
   request.strategy = SampleStrategy::kResample;
+  // The samples are only where the Y step is looked at: a small hybrid budget, as the planner's
+  // roadmaps use, keeps the narrow CFs of the tight peg cheap to sample.
+  request.max_hybrid_iterations = 8;
   RandomGenerator rng(11);
   const SampleResult samples = SampleContacts(pair, request, rng);
   EXPECT_EQ(static_cast<int>(samples.samples.size()), configurations) << cf.ToString();
@@ -149,7 +152,8 @@ TEST(GuardedRestoration, TwoVerticesInTheCornerDropOnlyInvalidTranslations) {
 // in the contact-state graph of a bundled assembly scenario, grown from its goal: on a grid at
 // samples of each, no valid translation is dropped (but where the local check misses an overlap).
 void ExpectNoValidTranslationDroppedInGraph(const std::string& scenario_file, int max_nodes) {
-  constexpr int kMaxScannedCfs = 16;
+  // Fewer under the sanitizers, where each check of a Factory part costs some 50 times more.
+  const int max_scanned_cfs = testing::SweepCount(16, 2);
   SCOPED_TRACE(scenario_file);
   const Scenario scenario =
       LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/" + scenario_file);
@@ -164,7 +168,7 @@ void ExpectNoValidTranslationDroppedInGraph(const std::string& scenario_file, in
   sampling_internal::SamplerState state(pair, request);
   int scanned = 0, valid = 0;
   for (const CfNode& node : result.graph.nodes()) {
-    if (node.cf.size() != 2 || scanned == kMaxScannedCfs) continue;
+    if (node.cf.size() != 2 || scanned == max_scanned_cfs) continue;
     PrincipalContact pc1 = node.cf[0], pc2 = node.cf[1];
     if (pc2.dof() < pc1.dof()) std::swap(pc1, pc2);
     const sampling_internal::TwoPcKind kind =
@@ -175,22 +179,23 @@ void ExpectNoValidTranslationDroppedInGraph(const std::string& scenario_file, in
       continue;
     }
     SCOPED_TRACE(node.cf.ToString());
-    const GridCounts n = ScanYSteps(pair, node.cf, node.seed_X_BA, 6, 40);
+    const GridCounts n = ScanYSteps(pair, node.cf, node.seed_X_BA, testing::SweepCount(6, 2),
+                                    testing::SweepCount(40, 10));
     EXPECT_EQ(n.valid_dropped, n.valid_dropped_overlapping);
     ++scanned;
     valid += n.valid;
   }
-  EXPECT_GE(scanned, 5) << "CFs with a Y step";
+  EXPECT_EQ(scanned, max_scanned_cfs) << "CFs with a Y step";
   EXPECT_GT(valid, 0);
 }
 
 TEST(GuardedRestoration, BlindHolePegGraphDropsOnlyInvalidTranslations) {
-  ExpectNoValidTranslationDroppedInGraph("blind_hole_peg.yaml", testing::SweepCount(120, 40));
+  ExpectNoValidTranslationDroppedInGraph("blind_hole_peg.yaml", testing::SweepCount(120, 30));
 }
 
 TEST(GuardedRestoration, FactoryTightPegGraphDropsOnlyInvalidTranslations) {
   ExpectNoValidTranslationDroppedInGraph("factory_8mm_tight_blind.yaml",
-                                         testing::SweepCount(120, 40));
+                                         testing::SweepCount(120, 30));
 }
 
 }  // namespace
