@@ -128,7 +128,7 @@ TEST(CfRoadmap, ReportsAnInvalidEndAsAValue) {
 
 // The sampler's requests of the roadmaps and of the planner's transition samples carry the
 // roadmap's budgets (RoadmapSampleRequest). On a narrow two-PC CF of the tight Factory peg in
-// its blind hole (a bottom vertex on the floor, another on a wall), found near the seated goal,
+// its blind hole (a bottom edge on the floor, a vertex on a wall), found near the seated goal,
 // most tries fail: under the sampler's default budget (200 resamplings per hybrid step) some
 // step uses all of it, under the roadmap's (RoadmapOptions::max_hybrid_iterations) none goes
 // beyond, and the samples, each valid, cost a fraction of the resamplings.
@@ -137,7 +137,7 @@ TEST(RoadmapSampleRequest, GivesUpAHybridStepAtTheRoadmapsBudget) {
       LoadScenario(std::string(CFPLAN_DATA_DIR) + "/scenarios/factory_8mm_tight_blind.yaml");
   const ContactPair pair = ScenarioContactPair(scenario);
   const ContactFormation cf =
-      ContactFormation::Parse("A.v4-B.f10+A.v8-B.f9", &pair.moving(), &pair.fixed());
+      ContactFormation::Parse("A.v4-B.f8+A.e13-B.f10", &pair.moving(), &pair.fixed());
   RandomGenerator rng(5);
   SeedSearchOptions near;
   near.parent_samples = 0;

@@ -46,11 +46,12 @@ struct RoadmapOptions {
   /// try is given up and the next try draws a new translation
   /// (SampleOptions::max_hybrid_iterations, whose default is 200), >= 1. Used for the roadmaps'
   /// samples and for the planner's transition samples. In the narrow two-PC CFs of a tight peg
-  /// in its hole (a vertex on the floor and one on a wall) most tries fail: with 200, six
-  /// transition samples of such a CF took 0.3-2 s (up to 120,000 resamplings), half the CPU
-  /// time of issue 10's Factory tight peg tilted on the plate (seeds 0-49). Over those seeds, CPU
-  /// s per plan median / max: 200: 3.55 / 22.1 (6 over 10 s); 50: 2.44 / 10.0; 20: 2.09 / 11.8;
-  /// 12: 2.05 / 8.2; 8: 1.80 / 6.7; 4: 1.96 / 7.5.
+  /// in its hole (a bottom edge on the floor and a vertex on a wall, e.g.) most tries fail: with
+  /// 200, six transition samples of such a CF took 0.3-2 s (up to 120,000 resamplings), half the
+  /// CPU time of issue 10's Factory tight peg tilted on the plate (seeds 0-49). Over those seeds,
+  /// before the sampler's Y step drew only restorations that can be valid, CPU s per plan
+  /// median / max: 200: 3.55 / 22.1 (6 over 10 s); 50: 2.44 / 10.0; 20: 2.09 / 11.8; 12: 2.05 /
+  /// 8.2; 8: 1.80 / 6.7; 4: 1.96 / 7.5. With that Y step: 200: 3.67 / 18.4; 8: 1.72 / 7.66.
   int max_hybrid_iterations = 8;
   /// The sampler's measure. The configuration measure covers what an insertion starts from (a
   /// face overhanging a rim, a peg base half over the hole): on the cube flat on the L's floor,
