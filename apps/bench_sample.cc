@@ -330,13 +330,15 @@ class BenchSampleCommand final : public Command {
         if (row.example->name == name) selected.push_back(row);
       }
       if (selected.size() == before) {
-        std::string known;
-        for (const Row& row : rows) {
-          if (known.find(row.example->name) == std::string::npos) {
-            known += (known.empty() ? "" : ", ") + row.example->name;
-          }
+        std::ostringstream message;
+        message << "--row: no Table 2 row is named '" << name << "' (rows:";
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+          // A hybrid example has two rows in a row, one per strategy.
+          if (k > 0 && rows[k].example == rows[k - 1].example) continue;
+          message << (k > 0 ? ", " : " ") << rows[k].example->name;
         }
-        throw InputError("--row: no Table 2 row is named '" + name + "' (rows: " + known + ")");
+        message << ")";
+        throw InputError(message.str());
       }
     }
     return selected;
