@@ -11,12 +11,6 @@
 namespace cfplan::sampling_internal {
 namespace {
 
-Eigen::Isometry3d Translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d) {
-  Eigen::Isometry3d Y = X;
-  Y.translation() += d;
-  return Y;
-}
-
 // The roots t in (-pi, pi] of f(t) = a cos t + b sin t + c (none, one or two).
 std::vector<double> Roots(const TrigTerms& f) {
   const double R = std::hypot(f.a, f.b);
@@ -25,18 +19,6 @@ std::vector<double> Roots(const TrigTerms& f) {
   const double delta = std::acos(std::clamp(-f.c / R, -1.0, 1.0));
   return {std::remainder(phi + delta, 2.0 * kPi), std::remainder(phi - delta, 2.0 * kPi)};
 }
-
-// pc2's restoring equation at the translation d: f0 + d df (every coefficient is affine in d).
-struct AffineRestoring {
-  TrigTerms f0, df;
-  // The d at which t is a root (nullopt when no d, or every d, makes it one).
-  std::optional<double> TranslationWithRoot(double t) const {
-    const double cos_t = std::cos(t), sin_t = std::sin(t);
-    const double slope = df.a * cos_t + df.b * sin_t + df.c;
-    if (slope == 0.0) return std::nullopt;
-    return -(f0.a * cos_t + f0.b * sin_t + f0.c) / slope;
-  }
-};
 
 std::optional<AffineRestoring> AffineRestoringOf(const GuardedRestoration& y) {
   const std::optional<TrigTerms> f0 = y.Equation(0.0);
@@ -182,6 +164,28 @@ std::optional<double> SmallestRestoringAngle(const TrigTerms& f) {
   return std::abs(roots[0]) <= std::abs(roots[1]) ? roots[0] : roots[1];
 }
 
+std::optional<double> AffineRestoring::TranslationWithRoot(double t) const {
+  const double cos_t = std::cos(t), sin_t = std::sin(t);
+  const double slope = df.a * cos_t + df.b * sin_t + df.c;
+  if (slope == 0.0) return std::nullopt;
+  return -(f0.a * cos_t + f0.b * sin_t + f0.c) / slope;
+}
+
+GuardedRestoration MakeGuardedRestoration(const ContactPair& pair, const PrincipalContact& pc2,
+                                          const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& v_B,
+                                          const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B) {
+  GuardedRestoration y;
+  y.pair = &pair;
+  y.pc2 = &pc2;
+  y.restoring = RestoringConstraint(pair, pc2);
+  y.X_BA = X_BA;
+  y.v_B = v_B;
+  y.r_B = r_B;
+  y.c_B = c_B;
+  y.affine = AffineRestoringOf(y);
+  return y;
+}
+
 std::optional<TrigTerms> GuardedRestoration::Equation(double d) const {
   if (!restoring) return std::nullopt;
   return ConstraintRotationTerms(*pair, *restoring, Translated(X_BA, d * v_B), r_B, c_B + d * v_B);
@@ -199,7 +203,7 @@ std::optional<Eigen::Isometry3d> GuardedRestoration::Pose(double d) const {
 }
 
 std::vector<Segment> RestorableTranslations(const GuardedRestoration& y, const Interval& iv) {
-  const std::optional<AffineRestoring> f = AffineRestoringOf(y);
+  const std::optional<AffineRestoring>& f = y.affine;
   if (!f) return {};
   const TrigTerms &f0 = f->f0, &df = f->df;
   auto q = [&](double d) {
@@ -241,7 +245,7 @@ std::vector<Segment> RestorableTranslations(const GuardedRestoration& y, const I
 std::vector<Segment> ValidRestorations(const GuardedRestoration& y, const PrincipalContact& pc1,
                                        const PolyhedronTables& tables_B,
                                        const std::vector<Segment>& restorable) {
-  const std::optional<AffineRestoring> f = AffineRestoringOf(y);
+  const std::optional<AffineRestoring>& f = y.affine;
   if (!f || restorable.empty()) return restorable;
   // Slack: an element within the angular tolerance of the face it touches still counts as out.
   const double slack = 2.0 * std::sin(y.pair->tolerances().angle);

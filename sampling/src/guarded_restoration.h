@@ -40,12 +40,21 @@ std::optional<ContactConstraint> RestoringConstraint(const ContactPair& pair,
 // The root of f nearest to 0 (the guarded rotation's angle); nullopt when f has no root.
 std::optional<double> SmallestRestoringAngle(const TrigTerms& f);
 
+// pc2's restoring equation at the translation d: f0 + d df (every coefficient is affine in d).
+struct AffineRestoring {
+  TrigTerms f0, df;
+  // The d at which t is a root (nullopt when no d, or every d, makes it one).
+  std::optional<double> TranslationWithRoot(double t) const;
+};
+
 // One Y step's motion from X_BA: translation by d along unit v_B, then the guarded rotation
-// about unit r_B through c_B + d v_B that restores pc2 (its RestoringConstraint, `restoring`).
+// about unit r_B through c_B + d v_B that restores pc2 (its RestoringConstraint, `restoring`,
+// whose equation in d is `affine`). Made by MakeGuardedRestoration.
 struct GuardedRestoration {
   const ContactPair* pair = nullptr;
   const PrincipalContact* pc2 = nullptr;
   std::optional<ContactConstraint> restoring;
+  std::optional<AffineRestoring> affine;
   Eigen::Isometry3d X_BA = Eigen::Isometry3d::Identity();
   Eigen::Vector3d v_B = Eigen::Vector3d::UnitX();
   Eigen::Vector3d r_B = Eigen::Vector3d::UnitZ();
@@ -59,6 +68,11 @@ struct GuardedRestoration {
   // A's pose after the translation by d and the rotation; nullopt as for Angle.
   std::optional<Eigen::Isometry3d> Pose(double d) const;
 };
+
+// The Y step's motion, with pc2's restoring constraint and its equation in d computed once.
+GuardedRestoration MakeGuardedRestoration(const ContactPair& pair, const PrincipalContact& pc2,
+                                          const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& v_B,
+                                          const Eigen::Vector3d& r_B, const Eigen::Vector3d& c_B);
 
 // The parts of iv holding the translations d after which the rotation can restore pc2 at all
 // (every coefficient of pc2's restoring equation is affine in d, so this is a quadratic

@@ -36,12 +36,6 @@ double UniformIn(const Interval& iv, RandomGenerator& rng) {
   return iv.length() > 0.0 ? rng.Uniform(iv.lo, iv.hi) : 0.0;
 }
 
-Eigen::Isometry3d Translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d) {
-  Eigen::Isometry3d Y = X;
-  Y.translation() += d;
-  return Y;
-}
-
 int RotationalDofs(const PrincipalContact& pc) {
   switch (pc.contact_class()) {
     case ContactClass::kPlane: return 1;
@@ -359,13 +353,8 @@ YStep PrepareYStep(SamplerState& s, const Eigen::Isometry3d& X, const PrincipalC
   const Eigen::Vector3d cl = n1.cross(ContactNormal(s.pair, pc2, X)).normalized();
   const PcGeometry g1 = s.Geometry(pc1, X);
   YStep y;
-  y.motion.pair = &s.pair;
-  y.motion.pc2 = &pc2;
-  y.motion.restoring = RestoringConstraint(s.pair, pc2);
-  y.motion.X_BA = X;
-  y.motion.r_B = g1.has_line ? g1.line_B.normalized() : cl;
-  y.motion.v_B = n1.cross(cl).normalized();
-  y.motion.c_B = g1.p_B;
+  y.motion = MakeGuardedRestoration(s.pair, pc2, X, n1.cross(cl).normalized(),
+                                    g1.has_line ? g1.line_B.normalized() : cl, g1.p_B);
   // d keeps PC1 (the paper's Direct Calculation with PC1 only) and lets the guarded rotation
   // restore PC2 (computed directly, RestorableTranslations).
   const Interval iv = FindTransRange(s.Events(nullptr, nullptr, &pc2), X, y.motion.v_B, s.limit);

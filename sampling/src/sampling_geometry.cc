@@ -191,6 +191,12 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
   return g;
 }
 
+Eigen::Isometry3d Translated(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& d_B) {
+  Eigen::Isometry3d Y = X_BA;
+  Y.translation() += d_B;
+  return Y;
+}
+
 Eigen::Isometry3d RotateAbout(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
                               const Eigen::Vector3d& c_B, double angle) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, r_B).toRotationMatrix();

@@ -61,6 +61,9 @@ PcGeometry ComputePcGeometry(const ContactPair& pair, const PolyhedronTables& ta
                              const PolyhedronTables& tables_B, const PrincipalContact& pc,
                              const Eigen::Isometry3d& X_BA, RandomGenerator& rng);
 
+// A's pose translated by d (in B).
+Eigen::Isometry3d Translated(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& d_B);
+
 // Rotation by `angle` about the line through c_B with unit direction r_B, applied to A's pose.
 Eigen::Isometry3d RotateAbout(const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
                               const Eigen::Vector3d& c_B, double angle);
