@@ -27,9 +27,13 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
 
 bool IsValidConfiguration(const ContactPair& pair, const ContactFormation& cf,
                           const Eigen::Isometry3d& X_BA, bool check_global) {
+  // The same verdict as CheckConfiguration's. The local penetration test goes first: it costs
+  // about 0.4 of an identification, and a candidate that penetrates (most rejected jumps of the
+  // sampler, e.g. a face pushed over a concave rim) is then rejected without one.
+  if (HasLocalPenetration(pair, cf, X_BA)) return false;
   const Identification identified = Identify(pair, X_BA);
   return identified.cf == cf && identified.degenerate.empty() &&
-         !HasLocalPenetration(pair, cf, X_BA) && (!check_global || !HasGlobalOverlap(pair, X_BA));
+         (!check_global || !HasGlobalOverlap(pair, X_BA));
 }
 
 }  // namespace cfplan
