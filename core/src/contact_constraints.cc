@@ -6,15 +6,6 @@
 
 namespace cfplan {
 
-void TrigTerms::AddDotRotated(const Eigen::Vector3d& n, const Eigen::Vector3d& x,
-                              const Eigen::Vector3d& r, double k) {
-  // n · R(t) x = n · (x cos t + (r × x) sin t + r (r · x)(1 - cos t)).
-  const double rx = r.dot(x), rn = r.dot(n);
-  a += n.dot(x) - rx * rn;
-  b += n.dot(r.cross(x));
-  c += rx * rn + k;
-}
-
 double TrigTerms::operator()(double t) const { return a * std::cos(t) + b * std::sin(t) + c; }
 
 namespace {

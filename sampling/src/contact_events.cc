@@ -248,10 +248,11 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
   for (const int v : ids.vertices_A) {
     if (el.out_A.vertex(v)) continue;
     const Eigen::Vector3d& q_A = el.q_A(v);
+    const typename Motion::VertexOfA vertex = motion.MovingVertex(q_A);
     const typename Motion::Bound& bound_v = el.vertex_A(v);
     for (const int f : ids.faces_B) {
       if (el.out_B.face(f) || !motion.MayMeet(bound_v, el.face_B(f))) continue;
-      motion.Add(motion.VertexOnFace(q_A, B.face(FaceIndex(f))), [&](const Param& t) {
+      motion.Add(motion.VertexOnFace(vertex, B.face(FaceIndex(f))), [&](const Param& t) {
         const Eigen::Vector3d q = motion.PointOfA(q_A, t);
         if (!PointInFace(*ctx.tables_B, f, q, etol, true)) return Verdict::kOff;
         return SkipVertexAFaceB(ctx, v, f, q) ? Verdict::kSkipped : Verdict::kEvent;
@@ -278,7 +279,7 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
     const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
-    const Eigen::Vector3d u = motion.EdgeDirection(q0, q1, edge_a.length);
+    const typename Motion::EdgeOfA moving_edge = motion.MovingEdge(q0, q1, edge_a.length);
     const typename Motion::Bound& bound_ea = el.edge_A(ea);
     for (const int eb : ids.edges_B) {
       if (el.out_B.edge(eb) || !motion.MayMeet(bound_ea, el.edge_B(eb))) continue;
@@ -286,7 +287,7 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
       const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
       const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
       typename Motion::Equation equation;
-      if (!motion.EdgeOnEdge(u, q0, edge_b, p0, &equation)) continue;
+      if (!motion.EdgeOnEdge(moving_edge, edge_b, p0, &equation)) continue;
       motion.Add(equation, [&](const Param& t) {
         Eigen::Vector3d q;
         if (SegmentSegmentDistance(motion.PointOfA(q0, t), motion.PointOfA(q1, t), p0, p1, &q) >

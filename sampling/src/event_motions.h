@@ -259,8 +259,17 @@ class RotationMotion {
   using Param = RootDirection;
   using Bound = Band;
   using Equation = TrigTerms;
+  // A's vertex (relative to the centre) and its invariants about the axis, for its pairs.
+  using VertexOfA = TrigTerms::Rotating;
+  // A's face normal (in B) with its invariants about the axis, and the constant of its pairs'
+  // equations.
   struct FaceOfA {
-    Eigen::Vector3d n, point;  // A's face normal and a point of the face, in B.
+    TrigTerms::Rotating n;
+    double k;
+  };
+  // A's edge: its direction u and the moment (q0 - c) x u, each with its invariants about the axis.
+  struct EdgeOfA {
+    TrigTerms::Rotating u, m;
   };
 
   RotationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
@@ -281,20 +290,23 @@ class RotationMotion {
   }
   bool MayMeet(const Band& a, const Band& b) const { return a.Meets(b, etol_); }
 
-  TrigTerms VertexOnFace(const Eigen::Vector3d& q_B, const Face& face_B) const {
+  VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return {q_B - c_, r_}; }
+  TrigTerms VertexOnFace(const VertexOfA& q, const Face& face_B) const {
     TrigTerms g;
-    g.AddDotRotated(face_B.n_P, q_B - c_, r_, face_B.n_P.dot(c_) - face_B.offset);
+    g.AddDotRotated(face_B.n_P, q, r_.dot(face_B.n_P), face_B.n_P.dot(c_) - face_B.offset);
     return g;
   }
   Eigen::Vector3d PointOfA(const Eigen::Vector3d& q_B, const RootDirection& t) const {
     return c_ + t.Rotate(r_, q_B - c_);
   }
   FaceOfA MovingFace(const Face& face, const FacePolygon& poly) const {
-    return {X_BA_.linear() * face.n_P, X_BA_ * poly.p_PF};
+    const Eigen::Vector3d n = X_BA_.linear() * face.n_P;
+    return {{n, r_}, -n.dot(X_BA_ * poly.p_PF - c_)};
   }
   TrigTerms FaceOnVertex(const FaceOfA& face, const Eigen::Vector3d& p_B) const {
+    const Eigen::Vector3d p = p_B - c_;
     TrigTerms g;
-    g.AddDotRotated(p_B - c_, face.n, r_, -face.n.dot(face.point - c_));
+    g.AddDotRotated(p, face.n, r_.dot(p), face.k);
     return g;
   }
   // Rotating A by t about the axis moves B's point by -t relative to A.
@@ -302,15 +314,17 @@ class RotationMotion {
     const RootDirection back{t.cos_t, -t.sin_t};
     return X_AB_ * (c_ + back.Rotate(r_, p_B - c_));
   }
-  Eigen::Vector3d EdgeDirection(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
-                                double /*length*/) const {
-    return (q1 - q0).normalized();
+  EdgeOfA MovingEdge(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
+                     double /*length*/) const {
+    const Eigen::Vector3d u = (q1 - q0).normalized();
+    return {{u, r_}, {(q0 - c_).cross(u), r_}};
   }
-  bool EdgeOnEdge(const Eigen::Vector3d& u, const Eigen::Vector3d& q0, const Edge& edge_b,
-                  const Eigen::Vector3d& p0, TrigTerms* g) const {
+  bool EdgeOnEdge(const EdgeOfA& edge_a, const Edge& edge_b, const Eigen::Vector3d& p0,
+                  TrigTerms* g) const {
     const Eigen::Vector3d& w = edge_b.direction_P;
-    g->AddDotRotated(w.cross(c_ - p0), u, r_, 0.0);
-    g->AddDotRotated(w, (q0 - c_).cross(u), r_, 0.0);
+    const Eigen::Vector3d s = w.cross(c_ - p0);
+    g->AddDotRotated(s, edge_a.u, r_.dot(s), 0.0);
+    g->AddDotRotated(w, edge_a.m, r_.dot(w), 0.0);
     return true;
   }
   // A's pose after the rotation to `t`.
@@ -362,7 +376,11 @@ class TranslationMotion {
   using Param = double;
   using Bound = Slab;
   using Equation = Linear;
+  using VertexOfA = Eigen::Vector3d;
   using FaceOfA = const Face*;
+  struct EdgeOfA {
+    Eigen::Vector3d u, q0;  // direction and first end, in B
+  };
 
   TranslationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                     const Eigen::Vector3d& v_B, const Interval& range)
@@ -386,6 +404,7 @@ class TranslationMotion {
     return a.Meets(b, acc_.anchored().lo, acc_.anchored().hi, etol_);
   }
 
+  VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return q_B; }
   Linear VertexOnFace(const Eigen::Vector3d& q_B, const Face& face_B) const {
     return {face_B.n_P.dot(q_B) - face_B.offset, face_B.n_P.dot(v_)};
   }
@@ -399,17 +418,16 @@ class TranslationMotion {
   Eigen::Vector3d PointOfBInA(const Eigen::Vector3d& p_B, double d) const {
     return X_AB_ * p_B - d * v_A_;
   }
-  Eigen::Vector3d EdgeDirection(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1,
-                                double length) const {
-    return (q1 - q0) / length;
+  EdgeOfA MovingEdge(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double length) const {
+    return {(q1 - q0) / length, q0};
   }
   // False for parallel edges (no isolated event).
-  bool EdgeOnEdge(const Eigen::Vector3d& u, const Eigen::Vector3d& q0, const Edge& edge_b,
-                  const Eigen::Vector3d& p0, Linear* f) const {
-    const Eigen::Vector3d uw = u.cross(edge_b.direction_P);
+  bool EdgeOnEdge(const EdgeOfA& edge_a, const Edge& edge_b, const Eigen::Vector3d& p0,
+                  Linear* f) const {
+    const Eigen::Vector3d uw = edge_a.u.cross(edge_b.direction_P);
     if (uw.norm() < angle_tol_) return false;
     const Eigen::Vector3d nuw = uw.normalized();
-    *f = {(q0 - p0).dot(nuw), v_.dot(nuw)};
+    *f = {(edge_a.q0 - p0).dot(nuw), v_.dot(nuw)};
     return true;
   }
   // A's pose after the translation by d.

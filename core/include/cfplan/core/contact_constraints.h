@@ -31,7 +31,24 @@ struct TrigTerms {
   /// Adds n · R(t) x + k, R(t) the rotation by t about the unit axis r (Rodrigues' formula).
   /// @param n, x, r in one frame; x relative to a point of the axis.
   void AddDotRotated(const Eigen::Vector3d& n, const Eigen::Vector3d& x, const Eigen::Vector3d& r,
-                     double k);
+                     double k) {
+    AddDotRotated(n, Rotating(x, r), r.dot(n), k);
+  }
+  /// The factor x of n · R(t) x with its invariants about the axis r, for many n.
+  struct Rotating {
+    Rotating(const Eigen::Vector3d& x_in, const Eigen::Vector3d& r)
+        : x(x_in), rx(r.dot(x_in)), r_cross_x(r.cross(x_in)) {}
+    Eigen::Vector3d x;
+    double rx;                  // r · x
+    Eigen::Vector3d r_cross_x;  // r × x
+  };
+  /// The same as AddDotRotated(n, x.x, r, k), given rn = r · n.
+  void AddDotRotated(const Eigen::Vector3d& n, const Rotating& x, double rn, double k) {
+    // n · R(t) x = n · (x cos t + (r × x) sin t + r (r · x)(1 - cos t)).
+    a += n.dot(x.x) - x.rx * rn;
+    b += n.dot(x.r_cross_x);
+    c += x.rx * rn + k;
+  }
   /// f(t).
   double operator()(double t) const;
 };
