@@ -21,6 +21,10 @@ option(CFPLAN_WERROR "Treat warnings as errors" OFF)
 option(CFPLAN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies CFPLAN_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# No code reads errno after a math function: without it, std::sqrt is one instruction instead of
+# one with a call for negative arguments (the event searches take square roots per element pair).
+# The results are the same (IEEE 754): bench sample's samples_digest is unchanged on every row.
+add_compile_options(-fno-math-errno)
 if(CFPLAN_WERROR)
   add_compile_options(-Werror)
 endif()

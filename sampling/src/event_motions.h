@@ -53,6 +53,7 @@ class RotationAccumulator {
     const double R2 = f.a * f.a + f.b * f.b;
     const double c_margin = std::abs(f.c) - zero_tol_;
     if (c_margin > 0.0 && c_margin * c_margin > R2) return;  // |c| > R + tol: never zero
+    if (BeyondNearest(f, R2)) return;
     const double R = std::sqrt(R2);
     if (R <= zero_tol_ && std::abs(f.c) <= zero_tol_) return;  // identically zero: invariant
     if (R <= 0.0) return;                                      // never zero
@@ -88,6 +89,18 @@ class RotationAccumulator {
 
  private:
   static constexpr double kNearZeroAngle = 1e-7;
+  // Widens the bound of BeyondNearest (rounding of the pseudo-angles of near roots).
+  static constexpr double kReachMargin = 1.01;
+  // True when f has no root (within tol) nearer to 0 than the nearest events found on both
+  // sides, so that its roots cannot tighten the interval: f(t) - f(0) = a (cos t - 1) + b sin t
+  // is at most R 2 |sin(t / 2)| in size, and (2 sin(t / 2))^2 = 2 (1 - cos t) is twice the
+  // pseudo-angle of t for |t| <= pi. Costs no square root or division.
+  bool BeyondNearest(const TrigTerms& f, double R2) const {
+    const double reach = std::max(up_, down_);  // pseudo-angle; beyond 2 the bound is void
+    if (reach > 2.0) return false;
+    const double f0_margin = std::abs(f.a + f.c) - zero_tol_;
+    return f0_margin > 0.0 && f0_margin * f0_margin > kReachMargin * 2.0 * reach * R2;
+  }
   double zero_tol_;
   double up_ = 4.0, down_ = 4.0;  // pseudo-distances of the nearest events above and below 0
   RootDirection hi_root_, lo_root_;
