@@ -141,9 +141,10 @@ class AxisFrame {
     const Eigen::Vector3d w0 = x0 - b0.h_lo * r_, wd = d - (b1.h_lo - b0.h_lo) * r_;
     const double wd2 = wd.squaredNorm();
     const double t = wd2 > 0.0 ? -w0.dot(wd) / wd2 : 0.0;
-    const double rho_lo = t <= 0.0   ? b0.rho_lo
-                          : t >= 1.0 ? b1.rho_lo
-                                     : std::min(std::min(b0.rho_lo, b1.rho_lo), (w0 + t * wd).norm());
+    const double rho_lo = t <= 0.0 ? b0.rho_lo
+                          : t >= 1.0
+                              ? b1.rho_lo
+                              : std::min(std::min(b0.rho_lo, b1.rho_lo), (w0 + t * wd).norm());
     return {std::min(b0.h_lo, b1.h_lo), std::max(b0.h_hi, b1.h_hi), rho_lo,
             std::max(b0.rho_hi, b1.rho_hi)};
   }
