@@ -83,31 +83,33 @@ class MotionElements {
     Reset(kVertexB, B.num_vertices());
     Reset(kEdgeB, B.num_edges());
     Reset(kFaceB, B.num_faces());
+    q_ = store_.q_A.data();
+    for (int k = kVertexA; k < kKinds; ++k) bounds_[k] = store_.bounds[k].data();
   }
   ~MotionElements() { store_.in_use = false; }
   // Computes every element's bound now, for a search that pairs all of them (the accessors then
   // skip the "computed yet?" test). Each kind reads only kinds computed before it.
   void ComputeAll() {
     for (int v = 0; v < A.num_vertices(); ++v) {
-      store_.q_A[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
-      store_.bounds[kVertexA][v] = motion_.Point(store_.q_A[v]);
+      q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+      bounds_[kVertexA][v] = motion_.Point(q_[v]);
     }
-    for (int v = 0; v < B.num_vertices(); ++v) store_.bounds[kVertexB][v] = VertexBoundB(v);
+    for (int v = 0; v < B.num_vertices(); ++v) bounds_[kVertexB][v] = VertexBoundB(v);
     all_computed_ = true;
-    for (int e = 0; e < A.num_edges(); ++e) store_.bounds[kEdgeA][e] = EdgeBoundA(e);
-    for (int f = 0; f < A.num_faces(); ++f) store_.bounds[kFaceA][f] = FaceBoundA(f);
-    for (int e = 0; e < B.num_edges(); ++e) store_.bounds[kEdgeB][e] = EdgeBoundB(e);
-    for (int f = 0; f < B.num_faces(); ++f) store_.bounds[kFaceB][f] = FaceBoundB(f);
+    for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e);
+    for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f);
+    for (int e = 0; e < B.num_edges(); ++e) bounds_[kEdgeB][e] = EdgeBoundB(e);
+    for (int f = 0; f < B.num_faces(); ++f) bounds_[kFaceB][f] = FaceBoundB(f);
   }
   // The elements a search of every pair looks at (after ComputeAll): all of A's, and those of
   // B whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
   // hull, so these give the same events as every pair, for one bound test per element of B.
   const SweptCandidates& NearElements(const Motion& motion) {
-    Bound hull = store_.bounds[kVertexA][0];
+    Bound hull = bounds_[kVertexA][0];
     for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
       const int n =
           kind == kVertexA ? A.num_vertices() : (kind == kEdgeA ? A.num_edges() : A.num_faces());
-      for (int i = 0; i < n; ++i) hull = Hull(hull, store_.bounds[kind][i]);
+      for (int i = 0; i < n; ++i) hull = Hull(hull, bounds_[kind][i]);
     }
     SweptCandidates& near = store_.near;
     auto fill = [](std::vector<int>& ids, int n) {
@@ -120,7 +122,7 @@ class MotionElements {
     auto cull = [&](std::vector<int>& ids, Kind kind, int n) {
       ids.clear();
       for (int i = 0; i < n; ++i) {
-        if (motion.MayMeet(hull, store_.bounds[kind][i])) ids.push_back(i);
+        if (motion.MayMeet(hull, bounds_[kind][i])) ids.push_back(i);
       }
     };
     cull(near.vertices_B, kVertexB, B.num_vertices());
@@ -133,10 +135,8 @@ class MotionElements {
 
   // A's vertex v in B.
   const Eigen::Vector3d& q_A(int v) {
-    if (!all_computed_ && store_.have[kQ].Insert(v)) {
-      store_.q_A[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
-    }
-    return store_.q_A[v];
+    if (!all_computed_ && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+    return q_[v];
   }
   const Bound& vertex_A(int v) {
     return Get(kVertexA, v, [&] { return motion_.Point(q_A(v)); });
@@ -208,14 +208,14 @@ class MotionElements {
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
-    if (all_computed_ || store_.have[kind].Contains(i)) return store_.bounds[kind][i];
+    if (all_computed_ || store_.have[kind].Contains(i)) return bounds_[kind][i];
     return Fill(kind, i, compute);
   }
   template <typename Compute>
   [[gnu::noinline]] const Bound& Fill(Kind kind, int i, Compute compute) {
     const Bound b = compute();  // (may fill other entries first)
     store_.have[kind].Insert(i);
-    return store_.bounds[kind][i] = b;
+    return bounds_[kind][i] = b;
   }
 
   const EventContext& ctx_;
@@ -224,6 +224,9 @@ class MotionElements {
   // The thread's store, or (for a search inside another) one of its own.
   Store local_;
   Store& store_;
+  // The store's arrays (sized by the constructor, not resized while the search runs).
+  Eigen::Vector3d* q_ = nullptr;
+  std::array<Bound*, kKinds> bounds_{};
   bool all_computed_ = false;
 };
 

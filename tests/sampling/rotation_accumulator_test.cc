@@ -49,8 +49,9 @@ std::vector<TrigTerms> RandomEquations(RandomGenerator& rng, int n) {
     f.a = R * std::cos(phi);
     f.b = R * std::sin(phi);
     // c beyond R (no root) a third of the time; else roots anywhere on the circle.
-    f.c = rng.Uniform01() < 1.0 / 3.0 ? (R + rng.Uniform(0.01, 20.0)) * (rng.Uniform01() < 0.5 ? -1 : 1)
-                                      : rng.Uniform(-0.999, 0.999) * R;
+    f.c = rng.Uniform01() < 1.0 / 3.0
+              ? (R + rng.Uniform(0.01, 20.0)) * (rng.Uniform01() < 0.5 ? -1 : 1)
+              : rng.Uniform(-0.999, 0.999) * R;
     // Not touching at t = 0 (the search's existing contacts are not events).
     if (std::abs(f.a + f.c) < 1e-3) continue;
     out.push_back(f);
@@ -71,7 +72,8 @@ TEST(RotationAccumulator, GivesTheNearestRootOnEachSideInAnyOrder) {
         }
       }
       RotationAccumulator acc(1e-9);
-      for (const TrigTerms& f : equations) acc.AddRoots(f, [](const RootDirection&) { return true; });
+      for (const TrigTerms& f : equations)
+        acc.AddRoots(f, [](const RootDirection&) { return true; });
       const Interval found = acc.Result();
       EXPECT_NEAR(found.hi, expected.hi, 1e-9) << "trial " << trial << " order " << order;
       EXPECT_NEAR(found.lo, expected.lo, 1e-9) << "trial " << trial << " order " << order;
