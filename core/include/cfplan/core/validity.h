@@ -32,7 +32,9 @@ ValidityReport CheckConfiguration(const ContactPair& pair, const ContactFormatio
                                   const Eigen::Isometry3d& X_BA, bool check_global = false);
 
 /// CheckConfiguration(pair, cf, X_BA, check_global).valid, stopping at the first failed test
-/// (identification, then local penetration, then global overlap); for samplers' inner loops.
+/// (local penetration, then identification, then global overlap: a penetrating candidate is
+/// rejected without an identification); for samplers' inner loops. Like CheckConfiguration, it
+/// throws for a CF naming an element the parts do not have.
 bool IsValidConfiguration(const ContactPair& pair, const ContactFormation& cf,
                           const Eigen::Isometry3d& X_BA, bool check_global = false);
 
