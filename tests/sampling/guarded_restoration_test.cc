@@ -194,10 +194,8 @@ TEST(GuardedRestoration, BlindHolePegGraphDropsOnlyInvalidTranslations) {
 }
 
 TEST(GuardedRestoration, FactoryTightPegGraphDropsOnlyInvalidTranslations) {
-  // Each check of the Factory parts costs some 50 times more under the sanitizers; the blind-hole
-  // peg's graph runs the same code there.
-  if (testing::SanitizerBuild()) GTEST_SKIP() << "too slow under the sanitizers";
-  ExpectNoValidTranslationDroppedInGraph("factory_8mm_tight_blind.yaml", 120);
+  ExpectNoValidTranslationDroppedInGraph("factory_8mm_tight_blind.yaml",
+                                         testing::SweepCount(120, 30));
 }
 
 }  // namespace

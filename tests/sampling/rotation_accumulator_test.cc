@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include "cfplan/core/constants.h"
@@ -66,11 +65,7 @@ TEST(RotationAccumulator, GivesTheNearestRootOnEachSideInAnyOrder) {
     std::vector<TrigTerms> equations = RandomEquations(rng, 60);
     const Interval expected = ReferenceInterval(equations);
     for (int order = 0; order < 3; ++order) {
-      if (order > 0) {
-        for (std::size_t i = equations.size(); i > 1; --i) {
-          std::swap(equations[i - 1], equations[rng.UniformIndex(i)]);
-        }
-      }
+      if (order > 0) std::shuffle(equations.begin(), equations.end(), rng);
       RotationAccumulator acc(1e-9);
       for (const TrigTerms& f : equations)
         acc.AddRoots(f, [](const RootDirection&) { return true; });
