@@ -70,6 +70,21 @@ template <typename Motion>
 class MotionElements {
  public:
   using Bound = typename Motion::Bound;
+  // An element of B that a search pairs: its index, its bound, and its terms for the motion.
+  template <typename Terms>
+  struct Fixed {
+    int index;
+    Bound bound;
+    Terms terms;
+  };
+  // With the hull of each kind's bounds (when it has any): an element of A whose bound misses
+  // it can meet none of them.
+  struct FixedElements {
+    std::vector<Fixed<typename Motion::VertexOfB>> vertices;
+    std::vector<Fixed<typename Motion::EdgeOfB>> edges;
+    std::vector<Fixed<typename Motion::FaceOfB>> faces;
+    Bound vertices_hull, edges_hull, faces_hull;
+  };
   MotionElements(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Motion& motion)
       : A(ctx.pair->moving()), B(ctx.pair->fixed()), ctx_(ctx), X_BA_(X_BA), motion_(motion),
         store_(Spare().in_use ? local_ : Spare()) {
@@ -130,6 +145,39 @@ class MotionElements {
     cull(near.faces_B, kFaceB, B.num_faces());
     return near;
   }
+  // The elements of B among these lists that the context does not exclude, prepared once for
+  // the pairs of the search.
+  const FixedElements& PrepareB(const std::vector<int>& vertices, const std::vector<int>& edges,
+                                const std::vector<int>& faces) {
+    FixedElements& fixed = store_.fixed_B;
+    fixed.vertices.clear();
+    fixed.edges.clear();
+    fixed.faces.clear();
+    for (const int v : vertices) {
+      if (!out_B.vertex(v)) {
+        fixed.vertices.push_back(
+            {v, vertex_B(v), motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
+      }
+    }
+    for (const int e : edges) {
+      if (out_B.edge(e)) continue;
+      const Edge& edge = B.edge(EdgeIndex(e));
+      fixed.edges.push_back({e, edge_B(e), motion_.FixedEdge(edge, B.vertex(edge.v0).p_P)});
+    }
+    for (const int f : faces) {
+      if (!out_B.face(f))
+        fixed.faces.push_back({f, face_B(f), motion_.FixedFace(B.face(FaceIndex(f)))});
+    }
+    auto hull = [](const auto& list, Bound* out) {
+      if (list.empty()) return;
+      *out = list.front().bound;
+      for (const auto& e : list) *out = Hull(*out, e.bound);
+    };
+    hull(fixed.vertices, &fixed.vertices_hull);
+    hull(fixed.edges, &fixed.edges_hull);
+    hull(fixed.faces, &fixed.faces_hull);
+    return fixed;
+  }
   MotionElements(const MotionElements&) = delete;
   MotionElements& operator=(const MotionElements&) = delete;
 
@@ -169,6 +217,7 @@ class MotionElements {
     std::array<StampedSet, kKinds> have;
     std::array<StampedSet, 3> excluded_A, excluded_B;
     SweptCandidates near;
+    FixedElements fixed_B;
     bool in_use = false;
   };
   static Store& Spare() {
@@ -240,61 +289,78 @@ struct SearchedElements {
 // The events of the three contact kinds (paper §3.1 and §3.2): vertices of A against faces of B,
 // vertices of B against faces of A, edges of A against edges of B. `Motion` (RotationMotion or
 // TranslationMotion, event_motions.h) gives each pair's event equation, where its elements are
-// at a root, and collects the roots.
-template <typename Motion, typename Ids>
-void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
-                      MotionElements<Motion>& el, Motion& motion) {
-  using Param = typename Motion::Param;
-  const Polyhedron& A = el.A;
-  const Polyhedron& B = el.B;
-  const double etol = ctx.on_element_tol;
-  for (const int v : ids.vertices_A) {
+// at a root, and collects the roots. `fixed` holds B's elements (MotionElements::PrepareB); an
+// element of A is paired with them only when its bound meets their hull.
+template <typename Motion>
+void AddVertexFaceEvents(const EventContext& ctx, const std::vector<int>& vertices_A,
+                         const typename MotionElements<Motion>::FixedElements& fixed,
+                         MotionElements<Motion>& el, Motion& motion) {
+  if (fixed.faces.empty()) return;
+  for (const int v : vertices_A) {
     if (el.out_A.vertex(v)) continue;
+    const typename Motion::Bound& bound_v = el.vertex_A(v);
+    if (!motion.MayMeet(bound_v, fixed.faces_hull)) continue;
     const Eigen::Vector3d& q_A = el.q_A(v);
     const typename Motion::VertexOfA vertex = motion.MovingVertex(q_A);
-    const typename Motion::Bound& bound_v = el.vertex_A(v);
-    for (const int f : ids.faces_B) {
-      if (el.out_B.face(f) || !motion.MayMeet(bound_v, el.face_B(f))) continue;
-      motion.Add(motion.VertexOnFace(vertex, B.face(FaceIndex(f))), [&](const Param& t) {
+    for (const auto& face : fixed.faces) {
+      if (!motion.MayMeet(bound_v, face.bound)) continue;
+      const int f = face.index;
+      motion.Add(motion.VertexOnFace(vertex, face.terms), [&](const typename Motion::Param& t) {
         const Eigen::Vector3d q = motion.PointOfA(q_A, t);
-        if (!PointInFace(*ctx.tables_B, f, q, etol, true)) return Verdict::kOff;
+        if (!PointInFace(*ctx.tables_B, f, q, ctx.on_element_tol, true)) return Verdict::kOff;
         return SkipVertexAFaceB(ctx, v, f, q) ? Verdict::kSkipped : Verdict::kEvent;
       });
     }
   }
-  for (const int f : ids.faces_A) {
+}
+
+template <typename Motion>
+void AddFaceVertexEvents(const EventContext& ctx, const std::vector<int>& faces_A,
+                         const typename MotionElements<Motion>::FixedElements& fixed,
+                         MotionElements<Motion>& el, Motion& motion) {
+  if (fixed.vertices.empty()) return;
+  for (const int f : faces_A) {
     if (el.out_A.face(f)) continue;
-    const typename Motion::FaceOfA face =
-        motion.MovingFace(A.face(FaceIndex(f)), ctx.tables_A->faces[f]);
     const typename Motion::Bound& bound_f = el.face_A(f);
-    for (const int v : ids.vertices_B) {
-      if (el.out_B.vertex(v) || !motion.MayMeet(bound_f, el.vertex_B(v))) continue;
-      const Eigen::Vector3d& p = B.vertex(VertexIndex(v)).p_P;
-      motion.Add(motion.FaceOnVertex(face, p), [&](const Param& t) {
-        const Eigen::Vector3d p_A = motion.PointOfBInA(p, t);
-        if (!PointInFace(*ctx.tables_A, f, p_A, etol, true)) return Verdict::kOff;
+    if (!motion.MayMeet(bound_f, fixed.vertices_hull)) continue;
+    const typename Motion::FaceOfA face =
+        motion.MovingFace(el.A.face(FaceIndex(f)), ctx.tables_A->faces[f]);
+    for (const auto& vertex : fixed.vertices) {
+      if (!motion.MayMeet(bound_f, vertex.bound)) continue;
+      const int v = vertex.index;
+      motion.Add(motion.FaceOnVertex(face, vertex.terms), [&](const typename Motion::Param& t) {
+        const Eigen::Vector3d p_A = motion.PointOfBInA(el.B.vertex(VertexIndex(v)).p_P, t);
+        if (!PointInFace(*ctx.tables_A, f, p_A, ctx.on_element_tol, true)) return Verdict::kOff;
         return SkipVertexBFaceA(ctx, v, f, p_A) ? Verdict::kSkipped : Verdict::kEvent;
       });
     }
   }
-  for (const int ea : ids.edges_A) {
+}
+
+template <typename Motion>
+void AddEdgeEdgeEvents(const EventContext& ctx, const std::vector<int>& edges_A,
+                       const typename MotionElements<Motion>::FixedElements& fixed,
+                       MotionElements<Motion>& el, Motion& motion) {
+  if (fixed.edges.empty()) return;
+  for (const int ea : edges_A) {
     if (el.out_A.edge(ea)) continue;
-    const Edge& edge_a = A.edge(EdgeIndex(ea));
+    const typename Motion::Bound& bound_ea = el.edge_A(ea);
+    if (!motion.MayMeet(bound_ea, fixed.edges_hull)) continue;
+    const Edge& edge_a = el.A.edge(EdgeIndex(ea));
     const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
     const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
     const typename Motion::EdgeOfA moving_edge = motion.MovingEdge(q0, q1, edge_a.length);
-    const typename Motion::Bound& bound_ea = el.edge_A(ea);
-    for (const int eb : ids.edges_B) {
-      if (el.out_B.edge(eb) || !motion.MayMeet(bound_ea, el.edge_B(eb))) continue;
-      const Edge& edge_b = B.edge(EdgeIndex(eb));
-      const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
-      const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
+    for (const auto& edge : fixed.edges) {
+      if (!motion.MayMeet(bound_ea, edge.bound)) continue;
       typename Motion::Equation equation;
-      if (!motion.EdgeOnEdge(moving_edge, edge_b, p0, &equation)) continue;
-      motion.Add(equation, [&](const Param& t) {
+      if (!motion.EdgeOnEdge(moving_edge, edge.terms, &equation)) continue;
+      const int eb = edge.index;
+      motion.Add(equation, [&](const typename Motion::Param& t) {
+        const Edge& edge_b = el.B.edge(EdgeIndex(eb));
         Eigen::Vector3d q;
-        if (SegmentSegmentDistance(motion.PointOfA(q0, t), motion.PointOfA(q1, t), p0, p1, &q) >
-            etol) {
+        if (SegmentSegmentDistance(motion.PointOfA(q0, t), motion.PointOfA(q1, t),
+                                   el.B.vertex(edge_b.v0).p_P, el.B.vertex(edge_b.v1).p_P,
+                                   &q) > ctx.on_element_tol) {
           return Verdict::kOff;
         }
         if (ctx.anchors.empty()) return Verdict::kEvent;
@@ -302,6 +368,15 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
       });
     }
   }
+}
+
+template <typename Motion, typename Ids>
+void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
+                      MotionElements<Motion>& el, Motion& motion) {
+  const auto& fixed = el.PrepareB(ids.vertices_B, ids.edges_B, ids.faces_B);
+  AddVertexFaceEvents(ctx, ids.vertices_A, fixed, el, motion);
+  AddFaceVertexEvents(ctx, ids.faces_A, fixed, el, motion);
+  AddEdgeEdgeEvents(ctx, ids.edges_A, fixed, el, motion);
 }
 
 // In-plane crossings of concave edges. A vertex of one part and an edge of the other that stay

@@ -285,6 +285,21 @@ class RotationMotion {
   struct EdgeOfA {
     TrigTerms::Rotating u, m;
   };
+  // B's elements with the terms of their pairs' equations that do not depend on A's element:
+  // a face's normal n, r . n and n . c - offset; a vertex relative to the centre and r . (p - c);
+  // an edge's direction w and s = w x (c - p0), with r . s and r . w.
+  struct FaceOfB {
+    Eigen::Vector3d n;
+    double rn, k;
+  };
+  struct VertexOfB {
+    Eigen::Vector3d p;
+    double rp;
+  };
+  struct EdgeOfB {
+    Eigen::Vector3d w, s;
+    double rw, rs;
+  };
 
   RotationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Eigen::Vector3d& r_B,
                  const Eigen::Vector3d& c_B)
@@ -305,9 +320,12 @@ class RotationMotion {
   bool MayMeet(const Band& a, const Band& b) const { return a.Meets(b, etol_); }
 
   VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return {q_B - c_, r_}; }
-  TrigTerms VertexOnFace(const VertexOfA& q, const Face& face_B) const {
+  FaceOfB FixedFace(const Face& face_B) const {
+    return {face_B.n_P, r_.dot(face_B.n_P), face_B.n_P.dot(c_) - face_B.offset};
+  }
+  TrigTerms VertexOnFace(const VertexOfA& q, const FaceOfB& face) const {
     TrigTerms g;
-    g.AddDotRotated(face_B.n_P, q, r_.dot(face_B.n_P), face_B.n_P.dot(c_) - face_B.offset);
+    g.AddDotRotated(face.n, q, face.rn, face.k);
     return g;
   }
   Eigen::Vector3d PointOfA(const Eigen::Vector3d& q_B, const RootDirection& t) const {
@@ -317,10 +335,13 @@ class RotationMotion {
     const Eigen::Vector3d n = X_BA_.linear() * face.n_P;
     return {{n, r_}, -n.dot(X_BA_ * poly.p_PF - c_)};
   }
-  TrigTerms FaceOnVertex(const FaceOfA& face, const Eigen::Vector3d& p_B) const {
+  VertexOfB FixedVertex(const Eigen::Vector3d& p_B) const {
     const Eigen::Vector3d p = p_B - c_;
+    return {p, r_.dot(p)};
+  }
+  TrigTerms FaceOnVertex(const FaceOfA& face, const VertexOfB& p) const {
     TrigTerms g;
-    g.AddDotRotated(p, face.n, r_.dot(p), face.k);
+    g.AddDotRotated(p.p, face.n, p.rp, face.k);
     return g;
   }
   // Rotating A by t about the axis moves B's point by -t relative to A.
@@ -333,12 +354,14 @@ class RotationMotion {
     const Eigen::Vector3d u = (q1 - q0).normalized();
     return {{u, r_}, {(q0 - c_).cross(u), r_}};
   }
-  bool EdgeOnEdge(const EdgeOfA& edge_a, const Edge& edge_b, const Eigen::Vector3d& p0,
-                  TrigTerms* g) const {
+  EdgeOfB FixedEdge(const Edge& edge_b, const Eigen::Vector3d& p0) const {
     const Eigen::Vector3d& w = edge_b.direction_P;
     const Eigen::Vector3d s = w.cross(c_ - p0);
-    g->AddDotRotated(s, edge_a.u, r_.dot(s), 0.0);
-    g->AddDotRotated(w, edge_a.m, r_.dot(w), 0.0);
+    return {w, s, r_.dot(w), r_.dot(s)};
+  }
+  bool EdgeOnEdge(const EdgeOfA& edge_a, const EdgeOfB& edge_b, TrigTerms* g) const {
+    g->AddDotRotated(edge_b.s, edge_a.u, edge_b.rs, 0.0);
+    g->AddDotRotated(edge_b.w, edge_a.m, edge_b.rw, 0.0);
     return true;
   }
   // A's pose after the rotation to `t`.
@@ -391,9 +414,23 @@ class TranslationMotion {
   using Bound = Slab;
   using Equation = Linear;
   using VertexOfA = Eigen::Vector3d;
-  using FaceOfA = const Face*;
+  // A's face with the slope of its pairs' equations, -n . v (in A).
+  struct FaceOfA {
+    const Face* face;
+    double k1;
+  };
   struct EdgeOfA {
     Eigen::Vector3d u, q0;  // direction and first end, in B
+  };
+  // B's face with the slope of its pairs' equations, n . v; B's vertex in A; B's edge's
+  // direction and first end.
+  struct FaceOfB {
+    Eigen::Vector3d n;
+    double offset, k1;
+  };
+  using VertexOfB = Eigen::Vector3d;
+  struct EdgeOfB {
+    Eigen::Vector3d w, p0;
   };
 
   TranslationMotion(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
@@ -419,15 +456,20 @@ class TranslationMotion {
   }
 
   VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return q_B; }
-  Linear VertexOnFace(const Eigen::Vector3d& q_B, const Face& face_B) const {
-    return {face_B.n_P.dot(q_B) - face_B.offset, face_B.n_P.dot(v_)};
+  FaceOfB FixedFace(const Face& face_B) const {
+    return {face_B.n_P, face_B.offset, face_B.n_P.dot(v_)};
+  }
+  Linear VertexOnFace(const Eigen::Vector3d& q_B, const FaceOfB& face) const {
+    return {face.n.dot(q_B) - face.offset, face.k1};
   }
   Eigen::Vector3d PointOfA(const Eigen::Vector3d& q_B, double d) const { return q_B + d * v_; }
-  FaceOfA MovingFace(const Face& face, const FacePolygon& /*poly*/) const { return &face; }
   // Moving A by d v moves B's vertex by -d v relative to A.
-  Linear FaceOnVertex(const Face* face, const Eigen::Vector3d& p_B) const {
-    const Eigen::Vector3d p_A = X_AB_ * p_B;
-    return {face->n_P.dot(p_A) - face->offset, -face->n_P.dot(v_A_)};
+  FaceOfA MovingFace(const Face& face, const FacePolygon& /*poly*/) const {
+    return {&face, -face.n_P.dot(v_A_)};
+  }
+  VertexOfB FixedVertex(const Eigen::Vector3d& p_B) const { return X_AB_ * p_B; }
+  Linear FaceOnVertex(const FaceOfA& face, const Eigen::Vector3d& p_A) const {
+    return {face.face->n_P.dot(p_A) - face.face->offset, face.k1};
   }
   Eigen::Vector3d PointOfBInA(const Eigen::Vector3d& p_B, double d) const {
     return X_AB_ * p_B - d * v_A_;
@@ -435,13 +477,15 @@ class TranslationMotion {
   EdgeOfA MovingEdge(const Eigen::Vector3d& q0, const Eigen::Vector3d& q1, double length) const {
     return {(q1 - q0) / length, q0};
   }
+  EdgeOfB FixedEdge(const Edge& edge_b, const Eigen::Vector3d& p0) const {
+    return {edge_b.direction_P, p0};
+  }
   // False for parallel edges (no isolated event).
-  bool EdgeOnEdge(const EdgeOfA& edge_a, const Edge& edge_b, const Eigen::Vector3d& p0,
-                  Linear* f) const {
-    const Eigen::Vector3d uw = edge_a.u.cross(edge_b.direction_P);
+  bool EdgeOnEdge(const EdgeOfA& edge_a, const EdgeOfB& edge_b, Linear* f) const {
+    const Eigen::Vector3d uw = edge_a.u.cross(edge_b.w);
     if (uw.norm() < angle_tol_) return false;
     const Eigen::Vector3d nuw = uw.normalized();
-    *f = {(edge_a.q0 - p0).dot(nuw), v_.dot(nuw)};
+    *f = {(edge_a.q0 - edge_b.p0).dot(nuw), v_.dot(nuw)};
     return true;
   }
   // A's pose after the translation by d.
