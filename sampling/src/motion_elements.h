@@ -1,0 +1,264 @@
+#pragma once
+// The elements of both parts that one contact-event search (contact_events.cc) pairs: A's
+// vertices in B, each element's bound under the motion, the elements the context excludes, and
+// B's elements prepared for the pairs of the search.
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "cfplan/core/polyhedron.h"
+#include "cfplan/core/stamped_set.h"
+#include "cfplan/core/swept_candidates.h"
+#include "contact_events.h"
+#include "event_motions.h"
+#include "sampling_geometry.h"
+
+namespace cfplan::sampling_internal {
+
+// The elements of one part that the closures exclude, marked in sets reused across searches (a
+// search costs the size of the closures, not of the part).
+class Exclusions {
+ public:
+  void Reset(const std::vector<Closure>& closures, const Polyhedron& P,
+             std::array<StampedSet, 3>* sets) {
+    any_ = !closures.empty();
+    sets_ = sets;
+    if (!any_) return;
+    (*sets)[0].Clear(static_cast<std::size_t>(P.num_vertices()));
+    (*sets)[1].Clear(static_cast<std::size_t>(P.num_edges()));
+    (*sets)[2].Clear(static_cast<std::size_t>(P.num_faces()));
+    for (const Closure& c : closures) {
+      for (int i : c.vertices) (*sets)[0].Insert(i);
+      for (int i : c.edges) (*sets)[1].Insert(i);
+      for (int i : c.faces) (*sets)[2].Insert(i);
+    }
+  }
+  bool vertex(int i) const { return any_ && (*sets_)[0].Contains(i); }
+  bool edge(int i) const { return any_ && (*sets_)[1].Contains(i); }
+  bool face(int i) const { return any_ && (*sets_)[2].Contains(i); }
+
+ private:
+  bool any_ = false;
+  std::array<StampedSet, 3>* sets_ = nullptr;
+};
+
+// The elements of both parts at the start of the motion (A's vertices in B), the bounds of each
+// under the motion (two elements can meet during the motion only when their bounds meet), and
+// the elements the context excludes. Each is computed when first asked for, in per-thread
+// storage reused across searches, so a search costs the elements it looks at.
+template <typename Motion>
+class MotionElements {
+ public:
+  using Bound = typename Motion::Bound;
+  // An element of B that a search pairs: its index, its bound, and its terms for the motion.
+  template <typename Terms>
+  struct Fixed {
+    int index;
+    Bound bound;
+    Terms terms;
+  };
+  // With the hull of each kind's bounds (when it has any): an element of A whose bound misses
+  // it can meet none of them.
+  struct FixedElements {
+    std::vector<Fixed<typename Motion::VertexOfB>> vertices;
+    std::vector<Fixed<typename Motion::EdgeOfB>> edges;
+    std::vector<Fixed<typename Motion::FaceOfB>> faces;
+    Bound vertices_hull, edges_hull, faces_hull;
+  };
+  MotionElements(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Motion& motion)
+      : A(ctx.pair->moving()), B(ctx.pair->fixed()), ctx_(ctx), X_BA_(X_BA), motion_(motion),
+        store_(Spare().in_use ? local_ : Spare()) {
+    store_.in_use = true;
+    out_A.Reset(ctx.exclude_A, A, &store_.excluded_A);
+    out_B.Reset(ctx.exclude_B, B, &store_.excluded_B);
+    Reset(kQ, A.num_vertices());
+    Reset(kVertexA, A.num_vertices());
+    Reset(kEdgeA, A.num_edges());
+    Reset(kFaceA, A.num_faces());
+    Reset(kVertexB, B.num_vertices());
+    Reset(kEdgeB, B.num_edges());
+    Reset(kFaceB, B.num_faces());
+    q_ = store_.q_A.data();
+    for (int k = kVertexA; k < kKinds; ++k) bounds_[k] = store_.bounds[k].data();
+  }
+  ~MotionElements() { store_.in_use = false; }
+  // Computes every element's bound now, for a search that pairs all of them (the accessors then
+  // skip the "computed yet?" test). Each kind reads only kinds computed before it.
+  void ComputeAll() {
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+      bounds_[kVertexA][v] = motion_.Point(q_[v]);
+    }
+    for (int v = 0; v < B.num_vertices(); ++v) bounds_[kVertexB][v] = VertexBoundB(v);
+    all_computed_ = true;
+    for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e);
+    for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f);
+    for (int e = 0; e < B.num_edges(); ++e) bounds_[kEdgeB][e] = EdgeBoundB(e);
+    for (int f = 0; f < B.num_faces(); ++f) bounds_[kFaceB][f] = FaceBoundB(f);
+  }
+  // The elements a search of every pair looks at (after ComputeAll): all of A's, and those of
+  // B whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
+  // hull, so these give the same events as every pair, for one bound test per element of B.
+  const SweptCandidates& NearElements(const Motion& motion) {
+    Bound hull = bounds_[kVertexA][0];
+    for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
+      const int n =
+          kind == kVertexA ? A.num_vertices() : (kind == kEdgeA ? A.num_edges() : A.num_faces());
+      for (int i = 0; i < n; ++i) hull = Hull(hull, bounds_[kind][i]);
+    }
+    SweptCandidates& near = store_.near;
+    auto fill = [](std::vector<int>& ids, int n) {
+      ids.resize(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) ids[i] = i;
+    };
+    fill(near.vertices_A, A.num_vertices());
+    fill(near.edges_A, A.num_edges());
+    fill(near.faces_A, A.num_faces());
+    auto cull = [&](std::vector<int>& ids, Kind kind, int n) {
+      ids.clear();
+      for (int i = 0; i < n; ++i) {
+        if (motion.MayMeet(hull, bounds_[kind][i])) ids.push_back(i);
+      }
+    };
+    cull(near.vertices_B, kVertexB, B.num_vertices());
+    cull(near.edges_B, kEdgeB, B.num_edges());
+    cull(near.faces_B, kFaceB, B.num_faces());
+    return near;
+  }
+  // The elements of B among these lists that the context does not exclude, prepared once for
+  // the pairs of the search.
+  const FixedElements& PrepareB(const std::vector<int>& vertices, const std::vector<int>& edges,
+                                const std::vector<int>& faces) {
+    FixedElements& fixed = store_.fixed_B;
+    fixed.vertices.clear();
+    fixed.edges.clear();
+    fixed.faces.clear();
+    for (const int v : vertices) {
+      if (!out_B.vertex(v)) {
+        fixed.vertices.push_back(
+            {v, vertex_B(v), motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
+      }
+    }
+    for (const int e : edges) {
+      if (out_B.edge(e)) continue;
+      const Edge& edge = B.edge(EdgeIndex(e));
+      fixed.edges.push_back({e, edge_B(e), motion_.FixedEdge(edge, B.vertex(edge.v0).p_P)});
+    }
+    for (const int f : faces) {
+      if (!out_B.face(f))
+        fixed.faces.push_back({f, face_B(f), motion_.FixedFace(B.face(FaceIndex(f)))});
+    }
+    auto hull = [](const auto& list, Bound* out) {
+      if (list.empty()) return;
+      *out = list.front().bound;
+      for (const auto& e : list) *out = Hull(*out, e.bound);
+    };
+    hull(fixed.vertices, &fixed.vertices_hull);
+    hull(fixed.edges, &fixed.edges_hull);
+    hull(fixed.faces, &fixed.faces_hull);
+    return fixed;
+  }
+  MotionElements(const MotionElements&) = delete;
+  MotionElements& operator=(const MotionElements&) = delete;
+
+  // A's vertex v in B.
+  const Eigen::Vector3d& q_A(int v) {
+    if (!all_computed_ && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+    return q_[v];
+  }
+  const Bound& vertex_A(int v) {
+    return Get(kVertexA, v, [&] { return motion_.Point(q_A(v)); });
+  }
+  const Bound& edge_A(int e) {
+    return Get(kEdgeA, e, [&] { return EdgeBoundA(e); });
+  }
+  const Bound& face_A(int f) {
+    return Get(kFaceA, f, [&] { return FaceBoundA(f); });
+  }
+  const Bound& vertex_B(int v) {
+    return Get(kVertexB, v, [&] { return VertexBoundB(v); });
+  }
+  const Bound& edge_B(int e) {
+    return Get(kEdgeB, e, [&] { return EdgeBoundB(e); });
+  }
+  const Bound& face_B(int f) {
+    return Get(kFaceB, f, [&] { return FaceBoundB(f); });
+  }
+
+  const Polyhedron& A;
+  const Polyhedron& B;
+  Exclusions out_A, out_B;
+
+ private:
+  enum Kind { kQ, kVertexA, kEdgeA, kFaceA, kVertexB, kEdgeB, kFaceB, kKinds };
+  struct Store {
+    std::vector<Eigen::Vector3d> q_A;
+    std::array<std::vector<Bound>, kKinds> bounds;
+    std::array<StampedSet, kKinds> have;
+    std::array<StampedSet, 3> excluded_A, excluded_B;
+    SweptCandidates near;
+    FixedElements fixed_B;
+    bool in_use = false;
+  };
+  static Store& Spare() {
+    thread_local Store spare;
+    return spare;
+  }
+  void Reset(Kind kind, int size) {
+    const std::size_t n = static_cast<std::size_t>(size);
+    if (kind == kQ) {
+      if (store_.q_A.size() < n) store_.q_A.resize(n);
+    } else if (store_.bounds[kind].size() < n) {
+      store_.bounds[kind].resize(n);
+    }
+    store_.have[kind].Clear(n);
+  }
+  Bound EdgeBoundA(int e) {
+    const Edge& edge = A.edge(EdgeIndex(e));
+    const int v0 = edge.v0.value(), v1 = edge.v1.value();
+    return motion_.Segment(q_A(v0), q_A(v1), vertex_A(v0), vertex_A(v1));
+  }
+  Bound FaceBoundA(int f) {
+    const FacePolygon& poly = ctx_.tables_A->faces[f];
+    return motion_.FaceBound(
+        A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); }, X_BA_ * poly.center_P,
+        poly.radius);
+  }
+  Bound VertexBoundB(int v) const { return motion_.Point(B.vertex(VertexIndex(v)).p_P); }
+  Bound EdgeBoundB(int e) {
+    const Edge& edge = B.edge(EdgeIndex(e));
+    return motion_.Segment(B.vertex(edge.v0).p_P, B.vertex(edge.v1).p_P, vertex_B(edge.v0.value()),
+                           vertex_B(edge.v1.value()));
+  }
+  Bound FaceBoundB(int f) {
+    const FacePolygon& poly = ctx_.tables_B->faces[f];
+    return motion_.FaceBound(
+        B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); }, poly.center_P, poly.radius);
+  }
+  template <typename Compute>
+  const Bound& Get(Kind kind, int i, Compute compute) {
+    if (all_computed_ || store_.have[kind].Contains(i)) return bounds_[kind][i];
+    return Fill(kind, i, compute);
+  }
+  template <typename Compute>
+  [[gnu::noinline]] const Bound& Fill(Kind kind, int i, Compute compute) {
+    const Bound b = compute();  // (may fill other entries first)
+    store_.have[kind].Insert(i);
+    return bounds_[kind][i] = b;
+  }
+
+  const EventContext& ctx_;
+  const Eigen::Isometry3d X_BA_;
+  const Motion& motion_;
+  // The thread's store, or (for a search inside another) one of its own.
+  Store local_;
+  Store& store_;
+  // The store's arrays (sized by the constructor, not resized while the search runs).
+  Eigen::Vector3d* q_ = nullptr;
+  std::array<Bound*, kKinds> bounds_{};
+  bool all_computed_ = false;
+};
+
+}  // namespace cfplan::sampling_internal
