@@ -243,11 +243,6 @@ bool Record(const EventContext& ctx, bool listed, const SweptCandidates& c) {
   return listed;
 }
 
-// The reach of the broad phase: an event point is on an element within on_element_tol.
-double BroadPhaseReach(const EventContext& ctx) {
-  return 2.0 * (ctx.on_element_tol + ctx.pair->tolerances().length);
-}
-
 // The first window of a rotation search about unit axis_A (A's frame): where the last one about
 // the same axis ended, else kFirstAngleWindow.
 double FirstAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A) {
@@ -270,7 +265,7 @@ void RecordAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A, d
 // The events of every element pair.
 template <typename Motion>
 void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
-  el.ComputeAll();
+  el.ComputeA();
   AddEvents(ctx, ListedElements(el.NearElements(motion)), el, motion);
 }
 
@@ -282,10 +277,9 @@ bool AddSweptEvents(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
                     const SweptMotion& swept, MotionElements<Motion>& el, Motion& motion) {
   thread_local SweptCandidates candidates;
   const double budget = AllPairs(*ctx.pair) / kPairTestsPerBoxTest;
-  if (!Record(
-          ctx,
-          FindSweptCandidates(*ctx.pair, X_BA, swept, BroadPhaseReach(ctx), budget, &candidates),
-          candidates)) {
+  if (!Record(ctx,
+              FindSweptCandidates(*ctx.pair, X_BA, swept, EventReach(ctx), budget, &candidates),
+              candidates)) {
     AddAllEvents(ctx, el, motion);
     return false;
   }

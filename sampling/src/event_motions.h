@@ -152,6 +152,19 @@ class AxisFrame {
     const Band b = Point(centre);
     return {b.h_lo - radius, b.h_hi + radius, std::max(0.0, b.rho_lo - radius), b.rho_hi + radius};
   }
+  // A box (in the frame of r and c) holding every point within `reach` of the band's region: the
+  // cylinder h in [h_lo, h_hi], radius rho_hi, whose extent along a coordinate axis e_i is that
+  // of its axis segment widened by rho_hi |e_i - r_i r| = rho_hi sqrt(1 - r_i^2).
+  Eigen::AlignedBox3d Box(const Band& b, double reach) const {
+    Eigen::AlignedBox3d box;
+    for (int i = 0; i < 3; ++i) {
+      const double w = b.rho_hi * std::sqrt(std::max(0.0, 1.0 - r_[i] * r_[i])) + reach;
+      const double e0 = b.h_lo * r_[i], e1 = b.h_hi * r_[i];
+      box.min()[i] = c_[i] + std::min(e0, e1) - w;
+      box.max()[i] = c_[i] + std::max(e0, e1) + w;
+    }
+    return box;
+  }
 
  private:
   Eigen::Vector3d r_, c_;
@@ -187,6 +200,16 @@ class SlabFrame {
   Slab Point(const Eigen::Vector3d& p) const {
     const Eigen::Vector3d q = R_ * p;
     return {q, q};
+  }
+  // A box (in the frame of v) holding every point within `reach` of the slab's region moved by
+  // d v for d in [d_lo, d_hi].
+  Eigen::AlignedBox3d Box(const Slab& s, double d_lo, double d_hi, double reach) const {
+    const Eigen::Vector3d lo(s.lo.x(), s.lo.y(), s.lo.z() + d_lo);
+    const Eigen::Vector3d hi(s.hi.x(), s.hi.y(), s.hi.z() + d_hi);
+    const Eigen::Vector3d centre = R_.transpose() * (0.5 * (lo + hi));
+    const Eigen::Vector3d half =
+        R_.cwiseAbs().transpose() * (0.5 * (hi - lo)) + Eigen::Vector3d::Constant(reach);
+    return {centre - half, centre + half};
   }
 
  private:
@@ -318,6 +341,7 @@ class RotationMotion {
     return FaceBand(face, vertex_band, axis_.Sphere(center_B, radius));
   }
   bool MayMeet(const Band& a, const Band& b) const { return a.Meets(b, etol_); }
+  Eigen::AlignedBox3d Box(const Band& b, double reach) const { return axis_.Box(b, reach); }
 
   VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return {q_B - c_, r_}; }
   FaceOfB FixedFace(const Face& face_B) const {
@@ -453,6 +477,9 @@ class TranslationMotion {
   // Within the anchored interval found so far (a translation beyond it is not looked at).
   bool MayMeet(const Slab& a, const Slab& b) const {
     return a.Meets(b, acc_.anchored().lo, acc_.anchored().hi, etol_);
+  }
+  Eigen::AlignedBox3d Box(const Slab& s, double reach) const {
+    return frame_.Box(s, acc_.anchored().lo, acc_.anchored().hi, reach);
   }
 
   VertexOfA MovingVertex(const Eigen::Vector3d& q_B) const { return q_B; }

@@ -17,6 +17,12 @@
 
 namespace cfplan::sampling_internal {
 
+// How near two elements must come for the event search to look at their pair: an event point is
+// on an element within on_element_tol (doubled, with the length tolerance, for rounding).
+inline double EventReach(const EventContext& ctx) {
+  return 2.0 * (ctx.on_element_tol + ctx.pair->tolerances().length);
+}
+
 // The elements of one part that the closures exclude, marked in sets reused across searches (a
 // search costs the size of the closures, not of the part).
 class Exclusions {
@@ -84,23 +90,22 @@ class MotionElements {
     for (int k = kVertexA; k < kKinds; ++k) bounds_[k] = store_.bounds[k].data();
   }
   ~MotionElements() { store_.in_use = false; }
-  // Computes every element's bound now, for a search that pairs all of them (the accessors then
-  // skip the "computed yet?" test). Each kind reads only kinds computed before it.
-  void ComputeAll() {
+  // Computes every bound of A's elements now, for a search that pairs all of them (A's
+  // accessors then skip the "computed yet?" test). Each kind reads only kinds computed before it.
+  void ComputeA() {
     for (int v = 0; v < A.num_vertices(); ++v) {
       q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
       bounds_[kVertexA][v] = motion_.Point(q_[v]);
     }
-    for (int v = 0; v < B.num_vertices(); ++v) bounds_[kVertexB][v] = VertexBoundB(v);
-    all_computed_ = true;
+    a_computed_ = true;
     for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e);
     for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f);
-    for (int e = 0; e < B.num_edges(); ++e) bounds_[kEdgeB][e] = EdgeBoundB(e);
-    for (int f = 0; f < B.num_faces(); ++f) bounds_[kFaceB][f] = FaceBoundB(f);
   }
-  // The elements a search of every pair looks at (after ComputeAll): all of A's, and those of
-  // B whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
+  // The elements a search of every pair looks at (after ComputeA): all of A's, and those of B
+  // whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
   // hull, so these give the same events as every pair, for one bound test per element of B.
+  // B's elements whose box (in B, fixed) misses the box of the hull (widened by the reach of an
+  // event, EventReach) cannot come near A: their bounds are not computed.
   const SweptCandidates& NearElements(const Motion& motion) {
     Bound hull = bounds_[kVertexA][0];
     for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
@@ -116,15 +121,26 @@ class MotionElements {
     fill(near.vertices_A, A.num_vertices());
     fill(near.edges_A, A.num_edges());
     fill(near.faces_A, A.num_faces());
-    auto cull = [&](std::vector<int>& ids, Kind kind, int n) {
-      ids.clear();
-      for (int i = 0; i < n; ++i) {
-        if (motion.MayMeet(hull, bounds_[kind][i])) ids.push_back(i);
+    const Eigen::AlignedBox3d box = motion.Box(hull, EventReach(ctx_));
+    const PolyhedronTables& tables = *ctx_.tables_B;
+    near.vertices_B.clear();
+    for (int v = 0; v < B.num_vertices(); ++v) {
+      if (box.contains(B.vertex(VertexIndex(v)).p_P) && motion.MayMeet(hull, vertex_B(v))) {
+        near.vertices_B.push_back(v);
       }
-    };
-    cull(near.vertices_B, kVertexB, B.num_vertices());
-    cull(near.edges_B, kEdgeB, B.num_edges());
-    cull(near.faces_B, kFaceB, B.num_faces());
+    }
+    near.edges_B.clear();
+    for (int e = 0; e < B.num_edges(); ++e) {
+      if (box.intersects(tables.edge_boxes[e]) && motion.MayMeet(hull, edge_B(e))) {
+        near.edges_B.push_back(e);
+      }
+    }
+    near.faces_B.clear();
+    for (int f = 0; f < B.num_faces(); ++f) {
+      if (box.intersects(tables.faces[f].box_P) && motion.MayMeet(hull, face_B(f))) {
+        near.faces_B.push_back(f);
+      }
+    }
     return near;
   }
   // The elements of B among these lists that the context does not exclude, prepared once for
@@ -165,7 +181,7 @@ class MotionElements {
 
   // A's vertex v in B.
   const Eigen::Vector3d& q_A(int v) {
-    if (!all_computed_ && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+    if (!a_computed_ && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
     return q_[v];
   }
   const Bound& vertex_A(int v) {
@@ -239,7 +255,7 @@ class MotionElements {
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
-    if (all_computed_ || store_.have[kind].Contains(i)) return bounds_[kind][i];
+    if ((kind < kVertexB && a_computed_) || store_.have[kind].Contains(i)) return bounds_[kind][i];
     return Fill(kind, i, compute);
   }
   template <typename Compute>
@@ -258,7 +274,7 @@ class MotionElements {
   // The store's arrays (sized by the constructor, not resized while the search runs).
   Eigen::Vector3d* q_ = nullptr;
   std::array<Bound*, kKinds> bounds_{};
-  bool all_computed_ = false;
+  bool a_computed_ = false;
 };
 
 }  // namespace cfplan::sampling_internal

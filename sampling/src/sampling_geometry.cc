@@ -31,6 +31,7 @@ PolyhedronTables BuildTables(const Polyhedron& P) {
       }
       poly.loops.push_back(std::move(loop2d));
     }
+    poly.box_P = box;
     poly.center_P = box.center();
     poly.radius = 0.5 * box.diagonal().norm();
     double total = 0.0;
@@ -41,6 +42,11 @@ PolyhedronTables BuildTables(const Polyhedron& P) {
       total += 0.5 * (b - a).cross(c - a).norm();
       poly.cumulative_area.push_back(total);
     }
+  }
+  tables.edge_boxes.reserve(P.num_edges());
+  for (const Edge& e : P.edges()) {
+    Eigen::AlignedBox3d box(P.vertex(e.v0).p_P);
+    tables.edge_boxes.push_back(box.extend(P.vertex(e.v1).p_P));
   }
   return tables;
 }
