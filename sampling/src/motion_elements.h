@@ -4,6 +4,7 @@
 // B's elements prepared for the pairs of the search.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -75,7 +76,7 @@ class MotionElements {
   };
   MotionElements(const EventContext& ctx, const Eigen::Isometry3d& X_BA, const Motion& motion)
       : A(ctx.pair->moving()), B(ctx.pair->fixed()), ctx_(ctx), X_BA_(X_BA), motion_(motion),
-        store_(Spare().in_use ? local_ : Spare()) {
+        store_(Spare().in_use ? local_.emplace() : Spare()) {
     store_.in_use = true;
     out_A.Reset(ctx.exclude_A, A, &store_.excluded_A);
     out_B.Reset(ctx.exclude_B, B, &store_.excluded_B);
@@ -269,7 +270,7 @@ class MotionElements {
   const Eigen::Isometry3d X_BA_;
   const Motion& motion_;
   // The thread's store, or (for a search inside another) one of its own.
-  Store local_;
+  std::optional<Store> local_;
   Store& store_;
   // The store's arrays (sized by the constructor, not resized while the search runs).
   Eigen::Vector3d* q_ = nullptr;
