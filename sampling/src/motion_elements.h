@@ -126,10 +126,12 @@ class MotionElements {
     const PolyhedronTables& tables = *ctx_.tables_B;
     near.vertices_B.clear();
     for (int v = 0; v < B.num_vertices(); ++v) {
-      if (box.contains(B.vertex(VertexIndex(v)).p_P) && motion.MayMeet(hull, vertex_B(v))) {
+      bounds_[kVertexB][v] = VertexBoundB(v);
+      if (box.contains(B.vertex(VertexIndex(v)).p_P) && motion.MayMeet(hull, bounds_[kVertexB][v])) {
         near.vertices_B.push_back(v);
       }
     }
+    b_vertices_computed_ = true;
     near.edges_B.clear();
     for (int e = 0; e < B.num_edges(); ++e) {
       if (box.intersects(tables.edge_boxes[e]) && motion.MayMeet(hull, edge_B(e))) {
@@ -256,7 +258,10 @@ class MotionElements {
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
-    if ((kind < kVertexB && a_computed_) || store_.have[kind].Contains(i)) return bounds_[kind][i];
+    if ((kind < kVertexB && a_computed_) || (kind == kVertexB && b_vertices_computed_) ||
+        store_.have[kind].Contains(i)) {
+      return bounds_[kind][i];
+    }
     return Fill(kind, i, compute);
   }
   template <typename Compute>
@@ -276,6 +281,7 @@ class MotionElements {
   Eigen::Vector3d* q_ = nullptr;
   std::array<Bound*, kKinds> bounds_{};
   bool a_computed_ = false;
+  bool b_vertices_computed_ = false;
 };
 
 }  // namespace cfplan::sampling_internal
