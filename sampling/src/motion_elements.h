@@ -127,7 +127,8 @@ class MotionElements {
     near.vertices_B.clear();
     for (int v = 0; v < B.num_vertices(); ++v) {
       bounds_[kVertexB][v] = VertexBoundB(v);
-      if (box.contains(B.vertex(VertexIndex(v)).p_P) && motion.MayMeet(hull, bounds_[kVertexB][v])) {
+      if (box.contains(B.vertex(VertexIndex(v)).p_P) &&
+          motion.MayMeet(hull, bounds_[kVertexB][v])) {
         near.vertices_B.push_back(v);
       }
     }
