@@ -98,7 +98,7 @@ class MotionElements {
       q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
       bounds_[kVertexA][v] = motion_.Point(q_[v]);
     }
-    a_computed_ = true;
+    computed_[kQ] = computed_[kVertexA] = computed_[kEdgeA] = computed_[kFaceA] = true;
     for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e);
     for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f);
   }
@@ -132,7 +132,7 @@ class MotionElements {
         near.vertices_B.push_back(v);
       }
     }
-    b_vertices_computed_ = true;
+    computed_[kVertexB] = true;
     near.edges_B.clear();
     for (int e = 0; e < B.num_edges(); ++e) {
       if (box.intersects(tables.edge_boxes[e]) && motion.MayMeet(hull, edge_B(e))) {
@@ -185,7 +185,7 @@ class MotionElements {
 
   // A's vertex v in B.
   const Eigen::Vector3d& q_A(int v) {
-    if (!a_computed_ && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
+    if (!computed_[kQ] && store_.have[kQ].Insert(v)) q_[v] = X_BA_ * A.vertex(VertexIndex(v)).p_P;
     return q_[v];
   }
   const Bound& vertex_A(int v) {
@@ -259,10 +259,7 @@ class MotionElements {
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
-    if ((kind < kVertexB && a_computed_) || (kind == kVertexB && b_vertices_computed_) ||
-        store_.have[kind].Contains(i)) {
-      return bounds_[kind][i];
-    }
+    if (computed_[kind] || store_.have[kind].Contains(i)) return bounds_[kind][i];
     return Fill(kind, i, compute);
   }
   template <typename Compute>
@@ -281,8 +278,8 @@ class MotionElements {
   // The store's arrays (sized by the constructor, not resized while the search runs).
   Eigen::Vector3d* q_ = nullptr;
   std::array<Bound*, kKinds> bounds_{};
-  bool a_computed_ = false;
-  bool b_vertices_computed_ = false;
+  // The kinds whose every entry is computed.
+  std::array<bool, kKinds> computed_{};
 };
 
 }  // namespace cfplan::sampling_internal
