@@ -141,7 +141,7 @@ class MotionElements {
     }
     near.faces_B.clear();
     for (int f = 0; f < B.num_faces(); ++f) {
-      if (box.intersects(tables.faces[f].box_P) && motion.MayMeet(hull, face_B(f))) {
+      if (box.intersects(tables.face_boxes[f]) && motion.MayMeet(hull, face_B(f))) {
         near.faces_B.push_back(f);
       }
     }

@@ -31,7 +31,7 @@ PolyhedronTables BuildTables(const Polyhedron& P) {
       }
       poly.loops.push_back(std::move(loop2d));
     }
-    poly.box_P = box;
+    tables.face_boxes.push_back(box);
     poly.center_P = box.center();
     poly.radius = 0.5 * box.diagonal().norm();
     double total = 0.0;

@@ -20,7 +20,6 @@ struct FacePolygon {
   Eigen::Vector3d p_PF;  // origin of the face frame in P
   std::vector<std::vector<Eigen::Vector2d>> loops;  // outer then holes, in F
   Eigen::AlignedBox2d box_F;                        // bounding box of the outer loop, in F
-  Eigen::AlignedBox3d box_P;                        // bounding box of the face, in P
   Eigen::Vector3d center_P;                         // centre of the face's bounding sphere, in P
   double radius = 0.0;                              // radius of that sphere
   std::vector<double> cumulative_area;              // of `triangles`, for area-uniform sampling
@@ -29,7 +28,9 @@ struct FacePolygon {
 // Per-polyhedron tables, built once per request.
 struct PolyhedronTables {
   std::vector<FacePolygon> faces;
-  std::vector<Eigen::AlignedBox3d> edge_boxes;  // bounding box of each edge, in P
+  // Bounding boxes of each edge and face, in P (apart from `faces`, which the event searches
+  // of large parts read element by element).
+  std::vector<Eigen::AlignedBox3d> edge_boxes, face_boxes;
 };
 
 PolyhedronTables BuildTables(const Polyhedron& P);
