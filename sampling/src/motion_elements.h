@@ -106,7 +106,8 @@ class MotionElements {
   // whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
   // hull, so these give the same events as every pair, for one bound test per element of B.
   // B's elements whose box (in B, fixed) misses the box of the hull (widened by the reach of an
-  // event, EventReach) cannot come near A: their bounds are not computed.
+  // event, EventReach) cannot come near A: the bounds of their edges and faces are not computed
+  // (those of B's vertices are, all of them first, for the edges' and faces' bounds to read).
   const SweptCandidates& NearElements(const Motion& motion) {
     Bound hull = bounds_[kVertexA][0];
     for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
@@ -156,10 +157,8 @@ class MotionElements {
     fixed.edges.clear();
     fixed.faces.clear();
     for (const int v : vertices) {
-      if (!out_B.vertex(v)) {
-        fixed.vertices.push_back(
-            {v, vertex_B(v), motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
-      }
+      if (out_B.vertex(v)) continue;
+      fixed.vertices.push_back({v, vertex_B(v), motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
     }
     for (const int e : edges) {
       if (out_B.edge(e)) continue;
@@ -167,8 +166,8 @@ class MotionElements {
       fixed.edges.push_back({e, edge_B(e), motion_.FixedEdge(edge, B.vertex(edge.v0).p_P)});
     }
     for (const int f : faces) {
-      if (!out_B.face(f))
-        fixed.faces.push_back({f, face_B(f), motion_.FixedFace(B.face(FaceIndex(f)))});
+      if (out_B.face(f)) continue;
+      fixed.faces.push_back({f, face_B(f), motion_.FixedFace(B.face(FaceIndex(f)))});
     }
     auto hull = [](const auto& list, Bound* out) {
       if (list.empty()) return;
