@@ -219,10 +219,14 @@ bool InNormalCone(const Vec3& n1, const Vec3& n2, const Vec3& v) {
 // depth is the translation that would undo it there.
 // One CrossingDepth query: the triangles, their parts and meshes, and the deepest feature so far.
 struct CrossingDepthSearch {
+  // The deepest of the parts below, or the first part's feature deeper than `enough`.
   DepthFeature Deepest() {
     AddOverhangDepth();
+    if (deepest.depth > enough) return deepest;
     AddCoplanarAndVertexDepths();
+    if (deepest.depth > enough) return deepest;
     AddEdgeOverDepths();
+    if (deepest.depth > enough) return deepest;
     AddEdgeThroughEdgeDepth();
     return deepest;
   }
@@ -392,13 +396,17 @@ struct CrossingDepthSearch {
   const Polyhedron& B;
   const TriangleMesh& mesh_A;
   const TriangleMesh& mesh_B;
+  const double enough;
   DepthFeature deepest;
 };
 
-DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb) {
+// The depth of the overlap where triangle ta of A crosses tb of B: the deepest of its parts, or
+// (for a caller that only asks whether it is deeper than `enough`) the first part deeper.
+DepthFeature CrossingDepth(const DepthQuery& q, int ta, int tb,
+                           double enough = std::numeric_limits<double>::infinity()) {
   const ContactPair::CollisionData& data = q.pair.collision_data();
-  CrossingDepthSearch search{q,           ta,         tb, q.pair.moving(), q.pair.fixed(),
-                             data.moving, data.fixed, {}};
+  CrossingDepthSearch search{q,          ta,     tb, q.pair.moving(), q.pair.fixed(), data.moving,
+                             data.fixed, enough, {}};
   return search.Deepest();
 }
 
@@ -421,7 +429,8 @@ std::optional<DepthFeature> DeepCrossing(FacePlacer& A, FaceIndex fa, FacePlacer
           !TrianglesCross(A.triangle(i), A.normal(i), B.triangle(j), B.normal(j), gate)) {
         continue;
       }
-      const DepthFeature f = CrossingDepth(q, i, j);
+      const DepthFeature f =
+          CrossingDepth(q, i, j, first ? depth_threshold : std::numeric_limits<double>::infinity());
       if (f.depth > depth_threshold && (!deepest || f.depth > deepest->depth)) {
         deepest = f;
         if (first) return deepest;
@@ -514,7 +523,8 @@ std::optional<Penetration> Overlap(const ContactPair& pair, const Eigen::Isometr
       return false;
     }
     const DepthQuery query{pair, X_BA, X_AB};
-    const DepthFeature f = CrossingDepth(query, ta, tb);
+    const DepthFeature f =
+        CrossingDepth(query, ta, tb, deepest ? std::numeric_limits<double>::infinity() : tol);
     if (f.depth <= tol || (found && f.depth <= found->depth)) return false;
     found = f;
     Logger().trace("global overlap: A.f{} crosses B.f{}, depth {}", fa.value(), fb.value(),

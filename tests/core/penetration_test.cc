@@ -203,6 +203,57 @@ TEST_F(CubeOnL, GlobalCandidatesMissNoCrossingPair) {
   EXPECT_GT(free, 20);
 }
 
+TEST_F(CubeOnL, FirstFoundAndDeepestAgreeWhetherThereIsAPenetration) {
+  // HasLocalPenetration and HasGlobalOverlap stop at the first crossing deeper than the
+  // tolerance, and within a crossing at the first part of its depth that is (CrossingDepth); the
+  // deepest searches measure every part of every crossing. Over poses resting on the floor,
+  // lowered, tilted and pushed into the wall by up to a few tolerances, a cube edge across the
+  // floor's outer top edge pushed through it or held off, and poses anywhere at random, both must
+  // find the same penetrations.
+  const Vector3d d = Vector3d(1, 0, -1).normalized(), n = Vector3d(1, 0, 1).normalized();
+  Eigen::Matrix3d E, F;
+  E << Vector3d::UnitX(), Vector3d(0, -1, -1).normalized(), Vector3d(0, 1, -1).normalized();
+  F << d, -n, d.cross(-n);
+  const Eigen::Matrix3d R = F * E.transpose();  // the cube's edge at y = -10, z = -10 along d
+  const Eigen::Isometry3d crossing = MakePose(R, Vector3d(80, 40, 20) - R * Vector3d(0, -10, -10));
+  const ContactFormation edge_on_edge = Identify(pair_, crossing).cf;
+  ASSERT_EQ(edge_on_edge.TypeSummary(), "e-e-c");
+  RandomGenerator rng(12);
+  int local = 0, clear = 0, through = 0;
+  for (int k = 0; k < 500; ++k) {
+    ContactFormation cf = FaceOnFloor();
+    Eigen::Isometry3d X = Resting(rng.Uniform(-3, 3) * tol());
+    const Vector3d horizontal(rng.Normal(), rng.Normal(), 0.0);
+    switch (k % 5) {
+      case 0: break;
+      case 1:  // one edge or corner dips by up to four tolerances
+        X = RotatedAbout(X, rng.Uniform(0, 0.4) * tol(), X * Vector3d(0, 0, -10), horizontal);
+        break;
+      case 2:  // against the wall (its inner face at x = 20, the cube's side at x = 30 - 10)
+        X.translation().x() = 30 + rng.Uniform(-3, 3) * tol();
+        break;
+      case 3:  // the edges pushed through each other, or held apart, by up to three tolerances
+        cf = edge_on_edge;
+        X = crossing;
+        X.translation() -= rng.Uniform(-3, 3) * tol() * n;
+        through += HasGlobalOverlap(pair_, X);
+        break;
+      default:
+        X = MakePose(
+            Rotation(rng.Uniform(0, kPi), Vector3d(rng.Normal(), rng.Normal(), rng.Normal())),
+            Vector3d(rng.Uniform(0, 100), rng.Uniform(-10, 90), rng.Uniform(0, 100)));
+    }
+    const bool first = HasLocalPenetration(pair_, cf, X);
+    EXPECT_EQ(first, FindLocalPenetration(pair_, cf, X, true).has_value()) << "pose " << k;
+    EXPECT_EQ(HasGlobalOverlap(pair_, X), FindPenetration(pair_, X).has_value()) << "pose " << k;
+    local += first;
+    clear += !first;
+  }
+  EXPECT_GT(local, 50);
+  EXPECT_GT(clear, 50);
+  EXPECT_GT(through, 10);
+}
+
 TEST(HasLocalPenetration, NoneInTheContactCatalogue) {
   // Every pose of the contact area's cube/L-shape catalogue touches without penetrating.
   const ContactPair pair = testing::CubeLShapePair();
