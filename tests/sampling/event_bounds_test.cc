@@ -32,6 +32,19 @@ Eigen::Vector3d Near(const Eigen::Vector3d& p, double reach, RandomGenerator& ra
   return p + random.Uniform(0.0, reach) * RandomUnit(random);
 }
 
+// Six random points; the hull of their bounds in `frame` (an AxisFrame or a SlabFrame).
+std::vector<Eigen::Vector3d> SixRandomPoints(RandomGenerator& random) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 6; ++i) points.push_back(RandomPoint(random, 1.5));
+  return points;
+}
+template <typename Frame>
+auto HullOfPoints(const Frame& frame, const std::vector<Eigen::Vector3d>& points) {
+  auto hull = frame.Point(points.front());
+  for (const Eigen::Vector3d& p : points) hull = Hull(hull, frame.Point(p));
+  return hull;
+}
+
 TEST(AxisFrameBox, HoldsThePointsNearTheTurningPoints) {
   RandomGenerator random(15);
   const double reach = 0.05;
@@ -39,10 +52,8 @@ TEST(AxisFrameBox, HoldsThePointsNearTheTurningPoints) {
     const Eigen::Vector3d r = RandomUnit(random);
     const Eigen::Vector3d c = RandomPoint(random, 2.0);
     const AxisFrame frame(r, c);
-    std::vector<Eigen::Vector3d> points;
-    for (int i = 0; i < 6; ++i) points.push_back(RandomPoint(random, 1.5));
-    Band hull = frame.Point(points.front());
-    for (const Eigen::Vector3d& p : points) hull = Hull(hull, frame.Point(p));
+    const std::vector<Eigen::Vector3d> points = SixRandomPoints(random);
+    const Band hull = HullOfPoints(frame, points);
     const Eigen::AlignedBox3d box = frame.Box(hull, reach);
     for (int j = 0; j < 50; ++j) {
       const Eigen::AngleAxisd turn(random.Uniform(-3.2, 3.2), r);
@@ -90,10 +101,8 @@ TEST(SlabFrameBox, HoldsThePointsNearTheTranslatedPoints) {
   for (int k = 0; k < 200; ++k) {
     const Eigen::Vector3d v = RandomUnit(random);
     const SlabFrame frame(v);
-    std::vector<Eigen::Vector3d> points;
-    for (int i = 0; i < 6; ++i) points.push_back(RandomPoint(random, 1.5));
-    Slab hull = frame.Point(points.front());
-    for (const Eigen::Vector3d& p : points) hull = Hull(hull, frame.Point(p));
+    const std::vector<Eigen::Vector3d> points = SixRandomPoints(random);
+    const Slab hull = HullOfPoints(frame, points);
     const double d_lo = random.Uniform(-3.0, 0.0), d_hi = random.Uniform(0.0, 3.0);
     const Eigen::AlignedBox3d box = frame.Box(hull, d_lo, d_hi, reach);
     for (int j = 0; j < 50; ++j) {
