@@ -99,8 +99,11 @@ class MotionElements {
       bounds_[kVertexA][v] = motion_.Point(q_[v]);
     }
     computed_[kQ] = computed_[kVertexA] = computed_[kEdgeA] = computed_[kFaceA] = true;
-    for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e);
-    for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f);
+    // Read A's vertices and their bounds straight from the arrays just filled.
+    auto q = [this](int v) -> const Eigen::Vector3d& { return q_[v]; };
+    auto vertex_bound = [this](int v) -> const Bound& { return bounds_[kVertexA][v]; };
+    for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e, q, vertex_bound);
+    for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f, vertex_bound);
   }
   // The elements a search of every pair looks at (after ComputeA): all of A's, and those of B
   // whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
@@ -191,10 +194,10 @@ class MotionElements {
     return Get(kVertexA, v, [&] { return motion_.Point(q_A(v)); });
   }
   const Bound& edge_A(int e) {
-    return Get(kEdgeA, e, [&] { return EdgeBoundA(e); });
+    return Get(kEdgeA, e, [&] { return EdgeBoundA(e, LazyQ(), LazyVertexBound()); });
   }
   const Bound& face_A(int f) {
-    return Get(kFaceA, f, [&] { return FaceBoundA(f); });
+    return Get(kFaceA, f, [&] { return FaceBoundA(f, LazyVertexBound()); });
   }
   const Bound& vertex_B(int v) {
     return Get(kVertexB, v, [&] { return VertexBoundB(v); });
@@ -234,16 +237,25 @@ class MotionElements {
     }
     store_.have[kind].Clear(n);
   }
-  Bound EdgeBoundA(int e) {
+  // A's vertices and their bounds through the accessors, computed when first asked for.
+  auto LazyQ() {
+    return [this](int v) -> const Eigen::Vector3d& { return q_A(v); };
+  }
+  auto LazyVertexBound() {
+    return [this](int v) -> const Bound& { return vertex_A(v); };
+  }
+  // The bounds of A's edge e and face f from its vertices, q(v), and their bounds, vertex_bound(v).
+  template <typename Q, typename VertexBound>
+  Bound EdgeBoundA(int e, Q&& q, VertexBound&& vertex_bound) {
     const Edge& edge = A.edge(EdgeIndex(e));
     const int v0 = edge.v0.value(), v1 = edge.v1.value();
-    return motion_.Segment(q_A(v0), q_A(v1), vertex_A(v0), vertex_A(v1));
+    return motion_.Segment(q(v0), q(v1), vertex_bound(v0), vertex_bound(v1));
   }
-  Bound FaceBoundA(int f) {
+  template <typename VertexBound>
+  Bound FaceBoundA(int f, VertexBound&& vertex_bound) {
     const FacePolygon& poly = ctx_.tables_A->faces[f];
-    return motion_.FaceBound(
-        A.face(FaceIndex(f)), [&](int v) { return vertex_A(v); }, X_BA_ * poly.center_P,
-        poly.radius);
+    return motion_.FaceBound(A.face(FaceIndex(f)), vertex_bound, X_BA_ * poly.center_P,
+                             poly.radius);
   }
   Bound VertexBoundB(int v) const { return motion_.Point(B.vertex(VertexIndex(v)).p_P); }
   Bound EdgeBoundB(int e) {
