@@ -71,10 +71,21 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
     }
   }
   if (inside == inclusive) return inside;  // inside and inclusive, or outside and strict
+  // An edge whose box, widened by `reach`, misses q is farther than tol from it: `reach` adds to
+  // tol more than DistanceToSegment's rounding can take off (a few ulps of the coordinates).
+  const double scale = std::max(poly.box_F.min().cwiseAbs().maxCoeff(),
+                                poly.box_F.max().cwiseAbs().maxCoeff());
+  const double reach = tol + 1e-12 * (1.0 + scale);
   for (const auto& loop : poly.loops) {
     const int n = static_cast<int>(loop.size());
     for (int i = 0, j = n - 1; i < n; j = i++) {
-      if (DistanceToSegment(q, loop[j], loop[i]) <= tol) return inclusive;
+      const Eigen::Vector2d& a = loop[j];
+      const Eigen::Vector2d& b = loop[i];
+      if (q.x() < std::min(a.x(), b.x()) - reach || q.x() > std::max(a.x(), b.x()) + reach ||
+          q.y() < std::min(a.y(), b.y()) - reach || q.y() > std::max(a.y(), b.y()) + reach) {
+        continue;
+      }
+      if (DistanceToSegment(q, a, b) <= tol) return inclusive;
     }
   }
   return inside;
