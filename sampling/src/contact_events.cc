@@ -32,18 +32,17 @@ constexpr double kPaidListFraction = 0.1;
 // Searches of one context with the broad phase before kAuto judges whether it pays.
 constexpr unsigned kBroadPhaseTrials = 16;
 
-// The elements of each part the search pairs: those NearElements keeps, or the broad phase's
+// The elements of A the search pairs with B's prepared ones: all of them, or the broad phase's
 // lists.
-template <typename Ids>
-struct SearchedElements {
-  Ids vertices_A, edges_A, faces_A, vertices_B, edges_B, faces_B;
+struct ElementsOfA {
+  const std::vector<int>&vertices, &edges, &faces;
 };
 
 // The events of the three contact kinds (paper §3.1 and §3.2): vertices of A against faces of B,
 // vertices of B against faces of A, edges of A against edges of B. `Motion` (RotationMotion or
 // TranslationMotion, event_motions.h) gives each pair's event equation, where its elements are
-// at a root, and collects the roots. `fixed` holds B's elements (MotionElements::PrepareB); an
-// element of A is paired with them only when its bound meets their hull.
+// at a root, and collects the roots. `fixed` holds B's elements (MotionElements::NearElements or
+// PrepareB); an element of A is paired with them only when its bound meets their hull.
 template <typename Motion>
 void AddVertexFaceEvents(const EventContext& ctx, const std::vector<int>& vertices_A,
                          const typename MotionElements<Motion>::FixedElements& fixed,
@@ -123,13 +122,13 @@ void AddEdgeEdgeEvents(const EventContext& ctx, const std::vector<int>& edges_A,
   }
 }
 
-template <typename Motion, typename Ids>
-void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
+template <typename Motion>
+void AddContactEvents(const EventContext& ctx, const ElementsOfA& ids_A,
+                      const typename MotionElements<Motion>::FixedElements& fixed,
                       MotionElements<Motion>& el, Motion& motion) {
-  const auto& fixed = el.PrepareB(ids.vertices_B, ids.edges_B, ids.faces_B);
-  AddVertexFaceEvents(ctx, ids.vertices_A, fixed, el, motion);
-  AddFaceVertexEvents(ctx, ids.faces_A, fixed, el, motion);
-  AddEdgeEdgeEvents(ctx, ids.edges_A, fixed, el, motion);
+  AddVertexFaceEvents(ctx, ids_A.vertices, fixed, el, motion);
+  AddFaceVertexEvents(ctx, ids_A.faces, fixed, el, motion);
+  AddEdgeEdgeEvents(ctx, ids_A.edges, fixed, el, motion);
 }
 
 // In-plane crossings of concave edges. A vertex of one part and an edge of the other that stay
@@ -140,47 +139,47 @@ void AddContactEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
 // it, or with the edge's own end reaching an edge of the other part. `motion.InPlane` selects
 // the edges that can move in such a plane. As for the contact events, a pair is tried only when
 // the bounds of its elements under the motion meet (an edge's bound holds its ends').
-template <typename Motion, typename Ids>
-void AddConcaveEdgeEvents(const SearchedElements<Ids>& ids, MotionElements<Motion>& el,
-                          Motion& motion) {
+template <typename Motion>
+void AddConcaveEdgeEvents(const ElementsOfA& ids_A,
+                          const typename MotionElements<Motion>::FixedElements& fixed,
+                          MotionElements<Motion>& el, Motion& motion) {
   const Polyhedron& A = el.A;
   const Polyhedron& B = el.B;
-  for (const int eb : ids.edges_B) {
-    const Edge& edge_b = B.edge(EdgeIndex(eb));
-    if (edge_b.convex || el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P)) continue;
+  for (const auto& fixed_edge : fixed.edges) {
+    const Edge& edge_b = B.edge(EdgeIndex(fixed_edge.index));
+    if (edge_b.convex || !motion.InPlane(edge_b.direction_P)) continue;
     const Eigen::Vector3d& p0 = B.vertex(edge_b.v0).p_P;
     const Eigen::Vector3d& p1 = B.vertex(edge_b.v1).p_P;
-    for (const int v : ids.vertices_A) {
-      if (!el.out_A.vertex(v) && motion.MayMeet(el.vertex_A(v), el.edge_B(eb))) {
+    for (const int v : ids_A.vertices) {
+      if (!el.out_A.vertex(v) && motion.MayMeet(el.vertex_A(v), fixed_edge.bound)) {
         motion.VertexOfAOnEdgeOfB(el.q_A(v), p0, p1);
       }
     }
-    for (const int ea : ids.edges_A) {
+    for (const int ea : ids_A.edges) {
       const Edge& edge_a = A.edge(EdgeIndex(ea));
       if (el.out_A.edge(ea)) continue;
       const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
       const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
-      if (!motion.InPlane(q1 - q0) || !motion.MayMeet(el.edge_A(ea), el.edge_B(eb))) continue;
+      if (!motion.InPlane(q1 - q0) || !motion.MayMeet(el.edge_A(ea), fixed_edge.bound)) continue;
       for (VertexIndex end : {edge_b.v0, edge_b.v1}) {
         if (!el.out_B.vertex(end.value())) motion.VertexOfBOnEdgeOfA(B.vertex(end).p_P, q0, q1);
       }
     }
   }
-  for (const int ea : ids.edges_A) {
+  for (const int ea : ids_A.edges) {
     const Edge& edge_a = A.edge(EdgeIndex(ea));
     if (edge_a.convex || el.out_A.edge(ea)) continue;
     const Eigen::Vector3d& q0 = el.q_A(edge_a.v0.value());
     const Eigen::Vector3d& q1 = el.q_A(edge_a.v1.value());
     if (!motion.InPlane(q1 - q0)) continue;
-    for (const int v : ids.vertices_B) {
-      if (!el.out_B.vertex(v) && motion.MayMeet(el.edge_A(ea), el.vertex_B(v))) {
-        motion.VertexOfBOnEdgeOfA(B.vertex(VertexIndex(v)).p_P, q0, q1);
+    for (const auto& fixed_vertex : fixed.vertices) {
+      if (motion.MayMeet(el.edge_A(ea), fixed_vertex.bound)) {
+        motion.VertexOfBOnEdgeOfA(B.vertex(VertexIndex(fixed_vertex.index)).p_P, q0, q1);
       }
     }
-    for (const int eb : ids.edges_B) {
-      const Edge& edge_b = B.edge(EdgeIndex(eb));
-      if (el.out_B.edge(eb) || !motion.InPlane(edge_b.direction_P) ||
-          !motion.MayMeet(el.edge_A(ea), el.edge_B(eb))) {
+    for (const auto& fixed_edge : fixed.edges) {
+      const Edge& edge_b = B.edge(EdgeIndex(fixed_edge.index));
+      if (!motion.InPlane(edge_b.direction_P) || !motion.MayMeet(el.edge_A(ea), fixed_edge.bound)) {
         continue;
       }
       for (VertexIndex end : {edge_a.v0, edge_a.v1}) {
@@ -193,18 +192,13 @@ void AddConcaveEdgeEvents(const SearchedElements<Ids>& ids, MotionElements<Motio
   }
 }
 
-// Every event of the searched element pairs.
-template <typename Motion, typename Ids>
-void AddEvents(const EventContext& ctx, const SearchedElements<Ids>& ids,
+// Every event of the searched element pairs: A's listed elements with B's prepared ones.
+template <typename Motion>
+void AddEvents(const EventContext& ctx, const ElementsOfA& ids_A,
+               const typename MotionElements<Motion>::FixedElements& fixed,
                MotionElements<Motion>& el, Motion& motion) {
-  AddContactEvents(ctx, ids, el, motion);
-  AddConcaveEdgeEvents(ids, el, motion);
-}
-
-// The broad phase's lists.
-using Lists = const std::vector<int>&;
-SearchedElements<Lists> ListedElements(const SweptCandidates& c) {
-  return {c.vertices_A, c.edges_A, c.faces_A, c.vertices_B, c.edges_B, c.faces_B};
+  AddContactEvents(ctx, ids_A, fixed, el, motion);
+  AddConcaveEdgeEvents(ids_A, fixed, el, motion);
 }
 
 // Whether the search lists its element pairs by the broad phase rather than trying all.
@@ -266,7 +260,8 @@ void RecordAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A, d
 template <typename Motion>
 void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
   el.ComputeA();
-  AddEvents(ctx, ListedElements(el.NearElements(motion)), el, motion);
+  const SweptCandidates& all = el.AllOfA();
+  AddEvents(ctx, {all.vertices_A, all.edges_A, all.faces_A}, el.NearElements(motion), el, motion);
 }
 
 // The events of the pairs the broad phase lists for `swept`: true when it listed them, false when
@@ -283,7 +278,9 @@ bool AddSweptEvents(const EventContext& ctx, const Eigen::Isometry3d& X_BA,
     AddAllEvents(ctx, el, motion);
     return false;
   }
-  AddEvents(ctx, ListedElements(candidates), el, motion);
+  const auto& fixed = el.PrepareB(candidates.vertices_B, candidates.edges_B, candidates.faces_B);
+  AddEvents(ctx, {candidates.vertices_A, candidates.edges_A, candidates.faces_A}, fixed, el,
+            motion);
   return true;
 }
 

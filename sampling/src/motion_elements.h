@@ -105,82 +105,70 @@ class MotionElements {
     for (int e = 0; e < A.num_edges(); ++e) bounds_[kEdgeA][e] = EdgeBoundA(e, q, vertex_bound);
     for (int f = 0; f < A.num_faces(); ++f) bounds_[kFaceA][f] = FaceBoundA(f, vertex_bound);
   }
-  // The elements a search of every pair looks at (after ComputeA): all of A's, and those of B
-  // whose bounds meet the hull of A's bounds. A pair can meet only when B's element meets that
-  // hull, so these give the same events as every pair, for one bound test per element of B.
-  // B's elements whose box (in B, fixed) misses the box of the hull (widened by the reach of an
-  // event, EventReach) cannot come near A: the bounds of their edges and faces are not computed
-  // (those of B's vertices are, all of them first, for the edges' and faces' bounds to read).
-  const SweptCandidates& NearElements(const Motion& motion) {
+  // The elements of B that a search of every pair looks at (after ComputeA), prepared as by
+  // PrepareB: those the context does not exclude whose bounds meet the hull of A's bounds. A pair
+  // can meet only when B's element meets that hull, so these give the same events as every pair,
+  // for one bound test per element of B. B's elements whose box (in B, fixed) misses the box of
+  // the hull (widened by the reach of an event, EventReach) cannot come near A: the bounds of
+  // their edges and faces are not computed (those of B's vertices are, all of them first, for the
+  // edges' and faces' bounds to read).
+  const FixedElements& NearElements(const Motion& motion) {
     Bound hull = bounds_[kVertexA][0];
     for (const Kind kind : {kVertexA, kEdgeA, kFaceA}) {
       const int n =
           kind == kVertexA ? A.num_vertices() : (kind == kEdgeA ? A.num_edges() : A.num_faces());
       for (int i = 0; i < n; ++i) hull = Hull(hull, bounds_[kind][i]);
     }
-    SweptCandidates& near = store_.near;
+    const Eigen::AlignedBox3d box = motion.Box(hull, EventReach(ctx_));
+    const PolyhedronTables& tables = *ctx_.tables_B;
+    ClearFixed();
+    for (int v = 0; v < B.num_vertices(); ++v) {
+      const Bound& bound = bounds_[kVertexB][v] = VertexBoundB(v);
+      if (!out_B.vertex(v) && box.contains(B.vertex(VertexIndex(v)).p_P) &&
+          motion.MayMeet(hull, bound)) {
+        AddFixedVertex(v, bound);
+      }
+    }
+    computed_[kVertexB] = true;
+    for (int e = 0; e < B.num_edges(); ++e) {
+      if (out_B.edge(e) || !box.intersects(tables.edge_boxes[e])) continue;
+      const Bound bound = EdgeBoundB(e);
+      if (motion.MayMeet(hull, bound)) AddFixedEdge(e, bound);
+    }
+    for (int f = 0; f < B.num_faces(); ++f) {
+      if (out_B.face(f) || !box.intersects(tables.face_boxes[f])) continue;
+      const Bound bound = FaceBoundB(f);
+      if (motion.MayMeet(hull, bound)) AddFixedFace(f, bound);
+    }
+    return FinishFixed();
+  }
+  // Every element of A, listed for a search that pairs all of them.
+  const SweptCandidates& AllOfA() {
+    SweptCandidates& all = store_.all_A;
     auto fill = [](std::vector<int>& ids, int n) {
       ids.resize(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) ids[i] = i;
     };
-    fill(near.vertices_A, A.num_vertices());
-    fill(near.edges_A, A.num_edges());
-    fill(near.faces_A, A.num_faces());
-    const Eigen::AlignedBox3d box = motion.Box(hull, EventReach(ctx_));
-    const PolyhedronTables& tables = *ctx_.tables_B;
-    near.vertices_B.clear();
-    for (int v = 0; v < B.num_vertices(); ++v) {
-      bounds_[kVertexB][v] = VertexBoundB(v);
-      if (box.contains(B.vertex(VertexIndex(v)).p_P) &&
-          motion.MayMeet(hull, bounds_[kVertexB][v])) {
-        near.vertices_B.push_back(v);
-      }
-    }
-    computed_[kVertexB] = true;
-    near.edges_B.clear();
-    for (int e = 0; e < B.num_edges(); ++e) {
-      if (box.intersects(tables.edge_boxes[e]) && motion.MayMeet(hull, edge_B(e))) {
-        near.edges_B.push_back(e);
-      }
-    }
-    near.faces_B.clear();
-    for (int f = 0; f < B.num_faces(); ++f) {
-      if (box.intersects(tables.face_boxes[f]) && motion.MayMeet(hull, face_B(f))) {
-        near.faces_B.push_back(f);
-      }
-    }
-    return near;
+    fill(all.vertices_A, A.num_vertices());
+    fill(all.edges_A, A.num_edges());
+    fill(all.faces_A, A.num_faces());
+    return all;
   }
   // The elements of B among these lists that the context does not exclude, prepared once for
   // the pairs of the search.
   const FixedElements& PrepareB(const std::vector<int>& vertices, const std::vector<int>& edges,
                                 const std::vector<int>& faces) {
-    FixedElements& fixed = store_.fixed_B;
-    fixed.vertices.clear();
-    fixed.edges.clear();
-    fixed.faces.clear();
+    ClearFixed();
     for (const int v : vertices) {
-      if (out_B.vertex(v)) continue;
-      fixed.vertices.push_back({v, vertex_B(v), motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
+      if (!out_B.vertex(v)) AddFixedVertex(v, vertex_B(v));
     }
     for (const int e : edges) {
-      if (out_B.edge(e)) continue;
-      const Edge& edge = B.edge(EdgeIndex(e));
-      fixed.edges.push_back({e, edge_B(e), motion_.FixedEdge(edge, B.vertex(edge.v0).p_P)});
+      if (!out_B.edge(e)) AddFixedEdge(e, edge_B(e));
     }
     for (const int f : faces) {
-      if (out_B.face(f)) continue;
-      fixed.faces.push_back({f, face_B(f), motion_.FixedFace(B.face(FaceIndex(f)))});
+      if (!out_B.face(f)) AddFixedFace(f, face_B(f));
     }
-    auto hull = [](const auto& list, Bound* out) {
-      if (list.empty()) return;
-      *out = list.front().bound;
-      for (const auto& e : list) *out = Hull(*out, e.bound);
-    };
-    hull(fixed.vertices, &fixed.vertices_hull);
-    hull(fixed.edges, &fixed.edges_hull);
-    hull(fixed.faces, &fixed.faces_hull);
-    return fixed;
+    return FinishFixed();
   }
   MotionElements(const MotionElements&) = delete;
   MotionElements& operator=(const MotionElements&) = delete;
@@ -220,7 +208,7 @@ class MotionElements {
     std::array<std::vector<Bound>, kKinds> bounds;
     std::array<StampedSet, kKinds> have;
     std::array<StampedSet, 3> excluded_A, excluded_B;
-    SweptCandidates near;
+    SweptCandidates all_A;  // (only its lists of A's elements)
     FixedElements fixed_B;
     bool in_use = false;
   };
@@ -267,6 +255,37 @@ class MotionElements {
     const FacePolygon& poly = ctx_.tables_B->faces[f];
     return motion_.FaceBound(
         B.face(FaceIndex(f)), [&](int v) { return vertex_B(v); }, poly.center_P, poly.radius);
+  }
+  FixedElements& ClearFixed() {
+    FixedElements& fixed = store_.fixed_B;
+    fixed.vertices.clear();
+    fixed.edges.clear();
+    fixed.faces.clear();
+    return fixed;
+  }
+  void AddFixedVertex(int v, const Bound& bound) {
+    store_.fixed_B.vertices.push_back(
+        {v, bound, motion_.FixedVertex(B.vertex(VertexIndex(v)).p_P)});
+  }
+  void AddFixedEdge(int e, const Bound& bound) {
+    const Edge& edge = B.edge(EdgeIndex(e));
+    store_.fixed_B.edges.push_back({e, bound, motion_.FixedEdge(edge, B.vertex(edge.v0).p_P)});
+  }
+  void AddFixedFace(int f, const Bound& bound) {
+    store_.fixed_B.faces.push_back({f, bound, motion_.FixedFace(B.face(FaceIndex(f)))});
+  }
+  // The hull of each kind's bounds.
+  const FixedElements& FinishFixed() {
+    FixedElements& fixed = store_.fixed_B;
+    auto hull = [](const auto& list, Bound* out) {
+      if (list.empty()) return;
+      *out = list.front().bound;
+      for (const auto& e : list) *out = Hull(*out, e.bound);
+    };
+    hull(fixed.vertices, &fixed.vertices_hull);
+    hull(fixed.edges, &fixed.edges_hull);
+    hull(fixed.faces, &fixed.faces_hull);
+    return fixed;
   }
   template <typename Compute>
   const Bound& Get(Kind kind, int i, Compute compute) {
