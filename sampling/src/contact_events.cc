@@ -108,10 +108,13 @@ void AddEdgeEdgeEvents(const EventContext& ctx, const std::vector<int>& edges_A,
       if (!motion.EdgeOnEdge(moving_edge, edge.terms, &equation)) continue;
       const int eb = edge.index;
       motion.Add(equation, [&](const typename Motion::Param& t) {
+        const Eigen::Vector3d a0 = motion.PointOfA(q0, t), a1 = motion.PointOfA(q1, t);
+        if (SegmentApartFromBox(a0, a1, ctx.tables_B->edge_boxes[eb], ctx.on_element_tol)) {
+          return Verdict::kOff;
+        }
         const Edge& edge_b = el.B.edge(EdgeIndex(eb));
         Eigen::Vector3d q;
-        if (SegmentSegmentDistance(motion.PointOfA(q0, t), motion.PointOfA(q1, t),
-                                   el.B.vertex(edge_b.v0).p_P, el.B.vertex(edge_b.v1).p_P,
+        if (SegmentSegmentDistance(a0, a1, el.B.vertex(edge_b.v0).p_P, el.B.vertex(edge_b.v1).p_P,
                                    &q) > ctx.on_element_tol) {
           return Verdict::kOff;
         }

@@ -51,6 +51,20 @@ PolyhedronTables BuildTables(const Polyhedron& P) {
   return tables;
 }
 
+bool SegmentApartFromBox(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                         const Eigen::AlignedBox3d& box, double tol) {
+  const double scale = std::max({box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff(),
+                                 a0.cwiseAbs().maxCoeff(), a1.cwiseAbs().maxCoeff()});
+  const double reach = ApartBeyond(tol, scale);
+  for (int i = 0; i < 3; ++i) {
+    if (std::max(a0[i], a1[i]) < box.min()[i] - reach ||
+        std::min(a0[i], a1[i]) > box.max()[i] + reach) {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p_P, double tol,
                  bool inclusive) {
   const FacePolygon& poly = tables.faces[f];
@@ -71,11 +85,9 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
     }
   }
   if (inside == inclusive) return inside;  // inside and inclusive, or outside and strict
-  // An edge whose box, widened by `reach`, misses q is farther than tol from it: `reach` adds to
-  // tol more than DistanceToSegment's rounding can take off (a few ulps of the coordinates).
-  const double scale = std::max(poly.box_F.min().cwiseAbs().maxCoeff(),
-                                poly.box_F.max().cwiseAbs().maxCoeff());
-  const double reach = tol + 1e-12 * (1.0 + scale);
+  // An edge whose box, widened by `reach`, misses q is farther than tol from it.
+  const double reach = ApartBeyond(tol, std::max(poly.box_F.min().cwiseAbs().maxCoeff(),
+                                                 poly.box_F.max().cwiseAbs().maxCoeff()));
   for (const auto& loop : poly.loops) {
     const int n = static_cast<int>(loop.size());
     for (int i = 0, j = n - 1; i < n; j = i++) {

@@ -35,6 +35,17 @@ struct PolyhedronTables {
 
 PolyhedronTables BuildTables(const Polyhedron& P);
 
+// The gap, along a coordinate axis, beyond which two point sets whose coordinates are at most
+// `scale` in size are farther apart than tol, as the closest points of their segments or
+// polygons are computed (DistanceToSegment, ClosestPointsOfSegments): tol, plus more than their
+// rounding (a few ulps of the coordinates) can take off.
+inline double ApartBeyond(double tol, double scale) { return tol + 1e-12 * (1.0 + scale); }
+
+// True when segment [a0, a1] lies farther than ApartBeyond(tol, ...) from `box` along one of the
+// coordinate axes, so that it is farther than tol from every point of the box.
+bool SegmentApartFromBox(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                         const Eigen::AlignedBox3d& box, double tol);
+
 // True when p_P (a point of the face's plane, in P) lies in face f: strictly inside when
 // `inclusive` is false (at least `tol` from the boundary), inside or within `tol` of the
 // boundary when true.
