@@ -23,7 +23,7 @@ namespace {
 
 // An L-shaped plate with a square hole through its long arm, 0.52 thick.
 Polyhedron MakeHoledL() {
-  const std::vector<Eigen::Vector2d> outer = {{0.0, 0.0},  {4.8, 0.0}, {4.8, 1.2},
+  const std::vector<Eigen::Vector2d> outer = {{0.0, 0.0},  {4.8, 0.0},  {4.8, 1.2},
                                               {1.25, 1.2}, {1.25, 3.6}, {0.0, 3.6}};
   const std::vector<Eigen::Vector2d> hole = {{2.1, 0.35}, {2.1, 0.8}, {2.65, 0.8}, {2.65, 0.35}};
   return testing::MakeExtrusion({outer, hole}, 0.0, 0.52, "holed_l");
