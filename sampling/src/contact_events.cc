@@ -263,8 +263,8 @@ void RecordAngleWindow(const EventContext& ctx, const Eigen::Vector3d& axis_A, d
 template <typename Motion>
 void AddAllEvents(const EventContext& ctx, MotionElements<Motion>& el, Motion& motion) {
   el.ComputeA();
-  const SweptCandidates& all = el.AllOfA();
-  AddEvents(ctx, {all.vertices_A, all.edges_A, all.faces_A}, el.NearElements(motion), el, motion);
+  const auto& all = el.AllOfA();
+  AddEvents(ctx, {all.vertices, all.edges, all.faces}, el.NearElements(motion), el, motion);
 }
 
 // The events of the pairs the broad phase lists for `swept`: true when it listed them, false when

@@ -11,7 +11,6 @@
 
 #include "cfplan/core/polyhedron.h"
 #include "cfplan/core/stamped_set.h"
-#include "cfplan/core/swept_candidates.h"
 #include "contact_events.h"
 #include "event_motions.h"
 #include "sampling_geometry.h"
@@ -143,15 +142,18 @@ class MotionElements {
     return FinishFixed();
   }
   // Every element of A, listed for a search that pairs all of them.
-  const SweptCandidates& AllOfA() {
-    SweptCandidates& all = store_.all_A;
+  struct Ids {
+    std::vector<int> vertices, edges, faces;
+  };
+  const Ids& AllOfA() {
+    Ids& all = store_.all_A;
     auto fill = [](std::vector<int>& ids, int n) {
       ids.resize(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) ids[i] = i;
     };
-    fill(all.vertices_A, A.num_vertices());
-    fill(all.edges_A, A.num_edges());
-    fill(all.faces_A, A.num_faces());
+    fill(all.vertices, A.num_vertices());
+    fill(all.edges, A.num_edges());
+    fill(all.faces, A.num_faces());
     return all;
   }
   // The elements of B among these lists that the context does not exclude, prepared once for
@@ -208,7 +210,7 @@ class MotionElements {
     std::array<std::vector<Bound>, kKinds> bounds;
     std::array<StampedSet, kKinds> have;
     std::array<StampedSet, 3> excluded_A, excluded_B;
-    SweptCandidates all_A;  // (only its lists of A's elements)
+    Ids all_A;
     FixedElements fixed_B;
     bool in_use = false;
   };
