@@ -55,14 +55,7 @@ bool SegmentApartFromBox(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
                          const Eigen::AlignedBox3d& box, double tol) {
   const double scale = std::max({box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff(),
                                  a0.cwiseAbs().maxCoeff(), a1.cwiseAbs().maxCoeff()});
-  const double reach = ApartBeyond(tol, scale);
-  for (int i = 0; i < 3; ++i) {
-    if (std::max(a0[i], a1[i]) < box.min()[i] - reach ||
-        std::min(a0[i], a1[i]) > box.max()[i] + reach) {
-      return true;
-    }
-  }
-  return false;
+  return ApartAlongAnAxis(a0, a1, box.min(), box.max(), ApartBeyond(tol, scale));
 }
 
 bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p_P, double tol,
@@ -93,10 +86,8 @@ bool PointInFace(const PolyhedronTables& tables, int f, const Eigen::Vector3d& p
     for (int i = 0, j = n - 1; i < n; j = i++) {
       const Eigen::Vector2d& a = loop[j];
       const Eigen::Vector2d& b = loop[i];
-      if (q.x() < std::min(a.x(), b.x()) - reach || q.x() > std::max(a.x(), b.x()) + reach ||
-          q.y() < std::min(a.y(), b.y()) - reach || q.y() > std::max(a.y(), b.y()) + reach) {
-        continue;
-      }
+      const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+      if (ApartAlongAnAxis(q, q, lo, hi, reach)) continue;
       if (DistanceToSegment(q, a, b) <= tol) return inclusive;
     }
   }

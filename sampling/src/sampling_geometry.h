@@ -2,6 +2,7 @@
 // Internal geometry of the sampler: face polygons in their own 2D frames, point sampling on
 // elements, element closures, and the contact plane / witness point of a PC at a pose.
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,19 @@ PolyhedronTables BuildTables(const Polyhedron& P);
 // polygons are computed (DistanceToSegment, ClosestPointsOfSegments): tol, plus more than their
 // rounding (a few ulps of the coordinates) can take off.
 inline double ApartBeyond(double tol, double scale) { return tol + 1e-12 * (1.0 + scale); }
+
+// True when segment [a0, a1] (a point when a0 = a1) lies farther than `reach` from the box
+// [lo, hi] along one of the coordinate axes (in 2-D or 3-D).
+template <typename Vector>
+bool ApartAlongAnAxis(const Vector& a0, const Vector& a1, const Vector& lo, const Vector& hi,
+                      double reach) {
+  for (int i = 0; i < a0.size(); ++i) {
+    if (std::max(a0[i], a1[i]) < lo[i] - reach || std::min(a0[i], a1[i]) > hi[i] + reach) {
+      return true;
+    }
+  }
+  return false;
+}
 
 // True when segment [a0, a1] lies farther than ApartBeyond(tol, ...) from `box` along one of the
 // coordinate axes, so that it is farther than tol from every point of the box.
